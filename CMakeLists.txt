@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.22)
+project(palpate VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PALPATE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(PALPATE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(PALPATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+add_compile_options(-Wall -Wextra)
+if(PALPATE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every dependency is a Debian package installed by scripts/bootstrap.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(CGAL REQUIRED)
+# Debian's VTK (pulled in by PCL's io component) links MPI::MPI_C without finding it.
+find_package(MPI REQUIRED COMPONENTS C)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search sample_consensus segmentation)
+find_package(Threads REQUIRED)
+
+set(PALPATE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+add_subdirectory(core)
+add_subdirectory(control)
+add_subdirectory(sim)
+add_subdirectory(reconstruct)
+add_subdirectory(evaluate)
+add_subdirectory(cli)
+
+if(PALPATE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(PALPATE_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,7 @@
+# palpate_bench(<source> <library>)
+function(palpate_bench source library)
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${library} benchmark::benchmark_main)
+  target_compile_definitions(${name} PRIVATE PALPATE_DATA_DIR="${PALPATE_DATA_DIR}")
+endfunction()

@@ -1,0 +1,14 @@
+#pragma once
+// Each subcommand is one thin file that declares its options on a CLI11
+// subcommand and, in the callback, calls the library. Bad input is reported by
+// throwing core::InputError; main() turns it into one line and exit code 2.
+
+#include <CLI/CLI.hpp>
+
+namespace palpate::cli {
+
+void add_evaluate_command(CLI::App& app);
+void add_bump_command(CLI::App& app);
+void add_objects_command(CLI::App& app);
+
+}  // namespace palpate::cli

@@ -1,0 +1,41 @@
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "palpate/core/input_error.hpp"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 1;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"palpate: tactile exploration of unknown objects, reconstruction and evaluation"};
+  app.set_version_flag("--version", PALPATE_VERSION);
+  app.require_subcommand(1);
+  palpate::cli::add_evaluate_command(app);
+  palpate::cli::add_bump_command(app);
+  palpate::cli::add_objects_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "palpate: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const palpate::core::InputError& e) {
+    std::cerr << "palpate: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "palpate: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return 0;
+}

@@ -1,0 +1,12 @@
+add_library(palpate_core
+  src/input_error.cpp
+  src/atomic_file.cpp
+  src/triangle_mesh.cpp
+  src/mesh_io.cpp
+  src/tactile_cloud.cpp
+  src/cloud_io_pcd.cpp
+  src/cloud_io_ply.cpp
+  src/cloud_io.cpp
+)
+target_include_directories(palpate_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(palpate_core PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)

@@ -1,0 +1,22 @@
+#pragma once
+// Outputs are written to a temporary file beside the target and renamed over
+// it only once complete, so a failed or interrupted write never leaves a
+// half-written file under the final name.
+
+#include <filesystem>
+#include <functional>
+#include <ostream>
+
+namespace palpate::core {
+
+/// Calls write(tmp) with a temporary path in the directory of `target`, then
+/// renames tmp to target. If write throws, tmp is removed and the exception
+/// propagates. Throws InputError when the directory does not exist.
+void replace_atomically(const std::filesystem::path& target,
+                        const std::function<void(const std::filesystem::path& tmp)>& write);
+
+/// Same, for writers that produce a stream (binary mode).
+void write_file_atomically(const std::filesystem::path& target,
+                           const std::function<void(std::ostream&)>& write);
+
+}  // namespace palpate::core

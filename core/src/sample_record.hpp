@@ -1,0 +1,31 @@
+#pragma once
+// The on-disk record palpate writes in both PCD and PLY: eight float32 and
+// one int32, little endian, in the order of kSampleFieldNames.
+
+#include <array>
+#include <cstdint>
+
+#include "palpate/core/tactile_cloud.hpp"
+
+namespace palpate::core::detail {
+
+inline constexpr std::array<const char*, 9> kSampleFieldNames{"x",        "y", "z",     "normal_x", "normal_y",
+                                                              "normal_z", "force", "t", "link"};
+
+#pragma pack(push, 1)
+struct SampleRecord {
+  float values[8];
+  std::int32_t link;
+};
+#pragma pack(pop)
+static_assert(sizeof(SampleRecord) == 36);
+
+inline SampleRecord to_record(const TactileSample& s) {
+  return SampleRecord{{static_cast<float>(s.position.x()), static_cast<float>(s.position.y()),
+                       static_cast<float>(s.position.z()), static_cast<float>(s.normal.x()),
+                       static_cast<float>(s.normal.y()), static_cast<float>(s.normal.z()),
+                       static_cast<float>(s.force_N), static_cast<float>(s.t_s)},
+                      s.link};
+}
+
+}  // namespace palpate::core::detail

@@ -1,0 +1,7 @@
+palpate_test(triangle_mesh_test.cpp palpate_core)
+palpate_test(mesh_io_test.cpp palpate_core)
+palpate_test(cloud_io_test.cpp palpate_core)
+palpate_test(atomic_file_test.cpp palpate_core)
+palpate_test(cloud_io_pcl_test.cpp palpate_core)
+target_link_libraries(cloud_io_pcl_test PRIVATE ${PCL_IO_LIBRARIES} ${PCL_COMMON_LIBRARIES})
+target_include_directories(cloud_io_pcl_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

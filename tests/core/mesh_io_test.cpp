@@ -1,0 +1,98 @@
+#include "palpate/core/mesh_io.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <Eigen/Geometry>
+#include <fstream>
+
+#include "palpate/core/input_error.hpp"
+
+namespace palpate::core {
+namespace {
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("palpate_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// A closed tetrahedron with outward (CCW from outside) faces.
+TriangleMesh tetrahedron() {
+  TriangleMesh mesh;
+  mesh.vertices.resize(4, 3);
+  mesh.vertices << 0, 0, 0, 0.1, 0, 0, 0, 0.1, 0, 0, 0, 0.1;
+  mesh.faces.resize(4, 3);
+  mesh.faces << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3;
+  return mesh;
+}
+
+double signed_volume(const TriangleMesh& mesh) {
+  double volume = 0.0;
+  for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0));
+    const Eigen::Vector3d b = mesh.vertices.row(mesh.faces(f, 1));
+    const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(f, 2));
+    volume += a.dot(b.cross(c)) / 6.0;
+  }
+  return volume;
+}
+
+class MeshRoundTrip : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MeshRoundTrip, KeepsGeometryConnectivityAndWinding) {
+  const auto dir = fresh_dir("mesh_rt");
+  const auto path = dir / ("tetra" + GetParam());
+  const TriangleMesh original = tetrahedron();
+  write_mesh(original, path);
+  const TriangleMesh loaded = read_mesh(path);
+  // STL stores a vertex per face corner: welding must restore 4 shared vertices.
+  EXPECT_EQ(loaded.num_vertices(), 4);
+  EXPECT_EQ(loaded.num_faces(), 4);
+  EXPECT_NEAR(surface_area(loaded), surface_area(original), 1e-9);
+  EXPECT_NEAR(signed_volume(loaded), signed_volume(original), 1e-9);
+  EXPECT_GT(signed_volume(loaded), 0.0);  // outward winding survives
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, MeshRoundTrip, ::testing::Values(".ply", ".obj", ".stl"));
+
+TEST(MeshIo, ReadsOffWithQuads) {
+  const auto dir = fresh_dir("mesh_off");
+  const auto path = dir / "square.off";
+  std::ofstream(path) << "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
+  const TriangleMesh mesh = read_mesh(path);
+  EXPECT_EQ(mesh.num_faces(), 2);  // the quad is triangulated
+  EXPECT_NEAR(surface_area(mesh), 1.0, 1e-12);
+}
+
+TEST(MeshIo, BadInputNamesTheFile) {
+  const auto dir = fresh_dir("mesh_bad");
+  const auto expect_error = [](const std::filesystem::path& path, const std::string& fragment) {
+    try {
+      (void)read_mesh(path);
+      ADD_FAILURE() << "no error for " << path;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path.string()), std::string::npos) << what;
+      EXPECT_NE(what.find(fragment), std::string::npos) << what;
+    }
+  };
+  expect_error(dir / "missing.ply", "no such file");
+  std::ofstream(dir / "mesh.xyz") << "1 2 3\n";
+  expect_error(dir / "mesh.xyz", "unsupported mesh extension");
+  std::ofstream(dir / "garbage.ply") << "this is not a mesh\n";
+  expect_error(dir / "garbage.ply", "cannot read mesh");
+  std::ofstream(dir / "truncated.off") << "OFF\n4 1 0\n0 0 0\n1 0\n";
+  expect_error(dir / "truncated.off", "");
+}
+
+TEST(MeshIo, WriteRejectsUnknownExtensionAndLeavesNothing) {
+  const auto dir = fresh_dir("mesh_write_bad");
+  EXPECT_THROW(write_mesh(tetrahedron(), dir / "tetra.off"), InputError);
+  EXPECT_THROW(write_mesh(tetrahedron(), dir / "tetra.xyz"), InputError);
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+}
+
+}  // namespace
+}  // namespace palpate::core
