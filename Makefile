@@ -1,0 +1,49 @@
+# The two commands of the README, for a fresh Debian machine:
+#   make demo   installs what is missing, builds, runs the main job on the default scene
+#   make test   installs what is missing, builds, runs the test suite
+# Other targets: build, test-sanitize (fast tests under ASan + UBSan), bench, clean.
+
+BUILD_DIR    ?= build
+SANITIZE_DIR ?= build-sanitize
+JOBS         ?= $(shell nproc)
+DEMO_DIR     ?= $(BUILD_DIR)/demo
+PALPATE      := $(BUILD_DIR)/cli/palpate
+
+.PHONY: bootstrap configure build test test-sanitize demo bench clean
+
+bootstrap:
+	@scripts/bootstrap
+
+configure: bootstrap
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release > $(BUILD_DIR).configure.log 2>&1 \
+	  || (cat $(BUILD_DIR).configure.log; exit 1)
+
+build: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
+
+# The fast tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+test-sanitize: bootstrap
+	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DPALPATE_SANITIZE=ON -DPALPATE_BUILD_BENCH=OFF \
+	  > $(SANITIZE_DIR).configure.log 2>&1 || (cat $(SANITIZE_DIR).configure.log; exit 1)
+	cmake --build $(SANITIZE_DIR) -j$(JOBS)
+	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir $(SANITIZE_DIR) -L fast --output-on-failure -j$(JOBS)
+
+# Until the simulator lands, the demo scores the shipped example scan of the
+# table with a bump (data/examples/) against its ground truth.
+demo: build
+	@mkdir -p $(DEMO_DIR)
+	$(PALPATE) evaluate --gt data/objects/table-bump.yaml --region top \
+	  --cloud data/examples/table-bump-scan.pcd --out $(DEMO_DIR)/metrics.json
+	$(PALPATE) bump data/examples/table-bump-scan.pcd --truth data/objects/table-bump.yaml \
+	  --out $(DEMO_DIR)/bump.json
+	@echo "demo outputs: $(DEMO_DIR)/metrics.json $(DEMO_DIR)/bump.json"
+
+bench: build
+	@for b in $(BUILD_DIR)/bench/*_bench; do echo "== $$b"; $$b --benchmark_min_time=0.5; done
+
+clean:
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(BUILD_DIR).configure.log $(SANITIZE_DIR).configure.log
