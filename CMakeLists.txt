@@ -35,6 +35,10 @@ find_package(CGAL REQUIRED)
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search sample_consensus segmentation)
 find_package(Threads REQUIRED)
+# Simulation (sim/): Bullet in double precision (see BULLET-NOTES) and urdfdom.
+find_package(Bullet REQUIRED CONFIG CONFIGS BulletConfig-float64.cmake
+             PATHS /usr/lib/x86_64-linux-gnu/cmake/bullet NO_DEFAULT_PATH)
+find_package(urdfdom REQUIRED)
 
 set(PALPATE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 

@@ -1,4 +1,5 @@
-# Controllers land with the control issue; the target exists so that the
-# module layout of DESIGN.md holds from the start.
+# Controllers land with the control issue. For now the module is its
+# interfaces (control::Dynamics, implemented by sim/); they are header-only.
 add_library(palpate_control INTERFACE)
-target_link_libraries(palpate_control INTERFACE palpate_core)
+target_include_directories(palpate_control INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(palpate_control INTERFACE palpate_core Eigen3::Eigen)

@@ -1,0 +1,108 @@
+// The dynamics a controller asks for each 1 ms step, and one physics step, on
+// the LWR-like arm with the Allegro-like hand (n = 23). Run with
+// --benchmark_repetitions and read the medians.
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "palpate/sim/compose.hpp"
+#include "palpate/sim/multibody_dynamics.hpp"
+#include "palpate/sim/urdf_loader.hpp"
+#include "palpate/sim/world.hpp"
+
+namespace {
+
+using namespace palpate::sim;
+
+const RobotModel& arm_with_hand() {
+  static const RobotModel robot = [] {
+    const std::filesystem::path robots = std::filesystem::path(PALPATE_DATA_DIR) / "robots";
+    return compose_robot(load_urdf(robots / "lwr.urdf"), "lwr_link_7", load_urdf(robots / "allegro.urdf"),
+                         Eigen::Isometry3d::Identity());
+  }();
+  return robot;
+}
+
+/// A bent posture inside every limit.
+Eigen::VectorXd posture(const RobotModel& robot) {
+  Eigen::VectorXd q(robot.num_dofs());
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    const JointInfo& joint = robot.dof_joint(d);
+    q[d] = joint.lower_rad + 0.4 * (joint.upper_rad - joint.lower_rad);
+  }
+  return q;
+}
+
+struct DynamicsAtPosture {
+  DynamicsAtPosture() : dynamics(arm_with_hand(), Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81)) {
+    dynamics.set_state(posture(arm_with_hand()), Eigen::VectorXd::Zero(dynamics.n()));
+  }
+  MultibodyDynamics dynamics;
+};
+
+void BM_SetState(benchmark::State& state) {
+  DynamicsAtPosture fixture;
+  const Eigen::VectorXd q = posture(arm_with_hand());
+  const Eigen::VectorXd qdot = Eigen::VectorXd::Constant(q.size(), 0.1);
+  for (auto _ : state) fixture.dynamics.set_state(q, qdot);
+}
+
+void BM_GravityTorques(benchmark::State& state) {
+  DynamicsAtPosture fixture;
+  Eigen::VectorXd tau(fixture.dynamics.n());
+  for (auto _ : state) {
+    fixture.dynamics.gravity_torques(tau);
+    benchmark::DoNotOptimize(tau.data());
+  }
+}
+
+void BM_InverseMassProduct(benchmark::State& state) {
+  DynamicsAtPosture fixture;
+  const Eigen::VectorXd f = Eigen::VectorXd::LinSpaced(fixture.dynamics.n(), -1.0, 1.0);
+  Eigen::VectorXd out(fixture.dynamics.n());
+  for (auto _ : state) {
+    fixture.dynamics.apply_inverse_mass(f, out);
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+
+void BM_InverseMassMatrix(benchmark::State& state) {
+  DynamicsAtPosture fixture;
+  Eigen::MatrixXd M_inv(fixture.dynamics.n(), fixture.dynamics.n());
+  for (auto _ : state) {
+    fixture.dynamics.inverse_mass_matrix(M_inv);
+    benchmark::DoNotOptimize(M_inv.data());
+  }
+}
+
+void BM_PointJacobian(benchmark::State& state) {
+  DynamicsAtPosture fixture;
+  const int tip = *fixture.dynamics.find_link("index_tip");
+  const Eigen::Vector3d p_world = fixture.dynamics.link_pose(tip).translation();
+  Eigen::Matrix3Xd J(3, fixture.dynamics.n());
+  for (auto _ : state) {
+    fixture.dynamics.point_jacobian(tip, p_world, J);
+    benchmark::DoNotOptimize(J.data());
+  }
+}
+
+void BM_WorldStepNoContact(benchmark::State& state) {
+  // Held by gravity compensation, so the posture (and the cost) stays put.
+  const RobotModel& robot = arm_with_hand();
+  World world(robot, Eigen::Isometry3d::Identity(), WorldOptions{});
+  DynamicsAtPosture fixture;
+  world.set_state(posture(robot), Eigen::VectorXd::Zero(robot.num_dofs()));
+  Eigen::VectorXd tau(robot.num_dofs());
+  fixture.dynamics.gravity_torques(tau);
+  for (auto _ : state) world.step(tau);
+}
+
+BENCHMARK(BM_SetState);
+BENCHMARK(BM_GravityTorques);
+BENCHMARK(BM_InverseMassProduct);
+BENCHMARK(BM_InverseMassMatrix);
+BENCHMARK(BM_PointJacobian);
+BENCHMARK(BM_WorldStepNoContact);
+
+}  // namespace

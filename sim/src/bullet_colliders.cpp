@@ -1,0 +1,75 @@
+#include "bullet_colliders.hpp"
+
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+
+namespace palpate::sim {
+namespace {
+
+std::unique_ptr<btCollisionShape> primitive(const Geometry& geometry, double margin_m) {
+  struct Visitor {
+    double margin_m;
+    std::unique_ptr<btCollisionShape> operator()(const BoxGeometry& box) const {
+      // Boxes and cylinders keep their outer size when the margin changes.
+      auto shape = std::make_unique<btBoxShape>(to_bullet(Eigen::Vector3d(0.5 * box.size_m)));
+      shape->setMargin(margin_m);
+      return shape;
+    }
+    std::unique_ptr<btCollisionShape> operator()(const CylinderGeometry& cylinder) const {
+      auto shape = std::make_unique<btCylinderShapeZ>(btVector3(cylinder.radius_m, cylinder.radius_m, 0.5 * cylinder.length_m));
+      shape->setMargin(margin_m);
+      return shape;
+    }
+    std::unique_ptr<btCollisionShape> operator()(const SphereGeometry& sphere) const {
+      // A sphere's margin is its radius.
+      return std::make_unique<btSphereShape>(sphere.radius_m);
+    }
+    std::unique_ptr<btCollisionShape> operator()(const MeshGeometry& mesh) const {
+      // Moving bodies collide as convex shapes: the mesh's hull.
+      auto shape = std::make_unique<btConvexHullShape>();
+      for (Eigen::Index v = 0; v < mesh.mesh.vertices.rows(); ++v)
+        shape->addPoint(to_bullet(Eigen::Vector3d(mesh.mesh.vertices.row(v).transpose())), false);
+      shape->recalcLocalAabb();
+      shape->setMargin(margin_m);
+      return shape;
+    }
+  };
+  return std::visit(Visitor{margin_m}, geometry);
+}
+
+}  // namespace
+
+LinkColliders build_colliders(const RobotModel& model, BulletMultibody& multibody, const ColliderOptions& options) {
+  LinkColliders out;
+  btMultiBody& body = *multibody.body;
+  for (int link = 0; link < model.num_links(); ++link) {
+    const LinkInfo& info = model.links[link];
+    if (info.collisions.empty()) continue;
+    auto compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false,
+                                                      static_cast<int>(info.collisions.size()));
+    const Eigen::Isometry3d T_body_link = multibody.T_link_body[link].inverse();
+    for (const CollisionShape& shape : info.collisions) {
+      out.shapes.push_back(primitive(shape.geometry, options.margin_m));
+      compound->addChildShape(to_bullet(T_body_link * shape.T_link_shape), out.shapes.back().get());
+    }
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(&body, link - 1);
+    collider->setCollisionShape(compound.get());
+    collider->setFriction(options.friction_coefficient);
+    collider->setContactProcessingThreshold(options.contact_processing_threshold_m);
+    if (link == 0)
+      body.setBaseCollider(collider.get());
+    else
+      body.getLink(link - 1).m_collider = collider.get();
+    out.shapes.push_back(std::move(compound));
+    out.colliders.push_back(std::move(collider));
+  }
+  btAlignedObjectArray<btQuaternion> world_to_local;
+  btAlignedObjectArray<btVector3> local_origin;
+  body.updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+  return out;
+}
+
+}  // namespace palpate::sim

@@ -1,0 +1,34 @@
+#pragma once
+// Collision objects for the links of a multibody, private to sim/. Each link
+// with shapes gets one btMultiBodyLinkCollider whose compound shape holds
+// the link's primitives placed in the Bullet body frame.
+
+#include <BulletCollision/CollisionShapes/btCollisionShape.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+
+#include <memory>
+#include <vector>
+
+#include "bullet_multibody.hpp"
+#include "palpate/sim/robot_model.hpp"
+
+namespace palpate::sim {
+
+struct LinkColliders {
+  /// The compounds and their children (a compound does not own its children).
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+};
+
+struct ColliderOptions {
+  double margin_m = 1e-3;
+  double friction_coefficient = 1.0;
+  double contact_processing_threshold_m = 1e-4;
+};
+
+/// Creates the colliders, attaches them to the multibody's links and places
+/// them at the multibody's current pose. Adding them to a world is the caller's.
+[[nodiscard]] LinkColliders build_colliders(const RobotModel& model, BulletMultibody& multibody,
+                                            const ColliderOptions& options);
+
+}  // namespace palpate::sim
