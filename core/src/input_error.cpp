@@ -16,7 +16,7 @@ InputError::InputError(const std::string& source, const std::string& message)
     : std::runtime_error(join(source, message)) {}
 
 InputError::InputError(const std::filesystem::path& file, int line, const std::string& message)
-    : std::runtime_error(join(file.string() + ":" + std::to_string(line), message)) {}
+    : std::runtime_error(join(file.string().append(":").append(std::to_string(line)), message)) {}
 
 InputError::InputError(const std::filesystem::path& file, const std::string& message)
     : std::runtime_error(join(file.string(), message)) {}

@@ -1,0 +1,85 @@
+// palpate bump: locate the bump on the supporting surface of a tactile cloud,
+// optionally score it against the object's ground truth; writes bump.json.
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "palpate/core/atomic_file.hpp"
+#include "palpate/core/cloud_io.hpp"
+#include "palpate/core/input_error.hpp"
+#include "palpate/evaluate/bump.hpp"
+#include "palpate/evaluate/ground_truth.hpp"
+
+namespace palpate::cli {
+namespace {
+
+struct BumpArguments {
+  std::filesystem::path cloud;
+  std::filesystem::path truth;
+  std::filesystem::path out;
+  evaluate::BumpOptions options;
+};
+
+void run_bump(const BumpArguments& arguments) {
+  // Everything is checked before the first byte is written.
+  arguments.options.validate();
+  std::optional<evaluate::BumpTruth> truth;
+  if (!arguments.truth.empty()) {
+    const evaluate::GroundTruthObject object = evaluate::load_ground_truth(arguments.truth);
+    if (!object.bump) throw core::InputError(arguments.truth, "the object has no bump: block");
+    truth = object.bump;
+  }
+  const core::TactileCloud cloud = core::read_cloud(arguments.cloud);
+  evaluate::BumpReport report = evaluate::localize_bump(cloud, arguments.options, arguments.cloud.string());
+  if (truth) report.truth = evaluate::compare_with_truth(report.estimate, *truth);
+  core::write_file_atomically(arguments.out, [&](std::ostream& out) { out << report.to_json() << '\n'; });
+  std::cout << report.brief() << "wrote " << arguments.out.string() << "\n";
+}
+
+}  // namespace
+
+void add_bump_command(CLI::App& app) {
+  auto arguments = std::make_shared<BumpArguments>();
+  evaluate::BumpOptions& o = arguments->options;
+  CLI::App* command = app.add_subcommand(
+      "bump",
+      "Locate the bump on the supporting plane of a tactile cloud (RANSAC plane, raised clusters, fitted cap) and "
+      "when it was found; writes bump.json (metres, seconds)");
+  command->add_option("CLOUD", arguments->cloud, "Tactile cloud (.pcd or .ply)")->required();
+  command->add_option("--truth", arguments->truth,
+                      "Object metadata YAML with a bump: block, to report center_error, height_error and hit");
+  command->add_option("--out", arguments->out, "Output bump.json")->required();
+  command->add_option("--plane-threshold", o.plane_distance_threshold_m, "RANSAC inlier distance to the plane, m")
+      ->capture_default_str();
+  command->add_option("--ransac-iterations", o.ransac_max_iterations, "Maximum RANSAC hypotheses")
+      ->capture_default_str();
+  command->add_option("--min-rise", o.min_rise_m, "Height above the plane from which a sample is raised, m")
+      ->capture_default_str();
+  command
+      ->add_option("--cluster-tolerance", o.cluster_tolerance_m,
+                   "Raised samples this close in the plane form one cluster, m")
+      ->capture_default_str();
+  command->add_option("--min-cluster-size", o.min_cluster_size, "Fewest raised samples that make a bump")
+      ->capture_default_str();
+  command->add_option("--max-footprint", o.max_footprint_m, "Widest raised cluster that is a bump, m")
+      ->capture_default_str();
+  command
+      ->add_option("--fit-margin", o.fit_margin_m, "Unraised samples this far around the cluster enter the cap fit, m")
+      ->capture_default_str();
+  command->add_option("--time-step", o.time_step_s, "Time grid of the prefixes for first_detected_t, s")
+      ->capture_default_str();
+  command
+      ->add_option("--settle-center", o.settle_center_tolerance_m,
+                   "first_detected_t: center within this of the final center, m")
+      ->capture_default_str();
+  command
+      ->add_option("--settle-height", o.settle_height_tolerance_m,
+                   "first_detected_t: height within this of the final height, m")
+      ->capture_default_str();
+  command->callback([arguments] { run_bump(*arguments); });
+}
+
+}  // namespace palpate::cli

@@ -1,0 +1,63 @@
+// palpate evaluate: metrics of a tactile cloud (and optionally a reconstructed
+// mesh) against a ground-truth object, written to metrics.json.
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "commands.hpp"
+#include "palpate/core/atomic_file.hpp"
+#include "palpate/evaluate/evaluation.hpp"
+
+namespace palpate::cli {
+namespace {
+
+struct EvaluateArguments {
+  evaluate::EvaluationFiles files;
+  std::string reconstruction;
+  evaluate::EvaluationOptions options;
+  long long samples = 0;
+  std::filesystem::path out;
+};
+
+void run_evaluate(EvaluateArguments& arguments) {
+  arguments.options.samples = static_cast<Eigen::Index>(arguments.samples);
+  if (!arguments.reconstruction.empty()) arguments.files.reconstruction = arguments.reconstruction;
+  const evaluate::MetricsReport report = evaluate::evaluate_files(arguments.files, arguments.options);
+  core::write_file_atomically(arguments.out, [&](std::ostream& out) { out << report.to_json() << '\n'; });
+  std::cout << report.brief() << "wrote " << arguments.out.string() << "\n";
+}
+
+}  // namespace
+
+void add_evaluate_command(CLI::App& app) {
+  auto arguments = std::make_shared<EvaluateArguments>();
+  arguments->samples = static_cast<long long>(arguments->options.samples);
+  CLI::App* command = app.add_subcommand(
+      "evaluate",
+      "Coverage and accuracy of a tactile cloud, and Chamfer / Hausdorff / normal consistency / F-score of a "
+      "reconstructed mesh, against a ground-truth object; writes metrics.json (distances in metres)");
+  command->add_option("--gt", arguments->files.ground_truth, "Ground truth: object metadata YAML or a bare mesh")
+      ->required();
+  command->add_option("--cloud", arguments->files.cloud, "Tactile cloud (.pcd or .ply)")->required();
+  command->add_option("--region", arguments->options.region,
+                      "Region of the object for coverage and mesh comparison (accuracy always uses the whole "
+                      "object)")
+      ->capture_default_str();
+  command->add_option("--mesh", arguments->reconstruction, "Reconstructed mesh to compare with the region");
+  command->add_option("--delta", arguments->options.delta_m,
+                      "δ of coverage_over_time, m (coverage is also reported at 0.002, 0.005, 0.010)")
+      ->capture_default_str();
+  command->add_option("--tau", arguments->options.tau_m,
+                      "Extra τ for the F-score, m (also reported at 0.001, 0.002, 0.005, 0.010, 0.020)")
+      ->capture_default_str();
+  command->add_option("--samples", arguments->samples,
+                      "Uniform area samples on the region and on the reconstruction")
+      ->capture_default_str();
+  command->add_option("--seed", arguments->options.seed, "Seed of the surface samples")->capture_default_str();
+  command->add_option("--out", arguments->out, "Output metrics.json")->required();
+  command->callback([arguments] { run_evaluate(*arguments); });
+}
+
+}  // namespace palpate::cli

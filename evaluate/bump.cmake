@@ -1,0 +1,9 @@
+# Bump localization (palpate bump) and the synthetic raster scan.
+target_sources(palpate_evaluate PRIVATE
+  src/bump.cpp
+  src/bump_report.cpp
+  src/bump/supporting_plane.cpp
+  src/bump/in_plane_clusters.cpp
+  src/bump/cap_fit.cpp
+  src/synthetic_scan.cpp
+)

@@ -1,0 +1,68 @@
+#include <stdexcept>
+
+#include "palpate/evaluate/object_catalog.hpp"
+
+namespace palpate::evaluate {
+
+std::vector<std::string> object_names() {
+  return {"table-bump", "spheres", "cup1", "cup2", "cup3", "cup4", "vacuum-robot", "mailbox"};
+}
+
+TableBumpParams table_bump_params() { return {}; }
+
+SphereUnionParams spheres_params() { return {}; }
+
+// Cup sizes: the hand enters fingers first along the axis with its fingers
+// slightly bent, pad gap about 110–170 mm (ROBOT-FACTS 1.6); inner diameters
+// of 80–110 mm make every finger touch the wall without a wrap grasp.
+CupParams cup_params(int number) {
+  CupParams cup;
+  switch (number) {
+    case 1:
+      cup.shape = CupShape::cylinder;
+      cup.rim_inner_diameter_m = 0.095;
+      cup.depth_m = 0.110;
+      break;
+    case 2:
+      cup.shape = CupShape::tapered;
+      cup.rim_inner_diameter_m = 0.110;
+      cup.bottom_inner_diameter_m = 0.080;
+      cup.depth_m = 0.110;
+      break;
+    case 3:
+      cup.shape = CupShape::bowl;
+      cup.rim_inner_diameter_m = 0.100;
+      cup.foot_diameter_m = 0.070;
+      cup.depth_m = 0.110;
+      break;
+    case 4:
+      cup.shape = CupShape::waisted;
+      cup.rim_inner_diameter_m = 0.100;
+      cup.waist_inner_diameter_m = 0.084;
+      cup.depth_m = 0.115;
+      break;
+    default:
+      throw std::invalid_argument("cup_params: cup number " + std::to_string(number) + " is not 1, 2, 3 or 4");
+  }
+  return cup;
+}
+
+VacuumRobotParams vacuum_robot_params() { return {}; }
+
+MailboxParams mailbox_params() { return {}; }
+
+GeneratedObject generate_object(const std::string& name) {
+  if (name == "table-bump") return build_table_bump(table_bump_params());
+  if (name == "spheres") return build_sphere_union(spheres_params());
+  for (int number = 1; number <= 4; ++number) {
+    const std::string cup = "cup" + std::to_string(number);
+    if (name == cup) return build_cup(cup_params(number), cup);
+  }
+  if (name == "vacuum-robot") return build_vacuum_robot(vacuum_robot_params());
+  if (name == "mailbox") return build_mailbox(mailbox_params());
+  std::string known;
+  for (const std::string& n : object_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("generate_object: unknown object '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace palpate::evaluate
