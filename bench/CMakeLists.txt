@@ -5,3 +5,15 @@ function(palpate_bench source library)
   target_link_libraries(${name} PRIVATE ${library} benchmark::benchmark_main)
   target_compile_definitions(${name} PRIVATE PALPATE_DATA_DIR="${PALPATE_DATA_DIR}")
 endfunction()
+# Metrics: coverage and accuracy (see each file for its target time).
+palpate_bench(coverage_bench.cpp palpate_evaluate)
+palpate_bench(accuracy_bench.cpp palpate_evaluate)
+
+# Bump localization and the synthetic raster scan.
+palpate_bench(bump_bench.cpp palpate_evaluate)
+
+# Simulation: controller dynamics and one physics step (arm + hand, n = 23).
+palpate_bench(sim_dynamics_bench.cpp palpate_sim)
+
+# Simulation: one episode step (skin included) of arm + hand in a cup.
+palpate_bench(sim_step_bench.cpp palpate_sim)
