@@ -7,6 +7,8 @@ add_library(palpate_core
   src/cloud_io_pcd.cpp
   src/cloud_io_ply.cpp
   src/cloud_io.cpp
+  src/tactile_cloud_recorder.cpp
+  src/time_series_recorder.cpp
 )
 target_include_directories(palpate_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(palpate_core PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)

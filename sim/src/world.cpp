@@ -3,7 +3,12 @@
 #include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionDispatch/btInternalEdgeUtility.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btBvhTriangleMeshShape.h>
+#include <BulletCollision/CollisionShapes/btTriangleInfoMap.h>
+#include <BulletCollision/CollisionShapes/btTriangleMesh.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -29,6 +34,17 @@ namespace {
   std::ostringstream text;
   text << requirement << ", got " << value;
   throw core::InputError(std::string(field), text.str());
+}
+
+/// gContactAddedCallback for static meshes flagged CF_CUSTOM_MATERIAL_CALLBACK.
+/// Static objects are added after the robot's colliders, so their broadphase
+/// proxies have the larger ids and Bullet makes them body B (wrapper 1) of
+/// every manifold with a link: the side btAdjustInternalEdgeContacts expects
+/// the mesh on.
+bool adjust_internal_edge_contact(btManifoldPoint& point, const btCollisionObjectWrapper* link_wrapper, int, int,
+                                  const btCollisionObjectWrapper* mesh_wrapper, int mesh_part, int mesh_triangle) {
+  btAdjustInternalEdgeContacts(point, mesh_wrapper, link_wrapper, mesh_part, mesh_triangle);
+  return true;
 }
 
 }  // namespace
@@ -87,6 +103,7 @@ struct World::Impl {
     }
     for (int d = 0; d < n; ++d) {
       const JointInfo& joint = robot.dof_joint(d);
+      dof_names.push_back(joint.name);
       const int link = multibody.dof_bullet_link[d];
       effort[d] = joint.effort_N_m;
       damping[d] = joint.damping_N_m_s;
@@ -129,6 +146,23 @@ struct World::Impl {
     damped_qdot = lu.solve(qdot);
   }
 
+  /// Adds a static body of `shape` at T_world_object; returns its object
+  /// index, which the body carries as its user index.
+  int add_static_body(std::unique_ptr<btCollisionShape> shape, const Eigen::Isometry3d& T_world_object,
+                      int extra_collision_flags) {
+    auto body = std::make_unique<btRigidBody>(0.0, nullptr, shape.get());
+    body->setWorldTransform(to_bullet(T_world_object));
+    body->setFriction(options.friction_coefficient);
+    body->setContactProcessingThreshold(options.contact_processing_threshold_m);
+    body->setCollisionFlags(body->getCollisionFlags() | extra_collision_flags);
+    const int object = static_cast<int>(static_bodies.size());
+    body->setUserIndex(object);
+    world->addRigidBody(body.get());
+    static_shapes.push_back(std::move(shape));
+    static_bodies.push_back(std::move(body));
+    return object;
+  }
+
   WorldOptions options;
   int n;
   // Declared in construction order; destroyed in reverse, world after its contents.
@@ -141,9 +175,14 @@ struct World::Impl {
   MultibodyKernels kernels;
   LinkColliders colliders;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> joint_constraints;
+  // Triangle data and edge information of the static meshes, used by their shapes.
+  std::vector<std::unique_ptr<btTriangleMesh>> mesh_triangles;
+  std::vector<std::unique_ptr<btTriangleInfoMap>> mesh_edge_infos;
   std::vector<std::unique_ptr<btCollisionShape>> static_shapes;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
 
+  /// Per DOF, the name of its joint (for messages).
+  std::vector<std::string> dof_names;
   Eigen::VectorXd q, qdot, tau_applied, effort, damping;
   bool has_damping = false;
   // Scratch of the implicit damping, n × n.
@@ -160,18 +199,39 @@ World::World(const RobotModel& robot, const Eigen::Isometry3d& T_world_base, con
 
 World::~World() = default;
 
-void World::add_static_box(const Eigen::Isometry3d& T_world_box, const Eigen::Vector3d& size_m) {
+int World::add_static_box(const Eigen::Isometry3d& T_world_box, const Eigen::Vector3d& size_m) {
   if (!(size_m.array() > 0.0).all()) throw std::invalid_argument("static box sizes must be positive");
-  Impl& s = *impl_;
   auto shape = std::make_unique<btBoxShape>(to_bullet(Eigen::Vector3d(0.5 * size_m)));
-  shape->setMargin(s.options.collision_margin_m);
-  auto body = std::make_unique<btRigidBody>(0.0, nullptr, shape.get());
-  body->setWorldTransform(to_bullet(T_world_box));
-  body->setFriction(s.options.friction_coefficient);
-  body->setContactProcessingThreshold(s.options.contact_processing_threshold_m);
-  s.world->addRigidBody(body.get());
-  s.static_shapes.push_back(std::move(shape));
-  s.static_bodies.push_back(std::move(body));
+  shape->setMargin(impl_->options.collision_margin_m);
+  return impl_->add_static_body(std::move(shape), T_world_box, 0);
+}
+
+int World::add_static_mesh(const core::TriangleMesh& mesh, const Eigen::Isometry3d& T_world_object) {
+  if (mesh.num_faces() == 0) throw std::invalid_argument("static mesh has no faces");
+  if (const std::string defect = core::find_mesh_defect(mesh); !defect.empty())
+    throw std::invalid_argument("static mesh: " + defect);
+  Impl& s = *impl_;
+  // 32-bit indices, 4-component vertices: Bullet then stores btVector3, i.e.
+  // doubles (its 3-component storage is float).
+  auto triangles = std::make_unique<btTriangleMesh>(/*use32bitIndices=*/true, /*use4componentVertices=*/true);
+  for (Eigen::Index v = 0; v < mesh.num_vertices(); ++v)
+    triangles->findOrAddVertex(to_bullet(Eigen::Vector3d(mesh.vertices.row(v).transpose())), /*removeDuplicates=*/false);
+  for (Eigen::Index f = 0; f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) triangles->addIndex(mesh.faces(f, c));
+  triangles->getIndexedMeshArray()[0].m_numTriangles = static_cast<int>(mesh.num_faces());
+  auto shape = std::make_unique<btBvhTriangleMeshShape>(triangles.get(), /*useQuantizedAabbCompression=*/true);
+  // No margin: the object-side contact points lie on the triangles themselves.
+  shape->setMargin(0.0);
+  int flags = 0;
+  if (s.options.internal_edge_correction) {
+    auto edge_info = std::make_unique<btTriangleInfoMap>();
+    btGenerateInternalEdgeInfo(shape.get(), edge_info.get());
+    s.mesh_edge_infos.push_back(std::move(edge_info));
+    gContactAddedCallback = adjust_internal_edge_contact;
+    flags = btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK;
+  }
+  s.mesh_triangles.push_back(std::move(triangles));
+  return s.add_static_body(std::move(shape), T_world_object, flags);
 }
 
 void World::set_state(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot) {
@@ -203,8 +263,9 @@ void World::step(const Eigen::Ref<const Eigen::VectorXd>& tau_N_m) {
   s.world->stepSimulation(s.options.time_step_s, 0, s.options.time_step_s);
   s.read_state();
   ++s.steps;
-  if (!s.q.allFinite() || !s.qdot.allFinite())
-    throw std::runtime_error("simulation diverged at t = " + std::to_string(time_s()) + " s");
+  for (int d = 0; d < s.n; ++d)
+    if (!std::isfinite(s.q[d]) || !std::isfinite(s.qdot[d]))
+      throw SimulationDiverged(time_s(), s.dof_names[d], "has a non-finite position or velocity");
 }
 
 int World::n() const { return impl_->n; }
@@ -227,6 +288,34 @@ void World::contact_normal_forces(Eigen::Ref<Eigen::VectorXd> force_N) const {
       // Speculative points (ahead of contact) carry zero impulse.
       for (int p = 0; p < manifold->getNumContacts(); ++p)
         force_N[collider->m_link + 1] += manifold->getContactPoint(p).getAppliedImpulse() / s.options.time_step_s;
+    }
+  }
+}
+
+void World::contact_points(std::vector<LinkContactPoint>& points) const {
+  const Impl& s = *impl_;
+  points.clear();
+  const btMultiBody* body = s.multibody.body.get();
+  for (int m = 0; m < s.dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = s.dispatcher->getManifoldByIndexInternal(m);
+    const btMultiBodyLinkCollider* link0 = btMultiBodyLinkCollider::upcast(manifold->getBody0());
+    const btMultiBodyLinkCollider* link1 = btMultiBodyLinkCollider::upcast(manifold->getBody1());
+    const bool link_is_a = link0 != nullptr && link0->m_multiBody == body;
+    const btMultiBodyLinkCollider* link = link_is_a ? link0 : link1;
+    const btCollisionObject* object = link_is_a ? manifold->getBody1() : manifold->getBody0();
+    if (link == nullptr || link->m_multiBody != body || btMultiBodyLinkCollider::upcast(object) != nullptr) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      LinkContactPoint& out = points.emplace_back();
+      out.link = link->m_link + 1;
+      out.object = object->getUserIndex();
+      // m_normalWorldOnB points from B to A.
+      const Eigen::Vector3d normal_b_to_a = to_eigen(point.m_normalWorldOnB);
+      out.normal_world = link_is_a ? normal_b_to_a : Eigen::Vector3d(-normal_b_to_a);
+      out.p_object_world = to_eigen(link_is_a ? point.getPositionWorldOnB() : point.getPositionWorldOnA());
+      out.p_link_world = to_eigen(link_is_a ? point.getPositionWorldOnA() : point.getPositionWorldOnB());
+      out.distance_m = point.getDistance();
+      out.impulse_N_s = point.getAppliedImpulse();
     }
   }
 }

@@ -1,15 +1,20 @@
 #pragma once
 // The Bullet world in which a robot moves: btMultiBodyDynamicsWorld, PGS
-// multibody solver, fixed time step, static colliders. One step is
+// multibody solver, fixed time step, static objects (boxes and triangle
+// meshes). One step is
 //   actuate (clamp τ to the effort limits, add joint damping and friction)
 //   → integrate (one Bullet step) → read back q, q̇.
-// Sensing (tactile skin), objects from meshes and the episode loop are built
-// on top of it.
+// The tactile skin (tactile_skin.hpp) reads contact_points(); the episode
+// loop (episode.hpp) is built on top of it.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "palpate/core/triangle_mesh.hpp"
 #include "palpate/sim/robot_model.hpp"
 
 namespace palpate::sim {
@@ -34,9 +39,54 @@ struct WorldOptions {
   /// Contact points farther apart than this are not processed, m; > 0
   /// (Bullet's default of infinity made steps 2.5–3× slower; 0 chattered).
   double contact_processing_threshold_m = 1e-4;
+  /// Bullet's internal-edge utility on static meshes: contact normals at the
+  /// edges shared by two triangles are corrected toward the mesh's surface
+  /// normal, so that sliding across triangulated surfaces gives no force
+  /// spikes. Measured on flat grids (sphere tip, box pad): with the meshes'
+  /// zero margin, Bullet already gave face normals there, and on and off
+  /// gave identical forces; it stays on for curved meshes. Off only to
+  /// measure what it does.
+  bool internal_edge_correction = true;
 
   /// Throws core::InputError naming the bad field.
   void validate() const;
+};
+
+/// One point of a contact manifold between a robot link and a static object,
+/// from the step just taken. Written by World::contact_points.
+struct LinkContactPoint {
+  /// Model link index (RobotModel::links).
+  int link = -1;
+  /// Static object index: the value add_static_box / add_static_mesh returned.
+  int object = -1;
+  /// The point on the object's surface, world frame, m.
+  Eigen::Vector3d p_object_world = Eigen::Vector3d::Zero();
+  /// The point on the link's collision shape, world frame, m.
+  Eigen::Vector3d p_link_world = Eigen::Vector3d::Zero();
+  /// Unit contact normal pointing out of the object (toward the link), world frame.
+  Eigen::Vector3d normal_world = Eigen::Vector3d::UnitZ();
+  /// Signed separation along normal_world, m; ≤ 0 when touching or penetrating.
+  /// Bullet also keeps speculative points ahead of contact (> 0, no impulse).
+  double distance_m = 0.0;
+  /// Normal impulse of the step just taken, N·s, ≥ 0 (force = impulse / time step).
+  double impulse_N_s = 0.0;
+};
+
+/// The state stopped being finite or ran away. Names the time and the joint;
+/// the run that throws it stops, and what was recorded up to then stays valid.
+class SimulationDiverged : public std::runtime_error {
+ public:
+  SimulationDiverged(double t_s, std::string joint, const std::string& what)
+      : std::runtime_error("simulation diverged at t = " + std::to_string(t_s) + " s: joint " + joint + " " + what),
+        t_s_(t_s),
+        joint_(std::move(joint)) {}
+  /// Simulated time of the step that diverged, s.
+  [[nodiscard]] double t_s() const { return t_s_; }
+  [[nodiscard]] const std::string& joint() const { return joint_; }
+
+ private:
+  double t_s_;
+  std::string joint_;
 };
 
 class World {
@@ -50,7 +100,16 @@ class World {
   World& operator=(const World&) = delete;
 
   /// Adds a static box (full edge lengths size_m, metres) at T_world_box.
-  void add_static_box(const Eigen::Isometry3d& T_world_box, const Eigen::Vector3d& size_m);
+  /// Returns its object index (static objects are numbered 0, 1, … in the
+  /// order they are added).
+  int add_static_box(const Eigen::Isometry3d& T_world_box, const Eigen::Vector3d& size_m);
+
+  /// Adds a static triangle mesh (btBvhTriangleMeshShape: concave allowed,
+  /// the mesh frame placed at T_world_object). The mesh has no collision
+  /// margin, so contact points on its side lie on its triangles. Throws
+  /// std::invalid_argument when it has no faces or find_mesh_defect rejects
+  /// it (read_mesh has already checked a file's mesh). Returns its object index.
+  int add_static_mesh(const core::TriangleMesh& mesh, const Eigen::Isometry3d& T_world_object);
 
   /// Teleports the robot to q (rad), q̇ (rad/s), size n each.
   void set_state(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot);
@@ -60,7 +119,8 @@ class World {
   /// explicit damping of the light Allegro phalanges is at the stability
   /// limit at 1 kHz); Coulomb joint friction is a velocity motor bounded by
   /// the friction torque. Velocity limits are model data, not enforced here.
-  /// Throws std::runtime_error if the state stops being finite. Allocates nothing.
+  /// Throws SimulationDiverged naming the first joint whose q or q̇ stops
+  /// being finite. Allocates nothing.
   void step(const Eigen::Ref<const Eigen::VectorXd>& tau_N_m);
 
   [[nodiscard]] int n() const;
@@ -75,6 +135,11 @@ class World {
   /// Per link (size num_links), the sum of the normal forces of its contact
   /// points in the step just taken, N (impulse / time step).
   void contact_normal_forces(Eigen::Ref<Eigen::VectorXd> force_N) const;
+
+  /// Every manifold point between a robot link and a static object, from the
+  /// step just taken, speculative ones included, in Bullet's manifold order
+  /// (deterministic). `points` is overwritten; its capacity is reused.
+  void contact_points(std::vector<LinkContactPoint>& points) const;
 
   [[nodiscard]] const WorldOptions& options() const;
 

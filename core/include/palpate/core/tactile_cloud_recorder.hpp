@@ -1,0 +1,34 @@
+#pragma once
+// A StepRecorder that keeps every sensed contact as a TactileSample and, at
+// finish(), writes the cloud to the files it was given (write_cloud: .pcd/.ply).
+
+#include <filesystem>
+#include <vector>
+
+#include "palpate/core/step_recorder.hpp"
+#include "palpate/core/tactile_cloud.hpp"
+
+namespace palpate::core {
+
+class TactileCloudRecorder final : public StepRecorder {
+ public:
+  /// `outputs`: files written at finish(), each atomically; may be empty
+  /// (then the cloud is only kept in memory).
+  explicit TactileCloudRecorder(std::vector<std::filesystem::path> outputs = {});
+
+  /// Appends one sample per contact (t_s from the step). Allocation is
+  /// amortized: reserve() for a run of known length.
+  void record(const StepRecord& step) override;
+  void finish() override;
+
+  /// Reserves room for `samples` samples.
+  void reserve(std::size_t samples);
+  /// Everything recorded so far.
+  [[nodiscard]] const TactileCloud& cloud() const { return cloud_; }
+
+ private:
+  std::vector<std::filesystem::path> outputs_;
+  TactileCloud cloud_;
+};
+
+}  // namespace palpate::core

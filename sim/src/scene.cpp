@@ -1,0 +1,229 @@
+#include "palpate/sim/scene.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+#include "palpate/core/input_error.hpp"
+#include "palpate/sim/compose.hpp"
+#include "palpate/sim/urdf_loader.hpp"
+
+namespace palpate::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+/// Reads typed values out of YAML nodes; every failure names the source,
+/// the line (from the node's mark) and the key path.
+class Reader {
+ public:
+  explicit Reader(fs::path source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
+    const YAML::Mark mark = at.Mark();
+    if (mark.is_null()) throw core::InputError(source_, message);
+    throw core::InputError(source_, mark.line + 1, message);
+  }
+
+  /// A map whose keys are all among `allowed`.
+  void check_map(const YAML::Node& map, const std::string& path, std::initializer_list<const char*> allowed) const {
+    if (!map.IsMap()) fail(map, "key '" + path + "': expected a map");
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+        std::string expected;
+        for (const char* a : allowed) expected += std::string(expected.empty() ? "" : ", ") + a;
+        fail(it->first, "unknown key '" + join(path, key) + "' (expected one of: " + expected + ")");
+      }
+    }
+  }
+
+  [[nodiscard]] YAML::Node required(const YAML::Node& map, const std::string& path, const char* key) const {
+    const YAML::Node node = map[key];
+    if (!node) fail(map, "missing key '" + join(path, key) + "'");
+    return node;
+  }
+
+  [[nodiscard]] std::string text(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsScalar()) fail(node, "key '" + path + "': expected a string");
+    return node.Scalar();
+  }
+
+  [[nodiscard]] double number(const YAML::Node& node, const std::string& path) const {
+    double value = 0.0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value))
+      fail(node, "key '" + path + "': expected a number" + (node.IsScalar() ? ", got '" + node.Scalar() + "'" : ""));
+    return value;
+  }
+
+  [[nodiscard]] double non_negative(const YAML::Node& node, const std::string& path) const {
+    const double value = number(node, path);
+    if (value < 0.0) fail(node, "key '" + path + "': must be ≥ 0, got " + node.Scalar());
+    return value;
+  }
+
+  [[nodiscard]] std::uint64_t count(const YAML::Node& node, const std::string& path) const {
+    std::uint64_t value = 0;
+    if (!node.IsScalar() || node.Scalar().starts_with('-') || !YAML::convert<std::uint64_t>::decode(node, value))
+      fail(node, "key '" + path + "': expected a non-negative integer" +
+                     (node.IsScalar() ? ", got '" + node.Scalar() + "'" : ""));
+    return value;
+  }
+
+  /// A file name, resolved against the scene file's folder.
+  [[nodiscard]] fs::path file(const YAML::Node& node, const std::string& path) const {
+    const fs::path name = text(node, path);
+    return name.is_absolute() ? name : source_.parent_path() / name;
+  }
+
+  [[nodiscard]] Eigen::Vector3d vector3(const YAML::Node& node, const std::string& path) const {
+    if (!node.IsSequence() || node.size() != 3) fail(node, "key '" + path + "': expected a list of 3 numbers");
+    return {number(node[0], path), number(node[1], path), number(node[2], path)};
+  }
+
+  [[nodiscard]] Eigen::Isometry3d pose(const YAML::Node& node, const std::string& path) const {
+    check_map(node, path, {"xyz", "rpy"});
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    if (const YAML::Node xyz = node["xyz"]) T.translation() = vector3(xyz, join(path, "xyz"));
+    if (const YAML::Node rpy = node["rpy"]) {
+      const Eigen::Vector3d a = vector3(rpy, join(path, "rpy"));
+      T.linear() = (Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
+                    Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()))
+                       .toRotationMatrix();
+    }
+    return T;
+  }
+
+  [[nodiscard]] const fs::path& source() const { return source_; }
+
+ private:
+  fs::path source_;
+};
+
+void read_robot(const Reader& r, const YAML::Node& robot, Scene& scene) {
+  r.check_map(robot, "robot", {"hand", "arm", "mount_link", "mount", "base"});
+  scene.hand_urdf = r.file(r.required(robot, "robot", "hand"), "robot.hand");
+  if (const YAML::Node arm = robot["arm"]) {
+    scene.arm_urdf = r.file(arm, "robot.arm");
+    scene.mount_link = r.text(r.required(robot, "robot", "mount_link"), "robot.mount_link");
+  } else if (const YAML::Node mount_link = robot["mount_link"]) {
+    r.fail(mount_link, "key 'robot.mount_link' needs 'robot.arm'");
+  }
+  if (const YAML::Node mount = robot["mount"]) scene.T_mount_hand = r.pose(mount, "robot.mount");
+  if (const YAML::Node base = robot["base"]) scene.T_world_base = r.pose(base, "robot.base");
+}
+
+void read_sensor(const Reader& r, const YAML::Node& sensor, Scene& scene) {
+  r.check_map(sensor, "sensor", {"tactile_links", "force_threshold_N", "position_noise_m", "normal_noise", "force_noise_N"});
+  if (const YAML::Node links = sensor["tactile_links"]) {
+    if (!links.IsSequence()) r.fail(links, "key 'sensor.tactile_links': expected a list of link names");
+    for (const YAML::Node& link : links) scene.tactile_links.push_back(r.text(link, "sensor.tactile_links"));
+  }
+  SensorModel& model = scene.sensor;
+  if (const YAML::Node v = sensor["force_threshold_N"]) model.force_threshold_N = r.non_negative(v, "sensor.force_threshold_N");
+  if (const YAML::Node v = sensor["position_noise_m"]) model.position_noise_m = r.non_negative(v, "sensor.position_noise_m");
+  if (const YAML::Node v = sensor["normal_noise"]) model.normal_noise = r.non_negative(v, "sensor.normal_noise");
+  if (const YAML::Node v = sensor["force_noise_N"]) model.force_noise_N = r.non_negative(v, "sensor.force_noise_N");
+}
+
+Scene read_scene(const YAML::Node& root, const Reader& r) {
+  Scene scene;
+  scene.file = r.source();
+  scene.name = r.source().stem().string();
+  r.check_map(root, "", {"name", "robot", "initial_posture", "object", "sensor", "controller", "references",
+                         "duration_s", "seed"});
+  if (const YAML::Node name = root["name"]) scene.name = r.text(name, "name");
+  read_robot(r, r.required(root, "", "robot"), scene);
+  if (const YAML::Node posture = root["initial_posture"]) {
+    if (!posture.IsMap()) r.fail(posture, "key 'initial_posture': expected a map of joint name to angle");
+    for (auto it = posture.begin(); it != posture.end(); ++it) {
+      const std::string joint = it->first.Scalar();
+      scene.initial_posture_rad[joint] = r.number(it->second, "initial_posture." + joint);
+    }
+  }
+  const YAML::Node object = r.required(root, "", "object");
+  r.check_map(object, "object", {"mesh", "pose"});
+  scene.object_mesh = r.file(r.required(object, "object", "mesh"), "object.mesh");
+  if (const YAML::Node pose = object["pose"]) scene.T_world_object = r.pose(pose, "object.pose");
+  if (const YAML::Node sensor = root["sensor"]) read_sensor(r, sensor, scene);
+  const YAML::Node controller = r.required(root, "", "controller");
+  r.check_map(controller, "controller", {"name", "parameters"});
+  scene.controller = r.text(r.required(controller, "controller", "name"), "controller.name");
+  if (const YAML::Node parameters = controller["parameters"]) {
+    if (!parameters.IsMap()) r.fail(parameters, "key 'controller.parameters': expected a map");
+    for (auto it = parameters.begin(); it != parameters.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      scene.controller_parameters[key] = r.text(it->second, "controller.parameters." + key);
+    }
+  }
+  if (const YAML::Node references = root["references"]) {
+    if (!references.IsSequence()) r.fail(references, "key 'references': expected a list of poses");
+    for (std::size_t i = 0; i < references.size(); ++i)
+      scene.reference_frames.push_back(r.pose(references[i], "references[" + std::to_string(i) + "]"));
+  }
+  const YAML::Node duration = r.required(root, "", "duration_s");
+  scene.duration_s = r.number(duration, "duration_s");
+  if (scene.duration_s <= 0.0) r.fail(duration, "key 'duration_s': must be > 0, got " + duration.Scalar());
+  if (const YAML::Node seed = root["seed"]) scene.seed = r.count(seed, "seed");
+  return scene;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& yaml, const std::filesystem::path& source) {
+  const Reader reader(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml);
+  } catch (const YAML::ParserException& error) {
+    throw core::InputError(source, error.mark.line + 1, error.msg);
+  }
+  if (!root || root.IsNull()) throw core::InputError(source, "empty scene");
+  return read_scene(root, reader);
+}
+
+Scene load_scene(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw core::InputError(file, "cannot open scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), file);
+}
+
+RobotModel build_scene_robot(const Scene& scene) {
+  RobotModel hand = load_urdf(scene.hand_urdf);
+  RobotModel robot = scene.arm_urdf.empty()
+                         ? std::move(hand)
+                         : compose_robot(load_urdf(scene.arm_urdf), scene.mount_link, hand, scene.T_mount_hand);
+  if (!scene.tactile_links.empty()) {
+    for (LinkInfo& link : robot.links) link.tactile = false;
+    for (const std::string& name : scene.tactile_links) {
+      const std::optional<int> link = robot.find_link(name);
+      if (!link) throw core::InputError(scene.file, "sensor.tactile_links: '" + name + "' is not a link of " + robot.source);
+      robot.links[*link].tactile = true;
+    }
+  }
+  return robot;
+}
+
+Eigen::VectorXd initial_posture(const Scene& scene, const RobotModel& robot) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());
+  for (const auto& [name, value] : scene.initial_posture_rad) {
+    int dof = -1;
+    for (int d = 0; d < robot.num_dofs(); ++d)
+      if (robot.dof_joint(d).name == name) dof = d;
+    if (dof < 0) throw core::InputError(scene.file, "initial_posture: '" + name + "' is not a revolute joint of " + robot.source);
+    q[dof] = value;
+  }
+  for (int d = 0; d < robot.num_dofs(); ++d)
+    q[d] = std::clamp(q[d], robot.dof_joint(d).lower_rad, robot.dof_joint(d).upper_rad);
+  return q;
+}
+
+}  // namespace palpate::sim

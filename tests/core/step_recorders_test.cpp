@@ -1,0 +1,90 @@
+// core's step recorders: the tactile cloud and the time series with its
+// summary statistics (mean ± std over the steps in contact).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "palpate/core/cloud_io.hpp"
+#include "palpate/core/tactile_cloud_recorder.hpp"
+#include "palpate/core/time_series_recorder.hpp"
+
+namespace palpate::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+Contact contact(int link, double force_N) {
+  Contact c;
+  c.position = Eigen::Vector3d(0.1 * link, 0.2, 0.3);
+  c.normal = Eigen::Vector3d(0, 1, 0);
+  c.force_N = force_N;
+  c.link = link;
+  return c;
+}
+
+TEST(TimeSeriesRecorder, RowsAndStatisticsOverTheStepsInContact) {
+  TimeSeriesRecorder series;
+  const std::vector<Contact> two = {contact(1, 0.2), contact(4, 0.6)};
+  const std::vector<Contact> one = {contact(2, 0.5)};
+  series.record(StepRecord{0.000, {}, {}, 0});
+  series.record(StepRecord{0.001, two, {}, 0});
+  series.record(StepRecord{0.002, one, {}, 1});
+  ASSERT_EQ(series.rows().size(), 3u);
+  EXPECT_EQ(series.rows()[1].n_contacts, 2);
+  EXPECT_DOUBLE_EQ(series.rows()[1].max_force_N, 0.6);
+  EXPECT_DOUBLE_EQ(series.rows()[1].mean_force_N, 0.4);
+  EXPECT_EQ(series.rows()[2].reference_index, 1);
+  EXPECT_EQ(series.rows()[0].max_force_N, 0.0);
+
+  // The step without contacts does not count: contacts {2, 1}, max {0.6, 0.5}, mean {0.4, 0.5}.
+  const ContactStatistics statistics = contact_statistics(series.rows());
+  EXPECT_EQ(statistics.steps_in_contact, 2);
+  EXPECT_DOUBLE_EQ(statistics.contacts.mean, 1.5);
+  EXPECT_DOUBLE_EQ(statistics.contacts.std, 0.5);
+  EXPECT_NEAR(statistics.max_force_N.mean, 0.55, 1e-15);
+  EXPECT_NEAR(statistics.max_force_N.std, 0.05, 1e-15);
+  EXPECT_NEAR(statistics.mean_force_N.mean, 0.45, 1e-15);
+  EXPECT_EQ(contact_statistics({}).steps_in_contact, 0);
+}
+
+TEST(TimeSeriesRecorder, WritesTheCsvAtFinish) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "palpate_step_recorders_test";
+  fs::create_directories(dir);
+  const fs::path csv = dir / "timeseries.csv";
+  fs::remove(csv);
+  TimeSeriesRecorder series(csv);
+  const std::vector<Contact> one = {contact(2, 0.5)};
+  series.record(StepRecord{0.001, one, {}, -1});
+  EXPECT_FALSE(fs::exists(csv));
+  series.finish();
+  std::ifstream in(csv);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), "t,n_contacts,max_force,mean_force,reference_index\n0.001,1,0.5,0.5,-1\n");
+}
+
+TEST(TactileCloudRecorder, KeepsEveryContactWithItsTimeAndWritesReadableClouds) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "palpate_step_recorders_test";
+  fs::create_directories(dir);
+  TactileCloudRecorder recorder({dir / "cloud.pcd", dir / "cloud.ply"});
+  const std::vector<Contact> two = {contact(1, 0.2), contact(4, 0.6)};
+  recorder.record(StepRecord{0.5, two, {}, 0});
+  recorder.record(StepRecord{0.501, {}, {}, 0});
+  ASSERT_EQ(recorder.cloud().size(), 2u);
+  EXPECT_EQ(recorder.cloud().samples[1].link, 4);
+  EXPECT_EQ(recorder.cloud().samples[1].t_s, 0.5);
+  recorder.finish();
+  for (const char* name : {"cloud.pcd", "cloud.ply"}) {
+    const TactileCloud cloud = read_cloud(dir / name);
+    ASSERT_EQ(cloud.size(), 2u) << name;
+    EXPECT_NEAR(cloud.samples[1].force_N, 0.6, 1e-6) << name;
+    EXPECT_EQ(cloud.samples[0].link, 1) << name;
+  }
+}
+
+}  // namespace
+}  // namespace palpate::core
