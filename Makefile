@@ -19,7 +19,7 @@ configure: bootstrap
 	  || (cat $(BUILD_DIR).configure.log; exit 1)
 
 build: configure
-	cmake --build $(BUILD_DIR) -j$(JOBS)
+	cmake --build $(BUILD_DIR) -j$(JOBS) -- --no-print-directory
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
@@ -28,7 +28,7 @@ test: build
 test-sanitize: bootstrap
 	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DPALPATE_SANITIZE=ON -DPALPATE_BUILD_BENCH=OFF \
 	  > $(SANITIZE_DIR).configure.log 2>&1 || (cat $(SANITIZE_DIR).configure.log; exit 1)
-	cmake --build $(SANITIZE_DIR) -j$(JOBS)
+	cmake --build $(SANITIZE_DIR) -j$(JOBS) -- --no-print-directory
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SANITIZE_DIR) -L fast --output-on-failure -j$(JOBS)
 
