@@ -15,8 +15,9 @@ std::filesystem::path temporary_beside(const std::filesystem::path& target) {
   // Same directory, so the final rename never crosses a file system; pid and
   // a counter keep concurrent writers (threads or processes) apart.
   static std::atomic<unsigned> counter{0};
-  const std::string name = "." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                           std::to_string(counter++);
+  std::string name = ".";
+  name.append(target.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
+  name.append("-").append(std::to_string(counter++));
   return target.parent_path() / name;
 }
 
