@@ -191,8 +191,8 @@ TactileCloud read_ply_cloud(const std::filesystem::path& path) {
 void write_ply_cloud(const TactileCloud& cloud, std::ostream& out) {
   out << "ply\nformat binary_little_endian 1.0\ncomment palpate tactile cloud (m, N, s)\n"
       << "element vertex " << cloud.size() << "\n";
-  for (std::size_t i = 0; i + 1 < detail::kSampleFieldNames.size(); ++i) {
-    out << "property float " << detail::kSampleFieldNames[i] << "\n";
+  for (std::size_t i = 0; i + 1 < detail::kPlyFieldNames.size(); ++i) {
+    out << "property float " << detail::kPlyFieldNames[i] << "\n";
   }
   out << "property int link\nend_header\n";
   for (const TactileSample& sample : cloud.samples) {

@@ -1,6 +1,6 @@
 #pragma once
 // The on-disk record palpate writes in both PCD and PLY: eight float32 and
-// one int32, little endian, in the order of kSampleFieldNames.
+// one int32, little endian, in the order of the field names below.
 
 #include <array>
 #include <cstdint>
@@ -9,8 +9,13 @@
 
 namespace palpate::core::detail {
 
-inline constexpr std::array<const char*, 9> kSampleFieldNames{"x",        "y", "z",     "normal_x", "normal_y",
-                                                              "normal_z", "force", "t", "link"};
+/// PCL's names, which PCD readers expect.
+inline constexpr std::array<const char*, 9> kPcdFieldNames{"x",        "y",     "z", "normal_x", "normal_y",
+                                                           "normal_z", "force", "t", "link"};
+/// The same fields under the PLY convention: MeshLab and CloudCompare take
+/// normals only from nx ny nz (measured: both load normal_x… as no normal),
+/// and PCL's PLY reader maps nx ny nz to normal_x….
+inline constexpr std::array<const char*, 9> kPlyFieldNames{"x", "y", "z", "nx", "ny", "nz", "force", "t", "link"};
 
 #pragma pack(push, 1)
 struct SampleRecord {

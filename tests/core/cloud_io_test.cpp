@@ -77,6 +77,21 @@ TEST(CloudIo, WrittenFilesAreByteIdenticalForTheSameCloud) {
   }
 }
 
+TEST(CloudIo, PlyHeaderUsesTheNamesMeshLabAndCloudCompareRead) {
+  const auto dir = fresh_dir("cloud_ply_header");
+  write_cloud(random_cloud(2, 5), dir / "c.ply");
+  std::ifstream in(dir / "c.ply", std::ios::binary);
+  std::string header, line;
+  while (std::getline(in, line) && line != "end_header") header += line + "\n";
+  EXPECT_NE(header.find("format binary_little_endian 1.0\n"), std::string::npos);
+  EXPECT_NE(header.find("element vertex 2\n"), std::string::npos);
+  EXPECT_NE(header.find("property float x\nproperty float y\nproperty float z\n"
+                        "property float nx\nproperty float ny\nproperty float nz\n"
+                        "property float force\nproperty float t\nproperty int link\n"),
+            std::string::npos)
+      << header;
+}
+
 TEST(CloudIo, AsciiPcdWithOnlyXyzGetsDefaults) {
   const auto dir = fresh_dir("cloud_ascii_pcd");
   std::ofstream(dir / "xyz.pcd") << "# from another tool\nVERSION .7\nFIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\n"

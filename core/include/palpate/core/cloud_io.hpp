@@ -1,9 +1,10 @@
 #pragma once
 // Tactile clouds as PCD (.pcd) and PLY (.ply), chosen by extension.
 //
-// Written: PCD binary and PLY binary little endian with exactly the fields
-// x y z normal_x normal_y normal_z force t link (float32 ×8, int32 link),
-// which PCL, CloudCompare and MeshLab open.
+// Written: PCD binary with the fields x y z normal_x normal_y normal_z force
+// t link (float32 ×8, int32 link), and PLY binary little endian with the same
+// fields, the normals named nx ny nz as MeshLab and CloudCompare expect (PCL
+// reads them as normal_x…).
 // Read: also clouds from other tools: ASCII or binary (PCD binary_compressed
 // too), float or double, with only x y z; normals as normal_x… or nx ny nz;
 // other fields are skipped; missing ones keep their defaults.
