@@ -20,7 +20,10 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 if(PALPATE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g1 -fno-sanitize-recover=undefined)
+  # GCC 12's -Wmaybe-uninitialized gives false positives in CGAL and the
+  # standard library once the sanitizers instrument the code.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g1 -fno-sanitize-recover=undefined
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

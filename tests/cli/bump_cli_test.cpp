@@ -89,7 +89,11 @@ class BumpCli : public ::testing::Test {
     err_ = read_text(dir_ / "stderr");
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
-  std::string quoted(const std::string& name) const { return "\"" + (dir_ / name).string() + "\""; }
+  std::string quoted(const std::string& name) const {
+    std::string text = "\"";
+    text.append((dir_ / name).string()).append("\"");
+    return text;
+  }
 
   fs::path dir_;
   std::string out_;

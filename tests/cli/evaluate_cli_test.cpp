@@ -96,7 +96,11 @@ class EvaluateCli : public ::testing::Test {
     return result;
   }
 
-  std::string path(const std::string& name) const { return "'" + (dir_ / name).string() + "'"; }
+  std::string path(const std::string& name) const {
+    std::string quoted = "'";
+    quoted.append((dir_ / name).string()).append("'");
+    return quoted;
+  }
 
   /// Runs with bad arguments and checks the failure contract: exit 2, one
   /// stderr line containing `expected`, no metrics.json.
