@@ -1,24 +1,42 @@
 // One 1 ms episode step (sense → control → actuate → integrate → record) of
 // the LWR-like arm with the Allegro-like hand (n = 23) inside a cup, tactile
-// skin included: with no contact, and with links pushed against the wall by
-// Jacobian-transpose pushes. The counters report the contacts actually sensed.
+// skin and a time-series recorder included: with no contact, and with links
+// pressed against the cup's walls by Jacobian-transpose pushes. The
+// "contacts" counter is the mean number of links the skin sensed per step.
 // Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only and read the medians.
 //
-// The cup is a cylinder generated here, sized to the hand: data/objects/cup1
-// (0.095 m inner diameter) is narrower than the Allegro's row of three
-// fingers (0.114 m across), which could not enter it without touching.
+// The cup is an open box generated here (0.14 m inner width), sized to the
+// hand: data/objects/cup1 (0.095 m inner diameter) is narrower than the
+// Allegro's row of three fingers (0.114 m across), and straight phalanges
+// meet a cylinder at one link each. Its faces are triangulated as grids:
+// the argument is the cells per face edge (16: cells of 9–12 mm; 48: 3–4 mm,
+// about the edge length of data/objects/cup1.inside.ply, 17k faces), since
+// the narrowphase cost of a box link grows with the triangles under it.
+//
+// Measured contact counts (the counter): none 0; six 6 (the distal phalanx,
+// pushed at its joint, and the tip of index, middle and ring). Ten and more
+// were not reached: with every phalanx and tip of the three fingers pushed
+// onto the flat wall (centres, joints, or distal ends; the distal joint
+// straight or extended so that the tip spheres, wider than the phalanges,
+// line up with the pads; the wall 0.5–4 mm off), each finger settles on two
+// links (the middle phalanx and the tip): a 3-joint chain pressed onto a
+// plane by the pushes is balanced by two contacts. The thumb stays below
+// the rim, outside the cup.
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
+#include "palpate/core/tactile_cloud_recorder.hpp"
 #include "palpate/core/time_series_recorder.hpp"
 #include "palpate/sim/compose.hpp"
 #include "palpate/sim/episode.hpp"
+#include "palpate/sim/run_directory.hpp"
 #include "palpate/sim/urdf_loader.hpp"
 
 namespace {
@@ -35,89 +53,122 @@ const RobotModel& arm_with_hand() {
   return robot;
 }
 
-/// The inside of a cup: an inner wall of radius_m and height_m and its
-/// bottom, frame at the bottom's centre, z toward the opening; faces wound so
-/// that normals point into the cavity (out of the cup's material).
-core::TriangleMesh cup_inside(double radius_m, double height_m, int segments = 96, int rings = 12) {
+/// Appends the rectangle corner + s·u + t·v (s, t ∈ [0, 1]) as a grid of
+/// cells × cells quads, two triangles each, wound so that its normal is u × v.
+void append_rectangle(core::TriangleMesh& mesh, const Eigen::Vector3d& corner, const Eigen::Vector3d& u,
+                      const Eigen::Vector3d& v, int cells) {
+  const Eigen::Index first_vertex = mesh.vertices.rows(), first_face = mesh.faces.rows();
+  mesh.vertices.conservativeResize(first_vertex + (cells + 1) * (cells + 1), 3);
+  mesh.faces.conservativeResize(first_face + 2 * cells * cells, 3);
+  for (int i = 0; i <= cells; ++i)
+    for (int j = 0; j <= cells; ++j)
+      mesh.vertices.row(first_vertex + i * (cells + 1) + j) =
+          (corner + (static_cast<double>(i) / cells) * u + (static_cast<double>(j) / cells) * v).transpose();
+  Eigen::Index f = first_face;
+  for (int i = 0; i < cells; ++i)
+    for (int j = 0; j < cells; ++j) {
+      const int a = static_cast<int>(first_vertex) + i * (cells + 1) + j, b = a + cells + 1;
+      mesh.faces.row(f++) << a, b, b + 1;
+      mesh.faces.row(f++) << a, b + 1, a + 1;
+    }
+}
+
+/// The inside of an open box: inner extents lo_m..hi_m (box frame, m), open
+/// at z = hi_m.z(), normals into the cavity (out of the cup's material);
+/// each face a grid of cells × cells quads (10 cells² triangles in all), as a
+/// scanned or modelled cup would be triangulated.
+core::TriangleMesh open_box_inside(const Eigen::Vector3d& lo_m, const Eigen::Vector3d& hi_m, int cells) {
   core::TriangleMesh mesh;
-  mesh.vertices.resize(segments * (rings + 1) + 1, 3);
-  for (int r = 0; r <= rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      const double a = 2.0 * std::numbers::pi * s / segments;
-      mesh.vertices.row(r * segments + s) << radius_m * std::cos(a), radius_m * std::sin(a), height_m * r / rings;
-    }
-  const int centre = segments * (rings + 1);
-  mesh.vertices.row(centre) << 0.0, 0.0, 0.0;
-  mesh.faces.resize(2 * segments * rings + segments, 3);
-  int f = 0;
-  for (int r = 0; r < rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      const int a = r * segments + s, b = r * segments + (s + 1) % segments, c = a + segments, d = b + segments;
-      mesh.faces.row(f++) << a, c, b;  // normal toward the axis
-      mesh.faces.row(f++) << b, c, d;
-    }
-  for (int s = 0; s < segments; ++s) mesh.faces.row(f++) << centre, s, (s + 1) % segments;  // normal +z
+  mesh.vertices.resize(0, 3);
+  mesh.faces.resize(0, 3);
+  const Eigen::Vector3d size = hi_m - lo_m;
+  const Eigen::Vector3d x(size.x(), 0, 0), y(0, size.y(), 0), z(0, 0, size.z());
+  append_rectangle(mesh, lo_m, y, x, cells);                 // bottom, normal +z
+  append_rectangle(mesh, lo_m, z, y, cells);                 // wall x = lo, normal +x
+  append_rectangle(mesh, lo_m + x, y, z, cells);             // wall x = hi, normal −x
+  append_rectangle(mesh, lo_m, x, z, cells);                 // wall y = lo, normal +y
+  append_rectangle(mesh, lo_m + y, z, x, cells);             // wall y = hi, normal −y
   return mesh;
 }
 
-/// Gravity compensation plus 0.5 N pushes on `pushed` links, radially away
-/// from the cup's axis at each link's origin.
+/// One pushed link: 0.5 N along a world direction at the link's origin.
+struct Push {
+  int link = 0;
+  Eigen::Vector3d direction_world = Eigen::Vector3d::UnitX();
+};
+
+/// Gravity compensation; the arm held at its start posture by a joint PD
+/// (so that the pushes' reactions do not move it); 0.5 N pushes on the hand
+/// through the hand's columns of Jᵀ only.
 class WallPush final : public control::Controller {
  public:
-  WallPush(std::vector<int> pushed, const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis, int n)
-      : pushed_(std::move(pushed)), axis_point_(axis_point), axis_(axis.normalized()), J_(3, n) {}
+  WallPush(std::vector<Push> pushes, const Eigen::VectorXd& q_hold, int arm_dofs)
+      : pushes_(std::move(pushes)), q_hold_(q_hold), arm_dofs_(arm_dofs), J_(3, q_hold.size()) {}
   void compute(const control::Dynamics& dynamics, std::span<const core::Contact>, double,
                Eigen::Ref<Eigen::VectorXd> tau_N_m) override {
     dynamics.gravity_torques(tau_N_m);
-    for (const int link : pushed_) {
-      const Eigen::Vector3d p = dynamics.link_pose(link).translation();
-      Eigen::Vector3d radial = p - axis_point_;
-      radial -= radial.dot(axis_) * axis_;
-      dynamics.point_jacobian(link, p, J_);
-      tau_N_m.noalias() += J_.transpose() * (0.5 * radial.normalized());
+    const int held_dofs = arm_dofs_ - 1;
+    // Joints 1–6 only: the wrist joint carries the light hand, on which an
+    // explicit PD this stiff is unstable at 1 kHz; the pushes' moments about
+    // its axis (along the fingers) nearly cancel.
+    tau_N_m.head(held_dofs) += 1000.0 * (q_hold_.head(held_dofs) - dynamics.q().head(held_dofs)) -
+                               1.0 * dynamics.qdot().head(held_dofs);
+    for (const Push& push : pushes_) {
+      dynamics.point_jacobian(push.link, dynamics.link_pose(push.link).translation(), J_);
+      const int hand_dofs = static_cast<int>(tau_N_m.size()) - arm_dofs_;
+      tau_N_m.tail(hand_dofs).noalias() += J_.rightCols(hand_dofs).transpose() * (0.5 * push.direction_world);
     }
   }
 
  private:
-  std::vector<int> pushed_;
-  Eigen::Vector3d axis_point_, axis_;
+  std::vector<Push> pushes_;
+  Eigen::VectorXd q_hold_;
+  int arm_dofs_;
   Eigen::Matrix3Xd J_;
 };
 
-/// The arm upright (q = 0), the fingers slightly bent, a cup of inner radius
-/// radius_m and 0.14 m deep upside down over the three fingers (the thumb
-/// stays outside, beyond the rim), its axis along the palm's finger direction
-/// through the middle finger, its bottom 15 mm beyond the fingertips.
+/// How hard the hand is pressed into the cup.
+enum class Press {
+  none,  // the hand in the middle of the cup
+  six,   // distal phalanx and tip of index, middle and ring on the palm-side wall
+};
+
+/// The arm upright (q = 0), the fingers straight, the thumb turned in (it
+/// stays below the rim, outside the cup); an open box over the fingers with its bottom 15 mm beyond the
+/// fingertips and its rim across the palm, its palm-side wall 2 mm (none:
+/// 20 mm) off the tips.
 struct CupScene {
-  explicit CupScene(double radius_m, bool push)
+  CupScene(Press press, int cells)
       : robot(arm_with_hand()),
         world(robot, Eigen::Isometry3d::Identity(), WorldOptions{}),
         dynamics(robot, Eigen::Isometry3d::Identity(), WorldOptions{}.gravity_m_s2),
         skin(robot, SensorModel{}, WorldOptions{}.time_step_s, 1) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());
-    for (int finger = 0; finger < 4; ++finger) q.segment<3>(7 + 4 * finger + 1).setConstant(0.3);
-    q[7 + 12] = 0.9;  // thumb rotated in, opposed to the fingers
+    q[7 + 12] = 0.9;  // thumb rotated in
     world.set_state(q, Eigen::VectorXd::Zero(robot.num_dofs()));
     dynamics.set_state(world.q(), world.qdot());
-    const Eigen::Vector3d along = dynamics.link_pose(*robot.find_link("palm")).linear().col(2);
-    // The axis runs through the middle finger, halfway between its knuckle and its tip.
-    const Eigen::Vector3d centroid = 0.5 * (dynamics.link_pose(*robot.find_link("middle_link_1")).translation() +
-                                            dynamics.link_pose(*robot.find_link("middle_tip")).translation());
-    double reach = -1e9;
-    for (const char* tip : {"index_tip", "middle_tip", "ring_tip"})
-      reach = std::max(reach, dynamics.link_pose(*robot.find_link(tip)).translation().dot(along));
-    Eigen::Isometry3d T_world_cup = Eigen::Isometry3d::Identity();
-    T_world_cup.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), -along).toRotationMatrix();
-    T_world_cup.translation() = centroid + (reach + 0.012 + 0.015 - centroid.dot(along)) * along;
-    world.add_static_mesh(cup_inside(radius_m, 0.14), T_world_cup);
-    std::vector<int> pushed;
-    if (push)
-      for (const char* link : {"index_tip", "index_link_3", "ring_tip", "ring_link_3", "middle_tip", "middle_link_3"})
-        pushed.push_back(*robot.find_link(link));
-    controller = std::make_unique<WallPush>(pushed, centroid, along, robot.num_dofs());
+    // Palm frame: x toward the finger pads (the flexion side), z along the
+    // fingers; the tips (12 mm spheres) reach z = 0.1475.
+    const Eigen::Isometry3d T_world_palm = dynamics.link_pose(*robot.find_link("palm"));
+    const Eigen::Vector3d pad_side = T_world_palm.linear().col(0);
+    const double wall_x = 0.012 + (press == Press::none ? 0.020 : 0.002);
+    // Box frame: the palm frame turned half a turn about x, so that its z
+    // (out of the cup's bottom) points back along the fingers.
+    const double rim_m = 0.03, bottom_m = 0.1475 + 0.015;  // palm z of the rim and the bottom
+    world.add_static_mesh(open_box_inside(Eigen::Vector3d(wall_x - 0.14, -0.07, -bottom_m),
+                                          Eigen::Vector3d(wall_x, 0.07, rim_m), cells),
+                          T_world_palm * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
+    std::vector<Push> pushes;
+    if (press == Press::six)
+      for (const char* finger : {"index", "middle", "ring"})
+        for (const char* part : {"_link_3", "_tip"})
+          // The distal phalanx at its joint: pushed at its middle, it turns
+          // about the joint and only the tip touches.
+          pushes.push_back({*robot.find_link(std::string(finger) + part), pad_side});
+    controller = std::make_unique<WallPush>(pushes, world.q(), 7);
     episode = std::make_unique<Episode>(robot, world, dynamics, skin, *controller);
     episode->add_recorder(series);
-    for (int k = 0; k < 1000; ++k) episode->step();  // settle onto the wall
+    for (int k = 0; k < 1500; ++k) episode->step();  // settle onto the wall
   }
   const RobotModel& robot;
   World world;
@@ -128,9 +179,9 @@ struct CupScene {
   core::TimeSeriesRecorder series;
 };
 
-void run_steps(benchmark::State& state, double radius_m, bool push) {
-  CupScene scene(radius_m, push);
-  scene.series.reserve(1000 + 20'000'000);
+void run_steps(benchmark::State& state, Press press) {
+  CupScene scene(press, static_cast<int>(state.range(0)));
+  scene.series.reserve(2000 + 20'000'000);
   long long contacts = 0, steps = 0;
   for (auto _ : state) {
     scene.episode->step();
@@ -140,25 +191,36 @@ void run_steps(benchmark::State& state, double radius_m, bool push) {
   state.counters["contacts"] = static_cast<double>(contacts) / static_cast<double>(steps);
 }
 
+void BM_EpisodeStepInCupNoContact(benchmark::State& state) { run_steps(state, Press::none); }
+void BM_EpisodeStepInCupSixLinks(benchmark::State& state) { run_steps(state, Press::six); }
+
 /// The skin stage alone (manifold read-out and merge) on the pressed scene.
-void BM_SkinSenseInCupPressed(benchmark::State& state) {
-  CupScene scene(0.08, true);
+void BM_SkinSenseInCupSixLinks(benchmark::State& state) {
+  CupScene scene(Press::six, static_cast<int>(state.range(0)));
   std::size_t contacts = 0;
   for (auto _ : state) contacts = scene.skin.sense(scene.world).size();
   state.counters["contacts"] = static_cast<double>(contacts);
 }
 
-// Wide cup: nothing touches.
-void BM_EpisodeStepInCupNoContact(benchmark::State& state) { run_steps(state, 0.09, false); }
-// Cup radius (mm) from the argument; six links (the distal phalanx and tip
-// of each finger) pushed against the wall. Measured: three touch (index and
-// ring distal phalanges, middle tip), whatever the radius (76–84 mm) or the
-// finger flexion (0.12–0.3 rad): the straight Allegro fingers meet a
-// cylinder at one link each, and the thumb stays outside.
-void BM_EpisodeStepInCupPressed(benchmark::State& state) { run_steps(state, state.range(0) * 1e-3, true); }
+/// A 60 s episode of the pressed scene with the time-series and tactile-cloud
+/// recorders (in memory), run once: peak_rss_mb is this process's peak
+/// resident set at its end (the target is below 200 MB). Run it alone
+/// (--benchmark_filter=60s) so that no earlier scene counts.
+void BM_Episode60sPeakMemory(benchmark::State& state) {
+  for (auto _ : state) {
+    CupScene scene(Press::six, 16);
+    core::TactileCloudRecorder cloud;
+    scene.episode->add_recorder(cloud);
+    const long long steps = scene.episode->run(EpisodeOptions{.duration_s = 60.0});
+    state.counters["steps"] = static_cast<double>(steps);
+    state.counters["samples"] = static_cast<double>(cloud.cloud().samples.size());
+  }
+  state.counters["peak_rss_mb"] = peak_rss_mb();
+}
 
-BENCHMARK(BM_EpisodeStepInCupNoContact)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_EpisodeStepInCupPressed)->Arg(76)->Arg(80)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SkinSenseInCupPressed)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EpisodeStepInCupNoContact)->Arg(16)->Arg(48)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EpisodeStepInCupSixLinks)->Arg(16)->Arg(48)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkinSenseInCupSixLinks)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Episode60sPeakMemory)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

@@ -1,7 +1,15 @@
 #include "multibody_kernels.hpp"
 
+#include <stdexcept>
+
 namespace palpate::sim {
 namespace {
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d S;
+  S << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return S;
+}
 
 /// The world transform of Bullet link `bullet_link` (−1: the base).
 btTransform body_world_transform(const btMultiBody& body, int bullet_link) {
@@ -13,7 +21,11 @@ btTransform body_world_transform(const btMultiBody& body, int bullet_link) {
 MultibodyKernels::MultibodyKernels(const BulletMultibody& multibody)
     : n_(multibody.body->getNumDofs()),
       generalized_in_(6 + n_, 0.0),
-      generalized_out_(6 + n_, 0.0) {
+      generalized_out_(6 + n_, 0.0),
+      composite_inertia_(multibody.body->getNumLinks()),
+      motion_axis_(multibody.body->getNumLinks()),
+      subtree_mass_(multibody.body->getNumLinks()),
+      subtree_moment_(multibody.body->getNumLinks()) {
   T_body_link_.reserve(multibody.T_link_body.size());
   for (const Eigen::Isometry3d& T_link_body : multibody.T_link_body) T_body_link_.push_back(T_link_body.inverse());
   // Size Bullet's scratch arrays once: later resizes to the same size keep
@@ -22,8 +34,11 @@ MultibodyKernels::MultibodyKernels(const BulletMultibody& multibody)
   update_kinematics(body);
   refresh_articulated_inertia(body);
   body.calcAccelerationDeltasMultiDof(generalized_in_.data(), generalized_out_.data(), scratch_r_, scratch_v_);
-  body.fillContactJacobianMultiDof(body.getNumLinks() - 1, btVector3(0, 0, 0), btVector3(0, 0, 1),
-                                   generalized_out_.data(), scratch_r_, scratch_v_, scratch_m_);
+  for (int link = 0; link < body.getNumLinks(); ++link) {
+    const btMultibodyLink::eFeatherstoneJointType type = body.getLink(link).m_jointType;
+    if (type != btMultibodyLink::eRevolute && type != btMultibodyLink::eFixed)
+      throw std::logic_error("MultibodyKernels: only revolute and fixed joints are supported");
+  }
 }
 
 void MultibodyKernels::update_kinematics(btMultiBody& body) { body.forwardKinematics(world_to_local_, local_origin_); }
@@ -39,17 +54,34 @@ Eigen::Isometry3d MultibodyKernels::link_pose(const btMultiBody& body, int link)
   return to_eigen(body_world_transform(body, link - 1)) * T_body_link_[link];
 }
 
+void MultibodyKernels::joint_axis(const btMultibodyLink& link, Eigen::Vector3d& a, Eigen::Vector3d& p) {
+  // The body frame's origin is the COM; m_dVector runs from the joint to it.
+  const btMatrix3x3& R = link.m_cachedWorldTransform.getBasis();
+  a = to_eigen(R * link.getAxisTop(0));
+  p = to_eigen(link.m_cachedWorldTransform.getOrigin() - R * link.m_dVector);
+}
+
 void MultibodyKernels::gravity_torques(const btMultiBody& body, const Eigen::Vector3d& gravity_world,
                                        Eigen::Ref<Eigen::VectorXd> tau) const {
   tau.setZero();
-  const btVector3 g = to_bullet(gravity_world);
-  for (int bullet_link = 0; bullet_link < body.getNumLinks(); ++bullet_link) {
-    const btMultibodyLink& link = body.getLink(bullet_link);
-    if (link.m_mass <= 0.0) continue;
-    // The Bullet body frame's origin is the link's centre of mass.
-    body.fillContactJacobianMultiDof(bullet_link, link.m_cachedWorldTransform.getOrigin(), g, generalized_out_.data(),
-                                     scratch_r_, scratch_v_, scratch_m_);
-    tau -= link.m_mass * Eigen::Map<const Eigen::VectorXd>(generalized_out_.data() + 6, n_);
+  const int num_links = body.getNumLinks();
+  for (int i = 0; i < num_links; ++i) {
+    const btMultibodyLink& link = body.getLink(i);
+    subtree_mass_[i] = link.m_mass;
+    subtree_moment_[i] = link.m_mass * to_eigen(link.m_cachedWorldTransform.getOrigin());
+  }
+  // Bullet numbers parents before children: accumulate from the leaves.
+  for (int i = num_links - 1; i >= 0; --i)
+    if (const int parent = body.getLink(i).m_parent; parent >= 0) {
+      subtree_mass_[parent] += subtree_mass_[i];
+      subtree_moment_[parent] += subtree_moment_[i];
+    }
+  Eigen::Vector3d a, p;
+  for (int i = 0; i < num_links; ++i) {
+    const btMultibodyLink& link = body.getLink(i);
+    if (link.m_jointType != btMultibodyLink::eRevolute) continue;
+    joint_axis(link, a, p);
+    tau[link.m_dofOffset] = -gravity_world.dot(a.cross(subtree_moment_[i] - subtree_mass_[i] * p));
   }
 }
 
@@ -71,18 +103,59 @@ void MultibodyKernels::inverse_mass_matrix(const btMultiBody& body, Eigen::Ref<E
   }
 }
 
+void MultibodyKernels::mass_matrix(const btMultiBody& body, Eigen::Ref<Eigen::MatrixXd> M) const {
+  const int num_links = body.getNumLinks();
+  // Each link's spatial inertia about the world origin: with c its centre of
+  // mass, [I_c + m [c]×[c]×ᵀ, m [c]×; m [c]×ᵀ, m 1].
+  for (int i = 0; i < num_links; ++i) {
+    const btMultibodyLink& link = body.getLink(i);
+    const Eigen::Isometry3d T_world_body = to_eigen(link.m_cachedWorldTransform);
+    const Eigen::Matrix3d& R = T_world_body.linear();
+    const Eigen::Vector3d c = T_world_body.translation();
+    const Eigen::Matrix3d C = skew(c);
+    const double m = link.m_mass;
+    Matrix6d& I = composite_inertia_[i];
+    I.topLeftCorner<3, 3>() = R * to_eigen(link.m_inertiaLocal).asDiagonal() * R.transpose() + m * C * C.transpose();
+    I.topRightCorner<3, 3>() = m * C;
+    I.bottomLeftCorner<3, 3>() = m * C.transpose();
+    I.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
+    if (link.m_jointType == btMultibodyLink::eRevolute) {
+      // ω = a q̇, and the velocity of the body point at the origin is p × a q̇.
+      Eigen::Vector3d a, p;
+      joint_axis(link, a, p);
+      motion_axis_[i] << a, p.cross(a);
+    }
+  }
+  // Bullet numbers parents before children: accumulate from the leaves.
+  for (int i = num_links - 1; i >= 0; --i)
+    if (const int parent = body.getLink(i).m_parent; parent >= 0) composite_inertia_[parent] += composite_inertia_[i];
+  M.setZero();  // non-ancestors do not couple
+  for (int i = 0; i < num_links; ++i) {
+    const btMultibodyLink& link = body.getLink(i);
+    if (link.m_jointType != btMultibodyLink::eRevolute) continue;
+    const Vector6d force = composite_inertia_[i] * motion_axis_[i];
+    const int d = link.m_dofOffset;
+    M(d, d) = motion_axis_[i].dot(force);
+    for (int ancestor = link.m_parent; ancestor >= 0; ancestor = body.getLink(ancestor).m_parent) {
+      const btMultibodyLink& up = body.getLink(ancestor);
+      if (up.m_jointType != btMultibodyLink::eRevolute) continue;
+      M(up.m_dofOffset, d) = motion_axis_[ancestor].dot(force);
+    }
+  }
+  // Ancestors have smaller DOF offsets: the upper triangle is filled.
+  M.triangularView<Eigen::StrictlyLower>() = M.transpose();
+}
+
 void MultibodyKernels::point_jacobian(const btMultiBody& body, int link, const Eigen::Vector3d& p_world,
                                       Eigen::Ref<Eigen::Matrix3Xd> J) const {
-  if (link == 0) {
-    J.setZero();
-    return;
-  }
-  const btVector3 point = to_bullet(p_world);
-  static const btVector3 axes[3] = {btVector3(1, 0, 0), btVector3(0, 1, 0), btVector3(0, 0, 1)};
-  for (int row = 0; row < 3; ++row) {
-    body.fillContactJacobianMultiDof(link - 1, point, axes[row], generalized_out_.data(), scratch_r_, scratch_v_,
-                                     scratch_m_);
-    J.row(row) = Eigen::Map<const Eigen::RowVectorXd>(generalized_out_.data() + 6, n_);
+  J.setZero();
+  Eigen::Vector3d a, p;
+  // Model link 0 is the fixed base (Bullet −1): no joint moves it.
+  for (int i = link - 1; i >= 0; i = body.getLink(i).m_parent) {
+    const btMultibodyLink& on_path = body.getLink(i);
+    if (on_path.m_jointType != btMultibodyLink::eRevolute) continue;
+    joint_axis(on_path, a, p);
+    J.col(on_path.m_dofOffset) = a.cross(p_world - p);
   }
 }
 

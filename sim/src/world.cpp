@@ -15,7 +15,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 
-#include <Eigen/LU>
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -63,6 +63,9 @@ void WorldOptions::validate() const {
 }
 
 struct World::Impl {
+  /// Broadphase group of the robot's colliders (Bullet's predefined groups use bits 0–5).
+  static constexpr int robot_filter = 1 << 6;
+
   Impl(const RobotModel& robot, const Eigen::Isometry3d& T_world_base, const WorldOptions& world_options)
       : options(world_options),
         n(robot.num_dofs()),
@@ -82,9 +85,9 @@ struct World::Impl {
         tau_applied(Eigen::VectorXd::Zero(n)),
         effort(n),
         damping(n),
-        M_inv(n, n),
-        implicit_damping(n, n),
-        lu(n),
+        mass(n, n),
+        cholesky(n),
+        momentum(n),
         damped_qdot(Eigen::VectorXd::Zero(n)) {
     world->setGravity(to_bullet(options.gravity_m_s2));
     btContactSolverInfo& info = world->getSolverInfo();
@@ -94,12 +97,13 @@ struct World::Impl {
     btMultiBody& body = *multibody.body;
     world->addMultiBody(&body);
     for (const auto& collider : colliders.colliders) {
-      // The fixed base never needs contacts with static things.
+      // Links never collide with each other, and the fixed base needs no
+      // contacts at all: broadphase filters keep such pairs out of the pair
+      // cache, which the dispatcher would otherwise visit every step only to
+      // reject them (many overlap in a bent hand).
       const bool is_base = collider->m_link < 0;
-      const int group = is_base ? btBroadphaseProxy::StaticFilter : btBroadphaseProxy::DefaultFilter;
-      const int mask = is_base ? btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter
-                               : btBroadphaseProxy::AllFilter;
-      world->addCollisionObject(collider.get(), group, mask);
+      const int mask = is_base ? 0 : btBroadphaseProxy::AllFilter ^ robot_filter;
+      world->addCollisionObject(collider.get(), robot_filter, mask);
     }
     for (int d = 0; d < n; ++d) {
       const JointInfo& joint = robot.dof_joint(d);
@@ -135,15 +139,18 @@ struct World::Impl {
   }
 
   /// The joint velocities that backward-Euler damping leads to,
-  /// (I + dt M⁻¹ D)⁻¹ q̇, so that τ_damping = −D · that is unconditionally stable.
+  /// (I + dt M⁻¹ D)⁻¹ q̇ = (M + dt D)⁻¹ M q̇, so that τ_damping = −D · that is
+  /// unconditionally stable. M by the composite-rigid-body algorithm and a
+  /// Cholesky solve, where the full M⁻¹ from n articulated-body products and
+  /// an LU solve took about 32 µs for 23 DOF.
   void update_damped_velocity() {
-    btMultiBody& body = *multibody.body;
-    kernels.refresh_articulated_inertia(body);
-    kernels.inverse_mass_matrix(body, M_inv);
-    implicit_damping.noalias() = options.time_step_s * M_inv * damping.asDiagonal();
-    implicit_damping.diagonal().array() += 1.0;
-    lu.compute(implicit_damping);
-    damped_qdot = lu.solve(qdot);
+    // Bullet's step leaves the link transforms of the previous q in the cache.
+    kernels.update_kinematics(*multibody.body);
+    kernels.mass_matrix(*multibody.body, mass);
+    momentum.noalias() = mass * qdot;
+    mass.diagonal() += options.time_step_s * damping;
+    cholesky.compute(mass);
+    damped_qdot = cholesky.solve(momentum);
   }
 
   /// Adds a static body of `shape` at T_world_object; returns its object
@@ -185,9 +192,10 @@ struct World::Impl {
   std::vector<std::string> dof_names;
   Eigen::VectorXd q, qdot, tau_applied, effort, damping;
   bool has_damping = false;
-  // Scratch of the implicit damping, n × n.
-  Eigen::MatrixXd M_inv, implicit_damping;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  // Scratch of the implicit damping: M, then M + dt D (n × n), and M q̇.
+  Eigen::MatrixXd mass;
+  Eigen::LLT<Eigen::MatrixXd> cholesky;
+  Eigen::VectorXd momentum;
   Eigen::VectorXd damped_qdot;
   long long steps = 0;
 };

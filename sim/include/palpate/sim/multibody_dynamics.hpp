@@ -25,8 +25,9 @@ class MultibodyDynamics final : public control::Dynamics {
   MultibodyDynamics(const MultibodyDynamics&) = delete;
   MultibodyDynamics& operator=(const MultibodyDynamics&) = delete;
 
-  /// Sets q (rad) and q̇ (rad/s), both size n, and brings kinematics and the
-  /// articulated-body inertias up to date. Allocates nothing.
+  /// Sets q (rad) and q̇ (rad/s), both size n, and brings kinematics up to
+  /// date; the articulated-body inertias that M⁻¹ products need are refreshed
+  /// at the first such product after it. Allocates nothing.
   void set_state(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qdot);
 
   [[nodiscard]] int n() const override;
