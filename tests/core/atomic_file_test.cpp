@@ -6,16 +6,12 @@
 #include <sstream>
 
 #include "palpate/core/input_error.hpp"
+#include "../support/scratch_dir.hpp"
 
 namespace palpate::core {
 namespace {
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("palpate_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using palpate::testing::fresh_dir;
 
 std::string slurp(const std::filesystem::path& path) {
   std::ifstream in(path);

@@ -3,22 +3,18 @@
 // binary_compressed), palpate reads.
 
 #include <gtest/gtest.h>
+
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/point_types.h>
-#include <unistd.h>
 
 #include "palpate/core/cloud_io.hpp"
+#include "../support/scratch_dir.hpp"
 
 namespace palpate::core {
 namespace {
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("palpate_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using palpate::testing::fresh_dir;
 
 TactileCloud small_cloud() {
   TactileCloud cloud;

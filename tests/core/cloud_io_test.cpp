@@ -1,23 +1,18 @@
 #include "palpate/core/cloud_io.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstring>
 #include <fstream>
 #include <random>
 
 #include "palpate/core/input_error.hpp"
+#include "../support/scratch_dir.hpp"
 
 namespace palpate::core {
 namespace {
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("palpate_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using palpate::testing::fresh_dir;
 
 TactileCloud random_cloud(std::size_t n, unsigned seed) {
   std::mt19937_64 rng(seed);

@@ -1,22 +1,17 @@
 #include "palpate/core/mesh_io.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <fstream>
 
 #include "palpate/core/input_error.hpp"
+#include "../support/scratch_dir.hpp"
 
 namespace palpate::core {
 namespace {
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("palpate_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+using palpate::testing::fresh_dir;
 
 // A closed tetrahedron with outward (CCW from outside) faces.
 TriangleMesh tetrahedron() {
