@@ -10,19 +10,13 @@
 #include "palpate/sim/multibody_dynamics.hpp"
 #include "palpate/sim/urdf_loader.hpp"
 #include "palpate/sim/world.hpp"
+#include "sim_bench_robots.hpp"
 
 namespace {
 
 using namespace palpate::sim;
 
-const RobotModel& arm_with_hand() {
-  static const RobotModel robot = [] {
-    const std::filesystem::path robots = std::filesystem::path(PALPATE_DATA_DIR) / "robots";
-    return compose_robot(load_urdf(robots / "lwr.urdf"), "lwr_link_7", load_urdf(robots / "allegro.urdf"),
-                         Eigen::Isometry3d::Identity());
-  }();
-  return robot;
-}
+using palpate::bench::arm_with_hand;
 
 /// A bent posture inside every limit.
 Eigen::VectorXd posture(const RobotModel& robot) {

@@ -38,20 +38,14 @@
 #include "palpate/sim/episode.hpp"
 #include "palpate/sim/run_directory.hpp"
 #include "palpate/sim/urdf_loader.hpp"
+#include "sim_bench_robots.hpp"
 
 namespace {
 
 using namespace palpate;
 using namespace palpate::sim;
 
-const RobotModel& arm_with_hand() {
-  static const RobotModel robot = [] {
-    const std::filesystem::path robots = std::filesystem::path(PALPATE_DATA_DIR) / "robots";
-    return compose_robot(load_urdf(robots / "lwr.urdf"), "lwr_link_7", load_urdf(robots / "allegro.urdf"),
-                         Eigen::Isometry3d::Identity());
-  }();
-  return robot;
-}
+using palpate::bench::arm_with_hand;
 
 /// Appends the rectangle corner + s·u + t·v (s, t ∈ [0, 1]) as a grid of
 /// cells × cells quads, two triangles each, wound so that its normal is u × v.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "metric_test_meshes.hpp"
+
 #include <limits>
 #include <random>
 
@@ -10,13 +12,7 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-Eigen::MatrixX3d random_points(Eigen::Index count, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uniform(0.0, 0.1);
-  Eigen::MatrixX3d points(count, 3);
-  for (Eigen::Index i = 0; i < count; ++i) points.row(i) << uniform(rng), uniform(rng), uniform(rng);
-  return points;
-}
+using testing::random_points;
 
 /// The earliest time within `radius` of each query, by checking every point.
 Eigen::VectorXd brute_force(const Eigen::MatrixX3d& points, const Eigen::VectorXd& times,

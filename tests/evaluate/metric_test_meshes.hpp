@@ -1,9 +1,12 @@
 #pragma once
-// Small analytic meshes for the metric tests: a plane grid and an icosphere.
+// Small analytic meshes and point sets for the metric tests: a plane grid, an
+// icosphere, seeded random points.
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -11,6 +14,15 @@
 #include "palpate/core/triangle_mesh.hpp"
 
 namespace palpate::evaluate::testing {
+
+/// count points uniform in the cube [0, 0.1]³ m, seeded.
+inline Eigen::MatrixX3d random_points(Eigen::Index count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 0.1);
+  Eigen::MatrixX3d points(count, 3);
+  for (Eigen::Index i = 0; i < count; ++i) points.row(i) << uniform(rng), uniform(rng), uniform(rng);
+  return points;
+}
 
 /// The rectangle [0, width] × [0, depth] at height z, cells × cells quads split
 /// into two triangles each, normals +z.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "metric_test_meshes.hpp"
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -11,13 +13,7 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-Eigen::MatrixX3d random_points(Eigen::Index count, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> uniform(0.0, 0.1);
-  Eigen::MatrixX3d points(count, 3);
-  for (Eigen::Index i = 0; i < count; ++i) points.row(i) << uniform(rng), uniform(rng), uniform(rng);
-  return points;
-}
+using testing::random_points;
 
 TEST(PointIndex, NearestWithinMatchesBruteForce) {
   const Eigen::MatrixX3d points = random_points(2000, 1);
