@@ -1,9 +1,10 @@
 add_executable(palpate
   main.cpp
+  explore.cpp
   evaluate.cpp
   bump.cpp
   objects.cpp
 )
-target_link_libraries(palpate PRIVATE palpate_core palpate_evaluate CLI11::CLI11)
+target_link_libraries(palpate PRIVATE palpate_core palpate_sim palpate_evaluate CLI11::CLI11)
 target_compile_definitions(palpate PRIVATE PALPATE_VERSION="${PROJECT_VERSION}"
                                            PALPATE_DATA_DIR="${PALPATE_DATA_DIR}")

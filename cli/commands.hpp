@@ -7,6 +7,7 @@
 
 namespace palpate::cli {
 
+void add_explore_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
 void add_bump_command(CLI::App& app);
 void add_objects_command(CLI::App& app);

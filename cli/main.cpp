@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   CLI::App app{"palpate: tactile exploration of unknown objects, reconstruction and evaluation"};
   app.set_version_flag("--version", PALPATE_VERSION);
   app.require_subcommand(1);
+  palpate::cli::add_explore_command(app);
   palpate::cli::add_evaluate_command(app);
   palpate::cli::add_bump_command(app);
   palpate::cli::add_objects_command(app);

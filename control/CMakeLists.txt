@@ -1,5 +1,14 @@
-# Controllers land with the control issue. For now the module is its
-# interfaces (control::Dynamics, implemented by sim/); they are header-only.
-add_library(palpate_control INTERFACE)
-target_include_directories(palpate_control INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(palpate_control INTERFACE palpate_core Eigen3::Eigen)
+# Controllers: state and contacts in, joint torques out. No Bullet here.
+add_library(palpate_control STATIC
+  src/contact_null_space.cpp
+  src/link_surface.cpp
+  src/approach_velocity.cpp
+  src/arm_task.cpp
+  src/implicit_damping.cpp
+  src/hand_arm_layout.cpp
+  src/active_controller.cpp
+  src/joint_pd_controller.cpp
+  src/controller_factory.cpp
+)
+target_include_directories(palpate_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(palpate_control PUBLIC palpate_core Eigen3::Eigen)

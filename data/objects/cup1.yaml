@@ -1,5 +1,5 @@
 name: cup1
-description: Exp 2 straight cylindrical cup. Inner diameter 0.095 m at the rim; depth 0.110 m from the rim top (z = 0.118 m) to the inner bottom (z = 0.008 m); wall 0.005 m (horizontal), rim rounded as a half circle of that diameter; solid base 0.008 m thick. Axis along z.
+description: Exp 2 straight cylindrical cup. Inner diameter 0.150 m at the rim; depth 0.110 m from the rim top (z = 0.118 m) to the inner bottom (z = 0.008 m); wall 0.005 m (horizontal), rim rounded as a half circle of that diameter; solid base 0.008 m thick. Axis along z.
 units: m
 mesh: cup1.ply
 frame: z up, origin at the centre of the base on the ground plane (z = 0 is the lowest point), metres

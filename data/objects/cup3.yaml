@@ -1,5 +1,5 @@
 name: cup3
-description: "Exp 2 bowl: straight wall over a hemispherical bottom, on a flat foot. Inner diameter 0.100 m at the rim, hemispherical bottom of radius 0.050 m, foot diameter 0.070 m; depth 0.110 m from the rim top (z = 0.118 m) to the inner bottom (z = 0.008 m); wall 0.005 m (horizontal), rim rounded as a half circle of that diameter; solid base 0.008 m thick. Axis along z."
+description: "Exp 2 bowl: straight wall over a hemispherical bottom, on a flat foot. Inner diameter 0.150 m at the rim, hemispherical bottom of radius 0.075 m, foot diameter 0.080 m; depth 0.110 m from the rim top (z = 0.118 m) to the inner bottom (z = 0.008 m); wall 0.005 m (horizontal), rim rounded as a half circle of that diameter; solid base 0.008 m thick. Axis along z."
 units: m
 mesh: cup3.ply
 frame: z up, origin at the centre of the base on the ground plane (z = 0 is the lowest point), metres

@@ -1,5 +1,5 @@
 name: cup4
-description: "Exp 2 waisted cup (non-convex): the inner wall narrows smoothly to a waist at mid-height. Inner diameter 0.100 m at the rim and at the bottom, 0.084 m at the waist; depth 0.115 m from the rim top (z = 0.123 m) to the inner bottom (z = 0.008 m); wall 0.005 m (horizontal), rim rounded as a half circle of that diameter; solid base 0.008 m thick. Axis along z."
+description: "Exp 2 waisted cup (non-convex): the inner wall narrows smoothly to a waist at mid-height. Inner diameter 0.155 m at the rim and at the bottom, 0.135 m at the waist; depth 0.115 m from the rim top (z = 0.123 m) to the inner bottom (z = 0.008 m); wall 0.005 m (horizontal), rim rounded as a half circle of that diameter; solid base 0.008 m thick. Axis along z."
 units: m
 mesh: cup4.ply
 frame: z up, origin at the centre of the base on the ground plane (z = 0 is the lowest point), metres

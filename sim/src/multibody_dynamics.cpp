@@ -112,6 +112,12 @@ void MultibodyDynamics::inverse_mass_matrix(Eigen::Ref<Eigen::MatrixXd> M_inv) c
   impl_->kernels.inverse_mass_matrix(*impl_->multibody.body, M_inv);
 }
 
+void MultibodyDynamics::mass_matrix(Eigen::Ref<Eigen::MatrixXd> M) const {
+  require_size(M.rows(), n(), "M rows");
+  require_size(M.cols(), n(), "M cols");
+  impl_->kernels.mass_matrix(*impl_->multibody.body, M);
+}
+
 void MultibodyDynamics::point_jacobian(int link, const Eigen::Vector3d& p_world,
                                        Eigen::Ref<Eigen::Matrix3Xd> J) const {
   impl_->check_link(link);

@@ -116,6 +116,22 @@ TEST(MultibodyDynamics, InverseMassIsSymmetricPositiveDefinite) {
   }
 }
 
+TEST(MultibodyDynamics, MassMatrixInvertsBulletsInverseMass) {
+  // Two independent algorithms: composite rigid bodies (M) and Bullet's
+  // articulated-body pass (M⁻¹ products).
+  MultibodyDynamics dynamics(test::arm_with_hand(), some_base_pose(), Eigen::Vector3d(0, 0, -9.81));
+  std::mt19937_64 rng(12);
+  const int n = dynamics.n();
+  Eigen::MatrixXd M(n, n), M_inv(n, n);
+  for (int trial = 0; trial < 5; ++trial) {
+    dynamics.set_state(random_posture(dynamics, rng), Eigen::VectorXd::Random(n));
+    dynamics.mass_matrix(M);
+    dynamics.inverse_mass_matrix(M_inv);
+    EXPECT_LT((M - M.transpose()).cwiseAbs().maxCoeff(), 1e-12 * M.cwiseAbs().maxCoeff());
+    EXPECT_LT((M * M_inv - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff(), 1e-8);
+  }
+}
+
 TEST(MultibodyDynamics, InverseMassTimesTorqueIsBulletsAcceleration) {
   // With gravity off and q̇ = 0, one world step gives q̇₁ = dt · M⁻¹ τ.
   const RobotModel robot = test::arm_with_hand();

@@ -12,33 +12,38 @@ TableBumpParams table_bump_params() { return {}; }
 
 SphereUnionParams spheres_params() { return {}; }
 
-// Cup sizes: the hand enters fingers first along the axis with its fingers
-// slightly bent, pad gap about 110–170 mm (ROBOT-FACTS 1.6); inner diameters
-// of 80–110 mm make every finger touch the wall without a wrap grasp.
+// Cup sizes, from the Allegro-like hand entering fingers first along the
+// axis, slightly bent (0.25 rad at each flexion joint; data/scenes/exp2-*):
+// its index and ring tips then reach 79 mm from the axis (the palm 12 mm off
+// it, toward the fingers' backs), the middle tip 52 mm, and the row of
+// fingers is 134 mm wide. Inner diameters of 150–160 mm at the rim let the
+// row enter past the rounded rim and are narrower than the tips' rest span,
+// so that the compliant baselines touch the walls too (the seed's baselines
+// made 2–3 contacts).
 CupParams cup_params(int number) {
   CupParams cup;
   switch (number) {
     case 1:
       cup.shape = CupShape::cylinder;
-      cup.rim_inner_diameter_m = 0.095;
+      cup.rim_inner_diameter_m = 0.150;
       cup.depth_m = 0.110;
       break;
     case 2:
       cup.shape = CupShape::tapered;
-      cup.rim_inner_diameter_m = 0.110;
-      cup.bottom_inner_diameter_m = 0.080;
+      cup.rim_inner_diameter_m = 0.160;
+      cup.bottom_inner_diameter_m = 0.120;
       cup.depth_m = 0.110;
       break;
     case 3:
       cup.shape = CupShape::bowl;
-      cup.rim_inner_diameter_m = 0.100;
-      cup.foot_diameter_m = 0.070;
+      cup.rim_inner_diameter_m = 0.150;
+      cup.foot_diameter_m = 0.080;
       cup.depth_m = 0.110;
       break;
     case 4:
       cup.shape = CupShape::waisted;
-      cup.rim_inner_diameter_m = 0.100;
-      cup.waist_inner_diameter_m = 0.084;
+      cup.rim_inner_diameter_m = 0.155;
+      cup.waist_inner_diameter_m = 0.135;
       cup.depth_m = 0.115;
       break;
     default:

@@ -58,6 +58,11 @@ class Dynamics {
   /// M(q)⁻¹, n × n, symmetric positive definite (n products of apply_inverse_mass).
   virtual void inverse_mass_matrix(Eigen::Ref<Eigen::MatrixXd> M_inv) const = 0;
 
+  /// M(q), n × n, symmetric positive definite (kg·m² for revolute joints). A
+  /// controller that needs many M⁻¹ products, or blocks of M, factors this
+  /// once per step.
+  virtual void mass_matrix(Eigen::Ref<Eigen::MatrixXd> M) const = 0;
+
   /// J, 3 × n: the world-frame velocity of the point of `link` that is at
   /// p_world now is J · q̇ (m/s). The point need not lie on the link's shapes.
   /// The root link gives J = 0. J may be a 3-row block of a larger matrix

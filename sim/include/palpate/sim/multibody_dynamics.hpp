@@ -44,6 +44,7 @@ class MultibodyDynamics final : public control::Dynamics {
   void apply_inverse_mass(const Eigen::Ref<const Eigen::VectorXd>& f,
                           Eigen::Ref<Eigen::VectorXd> out) const override;
   void inverse_mass_matrix(Eigen::Ref<Eigen::MatrixXd> M_inv) const override;
+  void mass_matrix(Eigen::Ref<Eigen::MatrixXd> M) const override;
   void point_jacobian(int link, const Eigen::Vector3d& p_world, Eigen::Ref<Eigen::Matrix3Xd> J) const override;
 
  private:

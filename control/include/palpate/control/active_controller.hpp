@@ -1,0 +1,98 @@
+#pragma once
+// The seed's contact-maximizing controller (DESIGN, Control):
+//   τ = g(q) + τ_c + N_Cᵀ (τ_a + τ_t + τ_p)
+// - τ_c = Σᵢ Jᵢᵀ (−nᵢ) f_d: open-loop Jacobian-transpose force f_d at every contact;
+// - τ_a = Σⱼ Jⱼᵀ K_v (v_j − Jⱼ q̇): every free tactile link's desired contact
+//   point servoed to the approach velocity of seed eq. 4.4.1 (while at least
+//   one contact exists; before the first one the posture term holds the hand);
+// - τ_t: the arm task (palm impedance along the references), τ_p: weak joint
+//   posture terms toward the rest posture, with joint-limit avoidance;
+// - N_Cᵀ: the dynamically consistent null space of the contact normal rows
+//   (and, as an option, the tangential rows), so that what explores cannot
+//   change the contact forces.
+// The velocity feedback of τ_a and τ_p is integrated implicitly over the
+// control period (BULLET-NOTES: explicit damping on the light phalanges is at
+// the stability limit at 1 kHz, and so is the arm task's on the wrist's
+// last joint): with x₀ − B q̇ the torques τ_a + τ_t + τ_p split into their
+// velocity-free part and their damping matrix B, the projected torque y
+// solves (I + dt N_Cᵀ B M⁻¹) y = N_Cᵀ (x₀ − B q̇), i.e. the damping acts on the
+// velocity the torque itself produces by the end of the step (implicit_damping.hpp).
+// y stays in the range of N_Cᵀ, so the contact rows still see no
+// acceleration from it.
+//
+// With arm_held, the arm is position-controlled by its own task (Exp 2): the
+// projection acts on the hand's joints alone, with the hand block of M, and
+// the arm gets g + τ_t + its posture term unprojected (its damping still
+// integrated implicitly with the whole M).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "palpate/control/arm_task.hpp"
+#include "palpate/control/contact_null_space.hpp"
+#include "palpate/control/controller.hpp"
+#include "palpate/control/hand_arm_layout.hpp"
+#include "palpate/control/implicit_damping.hpp"
+
+namespace palpate::control {
+
+struct ActiveControllerOptions {
+  /// f_d, the desired normal force per contact, N; > 0.
+  double contact_force_N = 0.5;
+  /// λ of eq. 4.4.1, m/s; > 0.
+  double approach_speed_m_s = 0.04;
+  /// K_v, N·s/m; > 0. K_v·λ is the push a free link feels, near f_d.
+  double approach_gain_N_s_m = 10.0;
+  /// Where along a face the desired contact point sits, 0 (centre) … 1 (distal end).
+  double distal_fraction = 0.7;
+  /// The hand's posture term, N·m/rad and N·m·s/rad; ≥ 0.
+  double posture_stiffness_N_m_rad = 0.01;
+  double posture_damping_N_m_s_rad = 0.005;
+  /// Joint-limit avoidance: within this margin of a limit (rad, ≥ 0) a
+  /// spring of this stiffness (N·m/rad, ≥ 0) pushes the joint back.
+  double limit_margin_rad = 0.1;
+  double limit_stiffness_N_m_rad = 0.2;
+  /// Also project out the tangential rows of each contact (sliding no longer free).
+  bool tangential_rows = false;
+  /// ε of the damped inverse, relative to the mean diagonal of J_C M⁻¹ J_Cᵀ; ≥ 0.
+  double damping = 0.0;
+  /// The arm is held by its task (position control) and left out of the projection.
+  bool arm_held = false;
+
+  /// Throws core::InputError naming the bad field.
+  void validate() const;
+};
+
+class ActiveController final : public Controller {
+ public:
+  ActiveController(const ActiveControllerOptions& options, const HandArmLayout& layout, ArmTask arm_task);
+
+  void compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,
+               Eigen::Ref<Eigen::VectorXd> tau_N_m) override;
+  [[nodiscard]] int reference_index() const override { return arm_task_.reference_index(); }
+
+  [[nodiscard]] const ActiveControllerOptions& options() const { return options_; }
+  /// The desired contact points and approach velocities of the last tick
+  /// (free links only), world frame: what the seed's Fig. 4.13 draws.
+  [[nodiscard]] int num_approaching() const { return num_approaching_; }
+
+ private:
+  ActiveControllerOptions options_;
+  HandArmLayout layout_;
+  ArmTask arm_task_;
+  /// First joint and number of joints of the projection.
+  int block_start_;
+  int block_size_;
+  ContactNullSpace null_space_;
+  ImplicitDamping implicit_;
+  int num_approaching_ = 0;
+
+  // Workspaces (sized once).
+  Eigen::VectorXd g_, tau_c_, tau_task_, x_, x_full_, r_, y_;
+  Eigen::MatrixXd M_, J_rows_, B_, B_arm_, B_full_, P_;
+  Eigen::LLT<Eigen::MatrixXd> M_llt_;
+  Eigen::Matrix3Xd J_point_;
+  std::vector<char> in_contact_;
+};
+
+}  // namespace palpate::control

@@ -1,0 +1,100 @@
+#pragma once
+// The arm's task: a Cartesian impedance of the palm frame toward a commanded
+// frame that travels through the scene's reference frames in sequence, plus
+// a weak joint posture term on the arm.
+//
+// The commanded frame starts at the palm's pose at the first tick and moves
+// toward the current reference at bounded linear and angular speeds, so a
+// stiff impedance behaves as a position controller following a trajectory
+// (Exp 2) and a soft one as impedance tracking of frames (Exp 1 and 3). The
+// task moves on to the next reference when the commanded frame has arrived
+// and the palm is within tolerance of it, or when the reference's timeout has
+// passed; after the last it holds there.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "palpate/control/dynamics.hpp"
+
+namespace palpate::control {
+
+struct ArmTaskOptions {
+  /// Palm impedance: translational (N/m, N·s/m) and rotational (N·m/rad,
+  /// N·m·s/rad) stiffness and damping; all > 0.
+  double stiffness_N_m = 2000.0;
+  double damping_N_s_m = 150.0;
+  double rotational_stiffness_N_m_rad = 100.0;
+  double rotational_damping_N_m_s_rad = 8.0;
+  /// How fast the commanded frame travels, m/s and rad/s; > 0.
+  double speed_m_s = 0.02;
+  double angular_speed_rad_s = 0.2;
+  /// A reference is reached when the palm is this close, m and rad; > 0.
+  double tolerance_m = 0.005;
+  double tolerance_rad = 0.05;
+  /// Time allowed per reference, s; > 0.
+  double timeout_s = 15.0;
+  /// Joint posture term on the arm toward its rest posture (N·m/rad,
+  /// N·m·s/rad); ≥ 0. It keeps the redundant elbow where it started.
+  double posture_stiffness_N_m_rad = 5.0;
+  double posture_damping_N_m_s_rad = 1.0;
+
+  /// Throws core::InputError naming the bad field by its scene parameter
+  /// (controller_factory.hpp: arm_stiffness_N_m, …).
+  void validate() const;
+};
+
+class ArmTask {
+ public:
+  /// `palm_link` is the model link whose frame tracks the references (world
+  /// frame T_world_palm each); the arm is joints [0, num_arm_dofs) and
+  /// `rest_posture` (size n) holds their rest positions; time_step_s is the
+  /// control period (s, > 0).
+  ArmTask(const ArmTaskOptions& options, std::vector<Eigen::Isometry3d> references, int palm_link,
+          int num_arm_dofs, const Eigen::VectorXd& rest_posture, double time_step_s);
+
+  /// Advances the commanded frame to time t_s (s; non-decreasing) and writes
+  /// the task's torques split as τ = tau_task − B q̇: tau_task (size n) holds
+  /// the stiffness terms and the damping of the commanded velocity, B (n × n,
+  /// symmetric positive semidefinite) the damping of the robot's own velocity
+  /// (Cartesian J_vᵀ D J_v + J_wᵀ D_r J_w, plus the posture damping), for the
+  /// caller to integrate implicitly: the wrist's last joint carries so little
+  /// inertia that explicit damping of a few N·m·s/rad is unstable at 1 kHz.
+  /// Both are zero outside the arm's joints.
+  void compute(const Dynamics& dynamics, double t_s, Eigen::Ref<Eigen::VectorXd> tau_task,
+               Eigen::Ref<Eigen::MatrixXd> B);
+
+  /// The reference being tracked; −1 without references.
+  [[nodiscard]] int reference_index() const { return references_.empty() ? -1 : index_; }
+  /// The commanded frame after the last compute().
+  [[nodiscard]] const Eigen::Isometry3d& commanded() const { return T_world_commanded_; }
+  [[nodiscard]] const ArmTaskOptions& options() const { return options_; }
+
+ private:
+  void advance(const Eigen::Isometry3d& T_world_palm, double t_s);
+
+  ArmTaskOptions options_;
+  std::vector<Eigen::Isometry3d> references_;
+  int palm_link_;
+  int num_arm_dofs_;
+  Eigen::VectorXd rest_posture_;
+  double time_step_s_;
+
+  bool started_ = false;
+  int index_ = 0;
+  double last_t_s_ = 0.0;
+  double segment_start_s_ = 0.0;
+  Eigen::Isometry3d T_world_commanded_ = Eigen::Isometry3d::Identity();
+  /// Velocity of the commanded frame over the last tick (feedforward), world frame.
+  Eigen::Vector3d v_commanded_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_commanded_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3Xd J_v_, J_w_, J_scratch_, J_difference_;
+};
+
+/// J_w (3 × n), the angular-velocity Jacobian of `link` (ω = J_w q̇), from
+/// point Jacobians: for the points p and p + e_a of a rigid link, their
+/// velocity difference is ω × e_a. J_p and difference are 3 × n scratch.
+void angular_jacobian(const Dynamics& dynamics, int link, Eigen::Ref<Eigen::Matrix3Xd> J_w,
+                      Eigen::Ref<Eigen::Matrix3Xd> J_p, Eigen::Ref<Eigen::Matrix3Xd> difference);
+
+}  // namespace palpate::control

@@ -1,0 +1,44 @@
+#pragma once
+// Controllers by name, as scenes and the command line choose them:
+//   active           the contact-maximizing null-space controller
+//   low-compliance   joint PD on the hand, Table 4.2's P = 0.05, D = 0.01
+//   high-compliance  joint PD on the hand, Table 4.2's P = 0.005, D = 0.01
+// each with the same arm task along the scene's reference frames.
+//
+// Parameters (a scene's `controller.parameters`, scalars; booleans 0 or 1):
+//   arm task (all controllers): arm_stiffness_N_m, arm_damping_N_s_m,
+//     arm_rotational_stiffness_N_m_rad, arm_rotational_damping_N_m_s_rad,
+//     arm_speed_m_s, arm_angular_speed_rad_s, reference_tolerance_m,
+//     reference_tolerance_rad, reference_timeout_s,
+//     arm_posture_stiffness_N_m_rad, arm_posture_damping_N_m_s_rad
+//   active only: f_d, approach_speed_m_s, approach_gain_N_s_m,
+//     distal_fraction, posture_stiffness_N_m_rad, posture_damping_N_m_s_rad,
+//     limit_margin_rad, limit_stiffness_N_m_rad, tangential_rows, damping,
+//     arm_held
+// A scene may carry the parameters of several controllers (Exp 2 chooses
+// the controller on the command line); each reads its own.
+
+#include <Eigen/Geometry>
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "palpate/control/controller.hpp"
+#include "palpate/control/hand_arm_layout.hpp"
+
+namespace palpate::control {
+
+/// "active", "low-compliance", "high-compliance".
+[[nodiscard]] const std::vector<std::string>& controller_names();
+
+/// Throws core::InputError for an unknown name (listing the known ones), an
+/// unknown parameter, a value that is not a number, a value out of range
+/// (naming the parameter), or an arm without reference frames.
+[[nodiscard]] std::unique_ptr<Controller> make_controller(std::string_view name,
+                                                          const std::map<std::string, std::string>& parameters,
+                                                          const HandArmLayout& layout,
+                                                          std::vector<Eigen::Isometry3d> references);
+
+}  // namespace palpate::control

@@ -1,0 +1,158 @@
+#include "palpate/control/active_controller.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "palpate/control/approach_velocity.hpp"
+#include "palpate/core/input_error.hpp"
+
+namespace palpate::control {
+namespace {
+
+void require(bool condition, const std::string& parameter, const std::string& what) {
+  if (!condition) throw core::InputError(parameter, what);
+}
+
+/// Two unit vectors completing the unit n to an orthonormal basis.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> tangents(const Eigen::Vector3d& n) {
+  const Eigen::Vector3d t1 = n.unitOrthogonal();
+  return {t1, n.cross(t1)};
+}
+
+}  // namespace
+
+void ActiveControllerOptions::validate() const {
+  require(contact_force_N > 0.0, "f_d", "must be > 0 N");
+  require(approach_speed_m_s > 0.0, "approach_speed_m_s", "must be > 0");
+  require(approach_gain_N_s_m > 0.0, "approach_gain_N_s_m", "must be > 0");
+  require(distal_fraction >= 0.0 && distal_fraction <= 1.0, "distal_fraction", "must be in [0, 1]");
+  require(posture_stiffness_N_m_rad >= 0.0, "posture_stiffness_N_m_rad", "must be >= 0");
+  require(posture_damping_N_m_s_rad >= 0.0, "posture_damping_N_m_s_rad", "must be >= 0");
+  require(limit_margin_rad >= 0.0, "limit_margin_rad", "must be >= 0");
+  require(limit_stiffness_N_m_rad >= 0.0, "limit_stiffness_N_m_rad", "must be >= 0");
+  require(damping >= 0.0, "damping", "must be >= 0");
+}
+
+ActiveController::ActiveController(const ActiveControllerOptions& options, const HandArmLayout& layout,
+                                   ArmTask arm_task)
+    : options_(options),
+      layout_(layout),
+      arm_task_(std::move(arm_task)),
+      block_start_(options.arm_held ? layout.first_hand_dof : 0),
+      block_size_(layout.n - block_start_),
+      null_space_(block_size_, 3 * static_cast<int>(layout.tactile_surfaces.size()), options.damping),
+      implicit_(layout.n) {
+  options_.validate();
+  layout_.check();
+  const int n = layout.n, m = block_size_, max_rows = 3 * static_cast<int>(layout.tactile_surfaces.size());
+  g_.setZero(n);
+  tau_c_.setZero(n);
+  tau_task_.setZero(n);
+  x_.setZero(m);
+  x_full_.setZero(n);
+  r_.setZero(n);
+  y_.setZero(n);
+  M_.setZero(n, n);
+  J_rows_.setZero(std::max(max_rows, 1), n);
+  B_.setZero(m, m);
+  B_arm_.setZero(n, n);
+  B_full_.setZero(n, n);
+  P_.setZero(n, n);
+  M_llt_ = Eigen::LLT<Eigen::MatrixXd>(n);
+  J_point_.setZero(3, n);
+  int max_link = 0;
+  for (const LinkSurface& surface : layout.tactile_surfaces) max_link = std::max(max_link, surface.link);
+  in_contact_.assign(max_link + 1, 0);
+}
+
+void ActiveController::compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,
+                               Eigen::Ref<Eigen::VectorXd> tau_N_m) {
+  const int n = layout_.n, b = block_start_, m = block_size_;
+  if (dynamics.n() != n || tau_N_m.size() != n) throw std::invalid_argument("ActiveController: n mismatch");
+  const Eigen::VectorXd& q = dynamics.q();
+  const Eigen::VectorXd& qdot = dynamics.qdot();
+  dynamics.gravity_torques(g_);
+  dynamics.mass_matrix(M_);
+
+  // Contacts: the Jacobian-transpose force and the rows to project out.
+  std::fill(in_contact_.begin(), in_contact_.end(), 0);
+  tau_c_.setZero();
+  int rows = 0;
+  const int max_rows = 3 * static_cast<int>(layout_.tactile_surfaces.size());
+  for (const core::Contact& contact : contacts) {
+    if (rows + (options_.tangential_rows ? 3 : 1) > max_rows) break;
+    dynamics.point_jacobian(contact.link, contact.position, J_point_);
+    tau_c_.noalias() -= options_.contact_force_N * (J_point_.transpose() * contact.normal);
+    J_rows_.row(rows++).noalias() = contact.normal.transpose() * J_point_;
+    if (options_.tangential_rows) {
+      const auto [t1, t2] = tangents(contact.normal);
+      J_rows_.row(rows++).noalias() = t1.transpose() * J_point_;
+      J_rows_.row(rows++).noalias() = t2.transpose() * J_point_;
+    }
+    if (contact.link >= 0 && contact.link < static_cast<int>(in_contact_.size())) in_contact_[contact.link] = 1;
+  }
+  null_space_.update(M_.block(b, b, m, m), J_rows_.block(0, b, rows, m));
+
+  arm_task_.compute(dynamics, t_s, tau_task_, B_arm_);
+
+  // Free tactile links approach (eq. 4.4.1), once there is a surface to approach.
+  x_.setZero();
+  B_.setZero();
+  num_approaching_ = 0;
+  if (!contacts.empty()) {
+    for (const LinkSurface& surface : layout_.tactile_surfaces) {
+      if (in_contact_[surface.link]) continue;
+      const Eigen::Isometry3d T_world_link = dynamics.link_pose(surface.link);
+      const Eigen::Vector3d centre = T_world_link * surface.T_link_shape.translation();
+      const Eigen::Vector3d toward = approach_velocity(contacts[*closest_contact(contacts, centre)], centre, 1.0);
+      const Eigen::Vector3d p_desired =
+          desired_contact_point(surface, T_world_link, toward, options_.distal_fraction);
+      const Eigen::Vector3d v_desired = approach_velocity(contacts[*closest_contact(contacts, p_desired)], p_desired,
+                                                          options_.approach_speed_m_s);
+      dynamics.point_jacobian(surface.link, p_desired, J_point_);
+      const auto J_block = J_point_.middleCols(b, m);
+      if (J_block.squaredNorm() == 0.0) continue;  // moved only by joints outside the projection
+      x_.noalias() += options_.approach_gain_N_s_m * (J_block.transpose() * v_desired);
+      B_.noalias() += options_.approach_gain_N_s_m * (J_block.transpose() * J_block);
+      ++num_approaching_;
+    }
+  }
+
+  // Hand posture and joint-limit avoidance.
+  for (int d = layout_.first_hand_dof; d < n; ++d) {
+    const int i = d - b;
+    x_[i] += options_.posture_stiffness_N_m_rad * (layout_.rest_posture[d] - q[d]);
+    const double above_lower = q[d] - dynamics.q_lower()[d], below_upper = dynamics.q_upper()[d] - q[d];
+    if (above_lower < options_.limit_margin_rad)
+      x_[i] += options_.limit_stiffness_N_m_rad * (options_.limit_margin_rad - above_lower);
+    if (below_upper < options_.limit_margin_rad)
+      x_[i] -= options_.limit_stiffness_N_m_rad * (options_.limit_margin_rad - below_upper);
+    B_(i, i) += options_.posture_damping_N_m_s_rad;
+  }
+  // Over all n joints: P = N_Cᵀ on the projected block (with the arm held,
+  // the identity on the arm's joints), the damping of the arm task and of
+  // the block, and y = (I + dt P B M⁻¹)⁻¹ P (x − B q̇), which lies in P's range.
+  B_full_ = B_arm_;
+  B_full_.block(b, b, m, m) += B_;
+  x_full_ = tau_task_;
+  x_full_.segment(b, m) += x_;
+  x_full_.noalias() -= B_full_ * qdot;
+  P_.setIdentity();
+  null_space_.projector_transpose(P_.block(b, b, m, m));
+  r_.noalias() = P_ * x_full_;
+  M_llt_.compute(M_);
+  if (M_llt_.info() != Eigen::Success) throw std::runtime_error("ActiveController: M is not positive definite");
+  implicit_.solve_projected(M_llt_, P_, B_full_, r_, layout_.time_step_s, y_);
+
+  tau_N_m = g_ + y_;
+  if (b == 0) {
+    tau_N_m += tau_c_;
+  } else {  // the held arm resists the contact forces itself
+    tau_N_m.segment(b, m) += tau_c_.segment(b, m);
+  }
+  tau_N_m = tau_N_m.cwiseMax(-dynamics.effort_limit()).cwiseMin(dynamics.effort_limit());
+}
+
+}  // namespace palpate::control

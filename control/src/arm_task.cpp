@@ -1,0 +1,138 @@
+#include "palpate/control/arm_task.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "palpate/core/input_error.hpp"
+
+namespace palpate::control {
+namespace {
+
+void require_positive(double value, const std::string& name) {
+  if (!(value > 0.0)) throw core::InputError(name, "must be > 0");
+}
+void require_non_negative(double value, const std::string& name) {
+  if (!(value >= 0.0)) throw core::InputError(name, "must be >= 0");
+}
+
+/// The rotation vector (axis · angle, world frame) that turns R_from into R_to.
+Eigen::Vector3d rotation_error(const Eigen::Matrix3d& R_to, const Eigen::Matrix3d& R_from) {
+  const Eigen::AngleAxisd error(R_to * R_from.transpose());
+  return error.angle() * error.axis();
+}
+
+}  // namespace
+
+void ArmTaskOptions::validate() const {
+  require_positive(stiffness_N_m, "arm_stiffness_N_m");
+  require_positive(damping_N_s_m, "arm_damping_N_s_m");
+  require_positive(rotational_stiffness_N_m_rad, "arm_rotational_stiffness_N_m_rad");
+  require_positive(rotational_damping_N_m_s_rad, "arm_rotational_damping_N_m_s_rad");
+  require_positive(speed_m_s, "arm_speed_m_s");
+  require_positive(angular_speed_rad_s, "arm_angular_speed_rad_s");
+  require_positive(tolerance_m, "reference_tolerance_m");
+  require_positive(tolerance_rad, "reference_tolerance_rad");
+  require_positive(timeout_s, "reference_timeout_s");
+  require_non_negative(posture_stiffness_N_m_rad, "arm_posture_stiffness_N_m_rad");
+  require_non_negative(posture_damping_N_m_s_rad, "arm_posture_damping_N_m_s_rad");
+}
+
+void angular_jacobian(const Dynamics& dynamics, int link, Eigen::Ref<Eigen::Matrix3Xd> J_w,
+                      Eigen::Ref<Eigen::Matrix3Xd> J_p, Eigen::Ref<Eigen::Matrix3Xd> difference) {
+  const Eigen::Vector3d p = dynamics.link_pose(link).translation();
+  dynamics.point_jacobian(link, p, J_p);
+  // J(p + e_y) − J(p) = ω × e_y = (−ω_z, 0, ω_x).
+  dynamics.point_jacobian(link, p + Eigen::Vector3d::UnitY(), difference);
+  difference -= J_p;
+  J_w.row(0) = difference.row(2);
+  J_w.row(2) = -difference.row(0);
+  // J(p + e_z) − J(p) = ω × e_z = (ω_y, −ω_x, 0).
+  dynamics.point_jacobian(link, p + Eigen::Vector3d::UnitZ(), difference);
+  difference -= J_p;
+  J_w.row(1) = difference.row(0);
+}
+
+ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<Eigen::Isometry3d> references, int palm_link,
+                 int num_arm_dofs, const Eigen::VectorXd& rest_posture, double time_step_s)
+    : options_(options),
+      references_(std::move(references)),
+      palm_link_(palm_link),
+      num_arm_dofs_(num_arm_dofs),
+      rest_posture_(rest_posture),
+      time_step_s_(time_step_s),
+      J_v_(3, rest_posture.size()),
+      J_w_(3, rest_posture.size()),
+      J_scratch_(3, rest_posture.size()),
+      J_difference_(3, rest_posture.size()) {
+  options_.validate();
+  if (num_arm_dofs < 0 || num_arm_dofs > rest_posture.size())
+    throw std::invalid_argument("ArmTask: num_arm_dofs out of range");
+  if (!(time_step_s > 0.0)) throw std::invalid_argument("ArmTask: time_step_s must be positive");
+}
+
+void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, double t_s) {
+  if (!started_) {
+    started_ = true;
+    T_world_commanded_ = T_world_palm;
+    last_t_s_ = segment_start_s_ = t_s;
+  }
+  const double dt = std::max(0.0, t_s - last_t_s_);
+  last_t_s_ = t_s;
+  v_commanded_.setZero();
+  w_commanded_.setZero();
+  if (references_.empty()) return;
+
+  const Eigen::Isometry3d& target = references_[index_];
+  const Eigen::Vector3d to_target = target.translation() - T_world_commanded_.translation();
+  const Eigen::Vector3d turn = rotation_error(target.linear(), T_world_commanded_.linear());
+  const bool arrived = to_target.norm() < 1e-9 && turn.norm() < 1e-9;
+  if (!arrived && dt > 0.0) {
+    // Both motions take the same time, so the frame moves on a straight line
+    // while it turns about a fixed axis.
+    const double duration = std::max(to_target.norm() / options_.speed_m_s, turn.norm() / options_.angular_speed_rad_s);
+    const double fraction = std::min(1.0, dt / duration);
+    v_commanded_ = fraction * to_target / dt;
+    w_commanded_ = fraction * turn / dt;
+    T_world_commanded_.translation() += fraction * to_target;
+    T_world_commanded_.linear() =
+        Eigen::AngleAxisd(fraction * turn.norm(), turn.norm() > 0 ? turn.normalized() : Eigen::Vector3d::UnitZ())
+            .toRotationMatrix() *
+        T_world_commanded_.linear();
+  }
+  const bool palm_there = (target.translation() - T_world_palm.translation()).norm() < options_.tolerance_m &&
+                          rotation_error(target.linear(), T_world_palm.linear()).norm() < options_.tolerance_rad;
+  const bool last = index_ + 1 == static_cast<int>(references_.size());
+  if (!last && ((arrived && palm_there) || t_s - segment_start_s_ > options_.timeout_s)) {
+    ++index_;
+    segment_start_s_ = t_s;
+  }
+}
+
+void ArmTask::compute(const Dynamics& dynamics, double t_s, Eigen::Ref<Eigen::VectorXd> tau_task,
+                      Eigen::Ref<Eigen::MatrixXd> B) {
+  const Eigen::Isometry3d T_world_palm = dynamics.link_pose(palm_link_);
+  advance(T_world_palm, t_s);
+
+  dynamics.point_jacobian(palm_link_, T_world_palm.translation(), J_v_);
+  angular_jacobian(dynamics, palm_link_, J_w_, J_scratch_, J_difference_);
+  const int a = num_arm_dofs_;
+  J_v_.rightCols(J_v_.cols() - a).setZero();
+  J_w_.rightCols(J_w_.cols() - a).setZero();
+  const Eigen::Vector3d force_N =
+      options_.stiffness_N_m * (T_world_commanded_.translation() - T_world_palm.translation()) +
+      options_.damping_N_s_m * v_commanded_;
+  const Eigen::Vector3d torque_N_m =
+      options_.rotational_stiffness_N_m_rad * rotation_error(T_world_commanded_.linear(), T_world_palm.linear()) +
+      options_.rotational_damping_N_m_s_rad * w_commanded_;
+  tau_task.noalias() = J_v_.transpose() * force_N;
+  tau_task.noalias() += J_w_.transpose() * torque_N_m;
+  tau_task.head(a) += options_.posture_stiffness_N_m_rad * (rest_posture_.head(a) - dynamics.q().head(a));
+
+  B.noalias() = options_.damping_N_s_m * (J_v_.transpose() * J_v_);
+  B.noalias() += options_.rotational_damping_N_m_s_rad * (J_w_.transpose() * J_w_);
+  B.diagonal().head(a).array() += options_.posture_damping_N_m_s_rad;
+}
+
+}  // namespace palpate::control

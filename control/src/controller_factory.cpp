@@ -1,0 +1,128 @@
+#include "palpate/control/controller_factory.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <functional>
+#include <utility>
+
+#include "palpate/control/active_controller.hpp"
+#include "palpate/control/arm_task.hpp"
+#include "palpate/control/joint_pd_controller.hpp"
+#include "palpate/core/input_error.hpp"
+
+namespace palpate::control {
+namespace {
+
+using Parameters = std::map<std::string, std::string>;
+
+double parse_number(const std::string& key, const std::string& text) {
+  double value = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (error != std::errc{} || stop != end)
+    throw core::InputError(key, "'" + text + "' is not a number");
+  return value;
+}
+
+/// Reads the parameters a controller knows into its options.
+class ParameterReader {
+ public:
+  explicit ParameterReader(const Parameters& parameters) : parameters_(parameters) {}
+  void number(const std::string& key, double& field) {
+    if (const auto it = parameters_.find(key); it != parameters_.end()) field = parse_number(key, it->second);
+  }
+  void flag(const std::string& key, bool& field) {
+    if (const auto it = parameters_.find(key); it != parameters_.end()) {
+      const double value = parse_number(key, it->second);
+      if (value != 0.0 && value != 1.0) throw core::InputError(key, "must be 0 or 1");
+      field = value == 1.0;
+    }
+  }
+
+ private:
+  const Parameters& parameters_;
+};
+
+ArmTaskOptions read_arm_task(const Parameters& parameters) {
+  ArmTaskOptions options;
+  ParameterReader read(parameters);
+  read.number("arm_stiffness_N_m", options.stiffness_N_m);
+  read.number("arm_damping_N_s_m", options.damping_N_s_m);
+  read.number("arm_rotational_stiffness_N_m_rad", options.rotational_stiffness_N_m_rad);
+  read.number("arm_rotational_damping_N_m_s_rad", options.rotational_damping_N_m_s_rad);
+  read.number("arm_speed_m_s", options.speed_m_s);
+  read.number("arm_angular_speed_rad_s", options.angular_speed_rad_s);
+  read.number("reference_tolerance_m", options.tolerance_m);
+  read.number("reference_tolerance_rad", options.tolerance_rad);
+  read.number("reference_timeout_s", options.timeout_s);
+  read.number("arm_posture_stiffness_N_m_rad", options.posture_stiffness_N_m_rad);
+  read.number("arm_posture_damping_N_m_s_rad", options.posture_damping_N_m_s_rad);
+  options.validate();
+  return options;
+}
+
+ActiveControllerOptions read_active(const Parameters& parameters) {
+  ActiveControllerOptions options;
+  ParameterReader read(parameters);
+  read.number("f_d", options.contact_force_N);
+  read.number("approach_speed_m_s", options.approach_speed_m_s);
+  read.number("approach_gain_N_s_m", options.approach_gain_N_s_m);
+  read.number("distal_fraction", options.distal_fraction);
+  read.number("posture_stiffness_N_m_rad", options.posture_stiffness_N_m_rad);
+  read.number("posture_damping_N_m_s_rad", options.posture_damping_N_m_s_rad);
+  read.number("limit_margin_rad", options.limit_margin_rad);
+  read.number("limit_stiffness_N_m_rad", options.limit_stiffness_N_m_rad);
+  read.flag("tangential_rows", options.tangential_rows);
+  read.number("damping", options.damping);
+  read.flag("arm_held", options.arm_held);
+  options.validate();
+  return options;
+}
+
+const std::vector<std::string>& known_parameters() {
+  static const std::vector<std::string> keys = {
+      "arm_stiffness_N_m", "arm_damping_N_s_m", "arm_rotational_stiffness_N_m_rad",
+      "arm_rotational_damping_N_m_s_rad", "arm_speed_m_s", "arm_angular_speed_rad_s", "reference_tolerance_m",
+      "reference_tolerance_rad", "reference_timeout_s", "arm_posture_stiffness_N_m_rad",
+      "arm_posture_damping_N_m_s_rad", "f_d", "approach_speed_m_s", "approach_gain_N_s_m", "distal_fraction",
+      "posture_stiffness_N_m_rad", "posture_damping_N_m_s_rad", "limit_margin_rad", "limit_stiffness_N_m_rad",
+      "tangential_rows", "damping", "arm_held"};
+  return keys;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string text;
+  for (const std::string& word : words) text += (text.empty() ? "" : ", ") + word;
+  return text;
+}
+
+}  // namespace
+
+const std::vector<std::string>& controller_names() {
+  static const std::vector<std::string> names = {"active", "low-compliance", "high-compliance"};
+  return names;
+}
+
+std::unique_ptr<Controller> make_controller(std::string_view name, const Parameters& parameters,
+                                            const HandArmLayout& layout, std::vector<Eigen::Isometry3d> references) {
+  const auto& names = controller_names();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    throw core::InputError(std::string(name), "unknown controller (controllers: " + joined(names) + ")");
+  for (const auto& [key, value] : parameters) {
+    const auto& keys = known_parameters();
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      throw core::InputError(key, "unknown controller parameter");
+  }
+  if (layout.first_hand_dof > 0 && references.empty())
+    throw core::InputError(std::string(name), "the controller needs reference frames for the arm (the scene's `references`)");
+  if (layout.palm_link < 0) throw core::InputError(std::string(name), "the controller needs a palm link");
+
+  ArmTask arm_task(read_arm_task(parameters), std::move(references), layout.palm_link, layout.first_hand_dof,
+                   layout.rest_posture, layout.time_step_s);
+  if (name == "active") return std::make_unique<ActiveController>(read_active(parameters), layout, std::move(arm_task));
+  const JointPdOptions gains =
+      name == "low-compliance" ? JointPdOptions::low_compliance() : JointPdOptions::high_compliance();
+  return std::make_unique<JointPdController>(gains, layout, std::move(arm_task));
+}
+
+}  // namespace palpate::control

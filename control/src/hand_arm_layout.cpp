@@ -1,0 +1,17 @@
+#include "palpate/control/hand_arm_layout.hpp"
+
+#include <stdexcept>
+
+namespace palpate::control {
+
+void HandArmLayout::check() const {
+  if (n <= 0) throw std::invalid_argument("HandArmLayout: n must be positive");
+  if (first_hand_dof < 0 || first_hand_dof >= n)
+    throw std::invalid_argument("HandArmLayout: first_hand_dof must be in [0, n)");
+  if (rest_posture.size() != n) throw std::invalid_argument("HandArmLayout: rest_posture must have size n");
+  if (!(time_step_s > 0.0)) throw std::invalid_argument("HandArmLayout: time_step_s must be positive");
+  for (const LinkSurface& surface : tactile_surfaces)
+    if (surface.link < 0) throw std::invalid_argument("HandArmLayout: a tactile surface has no link");
+}
+
+}  // namespace palpate::control
