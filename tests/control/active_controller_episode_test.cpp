@@ -1,0 +1,58 @@
+// The active controller in a cup, end to end through sim::explore: a short
+// entry into cup1 makes several contacts without a jam. The target
+// for this episode is a peak below 1.5 N; the controller does not meet it
+// yet (peaks of 8.5 N while the fingers pass the rim), so the bound here only
+// catches jams (the arm pressing a link into the rim gave 50–185 N).
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "palpate/sim/exploration.hpp"
+#include "palpate/sim/scene.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+using namespace palpate;
+
+std::string cup_scene() {
+  const std::string data = PALPATE_DATA_DIR;
+  return "robot: {arm: " + data + "/robots/lwr.urdf, hand: " + data +
+         "/robots/allegro.urdf, mount_link: lwr_link_7, base: {xyz: [0, 0, 0.5]}}\n"
+         "initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,\n"
+         "  index_joint_1: 0.25, index_joint_2: 0.25, index_joint_3: 0.25,\n"
+         "  middle_joint_1: 0.25, middle_joint_2: 0.25, middle_joint_3: 0.25,\n"
+         "  ring_joint_1: 0.25, ring_joint_2: 0.25, ring_joint_3: 0.25, thumb_joint_0: 0.3}\n"
+         "object: {mesh: " + data + "/objects/cup1.ply, pose: {xyz: [0.6, 0, 0]}}\n"
+         "controller: {name: active, parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300,\n"
+         "  arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.05}}\n"
+         "references:\n"
+         "  - {xyz: [0.588, 0, 0.25], rpy: [3.14159265, 0, 0]}\n"
+         "  - {xyz: [0.588, 0, 0.175], rpy: [3.14159265, 0, 0]}\n"
+         "duration_s: 3\n";
+}
+
+TEST(ActiveControllerEpisode, EntersCupWithSeveralContactsWithoutJamming) {
+  const std::filesystem::path dir = palpate::testing::fresh_dir("active_cup");
+  const sim::Scene scene = sim::parse_scene(cup_scene(), dir / "cup.yaml");
+  const sim::ExploreResult result = sim::explore(scene, dir / "run", {});
+  ASSERT_EQ(result.info.status, "completed") << result.info.error;
+
+  std::ifstream csv(result.run_dir / "timeseries.csv");
+  std::string line;
+  std::getline(csv, line);
+  int most_contacts = 0;
+  double largest_force_N = 0.0;
+  while (std::getline(csv, line)) {
+    double t = 0, max_force = 0, mean_force = 0;
+    int contacts = 0, reference = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%d,%lf,%lf,%d", &t, &contacts, &max_force, &mean_force, &reference), 5);
+    most_contacts = std::max(most_contacts, contacts);
+    largest_force_N = std::max(largest_force_N, max_force);
+  }
+  EXPECT_GE(most_contacts, 3);
+  EXPECT_LT(largest_force_N, 15.0);
+}
+
+}  // namespace

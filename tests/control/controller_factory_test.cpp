@@ -1,0 +1,48 @@
+// Controllers by name, and the errors a scene's controller block can cause.
+
+#include "palpate/control/controller_factory.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "palpate/core/input_error.hpp"
+#include "palpate/sim/exploration.hpp"
+#include "sim_test_robots.hpp"
+
+namespace {
+
+using namespace palpate;
+using ::testing::HasSubstr;
+
+std::string error_of(const std::string& name, const std::map<std::string, std::string>& parameters,
+                     bool with_references = true) {
+  const sim::RobotModel robot = sim::test::arm_with_hand();
+  const control::HandArmLayout layout =
+      sim::hand_arm_layout(robot, Eigen::VectorXd::Zero(robot.num_dofs()), 1e-3);
+  std::vector<Eigen::Isometry3d> references;
+  if (with_references) references.push_back(Eigen::Isometry3d::Identity());
+  try {
+    (void)control::make_controller(name, parameters, layout, references);
+  } catch (const core::InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(ControllerFactory, MakesEveryNamedController) {
+  for (const std::string& name : control::controller_names()) EXPECT_EQ(error_of(name, {{"f_d", "0.4"}}), "") << name;
+}
+
+TEST(ControllerFactory, RejectsBadNamesParametersAndMissingReferences) {
+  EXPECT_THAT(error_of("passive", {}), HasSubstr("unknown controller (controllers: active, low-compliance"));
+  EXPECT_THAT(error_of("active", {{"f_D", "0.5"}}), HasSubstr("f_D: unknown controller parameter"));
+  EXPECT_THAT(error_of("active", {{"f_d", "0"}}), HasSubstr("f_d: must be > 0"));
+  EXPECT_THAT(error_of("active", {{"f_d", "-0.5"}}), HasSubstr("f_d: must be > 0"));
+  EXPECT_THAT(error_of("active", {{"f_d", "half"}}), HasSubstr("f_d: 'half' is not a number"));
+  EXPECT_THAT(error_of("active", {{"approach_gain_N_s_m", "-1"}}), HasSubstr("approach_gain_N_s_m: must be > 0"));
+  EXPECT_THAT(error_of("low-compliance", {{"arm_stiffness_N_m", "-5"}}), HasSubstr("arm_stiffness_N_m: must be > 0"));
+  EXPECT_THAT(error_of("active", {{"arm_held", "2"}}), HasSubstr("arm_held: must be 0 or 1"));
+  EXPECT_THAT(error_of("high-compliance", {}, false), HasSubstr("needs reference frames"));
+}
+
+}  // namespace
