@@ -6,6 +6,7 @@ add_library(palpate_sim
   src/compose.cpp
   src/bullet_multibody.cpp
   src/bullet_colliders.cpp
+  src/box_triangle_filter.cpp
   src/multibody_kernels.cpp
   src/multibody_dynamics.cpp
   src/world.cpp

@@ -21,6 +21,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "box_triangle_filter.hpp"
 #include "bullet_colliders.hpp"
 #include "bullet_multibody.hpp"
 #include "multibody_kernels.hpp"
@@ -71,6 +72,7 @@ struct World::Impl {
         n(robot.num_dofs()),
         configuration(std::make_unique<btDefaultCollisionConfiguration>()),
         dispatcher(std::make_unique<btCollisionDispatcher>(configuration.get())),
+        box_triangle_filter(*configuration->getCollisionAlgorithmCreateFunc(BOX_SHAPE_PROXYTYPE, TRIANGLE_SHAPE_PROXYTYPE)),
         broadphase(std::make_unique<btDbvtBroadphase>()),
         solver(std::make_unique<btMultiBodyConstraintSolver>()),
         world(std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(),
@@ -89,6 +91,7 @@ struct World::Impl {
         cholesky(n),
         momentum(n),
         damped_qdot(Eigen::VectorXd::Zero(n)) {
+    dispatcher->registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, TRIANGLE_SHAPE_PROXYTYPE, &box_triangle_filter);
     world->setGravity(to_bullet(options.gravity_m_s2));
     btContactSolverInfo& info = world->getSolverInfo();
     info.m_numIterations = options.solver_iterations;
@@ -175,6 +178,7 @@ struct World::Impl {
   // Declared in construction order; destroyed in reverse, world after its contents.
   std::unique_ptr<btDefaultCollisionConfiguration> configuration;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
+  BoxTriangleFilter box_triangle_filter;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
