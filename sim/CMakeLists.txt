@@ -7,6 +7,7 @@ add_library(palpate_sim
   src/bullet_multibody.cpp
   src/bullet_colliders.cpp
   src/box_triangle_filter.cpp
+  src/coplanar_merge.cpp
   src/multibody_kernels.cpp
   src/multibody_dynamics.cpp
   src/world.cpp

@@ -26,6 +26,7 @@
 #include "bullet_multibody.hpp"
 #include "multibody_kernels.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/sim/coplanar_merge.hpp"
 #include "size_checks.hpp"
 
 namespace palpate::sim {
@@ -223,14 +224,17 @@ int World::add_static_mesh(const core::TriangleMesh& mesh, const Eigen::Isometry
   if (const std::string defect = core::find_mesh_defect(mesh); !defect.empty())
     throw std::invalid_argument("static mesh: " + defect);
   Impl& s = *impl_;
+  const core::TriangleMesh merged = s.options.merge_coplanar_faces ? merge_coplanar_faces(mesh) : core::TriangleMesh{};
+  const core::TriangleMesh& collision = s.options.merge_coplanar_faces ? merged : mesh;
   // 32-bit indices, 4-component vertices: Bullet then stores btVector3, i.e.
   // doubles (its 3-component storage is float).
   auto triangles = std::make_unique<btTriangleMesh>(/*use32bitIndices=*/true, /*use4componentVertices=*/true);
-  for (Eigen::Index v = 0; v < mesh.num_vertices(); ++v)
-    triangles->findOrAddVertex(to_bullet(Eigen::Vector3d(mesh.vertices.row(v).transpose())), /*removeDuplicates=*/false);
-  for (Eigen::Index f = 0; f < mesh.num_faces(); ++f)
-    for (int c = 0; c < 3; ++c) triangles->addIndex(mesh.faces(f, c));
-  triangles->getIndexedMeshArray()[0].m_numTriangles = static_cast<int>(mesh.num_faces());
+  for (Eigen::Index v = 0; v < collision.num_vertices(); ++v)
+    triangles->findOrAddVertex(to_bullet(Eigen::Vector3d(collision.vertices.row(v).transpose())),
+                               /*removeDuplicates=*/false);
+  for (Eigen::Index f = 0; f < collision.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) triangles->addIndex(collision.faces(f, c));
+  triangles->getIndexedMeshArray()[0].m_numTriangles = static_cast<int>(collision.num_faces());
   auto shape = std::make_unique<btBvhTriangleMeshShape>(triangles.get(), /*useQuantizedAabbCompression=*/true);
   // No margin: the object-side contact points lie on the triangles themselves.
   shape->setMargin(0.0);

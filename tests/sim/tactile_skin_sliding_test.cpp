@@ -31,6 +31,7 @@ SlideResult slide(Surface surface, bool internal_edge_correction) {
   const test::PalmDownHand scene;
   WorldOptions options;
   options.internal_edge_correction = internal_edge_correction;
+  options.merge_coplanar_faces = false;  // the triangle edges are what is crossed
   options.friction_coefficient = 0.3;
   World world(scene.hand, scene.T_world_base, options);
   MultibodyDynamics dynamics(scene.hand, scene.T_world_base, options.gravity_m_s2);
@@ -159,6 +160,7 @@ SlideResult slide_pad(Surface surface, bool internal_edge_correction) {
   const RobotModel arm = parse_urdf(pad_arm_urdf(), "pad_arm.urdf");
   WorldOptions options;
   options.internal_edge_correction = internal_edge_correction;
+  options.merge_coplanar_faces = false;  // the triangle edges are what is crossed
   options.friction_coefficient = 0.3;
   World world(arm, Eigen::Isometry3d::Identity(), options);
   MultibodyDynamics dynamics(arm, Eigen::Isometry3d::Identity(), options.gravity_m_s2);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "palpate/core/input_error.hpp"
@@ -123,10 +124,12 @@ struct PressResult {
 };
 
 /// Presses the index tip with 0.5 N onto a flat square of `cells`² cells, 1 mm
-/// below it, for 2 s; reads the skin over the last 0.5 s.
-PressResult press_on_flat_mesh(int cells) {
+/// below it, for 2 s; reads the skin over the last 0.5 s. Unmerged, the
+/// cells collide as given, as on a curved mesh.
+PressResult press_on_flat_mesh(int cells, bool merge_coplanar_faces) {
   const test::PalmDownHand scene;
   WorldOptions options;
+  options.merge_coplanar_faces = merge_coplanar_faces;
   World world(scene.hand, scene.T_world_base, options);
   MultibodyDynamics dynamics(scene.hand, scene.T_world_base, options.gravity_m_s2);
   world.set_state(scene.q0, Eigen::VectorXd::Zero(scene.hand.num_dofs()));
@@ -165,11 +168,11 @@ PressResult press_on_flat_mesh(int cells) {
 }
 
 TEST(TactileSkinOnMesh, PressedFingertipMeasuresTheCommandedForceOnTheMeshPlane) {
-  for (const int cells : {1, 16}) {
-    const PressResult result = press_on_flat_mesh(cells);
-    std::printf("%2d×%-2d cells: force %.4f N over %d steps, point off plane ≤ %.2g m, normal off ≤ %.2g rad\n",
-                cells, cells, result.mean_force_N, result.steps_sensed, result.max_plane_distance_m,
-                result.max_normal_angle_rad);
+  for (const auto& [cells, merge] : {std::pair{1, false}, std::pair{16, false}, std::pair{16, true}}) {
+    const PressResult result = press_on_flat_mesh(cells, merge);
+    std::printf("%2d×%-2d cells%s: force %.4f N over %d steps, point off plane ≤ %.2g m, normal off ≤ %.2g rad\n",
+                cells, cells, merge ? " merged" : "", result.mean_force_N, result.steps_sensed,
+                result.max_plane_distance_m, result.max_normal_angle_rad);
     EXPECT_EQ(result.steps_sensed, 500) << cells << " cells";
     EXPECT_NEAR(result.mean_force_N, 0.5, 0.05) << cells << " cells";
     EXPECT_LE(result.max_plane_distance_m, 1e-4) << cells << " cells";

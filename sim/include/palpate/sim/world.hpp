@@ -47,6 +47,11 @@ struct WorldOptions {
   /// gave identical forces; it stays on for curved meshes. Off only to
   /// measure what it does.
   bool internal_edge_correction = true;
+  /// Static meshes collide as merge_coplanar_faces(mesh) (coplanar_merge.hpp):
+  /// the same surface in fewer triangles where it is flat, since the
+  /// narrowphase cost of a link grows with the triangles under it. Off to
+  /// collide with the triangles as given.
+  bool merge_coplanar_faces = true;
 
   /// Throws core::InputError naming the bad field.
   void validate() const;
