@@ -21,10 +21,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "box_triangle_filter.hpp"
 #include "bullet_colliders.hpp"
 #include "bullet_multibody.hpp"
 #include "multibody_kernels.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/sim/coplanar_merge.hpp"
 #include "size_checks.hpp"
 
 namespace palpate::sim {
@@ -71,6 +73,7 @@ struct World::Impl {
         n(robot.num_dofs()),
         configuration(std::make_unique<btDefaultCollisionConfiguration>()),
         dispatcher(std::make_unique<btCollisionDispatcher>(configuration.get())),
+        box_triangle_filter(*configuration->getCollisionAlgorithmCreateFunc(BOX_SHAPE_PROXYTYPE, TRIANGLE_SHAPE_PROXYTYPE)),
         broadphase(std::make_unique<btDbvtBroadphase>()),
         solver(std::make_unique<btMultiBodyConstraintSolver>()),
         world(std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(),
@@ -89,6 +92,7 @@ struct World::Impl {
         cholesky(n),
         momentum(n),
         damped_qdot(Eigen::VectorXd::Zero(n)) {
+    dispatcher->registerCollisionCreateFunc(BOX_SHAPE_PROXYTYPE, TRIANGLE_SHAPE_PROXYTYPE, &box_triangle_filter);
     world->setGravity(to_bullet(options.gravity_m_s2));
     btContactSolverInfo& info = world->getSolverInfo();
     info.m_numIterations = options.solver_iterations;
@@ -175,6 +179,7 @@ struct World::Impl {
   // Declared in construction order; destroyed in reverse, world after its contents.
   std::unique_ptr<btDefaultCollisionConfiguration> configuration;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
+  BoxTriangleFilter box_triangle_filter;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
@@ -219,14 +224,17 @@ int World::add_static_mesh(const core::TriangleMesh& mesh, const Eigen::Isometry
   if (const std::string defect = core::find_mesh_defect(mesh); !defect.empty())
     throw std::invalid_argument("static mesh: " + defect);
   Impl& s = *impl_;
+  const core::TriangleMesh merged = s.options.merge_coplanar_faces ? merge_coplanar_faces(mesh) : core::TriangleMesh{};
+  const core::TriangleMesh& collision = s.options.merge_coplanar_faces ? merged : mesh;
   // 32-bit indices, 4-component vertices: Bullet then stores btVector3, i.e.
   // doubles (its 3-component storage is float).
   auto triangles = std::make_unique<btTriangleMesh>(/*use32bitIndices=*/true, /*use4componentVertices=*/true);
-  for (Eigen::Index v = 0; v < mesh.num_vertices(); ++v)
-    triangles->findOrAddVertex(to_bullet(Eigen::Vector3d(mesh.vertices.row(v).transpose())), /*removeDuplicates=*/false);
-  for (Eigen::Index f = 0; f < mesh.num_faces(); ++f)
-    for (int c = 0; c < 3; ++c) triangles->addIndex(mesh.faces(f, c));
-  triangles->getIndexedMeshArray()[0].m_numTriangles = static_cast<int>(mesh.num_faces());
+  for (Eigen::Index v = 0; v < collision.num_vertices(); ++v)
+    triangles->findOrAddVertex(to_bullet(Eigen::Vector3d(collision.vertices.row(v).transpose())),
+                               /*removeDuplicates=*/false);
+  for (Eigen::Index f = 0; f < collision.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) triangles->addIndex(collision.faces(f, c));
+  triangles->getIndexedMeshArray()[0].m_numTriangles = static_cast<int>(collision.num_faces());
   auto shape = std::make_unique<btBvhTriangleMeshShape>(triangles.get(), /*useQuantizedAabbCompression=*/true);
   // No margin: the object-side contact points lie on the triangles themselves.
   shape->setMargin(0.0);
