@@ -36,7 +36,9 @@ find_package(CLI11 REQUIRED)
 find_package(CGAL REQUIRED)
 # Debian's VTK (pulled in by PCL's io component) links MPI::MPI_C without finding it.
 find_package(MPI REQUIRED COMPONENTS C)
-find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search sample_consensus segmentation)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search sample_consensus segmentation
+             features filters surface)
+find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)
 # Simulation (sim/): Bullet in double precision (see BULLET-NOTES) and urdfdom.
 find_package(Bullet REQUIRED CONFIG CONFIGS BulletConfig-float64.cmake

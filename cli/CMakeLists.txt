@@ -3,7 +3,9 @@ add_executable(palpate
   evaluate.cpp
   bump.cpp
   objects.cpp
+  reconstruct.cpp
 )
 target_link_libraries(palpate PRIVATE palpate_core palpate_evaluate CLI11::CLI11)
+target_link_libraries(palpate PRIVATE palpate_reconstruct)
 target_compile_definitions(palpate PRIVATE PALPATE_VERSION="${PROJECT_VERSION}"
                                            PALPATE_DATA_DIR="${PALPATE_DATA_DIR}")

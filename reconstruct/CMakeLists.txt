@@ -1,4 +1,26 @@
-# Surface reconstruction lands with the reconstruction issue; the target exists
-# so that the module layout of DESIGN.md holds from the start.
-add_library(palpate_reconstruct INTERFACE)
-target_link_libraries(palpate_reconstruct INTERFACE palpate_core)
+# Surfaces from tactile clouds (PCL preprocessing; CGAL Poisson, alpha wrapping
+# and advancing front; PCL greedy projection) and OctoMap occupancy from an
+# episode. PCL, CGAL and OctoMap appear only in this module's .cpp files, one
+# CGAL-heavy file per method so that each compiles on its own.
+set(PALPATE_RECONSTRUCT_PCL_LIBRARIES ${PCL_COMMON_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
+    ${PCL_FEATURES_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_SURFACE_LIBRARIES})
+# Poisson's linear solver is Eigen's (CGAL_EIGEN3_ENABLED).
+include(CGAL_Eigen3_support)
+
+add_library(palpate_reconstruct
+  src/preprocessing.cpp
+  src/normal_orientation.cpp
+  src/poisson.cpp
+  src/alpha_wrap.cpp
+  src/advancing_front.cpp
+  src/greedy_projection.cpp
+  src/surface_reconstruction.cpp
+  src/occupancy_recorder.cpp
+  src/occupancy_volumes.cpp
+)
+target_include_directories(palpate_reconstruct PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(palpate_reconstruct
+  PUBLIC palpate_core
+  PRIVATE CGAL::CGAL CGAL::Eigen3_support ${PALPATE_RECONSTRUCT_PCL_LIBRARIES} ${OCTOMAP_LIBRARIES})
+target_include_directories(palpate_reconstruct SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+target_compile_definitions(palpate_reconstruct PRIVATE ${PCL_DEFINITIONS})

@@ -18,5 +18,6 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(evaluate)
+add_subdirectory(reconstruct)
 add_subdirectory(cli)
 add_subdirectory(sim)

@@ -127,12 +127,17 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
   return mesh;
 }
 
-void write_mesh(const TriangleMesh& mesh, const std::filesystem::path& path) {
+void check_mesh_output_path(const std::filesystem::path& path) {
   const MeshFormat* format = find_format(path);
   if (format == nullptr || format->assimp_export_id == nullptr) {
     throw InputError(path, "unsupported mesh extension '" + path.extension().string() +
                                "' for writing (supported: " + supported_list(true) + ")");
   }
+}
+
+void write_mesh(const TriangleMesh& mesh, const std::filesystem::path& path) {
+  check_mesh_output_path(path);
+  const MeshFormat* format = find_format(path);
   if (const std::string defect = find_mesh_defect(mesh); !defect.empty()) throw InputError(path, defect);
   if (mesh.num_faces() == 0) throw InputError(path, "refusing to write a mesh without faces");
 

@@ -13,6 +13,10 @@ namespace palpate::core {
 /// an unsupported extension.
 [[nodiscard]] TriangleMesh read_mesh(const std::filesystem::path& path);
 
+/// Throws the InputError write_mesh would throw for `path`'s extension, so that
+/// a long computation can reject an output path before it starts.
+void check_mesh_output_path(const std::filesystem::path& path);
+
 /// Writes atomically. Throws InputError for an unsupported extension or a
 /// mesh that find_mesh_defect rejects.
 void write_mesh(const TriangleMesh& mesh, const std::filesystem::path& path);

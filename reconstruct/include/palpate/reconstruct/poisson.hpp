@@ -1,0 +1,37 @@
+#pragma once
+// Poisson surface reconstruction (Kazhdan et al. 2006) as CGAL
+// implements it: an implicit function solved on a Delaunay refinement of the
+// oriented points, contoured by the CGAL surface mesher. The surface is closed
+// by construction, also where the points leave holes.
+
+#include "palpate/core/triangle_mesh.hpp"
+#include "palpate/reconstruct/preprocessing.hpp"
+
+namespace palpate::reconstruct {
+
+struct PoissonOptions {
+  /// Neighbours over which the average point spacing s is measured; ≥ 1.
+  int spacing_neighbours = 6;
+  /// Lower bound on the angles of the output triangles, degrees, in (0, 30].
+  double min_triangle_angle_deg = 20.0;
+  /// Upper bound on the radius of the surface Delaunay balls, in units of s; > 0.
+  double max_triangle_radius_spacings = 30.0;
+  /// Upper bound on the distance between a triangle's circumcentre and its
+  /// Delaunay ball's centre (how far triangles stray from the implicit
+  /// surface), in units of s; > 0.
+  double max_surface_distance_spacings = 0.375;
+
+  /// Throws core::InputError naming the bad field (as its CLI option).
+  void validate() const;
+};
+
+/// At least this many points: the spacing needs spacing_neighbours + 1 (7 by
+/// default) and the implicit function a 3-D Delaunay triangulation.
+[[nodiscard]] Eigen::Index poisson_minimum_points(const PoissonOptions& options);
+
+/// Requires points.has_normals(). Throws core::InputError naming
+/// points.source for fewer than poisson_minimum_points, for points that do not
+/// span 3-D, or when CGAL finds no implicit function or no surface.
+[[nodiscard]] core::TriangleMesh reconstruct_poisson(const OrientedPoints& points, const PoissonOptions& options);
+
+}  // namespace palpate::reconstruct

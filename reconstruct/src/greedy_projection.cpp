@@ -1,0 +1,88 @@
+// Greedy projection triangulation with PCL.
+
+#include "palpate/reconstruct/greedy_projection.hpp"
+
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/surface/gp3.h>
+
+#include <numbers>
+#include <vector>
+
+#include "option_checks.hpp"
+#include "palpate/core/input_error.hpp"
+
+namespace palpate::reconstruct {
+namespace {
+
+constexpr int kSpacingNeighbours = 6;
+constexpr double kRadiusSpacings = 4.0;
+
+}  // namespace
+
+void GreedyProjectionOptions::validate() const {
+  require_non_negative(search_radius_m, "--gp3-radius");
+  if (!(mu > 1.0 && std::isfinite(mu))) throw core::InputError(std::string("--gp3-mu"), "must be > 1, got " + format_number(mu));
+  if (max_neighbours < 3) throw core::InputError(std::string("--gp3-neighbours"), "must be >= 3");
+  constexpr double pi = std::numbers::pi;
+  require_in_range(max_surface_angle_rad, 1e-9, pi - 1e-9, "--gp3-surface-angle");
+  require_in_range(min_triangle_angle_rad, 1e-9, pi / 3.0, "--gp3-min-angle");
+  require_in_range(max_triangle_angle_rad, pi / 3.0, pi - 1e-9, "--gp3-max-angle");
+}
+
+core::TriangleMesh reconstruct_greedy_projection(const OrientedPoints& points,
+                                                 const GreedyProjectionOptions& options) {
+  options.validate();
+  if (points.size() < kGreedyProjectionMinimumPoints) {
+    throw core::InputError(points.source, "gp3 needs at least " + std::to_string(kGreedyProjectionMinimumPoints) +
+                                              " points after preprocessing, got " + std::to_string(points.size()));
+  }
+  if (!points.has_normals()) throw core::InputError(points.source, "gp3 needs normals");
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
+  cloud->resize(static_cast<std::size_t>(points.size()));
+  for (Eigen::Index i = 0; i < points.size(); ++i) {
+    pcl::PointNormal& p = (*cloud)[static_cast<std::size_t>(i)];
+    p.getVector3fMap() = points.points.row(i).transpose().cast<float>();
+    p.getNormalVector3fMap() = points.normals.row(i).transpose().cast<float>();
+  }
+  const double radius_m = options.search_radius_m > 0.0
+                              ? options.search_radius_m
+                              : kRadiusSpacings * average_spacing_m(points.points, kSpacingNeighbours);
+
+  if (!(radius_m > 0.0)) {
+    throw core::InputError(points.source, "gp3: the " + std::to_string(points.size()) +
+                                              " points coincide, no neighbourhood to triangulate");
+  }
+  pcl::GreedyProjectionTriangulation<pcl::PointNormal> triangulation;
+  triangulation.setInputCloud(cloud);
+  triangulation.setSearchMethod(std::make_shared<pcl::search::KdTree<pcl::PointNormal>>());
+  triangulation.setSearchRadius(radius_m);
+  triangulation.setMu(options.mu);
+  triangulation.setMaximumNearestNeighbors(options.max_neighbours);
+  triangulation.setMaximumSurfaceAngle(options.max_surface_angle_rad);
+  triangulation.setMinimumAngle(options.min_triangle_angle_rad);
+  triangulation.setMaximumAngle(options.max_triangle_angle_rad);
+  // The normals are oriented (skin or MST): wind the triangles around them.
+  triangulation.setNormalConsistency(true);
+  triangulation.setConsistentVertexOrdering(true);
+  std::vector<pcl::Vertices> polygons;
+  triangulation.reconstruct(polygons);
+
+  core::TriangleMesh all;
+  all.vertices = points.points;
+  all.faces.resize(static_cast<Eigen::Index>(polygons.size()), 3);
+  Eigen::Index f = 0;
+  for (const pcl::Vertices& polygon : polygons) {
+    if (polygon.vertices.size() != 3) continue;
+    for (int c = 0; c < 3; ++c) all.faces(f, c) = static_cast<int>(polygon.vertices[static_cast<std::size_t>(c)]);
+    ++f;
+  }
+  all.faces.conservativeResize(f, 3);
+  if (f == 0) {
+    throw core::InputError(points.source, "gp3 found no triangle through the " + std::to_string(points.size()) +
+                                              " points (search radius " + format_number(radius_m) + " m)");
+  }
+  return core::submesh(all, Eigen::VectorXi::LinSpaced(f, 0, static_cast<int>(f) - 1));
+}
+
+}  // namespace palpate::reconstruct

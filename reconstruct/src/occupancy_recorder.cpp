@@ -1,0 +1,164 @@
+// The occupancy recorder: contacts → occupied voxels, link volumes → free voxels.
+
+#include <octomap/OcTree.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "octree_volumes.hpp"
+#include "option_checks.hpp"
+#include "palpate/core/atomic_file.hpp"
+#include "palpate/core/input_error.hpp"
+#include "palpate/reconstruct/occupancy.hpp"
+
+namespace palpate::reconstruct {
+namespace {
+
+/// Half extents of the shape's own bounding box, m.
+Eigen::Vector3d half_extents(const LinkVolume& volume) {
+  switch (volume.kind) {
+    case LinkVolume::Kind::box: return volume.size_m / 2.0;
+    case LinkVolume::Kind::cylinder: return {volume.radius_m, volume.radius_m, volume.length_m / 2.0};
+    case LinkVolume::Kind::sphere: return Eigen::Vector3d::Constant(volume.radius_m);
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+bool contains(const LinkVolume& volume, const Eigen::Vector3d& p_shape) {
+  switch (volume.kind) {
+    case LinkVolume::Kind::box: return (p_shape.cwiseAbs().array() <= (volume.size_m / 2.0).array()).all();
+    case LinkVolume::Kind::cylinder:
+      return p_shape.head<2>().squaredNorm() <= volume.radius_m * volume.radius_m &&
+             std::abs(p_shape.z()) <= volume.length_m / 2.0;
+    case LinkVolume::Kind::sphere: return p_shape.squaredNorm() <= volume.radius_m * volume.radius_m;
+  }
+  return false;
+}
+
+void check_volume(const LinkVolume& volume) {
+  if (volume.link < 0) throw std::invalid_argument("LinkVolume: negative link index");
+  const Eigen::Vector3d half = half_extents(volume);
+  if (!(half.minCoeff() > 0.0) || !half.allFinite()) {
+    throw std::invalid_argument("LinkVolume of link " + std::to_string(volume.link) + ": size must be > 0");
+  }
+}
+
+struct TrackedVolume {
+  LinkVolume volume;
+  /// Largest distance of a point of the shape from its origin, m.
+  double reach_m = 0.0;
+  bool marked = false;
+  Eigen::Isometry3d T_world_shape_marked = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace
+
+struct OccupancyRecorder::Map {
+  OccupancyOptions options;
+  std::filesystem::path out_path;
+  std::vector<TrackedVolume> volumes;
+  octomap::OcTree tree;
+  float occupied_log_odds;
+  float free_log_odds;
+  long long markings = 0;
+
+  Map(const OccupancyOptions& options_in, std::filesystem::path out)
+      : options(options_in),
+        out_path(std::move(out)),
+        tree(options_in.resolution_m),
+        occupied_log_odds(tree.getClampingThresMaxLog()),
+        free_log_odds(tree.getClampingThresMinLog()) {}
+
+  void mark_free(const LinkVolume& volume, const Eigen::Isometry3d& T_world_shape) {
+    ++markings;
+    const Eigen::Vector3d half_world = T_world_shape.linear().cwiseAbs() * half_extents(volume);
+    const Eigen::Vector3d centre = T_world_shape.translation();
+    octomap::OcTreeKey low;
+    octomap::OcTreeKey high;
+    const Eigen::Vector3d lo = centre - half_world;
+    const Eigen::Vector3d hi = centre + half_world;
+    if (!tree.coordToKeyChecked(octomap::point3d(lo.x(), lo.y(), lo.z()), low) ||
+        !tree.coordToKeyChecked(octomap::point3d(hi.x(), hi.y(), hi.z()), high)) {
+      return;  // outside the map's ±(2^15 · resolution) range: nothing the hand can reach
+    }
+    const Eigen::Isometry3d T_shape_world = T_world_shape.inverse();
+    octomap::OcTreeKey key;
+    for (key[0] = low[0]; key[0] <= high[0]; ++key[0]) {
+      for (key[1] = low[1]; key[1] <= high[1]; ++key[1]) {
+        for (key[2] = low[2]; key[2] <= high[2]; ++key[2]) {
+          const octomap::point3d c = tree.keyToCoord(key);
+          if (!contains(volume, T_shape_world * Eigen::Vector3d(c.x(), c.y(), c.z()))) continue;
+          const octomap::OcTreeNode* node = tree.search(key);
+          if (node != nullptr && tree.isNodeOccupied(node)) continue;  // touched: stays occupied
+          tree.setNodeValue(key, free_log_odds, /*lazy_eval=*/true);
+        }
+      }
+    }
+  }
+};
+
+void OccupancyOptions::validate() const {
+  require_positive(resolution_m, "--resolution");
+  if (!(remark_voxels > 0.0 && remark_voxels <= 1.0)) {
+    throw core::InputError(std::string("--remark-voxels"), "must be in (0, 1], got " + format_number(remark_voxels));
+  }
+}
+
+OccupancyRecorder::OccupancyRecorder(std::vector<LinkVolume> volumes, std::filesystem::path out_path,
+                                     OccupancyOptions options) {
+  options.validate();
+  map_ = std::make_unique<Map>(options, std::move(out_path));
+  for (LinkVolume& volume : volumes) {
+    check_volume(volume);
+    TrackedVolume tracked;
+    tracked.reach_m = half_extents(volume).norm();
+    tracked.volume = std::move(volume);
+    map_->volumes.push_back(std::move(tracked));
+  }
+}
+
+OccupancyRecorder::~OccupancyRecorder() = default;
+
+void OccupancyRecorder::record(const core::StepRecord& step) {
+  Map& map = *map_;
+  for (const core::Contact& contact : step.contacts) {
+    const Eigen::Vector3d& p = contact.position;
+    map.tree.setNodeValue(octomap::point3d(p.x(), p.y(), p.z()), map.occupied_log_odds, /*lazy_eval=*/true);
+  }
+  const double remark_m = map.options.remark_voxels * map.options.resolution_m;
+  for (TrackedVolume& tracked : map.volumes) {
+    const auto link = static_cast<std::size_t>(tracked.volume.link);
+    if (link >= step.T_world_link.size()) {
+      throw std::out_of_range("OccupancyRecorder: link " + std::to_string(link) + " not in the step's " +
+                              std::to_string(step.T_world_link.size()) + " links");
+    }
+    const Eigen::Isometry3d T_world_shape = step.T_world_link[link] * tracked.volume.T_link_shape;
+    if (tracked.marked) {
+      // Any point of the shape moved at most |Δp| + θ · reach.
+      const double moved_m =
+          (T_world_shape.translation() - tracked.T_world_shape_marked.translation()).norm() +
+          Eigen::AngleAxisd(tracked.T_world_shape_marked.linear().transpose() * T_world_shape.linear()).angle() *
+              tracked.reach_m;
+      if (moved_m < remark_m) continue;
+    }
+    map.mark_free(tracked.volume, T_world_shape);
+    tracked.marked = true;
+    tracked.T_world_shape_marked = T_world_shape;
+  }
+}
+
+void OccupancyRecorder::finish() {
+  Map& map = *map_;
+  map.tree.updateInnerOccupancy();
+  core::write_file_atomically(map.out_path, [&](std::ostream& out) {
+    const MutedStdErr muted;
+    if (!map.tree.writeBinary(out)) throw std::runtime_error("OctoMap could not write " + map.out_path.string());
+  });
+}
+
+OccupancyVolumes OccupancyRecorder::measure(const Eigen::AlignedBox3d& box) const { return measure_tree(map_->tree, box); }
+
+long long OccupancyRecorder::markings() const { return map_->markings; }
+
+}  // namespace palpate::reconstruct

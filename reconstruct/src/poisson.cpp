@@ -1,0 +1,59 @@
+// Poisson surface reconstruction with CGAL (implicit function solved with Eigen).
+
+#include "palpate/reconstruct/poisson.hpp"
+
+#include <CGAL/poisson_surface_reconstruction.h>
+#include <CGAL/property_map.h>
+
+#include <utility>
+#include <vector>
+
+#include "cgal_conversions.hpp"
+#include "option_checks.hpp"
+#include "palpate/core/input_error.hpp"
+#include "spans_volume.hpp"
+
+namespace palpate::reconstruct {
+
+void PoissonOptions::validate() const {
+  if (spacing_neighbours < 1) throw core::InputError(std::string("--poisson-spacing-neighbours"), "must be >= 1");
+  require_in_range(min_triangle_angle_deg, 1e-9, 30.0, "--poisson-angle");
+  require_positive(max_triangle_radius_spacings, "--poisson-radius");
+  require_positive(max_surface_distance_spacings, "--poisson-distance");
+}
+
+Eigen::Index poisson_minimum_points(const PoissonOptions& options) {
+  return std::max<Eigen::Index>(options.spacing_neighbours + 1, 4);
+}
+
+core::TriangleMesh reconstruct_poisson(const OrientedPoints& points, const PoissonOptions& options) {
+  options.validate();
+  const Eigen::Index minimum = poisson_minimum_points(options);
+  if (points.size() < minimum) {
+    throw core::InputError(points.source, "poisson needs at least " + std::to_string(minimum) +
+                                              " points after preprocessing, got " + std::to_string(points.size()));
+  }
+  if (!points.has_normals()) throw core::InputError(points.source, "poisson needs normals");
+  require_spanning_volume(points, "poisson");
+
+  using PointWithNormal = std::pair<Kernel::Point_3, Kernel::Vector_3>;
+  std::vector<PointWithNormal> input;
+  input.reserve(static_cast<std::size_t>(points.size()));
+  for (Eigen::Index i = 0; i < points.size(); ++i) {
+    input.emplace_back(Kernel::Point_3(points.points(i, 0), points.points(i, 1), points.points(i, 2)),
+                       Kernel::Vector_3(points.normals(i, 0), points.normals(i, 1), points.normals(i, 2)));
+  }
+  const double spacing_m = average_spacing_m(points.points, options.spacing_neighbours);
+  SurfaceMesh mesh;
+  const bool solved = CGAL::poisson_surface_reconstruction_delaunay(
+      input.begin(), input.end(), CGAL::First_of_pair_property_map<PointWithNormal>(),
+      CGAL::Second_of_pair_property_map<PointWithNormal>(), mesh, spacing_m, options.min_triangle_angle_deg,
+      options.max_triangle_radius_spacings, options.max_surface_distance_spacings);
+  if (!solved || mesh.number_of_faces() == 0) {
+    throw core::InputError(points.source, "poisson found no surface through the " + std::to_string(points.size()) +
+                                              " points (too few, or normals inconsistent)");
+  }
+  return to_triangle_mesh(mesh);
+}
+
+}  // namespace palpate::reconstruct

@@ -1,0 +1,181 @@
+// Every method on what touch gives (a sparse, uneven band inside cup1) and on
+// degenerate clouds: a mesh or a core::InputError, never a crash.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "palpate/core/input_error.hpp"
+#include "palpate/reconstruct/surface_reconstruction.hpp"
+#include "reconstruct_test_clouds.hpp"
+
+namespace palpate::reconstruct {
+namespace {
+
+constexpr SurfaceMethod kMethods[] = {SurfaceMethod::poisson, SurfaceMethod::alpha_wrap,
+                                      SurfaceMethod::advancing_front, SurfaceMethod::greedy_projection};
+
+/// Runs `method`; true when it gave a mesh, false for a core::InputError (any
+/// other exception fails the test).
+bool mesh_or_input_error(const core::TactileCloud& cloud, SurfaceMethod method, const PreprocessOptions& preprocess,
+                         std::string& message) {
+  SurfaceReconstructionOptions options;
+  options.method = method;
+  options.preprocess = preprocess;
+  try {
+    const SurfaceReconstruction result = reconstruct_surface(cloud, options, "test.ply");
+    EXPECT_GT(result.mesh.num_faces(), 0);
+    EXPECT_EQ(core::find_mesh_defect(result.mesh), "");
+    message = std::to_string(result.mesh.num_faces()) + " faces";
+    return true;
+  } catch (const core::InputError& e) {
+    message = e.what();
+    EXPECT_EQ(message.rfind("test.ply: ", 0), 0U) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    return false;
+  }
+}
+
+TEST(SparseCupBand, EveryMethodGivesAMeshOrAnInputError) {
+  const core::TactileCloud band = testing::cup_band_cloud();
+  ASSERT_GT(band.size(), 1000U);
+  ASSERT_LT(band.size(), 10000U);
+  for (const bool with_normals : {true, false}) {
+    core::TactileCloud cloud = band;
+    cloud.has_normals = with_normals;
+    for (const SurfaceMethod method : kMethods) {
+      std::string message;
+      const bool meshed = mesh_or_input_error(cloud, method, {}, message);
+      std::printf("cup band (%s normals), %s: %s\n", with_normals ? "with" : "without",
+                  std::string(method_name(method)).c_str(), message.c_str());
+      // Alpha wrapping always closes a wrap around the points.
+      if (method == SurfaceMethod::alpha_wrap) {
+        EXPECT_TRUE(meshed) << message;
+      }
+    }
+  }
+}
+
+TEST(SparseCupBand, EstimatedNormalsAreConsistent) {
+  // A band alone does not tell inside from outside (the sign is a convention:
+  // the highest point's normal points up); the orientation must agree across it.
+  core::TactileCloud cloud = testing::cup_band_cloud();
+  cloud.has_normals = false;
+  const OrientedPoints points = preprocess(cloud, {}, /*need_normals=*/true, "band");
+  ASSERT_TRUE(points.has_normals());
+  EXPECT_TRUE(points.normals_estimated);
+  Eigen::Index towards_axis = 0;
+  for (Eigen::Index i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d radial = points.points.row(i).head<2>().transpose();
+    if (points.normals.row(i).head<2>().dot(radial) < 0.0) ++towards_axis;
+  }
+  const double fraction = static_cast<double>(towards_axis) / static_cast<double>(points.size());
+  EXPECT_TRUE(fraction > 0.98 || fraction < 0.02) << fraction;
+}
+
+TEST(Preprocessing, EstimatedNormalsOfAClosedObjectPointOut) {
+  const evaluate::SurfaceSamples samples =
+      evaluate::sample_surface_uniformly(testing::load_object("spheres").mesh, 5000, 2);
+  core::TactileCloud cloud = testing::cloud_from(samples, /*with_normals=*/false);
+  PreprocessOptions keep_order;
+  keep_order.voxel_size_m = 0.0;
+  keep_order.outlier_neighbours = 0;
+  const OrientedPoints points = preprocess(cloud, keep_order, /*need_normals=*/true, "spheres");
+  ASSERT_EQ(points.size(), samples.size());
+  Eigen::Index outward = 0;
+  for (Eigen::Index i = 0; i < points.size(); ++i) {
+    if (points.normals.row(i).dot(samples.normals.row(i)) > 0.5) ++outward;
+  }
+  EXPECT_GT(outward, 0.98 * static_cast<double>(points.size()));
+}
+
+core::TactileCloud grid_cloud(int side, bool planar) {
+  core::TactileCloud cloud;
+  for (int i = 0; i < side; ++i) {
+    for (int j = 0; j < side; ++j) {
+      core::TactileSample sample;
+      sample.position = Eigen::Vector3d(0.003 * i, 0.003 * j, planar ? 0.0 : 0.001 * ((i * 7 + j * 3) % 5));
+      sample.normal = Eigen::Vector3d::UnitZ();
+      cloud.samples.push_back(sample);
+    }
+  }
+  return cloud;
+}
+
+TEST(DegenerateClouds, FewCoincidentOrPlanarPointsGiveAMeshOrAnInputError) {
+  PreprocessOptions keep_all;
+  keep_all.voxel_size_m = 0.0;
+  keep_all.outlier_neighbours = 0;
+  core::TactileCloud three = grid_cloud(2, false);
+  three.samples.pop_back();
+  core::TactileCloud coincident = grid_cloud(1, false);
+  for (int i = 0; i < 20; ++i) coincident.samples.push_back(coincident.samples.front());
+  const core::TactileCloud planar = grid_cloud(20, true);
+  const core::TactileCloud rough = grid_cloud(20, false);
+  for (const core::TactileCloud* cloud : std::vector<const core::TactileCloud*>{&three, &coincident, &planar, &rough}) {
+    for (const SurfaceMethod method : kMethods) {
+      std::string message;
+      mesh_or_input_error(*cloud, method, keep_all, message);
+      std::printf("%zu points, %s: %s\n", cloud->size(), std::string(method_name(method)).c_str(), message.c_str());
+    }
+  }
+}
+
+TEST(DegenerateClouds, TooFewPointsNameTheMethodAndTheMinimum) {
+  PreprocessOptions keep_all;
+  keep_all.voxel_size_m = 0.0;
+  keep_all.outlier_neighbours = 0;
+  core::TactileCloud cloud = grid_cloud(2, false);
+  cloud.samples.pop_back();
+  std::string message;
+  EXPECT_FALSE(mesh_or_input_error(cloud, SurfaceMethod::poisson, keep_all, message));
+  EXPECT_NE(message.find("poisson needs at least 7 points after preprocessing, got 3"), std::string::npos) << message;
+  EXPECT_FALSE(mesh_or_input_error(cloud, SurfaceMethod::advancing_front, keep_all, message));
+  EXPECT_NE(message.find("afsr needs at least 4 points"), std::string::npos) << message;
+}
+
+TEST(DegenerateClouds, PoissonWithoutNormalsNeedsEstimation) {
+  core::TactileCloud cloud = testing::cup_band_cloud();
+  cloud.has_normals = false;
+  PreprocessOptions no_estimation;
+  no_estimation.estimate_normals = false;
+  std::string message;
+  EXPECT_FALSE(mesh_or_input_error(cloud, SurfaceMethod::poisson, no_estimation, message));
+  EXPECT_NE(message.find("no normals"), std::string::npos) << message;
+  // Alpha wrapping does not need them.
+  EXPECT_TRUE(mesh_or_input_error(cloud, SurfaceMethod::alpha_wrap, no_estimation, message)) << message;
+}
+
+TEST(PreprocessOptions, RejectBadFieldsByOption) {
+  PreprocessOptions options;
+  options.voxel_size_m = -1.0;
+  try {
+    options.validate();
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--voxel: ", 0), 0U) << e.what();
+  }
+  AlphaWrapOptions wrap;
+  wrap.relative_alpha = 0.0;
+  EXPECT_THROW(wrap.validate(), core::InputError);
+  PoissonOptions poisson;
+  poisson.min_triangle_angle_deg = 45.0;
+  EXPECT_THROW(poisson.validate(), core::InputError);
+}
+
+TEST(Preprocessing, VoxelGridMergesRepeatedContacts) {
+  // The skin senses one spot for many steps: 50 copies of 100 points.
+  const core::TactileCloud dense = testing::dense_cloud(testing::load_object("spheres").mesh, 100);
+  core::TactileCloud repeated;
+  for (int copy = 0; copy < 50; ++copy) {
+    repeated.samples.insert(repeated.samples.end(), dense.samples.begin(), dense.samples.end());
+  }
+  const OrientedPoints points = preprocess(repeated, {}, /*need_normals=*/false, "repeated");
+  EXPECT_EQ(points.size(), 100);
+  ASSERT_TRUE(points.has_normals());
+  EXPECT_FALSE(points.normals_estimated);
+}
+
+}  // namespace
+}  // namespace palpate::reconstruct
