@@ -11,5 +11,6 @@ void add_explore_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
 void add_bump_command(CLI::App& app);
 void add_objects_command(CLI::App& app);
+void add_reconstruct_command(CLI::App& app);
 
 }  // namespace palpate::cli

@@ -18,6 +18,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(evaluate)
+add_subdirectory(reconstruct)
 add_subdirectory(cli)
 add_subdirectory(sim)
 add_subdirectory(control)
