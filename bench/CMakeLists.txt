@@ -17,3 +17,6 @@ palpate_bench(sim_dynamics_bench.cpp palpate_sim)
 
 # Simulation: one episode step (skin included) of arm + hand in a cup.
 palpate_bench(sim_step_bench.cpp palpate_sim)
+
+# Control: one tick of the active controller (n = 23, k = 0, 6, 11 contacts).
+palpate_bench(controller_bench.cpp palpate_sim)

@@ -223,11 +223,12 @@ TEST(CommittedObjects, CupsHaveTheirInnerShapeDepthAndWall) {
     const GroundTruthObject& cup = committed("cup" + std::to_string(number));
     const core::TriangleMesh& inside = cup.regions.at("inside");
 
-    // Sized for the hand: narrower than its pads' span, deep enough for the fingers.
+    // Sized for the hand: wider than its row of fingers (0.134 m), narrower
+    // than its bent fingertips' rest span (0.17 m), deep enough for the fingers.
     const double rim_inner_diameter = 2.0 * max_radius_xy(inside);
     EXPECT_NEAR(rim_inner_diameter, params.rim_inner_diameter_m, 2e-6);
-    EXPECT_GE(rim_inner_diameter, 0.08);
-    EXPECT_LE(rim_inner_diameter, 0.11 + 1e-6);
+    EXPECT_GE(rim_inner_diameter, 0.14);
+    EXPECT_LE(rim_inner_diameter, 0.17);
     const double depth = cup.mesh.vertices.col(2).maxCoeff() - inside.vertices.col(2).minCoeff();
     EXPECT_NEAR(depth, params.depth_m, kFileTolerance_m);
     EXPECT_GE(depth, 0.10);

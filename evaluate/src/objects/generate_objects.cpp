@@ -16,7 +16,7 @@ SphereUnionParams spheres_params() { return {}; }
 // axis, slightly bent (0.25 rad at each flexion joint; data/scenes/exp2-*):
 // its index and ring tips then reach 79 mm from the axis (the palm 12 mm off
 // it, toward the fingers' backs), the middle tip 52 mm, and the row of
-// fingers is 134 mm wide. Inner diameters of 150–160 mm at the rim let the
+// fingers is 134 mm wide. Inner diameters of 150–158 mm at the rim let the
 // row enter past the rounded rim and are narrower than the tips' rest span,
 // so that the compliant baselines touch the walls too (the seed's baselines
 // made 2–3 contacts).
@@ -30,7 +30,9 @@ CupParams cup_params(int number) {
       break;
     case 2:
       cup.shape = CupShape::tapered;
-      cup.rim_inner_diameter_m = 0.160;
+      // 0.160 m gave an inside region that assimp 5.2's PLY reader rejects
+      // (an assertion in its triangulation step); 0.158 m reads back.
+      cup.rim_inner_diameter_m = 0.158;
       cup.bottom_inner_diameter_m = 0.120;
       cup.depth_m = 0.110;
       break;
