@@ -42,11 +42,12 @@ ActiveController::ActiveController(const ActiveControllerOptions& options, const
       arm_task_(std::move(arm_task)),
       block_start_(options.arm_held ? layout.first_hand_dof : 0),
       block_size_(layout.n - block_start_),
-      null_space_(block_size_, 3 * static_cast<int>(layout.tactile_surfaces.size()), options.damping),
+      max_rows_((options.tangential_rows ? 3 : 1) * static_cast<int>(layout.tactile_surfaces.size())),
+      null_space_(block_size_, max_rows_, options.damping),
       implicit_(layout.n) {
   options_.validate();
   layout_.check();
-  const int n = layout.n, m = block_size_, max_rows = 3 * static_cast<int>(layout.tactile_surfaces.size());
+  const int n = layout.n, m = block_size_;
   g_.setZero(n);
   tau_c_.setZero(n);
   tau_task_.setZero(n);
@@ -55,7 +56,7 @@ ActiveController::ActiveController(const ActiveControllerOptions& options, const
   r_.setZero(n);
   y_.setZero(n);
   M_.setZero(n, n);
-  J_rows_.setZero(std::max(max_rows, 1), n);
+  J_rows_.setZero(std::max(max_rows_, 1), n);
   B_.setZero(m, m);
   B_arm_.setZero(n, n);
   B_full_.setZero(n, n);
@@ -80,9 +81,8 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
   std::fill(in_contact_.begin(), in_contact_.end(), 0);
   tau_c_.setZero();
   int rows = 0;
-  const int max_rows = 3 * static_cast<int>(layout_.tactile_surfaces.size());
   for (const core::Contact& contact : contacts) {
-    if (rows + (options_.tangential_rows ? 3 : 1) > max_rows) break;
+    if (rows + (options_.tangential_rows ? 3 : 1) > max_rows_) break;
     dynamics.point_jacobian(contact.link, contact.position, J_point_);
     tau_c_.noalias() -= options_.contact_force_N * (J_point_.transpose() * contact.normal);
     J_rows_.row(rows++).noalias() = contact.normal.transpose() * J_point_;

@@ -26,9 +26,8 @@ ContactNullSpace::ContactNullSpace(int m, int max_rows, double damping)
       M_inv_J_T_(Eigen::MatrixXd::Zero(m, std::max(max_rows, 1))),
       A_padded_(Eigen::MatrixXd::Identity(std::max(max_rows, 1), std::max(max_rows, 1))),
       A_ldlt_(std::max(max_rows, 1)),
-      row_values_(std::max(max_rows, 1)),
-      padded_scratch_(std::max(max_rows, 1)),
-      joints_scratch_(m) {
+      lambda_J_M_inv_(Eigen::MatrixXd::Zero(std::max(max_rows, 1), m)),
+      row_values_(std::max(max_rows, 1)) {
   require(m > 0, "m must be positive");
   require(max_rows >= 0, "max_rows must not be negative");
   require(damping >= 0.0, "damping must not be negative");
@@ -62,31 +61,31 @@ void ContactNullSpace::update(const Eigen::Ref<const Eigen::MatrixXd>& M,
   for (Eigen::Index i = 0; i < D.size(); ++i)
     if (std::abs(D[i]) > pivot_tolerance_) ++rank_;
   rank_ -= max_rows_ - k_;
-}
 
-void ContactNullSpace::apply_lambda(Eigen::Ref<Eigen::VectorXd> y) const {
-  // Λ = Pᵀ L⁻ᵀ D⁺ L⁻¹ P on the padded system; the padding rows of the
-  // right-hand side are zero and stay zero.
-  auto b = padded_scratch_.head(max_rows_);
-  b.setZero();
-  b.head(k_) = y;
-  b = A_ldlt_.transpositionsP() * b;
-  A_ldlt_.matrixL().solveInPlace(b);
-  const auto D = A_ldlt_.vectorD();
-  for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = std::abs(D[i]) > pivot_tolerance_ ? b[i] / D[i] : 0.0;
-  A_ldlt_.matrixU().solveInPlace(b);
-  b = A_ldlt_.transpositionsP().transpose() * b;
-  y = b.head(k_);
+  // Λ (J_C M⁻¹) = Pᵀ L⁻ᵀ D⁺ L⁻¹ P (M⁻¹ J_Cᵀ)ᵀ on the padded system: the padding
+  // rows of the right-hand side are zero and stay zero.
+  auto X = lambda_J_M_inv_.topRows(max_rows_);
+  X.setZero();
+  X.topRows(k_) = M_inv_J_T.transpose();
+  X = A_ldlt_.transpositionsP() * X;
+  A_ldlt_.matrixL().solveInPlace(X);
+  for (Eigen::Index i = 0; i < D.size(); ++i) {
+    if (std::abs(D[i]) > pivot_tolerance_) {
+      X.row(i) /= D[i];
+    } else {
+      X.row(i).setZero();
+    }
+  }
+  A_ldlt_.matrixU().solveInPlace(X);
+  X = A_ldlt_.transpositionsP().transpose() * X;
 }
 
 void ContactNullSpace::project(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const {
   require(x.size() == m_ && out.size() == m_, "x and out must have size m");
   out = x;
   if (k_ == 0) return;
-  // J_C M⁻¹ x = (M⁻¹ J_Cᵀ)ᵀ x, since M⁻¹ is symmetric.
   auto lambda_y = row_values_.head(k_);
-  lambda_y.noalias() = M_inv_J_T_.leftCols(k_).transpose() * x;
-  apply_lambda(lambda_y);
+  lambda_y.noalias() = lambda_J_M_inv_.topRows(k_) * x;
   out.noalias() -= J_C_.topRows(k_).transpose() * lambda_y;
 }
 
@@ -99,11 +98,8 @@ void ContactNullSpace::apply_inverse_mass(const Eigen::Ref<const Eigen::VectorXd
 
 void ContactNullSpace::projector_transpose(Eigen::Ref<Eigen::MatrixXd> N_T) const {
   require(N_T.rows() == m_ && N_T.cols() == m_, "N_T must be m x m");
-  for (int j = 0; j < m_; ++j) {
-    joints_scratch_.setZero();
-    joints_scratch_[j] = 1.0;
-    project(joints_scratch_, N_T.col(j));
-  }
+  N_T.setIdentity();
+  if (k_ > 0) N_T.noalias() -= J_C_.topRows(k_).transpose() * lambda_J_M_inv_.topRows(k_);
 }
 
 }  // namespace palpate::control

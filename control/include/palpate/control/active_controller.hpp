@@ -83,6 +83,8 @@ class ActiveController final : public Controller {
   /// First joint and number of joints of the projection.
   int block_start_;
   int block_size_;
+  /// Rows of J_C at most: one per tactile link, three with tangential rows.
+  int max_rows_;
   ContactNullSpace null_space_;
   ImplicitDamping implicit_;
   int num_approaching_ = 0;

@@ -47,9 +47,6 @@ class ContactNullSpace {
   [[nodiscard]] int rank() const { return rank_; }
 
  private:
-  /// y (size k) ← Λ y, through the pivoted LDLᵀ factor of the padded matrix.
-  void apply_lambda(Eigen::Ref<Eigen::VectorXd> y) const;
-
   int m_;
   int max_rows_;
   double damping_;
@@ -66,9 +63,9 @@ class ContactNullSpace {
   Eigen::LDLT<Eigen::MatrixXd> A_ldlt_;
   /// Pivots of A_ldlt_ at or below this are treated as zero.
   double pivot_tolerance_ = 0.0;
+  /// Λ J_C M⁻¹, max_rows × m (the first k rows used).
+  Eigen::MatrixXd lambda_J_M_inv_;
   mutable Eigen::VectorXd row_values_;
-  mutable Eigen::VectorXd padded_scratch_;
-  mutable Eigen::VectorXd joints_scratch_;
 };
 
 }  // namespace palpate::control
