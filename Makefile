@@ -1,5 +1,5 @@
 # The two commands of the README, for a fresh Debian machine:
-#   make demo   installs what is missing, builds, runs the main job on the default scene
+#   make demo   installs what is missing, builds, explores cup4 with the active controller, scores it
 #   make test   installs what is missing, builds, runs the test suite
 # Other targets: build, test-sanitize (fast tests under ASan + UBSan), bench, clean.
 
@@ -32,15 +32,16 @@ test-sanitize: bootstrap
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SANITIZE_DIR) -L fast --output-on-failure -j$(JOBS)
 
-# Until the simulator lands, the demo scores the shipped example scan of the
-# table with a bump (data/examples/) against its ground truth.
+# The main job on the default scene: the active controller explores cup4
+# (Exp 2), then the run's cloud is scored on the cup's inside.
+DEMO_SCENE ?= data/scenes/exp2-cup4.yaml
 demo: build
 	@mkdir -p $(DEMO_DIR)
-	$(PALPATE) evaluate --gt data/objects/table-bump.yaml --region top \
-	  --cloud data/examples/table-bump-scan.pcd --out $(DEMO_DIR)/metrics.json
-	$(PALPATE) bump data/examples/table-bump-scan.pcd --truth data/objects/table-bump.yaml \
-	  --out $(DEMO_DIR)/bump.json
-	@echo "demo outputs: $(DEMO_DIR)/metrics.json $(DEMO_DIR)/bump.json"
+	@rm -rf $(DEMO_DIR)/exp2-cup4-active
+	$(PALPATE) explore $(DEMO_SCENE) --controller active --out $(DEMO_DIR)/exp2-cup4-active
+	$(PALPATE) evaluate --gt data/objects/cup4.yaml --region inside \
+	  --cloud $(DEMO_DIR)/exp2-cup4-active/tactile.pcd --out $(DEMO_DIR)/exp2-cup4-active/metrics.json
+	@echo "demo run directory: $(DEMO_DIR)/exp2-cup4-active (tactile.pcd/.ply, timeseries.csv, run.json, metrics.json)"
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/*_bench; do echo "== $$b"; $$b --benchmark_min_time=0.5; done

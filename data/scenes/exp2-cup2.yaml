@@ -7,7 +7,7 @@ robot:
   arm: ../robots/lwr.urdf
   hand: ../robots/allegro.urdf
   mount_link: lwr_link_7
-  base: {xyz: [0, 0, 0.5]}
+  base: {xyz: [-0.6, 0, 0.5]}
 initial_posture:
   lwr_a1: 0.0
   lwr_a2: -0.6
@@ -28,14 +28,14 @@ initial_posture:
   thumb_joint_3: 0.0
 object:
   mesh: ../objects/cup2.ply
-  pose: {xyz: [0.6, 0, 0]}
+  pose: {xyz: [0, 0, 0]}
 controller:
   name: active
   parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15}
 references:
-  - {xyz: [0.588, 0, 0.30], rpy: [3.14159265, 0, 0]}
-  - {xyz: [0.588, 0, 0.175], rpy: [3.14159265, 0, 0]}
-  - {xyz: [0.6, -0.012, 0.175], rpy: [3.14159265, 0, 1.5707963]}
-  - {xyz: [0.6, -0.012, 0.30], rpy: [3.14159265, 0, 1.5707963]}
+  - {xyz: [-0.012, 0, 0.30], rpy: [3.14159265, 0, 0]}
+  - {xyz: [-0.012, 0, 0.175], rpy: [3.14159265, 0, 0]}
+  - {xyz: [0, -0.012, 0.175], rpy: [3.14159265, 0, 1.5707963]}
+  - {xyz: [0, -0.012, 0.30], rpy: [3.14159265, 0, 1.5707963]}
 duration_s: 30
 seed: 1

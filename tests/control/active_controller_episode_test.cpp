@@ -19,17 +19,17 @@ using namespace palpate;
 std::string cup_scene() {
   const std::string data = PALPATE_DATA_DIR;
   return "robot: {arm: " + data + "/robots/lwr.urdf, hand: " + data +
-         "/robots/allegro.urdf, mount_link: lwr_link_7, base: {xyz: [0, 0, 0.5]}}\n"
+         "/robots/allegro.urdf, mount_link: lwr_link_7, base: {xyz: [-0.6, 0, 0.5]}}\n"
          "initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,\n"
          "  index_joint_1: 0.25, index_joint_2: 0.25, index_joint_3: 0.25,\n"
          "  middle_joint_1: 0.25, middle_joint_2: 0.25, middle_joint_3: 0.25,\n"
          "  ring_joint_1: 0.25, ring_joint_2: 0.25, ring_joint_3: 0.25, thumb_joint_0: 0.3}\n"
-         "object: {mesh: " + data + "/objects/cup1.ply, pose: {xyz: [0.6, 0, 0]}}\n"
+         "object: {mesh: " + data + "/objects/cup1.ply, pose: {xyz: [0, 0, 0]}}\n"
          "controller: {name: active, parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300,\n"
          "  arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.05}}\n"
          "references:\n"
-         "  - {xyz: [0.588, 0, 0.25], rpy: [3.14159265, 0, 0]}\n"
-         "  - {xyz: [0.588, 0, 0.175], rpy: [3.14159265, 0, 0]}\n"
+         "  - {xyz: [-0.012, 0, 0.25], rpy: [3.14159265, 0, 0]}\n"
+         "  - {xyz: [-0.012, 0, 0.175], rpy: [3.14159265, 0, 0]}\n"
          "duration_s: 3\n";
 }
 

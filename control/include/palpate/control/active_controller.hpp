@@ -46,12 +46,15 @@ struct ActiveControllerOptions {
   /// Where along a face the desired contact point sits, 0 (centre) … 1 (distal end).
   double distal_fraction = 0.7;
   /// The hand's posture term, N·m/rad and N·m·s/rad; ≥ 0.
-  double posture_stiffness_N_m_rad = 0.01;
+  double posture_stiffness_N_m_rad = 0.05;
   double posture_damping_N_m_s_rad = 0.005;
   /// Joint-limit avoidance: within this margin of a limit (rad, ≥ 0) a
-  /// spring of this stiffness (N·m/rad, ≥ 0) pushes the joint back.
-  double limit_margin_rad = 0.1;
-  double limit_stiffness_N_m_rad = 0.2;
+  /// spring of this stiffness (N·m/rad, ≥ 0) pushes the joint back. A joint
+  /// on its limit takes load the null space cannot see: on cup1, a margin of
+  /// 0.1 rad and 0.2 N·m/rad left mean forces of 1.0 N (max 2.1 N); 0.3 rad
+  /// and 1 N·m/rad gave 0.55 N (max 0.70 N).
+  double limit_margin_rad = 0.3;
+  double limit_stiffness_N_m_rad = 1.0;
   /// Also project out the tangential rows of each contact (sliding no longer free).
   bool tangential_rows = false;
   /// ε of the damped inverse, relative to the mean diagonal of J_C M⁻¹ J_Cᵀ; ≥ 0.
