@@ -31,6 +31,7 @@ void ActiveControllerOptions::validate() const {
   require(posture_stiffness_N_m_rad >= 0.0, "posture_stiffness_N_m_rad", "must be >= 0");
   require(posture_damping_N_m_s_rad >= 0.0, "posture_damping_N_m_s_rad", "must be >= 0");
   require(limit_margin_rad >= 0.0, "limit_margin_rad", "must be >= 0");
+  require(lower_limit_margin_rad >= 0.0, "lower_limit_margin_rad", "must be >= 0");
   require(limit_stiffness_N_m_rad >= 0.0, "limit_stiffness_N_m_rad", "must be >= 0");
   require(damping >= 0.0, "damping", "must be >= 0");
 }
@@ -125,8 +126,8 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
     const int i = d - b;
     x_[i] += options_.posture_stiffness_N_m_rad * (layout_.rest_posture[d] - q[d]);
     const double above_lower = q[d] - dynamics.q_lower()[d], below_upper = dynamics.q_upper()[d] - q[d];
-    if (above_lower < options_.limit_margin_rad)
-      x_[i] += options_.limit_stiffness_N_m_rad * (options_.limit_margin_rad - above_lower);
+    if (above_lower < options_.lower_limit_margin_rad)
+      x_[i] += options_.limit_stiffness_N_m_rad * (options_.lower_limit_margin_rad - above_lower);
     if (below_upper < options_.limit_margin_rad)
       x_[i] -= options_.limit_stiffness_N_m_rad * (options_.limit_margin_rad - below_upper);
     B_(i, i) += options_.posture_damping_N_m_s_rad;

@@ -39,3 +39,7 @@ references:
   - {xyz: [0, -0.012, 0.30], rpy: [3.14159265, 0, 1.5707963]}
 duration_s: 30
 seed: 1
+# Smooth cup and skin: a contact's friction coefficient is 0.4 × 0.4 = 0.16
+# (at 0.49, tips stuck to the wall and the other links could not follow:
+# 3.5 contacts on cup1 instead of 4.7).
+friction: 0.4

@@ -136,7 +136,8 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   }
 
   // Read and check everything before anything is written.
-  const WorldOptions world_options;
+  WorldOptions world_options;
+  world_options.friction_coefficient = scene.friction_coefficient;
   const RobotModel robot = build_scene_robot(scene);
   const core::TriangleMesh object = core::read_mesh(scene.object_mesh);
   Eigen::VectorXd q0 = initial_posture(scene, robot);

@@ -137,7 +137,7 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
   scene.file = r.source();
   scene.name = r.source().stem().string();
   r.check_map(root, "", {"name", "robot", "initial_posture", "object", "sensor", "controller", "references",
-                         "duration_s", "seed"});
+                         "duration_s", "seed", "friction"});
   if (const YAML::Node name = root["name"]) scene.name = r.text(name, "name");
   read_robot(r, r.required(root, "", "robot"), scene);
   if (const YAML::Node posture = root["initial_posture"]) {
@@ -171,6 +171,10 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
   scene.duration_s = r.number(duration, "duration_s");
   if (scene.duration_s <= 0.0) r.fail(duration, "key 'duration_s': must be > 0, got " + duration.Scalar());
   if (const YAML::Node seed = root["seed"]) scene.seed = r.count(seed, "seed");
+  if (const YAML::Node friction = root["friction"]) {
+    scene.friction_coefficient = r.number(friction, "friction");
+    if (!(scene.friction_coefficient >= 0.0)) r.fail(friction, "key 'friction': must be >= 0, got " + friction.Scalar());
+  }
   return scene;
 }
 

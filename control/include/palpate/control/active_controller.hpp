@@ -40,13 +40,16 @@ struct ActiveControllerOptions {
   /// f_d, the desired normal force per contact, N; > 0.
   double contact_force_N = 0.5;
   /// λ of eq. 4.4.1, m/s; > 0.
-  double approach_speed_m_s = 0.04;
-  /// K_v, N·s/m; > 0. K_v·λ is the push a free link feels, near f_d.
-  double approach_gain_N_s_m = 10.0;
+  double approach_speed_m_s = 0.06;
+  /// K_v, N·s/m; > 0. K_v·λ is the push a free link feels (0.9 N): on cup1,
+  /// 0.4 N left 3.0 contacts, 0.9 N gave 4.2 (4.7 with the weak posture below).
+  double approach_gain_N_s_m = 15.0;
   /// Where along a face the desired contact point sits, 0 (centre) … 1 (distal end).
   double distal_fraction = 0.7;
-  /// The hand's posture term, N·m/rad and N·m·s/rad; ≥ 0.
-  double posture_stiffness_N_m_rad = 0.05;
+  /// The hand's posture term, N·m/rad and N·m·s/rad; ≥ 0. Weak: 0.05
+  /// N·m/rad pulled curled fingers back against the approach (3.0 contacts
+  /// on cup1 against 4.6 at 0.005).
+  double posture_stiffness_N_m_rad = 0.005;
   double posture_damping_N_m_s_rad = 0.005;
   /// Joint-limit avoidance: within this margin of a limit (rad, ≥ 0) a
   /// spring of this stiffness (N·m/rad, ≥ 0) pushes the joint back. A joint
@@ -55,6 +58,10 @@ struct ActiveControllerOptions {
   /// and 1 N·m/rad gave 0.55 N (max 0.70 N).
   double limit_margin_rad = 0.3;
   double limit_stiffness_N_m_rad = 1.0;
+  /// The margin at lower limits, rad (≥ 0): for the flexion joints, the
+  /// extension limit, which a distal phalanx lying flat on a wall needs to
+  /// approach.
+  double lower_limit_margin_rad = 0.3;
   /// Also project out the tangential rows of each contact (sliding no longer free).
   bool tangential_rows = false;
   /// ε of the damped inverse, relative to the mean diagonal of J_C M⁻¹ J_Cᵀ; ≥ 0.

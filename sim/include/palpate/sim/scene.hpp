@@ -29,6 +29,8 @@
 //     - {xyz: [0.5, 0.1, 0.3], rpy: [3.14159, 0, 0]}
 //   duration_s: 35.0               # required; > 0
 //   seed: 1                        # optional; default 0; seeds the sensor noise
+//   friction: 0.4                  # optional; default 1; Coulomb coefficient of every
+//                                  #   body (a contact's is the product of its two)
 //
 // A pose is a map with optional `xyz` (3 numbers, m, default 0) and `rpy`
 // (3 numbers, rad, default 0: roll about x, then pitch about y, then yaw
@@ -81,6 +83,8 @@ struct Scene {
   std::vector<Eigen::Isometry3d> reference_frames;
   double duration_s = 0.0;
   std::uint64_t seed = 0;
+  /// WorldOptions::friction_coefficient of the run.
+  double friction_coefficient = 1.0;
 };
 
 /// Reads and checks a scene file (the files it names are not read here).
