@@ -9,19 +9,28 @@
 // hand: data/objects/cup1 (0.095 m inner diameter) is narrower than the
 // Allegro's row of three fingers (0.114 m across), and straight phalanges
 // meet a cylinder at one link each. Its faces are triangulated as grids:
-// the argument is the cells per face edge (16: cells of 9–12 mm; 48: 3–4 mm,
-// about the edge length of data/objects/cup1.inside.ply, 17k faces), since
-// the narrowphase cost of a box link grows with the triangles under it.
+// the first argument is the cells per face edge (16: cells of 9–12 mm; 48:
+// 3–4 mm, about the edge length of data/objects/cup1.inside.ply, 17k
+// faces), since the narrowphase cost of a box link grows with the triangles
+// under it. The second is WorldOptions::merge_coplanar_faces: on (the
+// default), each flat face collides as two triangles whatever its grid, as
+// cup1.inside.ply does (17024 -> 382 faces: its wall is a prism of planar
+// facets); off, the grid stands for a curved (scanned) surface of the same
+// triangle density.
 //
 // Measured contact counts (the counter): none 0; six 6 (the distal phalanx,
-// pushed at its joint, and the tip of index, middle and ring). Ten and more
-// were not reached: with every phalanx and tip of the three fingers pushed
-// onto the flat wall (centres, joints, or distal ends; the distal joint
-// straight or extended so that the tip spheres, wider than the phalanges,
-// line up with the pads; the wall 0.5–4 mm off), each finger settles on two
-// links (the middle phalanx and the tip): a 3-joint chain pressed onto a
-// plane by the pushes is balanced by two contacts. The thumb stays below
-// the rim, outside the cup.
+// pushed at its joint, and the tip of index, middle and ring); ledge 12
+// (every phalanx and tip of index, middle and ring). On a flat wall each
+// finger settles on two links whatever the pushes (centres, joints, distal
+// ends; the wall 0.5–4 mm off): with friction, two contacts balance a
+// 3-joint chain. Over a convex cylindrical ridge (radius 0.03–0.1 m across
+// the fingers, pushes at the phalanges' middles) it is two per finger as
+// well. Twelve needs a wall that fits the straight finger: a face flush
+// with the phalanges' pads, stepped back by the 2.2 mm the tip spheres
+// stand out, and pushes through the arm's columns of Jᵀ too; pushed through
+// the hand's only, the held arm yields to the walls' reactions (about
+// 0.5 mm) and the proximal phalanges lift off (6–8 contacts). The thumb
+// stays below the rim, outside the cup.
 
 #include <benchmark/benchmark.h>
 
@@ -47,24 +56,32 @@ using namespace palpate::sim;
 
 using palpate::bench::arm_with_hand;
 
-/// Appends the rectangle corner + s·u + t·v (s, t ∈ [0, 1]) as a grid of
-/// cells × cells quads, two triangles each, wound so that its normal is u × v.
-void append_rectangle(core::TriangleMesh& mesh, const Eigen::Vector3d& corner, const Eigen::Vector3d& u,
-                      const Eigen::Vector3d& v, int cells) {
+/// Appends the surface point(s, t) (s, t ∈ [0, 1]) as a grid of cells_s ×
+/// cells_t quads, two triangles each, wound so that its normal is
+/// ∂point/∂s × ∂point/∂t.
+template <class Point>
+void append_grid(core::TriangleMesh& mesh, Point point, int cells_s, int cells_t) {
   const Eigen::Index first_vertex = mesh.vertices.rows(), first_face = mesh.faces.rows();
-  mesh.vertices.conservativeResize(first_vertex + (cells + 1) * (cells + 1), 3);
-  mesh.faces.conservativeResize(first_face + 2 * cells * cells, 3);
-  for (int i = 0; i <= cells; ++i)
-    for (int j = 0; j <= cells; ++j)
-      mesh.vertices.row(first_vertex + i * (cells + 1) + j) =
-          (corner + (static_cast<double>(i) / cells) * u + (static_cast<double>(j) / cells) * v).transpose();
+  mesh.vertices.conservativeResize(first_vertex + (cells_s + 1) * (cells_t + 1), 3);
+  mesh.faces.conservativeResize(first_face + 2 * cells_s * cells_t, 3);
+  for (int i = 0; i <= cells_s; ++i)
+    for (int j = 0; j <= cells_t; ++j)
+      mesh.vertices.row(first_vertex + i * (cells_t + 1) + j) =
+          point(static_cast<double>(i) / cells_s, static_cast<double>(j) / cells_t).transpose();
   Eigen::Index f = first_face;
-  for (int i = 0; i < cells; ++i)
-    for (int j = 0; j < cells; ++j) {
-      const int a = static_cast<int>(first_vertex) + i * (cells + 1) + j, b = a + cells + 1;
+  for (int i = 0; i < cells_s; ++i)
+    for (int j = 0; j < cells_t; ++j) {
+      const int a = static_cast<int>(first_vertex) + i * (cells_t + 1) + j, b = a + cells_t + 1;
       mesh.faces.row(f++) << a, b, b + 1;
       mesh.faces.row(f++) << a, b + 1, a + 1;
     }
+}
+
+/// Appends the rectangle corner + s·u + t·v (s, t ∈ [0, 1]) as a grid of
+/// cells × cells quads, wound so that its normal is u × v.
+void append_rectangle(core::TriangleMesh& mesh, const Eigen::Vector3d& corner, const Eigen::Vector3d& u,
+                      const Eigen::Vector3d& v, int cells) {
+  append_grid(mesh, [&](double s, double t) -> Eigen::Vector3d { return corner + s * u + t * v; }, cells, cells);
 }
 
 /// The inside of an open box: inner extents lo_m..hi_m (box frame, m), open
@@ -85,10 +102,26 @@ core::TriangleMesh open_box_inside(const Eigen::Vector3d& lo_m, const Eigen::Vec
   return mesh;
 }
 
+/// A ledge on the palm-side wall (palm frame, m): the face x = face_x over
+/// rim_z ≤ z ≤ step_z, facing −x, and the riser z = step_z over face_x ≤ x ≤
+/// wall_x, facing +z; |y| ≤ 0.07; each a grid of cells × cells.
+core::TriangleMesh ledge(double face_x, double wall_x, double rim_z, double step_z, int cells) {
+  core::TriangleMesh mesh;
+  mesh.vertices.resize(0, 3);
+  mesh.faces.resize(0, 3);
+  append_rectangle(mesh, Eigen::Vector3d(face_x, -0.07, rim_z), Eigen::Vector3d(0, 0.14, 0),
+                   Eigen::Vector3d(0, 0, step_z - rim_z), cells);
+  append_rectangle(mesh, Eigen::Vector3d(face_x, -0.07, step_z), Eigen::Vector3d(wall_x - face_x, 0, 0),
+                   Eigen::Vector3d(0, 0.14, 0), cells);
+  return mesh;
+}
+
 /// One pushed link: 0.5 N along a world direction at the link's origin.
 struct Push {
   int link = 0;
   Eigen::Vector3d direction_world = Eigen::Vector3d::UnitX();
+  /// Where on the link, link frame, m.
+  Eigen::Vector3d point_link = Eigen::Vector3d::Zero();
 };
 
 /// Gravity compensation; the arm held at its start posture by a joint PD
@@ -96,8 +129,11 @@ struct Push {
 /// through the hand's columns of Jᵀ only.
 class WallPush final : public control::Controller {
  public:
-  WallPush(std::vector<Push> pushes, const Eigen::VectorXd& q_hold, int arm_dofs)
-      : pushes_(std::move(pushes)), q_hold_(q_hold), arm_dofs_(arm_dofs), J_(3, q_hold.size()) {}
+  /// through_arm: the pushes act through every column of Jᵀ (as external
+  /// forces would), so that the arm carries the walls' reactions instead of
+  /// yielding to them.
+  WallPush(std::vector<Push> pushes, const Eigen::VectorXd& q_hold, int arm_dofs, bool through_arm)
+      : pushes_(std::move(pushes)), q_hold_(q_hold), arm_dofs_(arm_dofs), through_arm_(through_arm), J_(3, q_hold.size()) {}
   void compute(const control::Dynamics& dynamics, std::span<const core::Contact>, double,
                Eigen::Ref<Eigen::VectorXd> tau_N_m) override {
     dynamics.gravity_torques(tau_N_m);
@@ -108,9 +144,9 @@ class WallPush final : public control::Controller {
     tau_N_m.head(held_dofs) += 1000.0 * (q_hold_.head(held_dofs) - dynamics.q().head(held_dofs)) -
                                1.0 * dynamics.qdot().head(held_dofs);
     for (const Push& push : pushes_) {
-      dynamics.point_jacobian(push.link, dynamics.link_pose(push.link).translation(), J_);
-      const int hand_dofs = static_cast<int>(tau_N_m.size()) - arm_dofs_;
-      tau_N_m.tail(hand_dofs).noalias() += J_.rightCols(hand_dofs).transpose() * (0.5 * push.direction_world);
+      dynamics.point_jacobian(push.link, dynamics.link_pose(push.link) * push.point_link, J_);
+      const int pushed_dofs = through_arm_ ? static_cast<int>(tau_N_m.size()) : static_cast<int>(tau_N_m.size()) - arm_dofs_;
+      tau_N_m.tail(pushed_dofs).noalias() += J_.rightCols(pushed_dofs).transpose() * (0.5 * push.direction_world);
     }
   }
 
@@ -118,6 +154,7 @@ class WallPush final : public control::Controller {
   std::vector<Push> pushes_;
   Eigen::VectorXd q_hold_;
   int arm_dofs_;
+  bool through_arm_;
   Eigen::Matrix3Xd J_;
 };
 
@@ -125,16 +162,18 @@ class WallPush final : public control::Controller {
 enum class Press {
   none,  // the hand in the middle of the cup
   six,   // distal phalanx and tip of index, middle and ring on the palm-side wall
+  ledge,  // every phalanx and tip of index, middle and ring on a stepped wall
 };
 
 /// The arm upright (q = 0), the fingers straight, the thumb turned in (it
-/// stays below the rim, outside the cup); an open box over the fingers with its bottom 15 mm beyond the
-/// fingertips and its rim across the palm, its palm-side wall 2 mm (none:
-/// 20 mm) off the tips.
+/// stays below the rim, outside the cup); an open box over the fingers with
+/// its bottom 15 mm beyond the fingertips and its rim across the palm, its
+/// palm-side wall 2 mm (none: 20 mm; ledge: 0 mm) off the tips; for ledge,
+/// the ledge on that wall.
 struct CupScene {
-  CupScene(Press press, int cells)
+  CupScene(Press press, int cells, bool merge_coplanar_faces = true)
       : robot(arm_with_hand()),
-        world(robot, Eigen::Isometry3d::Identity(), WorldOptions{}),
+        world(robot, Eigen::Isometry3d::Identity(), WorldOptions{.merge_coplanar_faces = merge_coplanar_faces}),
         dynamics(robot, Eigen::Isometry3d::Identity(), WorldOptions{}.gravity_m_s2),
         skin(robot, SensorModel{}, WorldOptions{}.time_step_s, 1) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());
@@ -145,7 +184,7 @@ struct CupScene {
     // fingers; the tips (12 mm spheres) reach z = 0.1475.
     const Eigen::Isometry3d T_world_palm = dynamics.link_pose(*robot.find_link("palm"));
     const Eigen::Vector3d pad_side = T_world_palm.linear().col(0);
-    const double wall_x = 0.012 + (press == Press::none ? 0.020 : 0.002);
+    const double wall_x = 0.012 + (press == Press::six ? 0.002 : press == Press::ledge ? 0.0 : 0.020);
     // Box frame: the palm frame turned half a turn about x, so that its z
     // (out of the cup's bottom) points back along the fingers.
     const double rim_m = 0.03, bottom_m = 0.1475 + 0.015;  // palm z of the rim and the bottom
@@ -153,13 +192,26 @@ struct CupScene {
                                           Eigen::Vector3d(wall_x, 0.07, rim_m), cells),
                           T_world_palm * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
     std::vector<Push> pushes;
+    if (press == Press::ledge) {
+      // Face flush with the phalanges' pads, stepped back to the tips' pads
+      // where the tip spheres (wider than the phalanges) begin.
+      world.add_static_mesh(ledge(0.0098, wall_x, rim_m, 0.126, cells), T_world_palm);
+      for (const char* finger : {"index", "middle", "ring"}) {
+        const auto link = [&](const char* part) { return *robot.find_link(std::string(finger) + part); };
+        // Phalanges at their middles, the tip at its centre.
+        pushes.push_back({link("_link_1"), pad_side, Eigen::Vector3d(0, 0, 0.027)});
+        pushes.push_back({link("_link_2"), pad_side, Eigen::Vector3d(0, 0, 0.0192)});
+        pushes.push_back({link("_link_3"), pad_side, Eigen::Vector3d(0, 0, 0.01335)});
+        pushes.push_back({link("_tip"), pad_side});
+      }
+    }
     if (press == Press::six)
       for (const char* finger : {"index", "middle", "ring"})
         for (const char* part : {"_link_3", "_tip"})
           // The distal phalanx at its joint: pushed at its middle, it turns
           // about the joint and only the tip touches.
           pushes.push_back({*robot.find_link(std::string(finger) + part), pad_side});
-    controller = std::make_unique<WallPush>(pushes, world.q(), 7);
+    controller = std::make_unique<WallPush>(pushes, world.q(), 7, press == Press::ledge);
     episode = std::make_unique<Episode>(robot, world, dynamics, skin, *controller);
     episode->add_recorder(series);
     for (int k = 0; k < 1500; ++k) episode->step();  // settle onto the wall
@@ -174,7 +226,7 @@ struct CupScene {
 };
 
 void run_steps(benchmark::State& state, Press press) {
-  CupScene scene(press, static_cast<int>(state.range(0)));
+  CupScene scene(press, static_cast<int>(state.range(0)), state.range(1) != 0);
   scene.series.reserve(2000 + 20'000'000);
   long long contacts = 0, steps = 0;
   for (auto _ : state) {
@@ -187,6 +239,7 @@ void run_steps(benchmark::State& state, Press press) {
 
 void BM_EpisodeStepInCupNoContact(benchmark::State& state) { run_steps(state, Press::none); }
 void BM_EpisodeStepInCupSixLinks(benchmark::State& state) { run_steps(state, Press::six); }
+void BM_EpisodeStepInCupLedge(benchmark::State& state) { run_steps(state, Press::ledge); }
 
 /// The skin stage alone (manifold read-out and merge) on the pressed scene.
 void BM_SkinSenseInCupSixLinks(benchmark::State& state) {
@@ -196,13 +249,14 @@ void BM_SkinSenseInCupSixLinks(benchmark::State& state) {
   state.counters["contacts"] = static_cast<double>(contacts);
 }
 
-/// A 60 s episode of the pressed scene with the time-series and tactile-cloud
-/// recorders (in memory), run once: peak_rss_mb is this process's peak
-/// resident set at its end (the target is below 200 MB). Run it alone
-/// (--benchmark_filter=60s) so that no earlier scene counts.
+/// A 60 s episode of the scene with the most contacts (ledge, 48 cells,
+/// unmerged) with the time-series and tactile-cloud recorders (in memory),
+/// run once: peak_rss_mb is this process's peak resident set at its end (the
+/// target is below 200 MB). Run it alone (--benchmark_filter=60s) so that no
+/// earlier scene counts.
 void BM_Episode60sPeakMemory(benchmark::State& state) {
   for (auto _ : state) {
-    CupScene scene(Press::six, 16);
+    CupScene scene(Press::ledge, 48, false);
     core::TactileCloudRecorder cloud;
     scene.episode->add_recorder(cloud);
     const long long steps = scene.episode->run(EpisodeOptions{.duration_s = 60.0});
@@ -212,8 +266,9 @@ void BM_Episode60sPeakMemory(benchmark::State& state) {
   state.counters["peak_rss_mb"] = peak_rss_mb();
 }
 
-BENCHMARK(BM_EpisodeStepInCupNoContact)->Arg(16)->Arg(48)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_EpisodeStepInCupSixLinks)->Arg(16)->Arg(48)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EpisodeStepInCupNoContact)->Args({16, 1})->Args({48, 1})->Args({48, 0})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EpisodeStepInCupSixLinks)->Args({16, 1})->Args({48, 1})->Args({48, 0})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EpisodeStepInCupLedge)->Args({16, 1})->Args({48, 1})->Args({48, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinSenseInCupSixLinks)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Episode60sPeakMemory)->Iterations(1)->Unit(benchmark::kSecond);
 
