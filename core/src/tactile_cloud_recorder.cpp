@@ -17,4 +17,8 @@ void TactileCloudRecorder::finish() {
 
 void TactileCloudRecorder::reserve(std::size_t samples) { cloud_.samples.reserve(samples); }
 
+void TactileCloudRecorder::begin(long long steps) {
+  if (steps > 0) reserve(cloud_.samples.size() + static_cast<std::size_t>(steps));
+}
+
 }  // namespace palpate::core

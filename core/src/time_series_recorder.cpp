@@ -62,6 +62,10 @@ void write_time_series_csv(std::span<const TimeSeriesRow> rows, const std::files
 
 TimeSeriesRecorder::TimeSeriesRecorder(std::optional<std::filesystem::path> csv) : csv_(std::move(csv)) {}
 
+void TimeSeriesRecorder::begin(long long steps) {
+  if (steps > 0) reserve(rows_.size() + static_cast<std::size_t>(steps));
+}
+
 void TimeSeriesRecorder::record(const StepRecord& step) {
   TimeSeriesRow row;
   row.t_s = step.t_s;

@@ -40,6 +40,7 @@ long long Episode::run(const EpisodeOptions& options) {
   max_joint_speed_rad_s_ = options.max_joint_speed_rad_s;
   const long long steps = std::llround(options.duration_s / world_.options().time_step_s);
   long long taken = 0;
+  for (core::StepRecorder* recorder : recorders_) recorder->begin(steps);
   try {
     for (; taken < steps; ++taken) step();
   } catch (const SimulationDiverged&) {

@@ -51,6 +51,26 @@ TEST(TimeSeriesRecorder, RowsAndStatisticsOverTheStepsInContact) {
   EXPECT_EQ(contact_statistics({}).steps_in_contact, 0);
 }
 
+TEST(StepRecorders, BeginSizesTheBuffersForTheRunSoThatRecordingDoesNotReallocate) {
+  TimeSeriesRecorder series;
+  TactileCloudRecorder cloud;
+  const std::vector<Contact> one = {contact(2, 0.5)};
+  series.record(StepRecord{0.000, one, {}, 0});
+  cloud.record(StepRecord{0.000, one, {}, 0});
+  series.begin(500);
+  cloud.begin(500);
+  const TimeSeriesRow* rows = series.rows().data();
+  const TactileSample* samples = cloud.cloud().samples.data();
+  for (int k = 1; k <= 500; ++k) {
+    series.record(StepRecord{0.001 * k, one, {}, 0});
+    cloud.record(StepRecord{0.001 * k, one, {}, 0});
+  }
+  EXPECT_EQ(series.rows().size(), 501u);
+  EXPECT_EQ(cloud.cloud().samples.size(), 501u);
+  EXPECT_EQ(series.rows().data(), rows);
+  EXPECT_EQ(cloud.cloud().samples.data(), samples);
+}
+
 TEST(TimeSeriesRecorder, WritesTheCsvAtFinish) {
   const fs::path dir = fs::path(::testing::TempDir()) / "palpate_step_recorders_test";
   fs::create_directories(dir);

@@ -153,7 +153,9 @@ TEST(Episode, RunawayJointStopsTheRunAndRecordersStillFinish) {
   HugeTorque controller;
   core::TimeSeriesRecorder series;
   struct FinishCounter final : core::StepRecorder {
+    long long begun = -1;
     int finished = 0;
+    void begin(long long steps) override { begun = steps; }
     void record(const core::StepRecord&) override {}
     void finish() override { ++finished; }
   } counter;
@@ -170,6 +172,7 @@ TEST(Episode, RunawayJointStopsTheRunAndRecordersStillFinish) {
     EXPECT_THAT(diverged.what(), ::testing::HasSubstr("ran away"));
     EXPECT_EQ(static_cast<double>(series.rows().size()), std::round(diverged.t_s() / 1e-3) - 1);
   }
+  EXPECT_EQ(counter.begun, 1000);
   EXPECT_EQ(counter.finished, 1);
 }
 

@@ -26,6 +26,9 @@ struct StepRecord {
 class StepRecorder {
  public:
   virtual ~StepRecorder() = default;
+  /// Called once before a run of `steps` more steps (Episode::run), so that
+  /// buffers can be sized up front rather than grown during the run.
+  virtual void begin(long long steps) { static_cast<void>(steps); }
   /// Called once per step, in time order. Should not allocate in the steady state.
   virtual void record(const StepRecord& step) = 0;
   /// Called once after the last step, also when the run stopped early

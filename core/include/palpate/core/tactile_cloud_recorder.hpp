@@ -16,6 +16,9 @@ class TactileCloudRecorder final : public StepRecorder {
   /// (then the cloud is only kept in memory).
   explicit TactileCloudRecorder(std::vector<std::filesystem::path> outputs = {});
 
+  /// Reserves a sample per step to come (contacts per step are not known
+  /// ahead; beyond that the samples grow geometrically).
+  void begin(long long steps) override;
   /// Appends one sample per contact (t_s from the step). Allocation is
   /// amortized: reserve() for a run of known length.
   void record(const StepRecord& step) override;

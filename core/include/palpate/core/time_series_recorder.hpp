@@ -49,6 +49,8 @@ class TimeSeriesRecorder final : public StepRecorder {
   /// `csv`: written at finish() with write_time_series_csv, if given.
   explicit TimeSeriesRecorder(std::optional<std::filesystem::path> csv = std::nullopt);
 
+  /// Reserves a row per step to come.
+  void begin(long long steps) override;
   /// Appends one row (allocation amortized: reserve() for a run of known length).
   void record(const StepRecord& step) override;
   void finish() override;
