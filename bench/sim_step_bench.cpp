@@ -249,14 +249,15 @@ void BM_SkinSenseInCupSixLinks(benchmark::State& state) {
   state.counters["contacts"] = static_cast<double>(contacts);
 }
 
-/// A 60 s episode of the scene with the most contacts (ledge, 48 cells,
-/// unmerged) with the time-series and tactile-cloud recorders (in memory),
-/// run once: peak_rss_mb is this process's peak resident set at its end (the
-/// target is below 200 MB). Run it alone (--benchmark_filter=60s) so that no
-/// earlier scene counts.
+/// A 60 s episode of the scene with the most contacts (ledge, 48 cells) with
+/// the time-series and tactile-cloud recorders (in memory), run once:
+/// peak_rss_mb is this process's peak resident set at its end (the target is
+/// below 200 MB; the samples dominate it). Run it alone
+/// (--benchmark_filter=60s) so that no earlier scene counts. Measured 89 MB
+/// (668k samples); 88 MB (714k) with the grid unmerged, a 4-minute run.
 void BM_Episode60sPeakMemory(benchmark::State& state) {
   for (auto _ : state) {
-    CupScene scene(Press::ledge, 48, false);
+    CupScene scene(Press::ledge, 48);
     core::TactileCloudRecorder cloud;
     scene.episode->add_recorder(cloud);
     const long long steps = scene.episode->run(EpisodeOptions{.duration_s = 60.0});
