@@ -44,11 +44,14 @@ Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vecto
   return a + ab * (vb * denominator) + ac * (vc * denominator);
 }
 
-/// Distance from p to the mesh, m, and the unit normal of the nearest face.
-std::pair<double, Eigen::Vector3d> nearest_face(const core::TriangleMesh& mesh, const Eigen::Vector3d& p) {
+/// Distance from p to the mesh (faces with bounding boxes `boxes`), m, and
+/// the unit normal of the nearest face.
+std::pair<double, Eigen::Vector3d> nearest_face(const core::TriangleMesh& mesh,
+                                                const std::vector<Eigen::AlignedBox3d>& boxes, const Eigen::Vector3d& p) {
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
+    if (boxes[static_cast<std::size_t>(f)].squaredExteriorDistance(p) > best * best) continue;
     const Eigen::Vector3d a = corner(mesh, f, 0), b = corner(mesh, f, 1), c = corner(mesh, f, 2);
     const double d = (closest_on_triangle(p, a, b, c) - p).norm();
     if (d < best) {
@@ -62,12 +65,18 @@ std::pair<double, Eigen::Vector3d> nearest_face(const core::TriangleMesh& mesh, 
 /// Asserts that every sample point of `from` (inside each face, off its
 /// edges) lies on `to` with the same facing.
 void expect_on_surface(const core::TriangleMesh& from, const core::TriangleMesh& to) {
+  std::vector<Eigen::AlignedBox3d> boxes;
+  for (Eigen::Index f = 0; f < to.num_faces(); ++f) {
+    Eigen::AlignedBox3d& box = boxes.emplace_back(corner(to, f, 0));
+    box.extend(corner(to, f, 1));
+    box.extend(corner(to, f, 2));
+  }
   const std::vector<Eigen::Vector3d> barycentric = {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.8, 0.1, 0.1}, {0.15, 0.7, 0.15}};
   for (Eigen::Index f = 0; f < from.num_faces(); ++f) {
     const Eigen::Vector3d a = corner(from, f, 0), b = corner(from, f, 1), c = corner(from, f, 2);
     const Eigen::Vector3d normal = (b - a).cross(c - a).normalized();
     for (const Eigen::Vector3d& w : barycentric) {
-      const auto [distance, to_normal] = nearest_face(to, w[0] * a + w[1] * b + w[2] * c);
+      const auto [distance, to_normal] = nearest_face(to, boxes, w[0] * a + w[1] * b + w[2] * c);
       ASSERT_LE(distance, 1e-12) << "face " << f;
       ASSERT_GT(to_normal.dot(normal), 1.0 - 1e-9) << "face " << f;
     }
