@@ -170,7 +170,6 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   RunDirectory run(out_dir);
   core::TactileCloudRecorder cloud({run.file("tactile.pcd"), run.file("tactile.ply")});
   core::TimeSeriesRecorder series(run.file("timeseries.csv"));
-  series.reserve(static_cast<std::size_t>(std::llround(scene.duration_s / world_options.time_step_s)));
   Episode episode(robot, world, dynamics, skin, *controller);
   episode.add_recorder(cloud);
   episode.add_recorder(series);

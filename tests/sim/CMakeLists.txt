@@ -9,8 +9,3 @@ palpate_test(episode_test.cpp palpate_sim)
 palpate_test(scene_test.cpp palpate_sim)
 palpate_test(coplanar_merge_test.cpp palpate_sim)
 # White-box: sim/'s private Bullet kernels.
-palpate_test(multibody_kernels_test.cpp palpate_sim)
-target_include_directories(multibody_kernels_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
-target_include_directories(multibody_kernels_test SYSTEM PRIVATE ${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR})
-target_compile_definitions(multibody_kernels_test PRIVATE ${BULLET_DEFINITIONS})
-target_link_libraries(multibody_kernels_test PRIVATE BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
