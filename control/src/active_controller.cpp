@@ -30,6 +30,7 @@ void ActiveControllerOptions::validate() const {
   require(distal_fraction >= 0.0 && distal_fraction <= 1.0, "distal_fraction", "must be in [0, 1]");
   require(posture_stiffness_N_m_rad >= 0.0, "posture_stiffness_N_m_rad", "must be >= 0");
   require(posture_damping_N_m_s_rad >= 0.0, "posture_damping_N_m_s_rad", "must be >= 0");
+  require(free_posture_stiffness_N_m_rad >= 0.0, "free_posture_stiffness_N_m_rad", "must be >= 0");
   require(limit_margin_rad >= 0.0, "limit_margin_rad", "must be >= 0");
   require(lower_limit_margin_rad >= 0.0, "lower_limit_margin_rad", "must be >= 0");
   require(limit_stiffness_N_m_rad >= 0.0, "limit_stiffness_N_m_rad", "must be >= 0");
@@ -122,9 +123,11 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
   }
 
   // Hand posture and joint-limit avoidance.
+  const double posture_stiffness =
+      contacts.empty() ? options_.free_posture_stiffness_N_m_rad : options_.posture_stiffness_N_m_rad;
   for (int d = layout_.first_hand_dof; d < n; ++d) {
     const int i = d - b;
-    x_[i] += options_.posture_stiffness_N_m_rad * (layout_.rest_posture[d] - q[d]);
+    x_[i] += posture_stiffness * (layout_.rest_posture[d] - q[d]);
     const double above_lower = q[d] - dynamics.q_lower()[d], below_upper = dynamics.q_upper()[d] - q[d];
     if (above_lower < options_.lower_limit_margin_rad)
       x_[i] += options_.limit_stiffness_N_m_rad * (options_.lower_limit_margin_rad - above_lower);

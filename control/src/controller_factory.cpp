@@ -70,6 +70,7 @@ ActiveControllerOptions read_active(const Parameters& parameters) {
   read.number("distal_fraction", options.distal_fraction);
   read.number("posture_stiffness_N_m_rad", options.posture_stiffness_N_m_rad);
   read.number("posture_damping_N_m_s_rad", options.posture_damping_N_m_s_rad);
+  read.number("free_posture_stiffness_N_m_rad", options.free_posture_stiffness_N_m_rad);
   read.number("limit_margin_rad", options.limit_margin_rad);
   read.number("lower_limit_margin_rad", options.lower_limit_margin_rad);
   read.number("limit_stiffness_N_m_rad", options.limit_stiffness_N_m_rad);
@@ -86,7 +87,7 @@ const std::vector<std::string>& known_parameters() {
       "arm_rotational_damping_N_m_s_rad", "arm_speed_m_s", "arm_angular_speed_rad_s", "reference_tolerance_m",
       "reference_tolerance_rad", "reference_timeout_s", "arm_posture_stiffness_N_m_rad",
       "arm_posture_damping_N_m_s_rad", "f_d", "approach_speed_m_s", "approach_gain_N_s_m", "distal_fraction",
-      "posture_stiffness_N_m_rad", "posture_damping_N_m_s_rad", "limit_margin_rad", "lower_limit_margin_rad", "limit_stiffness_N_m_rad",
+      "posture_stiffness_N_m_rad", "posture_damping_N_m_s_rad", "free_posture_stiffness_N_m_rad", "limit_margin_rad", "lower_limit_margin_rad", "limit_stiffness_N_m_rad",
       "tangential_rows", "damping", "arm_held"};
   return keys;
 }

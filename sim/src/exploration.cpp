@@ -88,7 +88,7 @@ Eigen::VectorXd solve_arm_ik(const RobotModel& robot, const Eigen::Isometry3d& T
                              const Eigen::Isometry3d& T_world_target, const Eigen::VectorXd& q_seed, int num_arm_dofs,
                              double* position_error_m, double* orientation_error_rad) {
   constexpr int kIterations = 500;
-  constexpr double kDamping = 0.02, kMaxStep_rad = 0.1;
+  constexpr double kDamping = 0.02, kMaxStep_rad = 0.1, kSeedPull = 0.1;
   // Metres and radians weighted alike: 1 rad ~ 0.1 m at the hand.
   constexpr double kRotationWeight = 0.1;
   MultibodyDynamics dynamics(robot, T_world_base, Eigen::Vector3d::Zero());
@@ -113,7 +113,12 @@ Eigen::VectorXd solve_arm_ik(const RobotModel& robot, const Eigen::Isometry3d& T
     J.bottomRows<3>() = kRotationWeight * J_w.leftCols(num_arm_dofs);
     const Eigen::Matrix<double, 6, 6> JJt =
         J * J.transpose() + kDamping * kDamping * Eigen::Matrix<double, 6, 6>::Identity();
-    Eigen::VectorXd step = J.transpose() * JJt.ldlt().solve(error);
+    // The task step, plus a pull toward the seed in the task's null space,
+    // so that the solution stays on the seed's branch (elbow, wrist).
+    const Eigen::MatrixXd J_pinv = J.transpose() * JJt.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
+    Eigen::VectorXd step = J_pinv * error;
+    step += kSeedPull * (Eigen::MatrixXd::Identity(num_arm_dofs, num_arm_dofs) - J_pinv * J) *
+            (q_seed.head(num_arm_dofs) - q.head(num_arm_dofs));
     if (const double largest = step.cwiseAbs().maxCoeff(); largest > kMaxStep_rad) step *= kMaxStep_rad / largest;
     for (int d = 0; d < num_arm_dofs; ++d)
       q[d] = std::clamp(q[d] + step[d], robot.dof_joint(d).lower_rad, robot.dof_joint(d).upper_rad);

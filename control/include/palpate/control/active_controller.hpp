@@ -51,6 +51,10 @@ struct ActiveControllerOptions {
   /// on cup1 against 4.6 at 0.005).
   double posture_stiffness_N_m_rad = 0.005;
   double posture_damping_N_m_s_rad = 0.005;
+  /// The posture stiffness while nothing is touched (N·m/rad, ≥ 0): the hand
+  /// returns to its rest posture, slightly bent, ready for the next contact
+  /// (with the weak term alone, fingers that lost contact stayed curled).
+  double free_posture_stiffness_N_m_rad = 0.05;
   /// Joint-limit avoidance: within this margin of a limit (rad, ≥ 0) a
   /// spring of this stiffness (N·m/rad, ≥ 0) pushes the joint back. A joint
   /// on its limit takes load the null space cannot see: on cup1, a margin of
@@ -82,6 +86,7 @@ class ActiveController final : public Controller {
   [[nodiscard]] int reference_index() const override { return arm_task_.reference_index(); }
 
   [[nodiscard]] const ActiveControllerOptions& options() const { return options_; }
+  [[nodiscard]] const ArmTask& arm_task() const { return arm_task_; }
   /// The desired contact points and approach velocities of the last tick
   /// (free links only), world frame: what the seed's Fig. 4.13 draws.
   [[nodiscard]] int num_approaching() const { return num_approaching_; }

@@ -13,6 +13,7 @@
 //     arm_posture_stiffness_N_m_rad, arm_posture_damping_N_m_s_rad
 //   active only: f_d, approach_speed_m_s, approach_gain_N_s_m,
 //     distal_fraction, posture_stiffness_N_m_rad, posture_damping_N_m_s_rad,
+//     free_posture_stiffness_N_m_rad,
 //     limit_margin_rad, lower_limit_margin_rad, limit_stiffness_N_m_rad, tangential_rows, damping,
 //     arm_held
 // A scene may carry the parameters of several controllers (Exp 2 chooses

@@ -1,0 +1,30 @@
+# Exp 1 (seed §4.4.1): the hand, palm down with its fingers slightly bent,
+# strokes the top of the table with the bump, two lines 85 mm apart, while
+# the torque-controlled arm tracks the references by impedance in the null
+# space of the contacts. The thumb is unused (not tactile). 35 s.
+name: exp1-table
+robot:
+  arm: ../robots/lwr.urdf
+  hand: ../robots/allegro.urdf
+  mount_link: lwr_link_7
+  base: {xyz: [-0.5, 0, 0.35]}
+initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,
+  index_joint_1: 0.25, index_joint_2: 0.25, index_joint_3: 0.25,
+  middle_joint_1: 0.25, middle_joint_2: 0.25, middle_joint_3: 0.25,
+  ring_joint_1: 0.25, ring_joint_2: 0.25, ring_joint_3: 0.25, thumb_joint_0: 0.3}
+object: {mesh: ../objects/table-bump.ply}
+sensor:
+  tactile_links: [palm, index_link_1, index_link_2, index_link_3, index_tip, middle_link_1, middle_link_2,
+                  middle_link_3, middle_tip, ring_link_1, ring_link_2, ring_link_3, ring_tip]
+controller:
+  name: active
+  parameters: {arm_speed_m_s: 0.02, reference_timeout_s: 15}
+references:
+  - {xyz: [-0.12, -0.045, 0.20], rpy: [3.14159265, 0, 0]}
+  - {xyz: [-0.12, -0.045, 0.178], rpy: [3.14159265, 0, 0]}
+  - {xyz: [0.08, -0.045, 0.178], rpy: [3.14159265, 0, 0]}
+  - {xyz: [0.08, 0.04, 0.178], rpy: [3.14159265, 0, 0]}
+  - {xyz: [-0.12, 0.04, 0.178], rpy: [3.14159265, 0, 0]}
+duration_s: 35
+seed: 1
+friction: 0.4
