@@ -1,0 +1,34 @@
+# Exp 1 (seed §4.4.1): the shape made of five spheres. The torque-controlled
+# arm tracks reference frames around it: a stroke over the top palm down,
+# then approaches tilted by 0.6 rad from the -y, +y and -x sides, so the
+# hand changes orientation to reach different faces. The thumb is unused.
+name: exp1-spheres
+robot:
+  arm: ../robots/lwr.urdf
+  hand: ../robots/allegro.urdf
+  mount_link: lwr_link_7
+  base: {xyz: [-0.5, 0, 0.4]}
+initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,
+  index_joint_1: 0.25, index_joint_2: 0.25, index_joint_3: 0.25,
+  middle_joint_1: 0.25, middle_joint_2: 0.25, middle_joint_3: 0.25,
+  ring_joint_1: 0.25, ring_joint_2: 0.25, ring_joint_3: 0.25, thumb_joint_0: 0.3}
+object: {mesh: ../objects/spheres.ply}
+sensor:
+  tactile_links: [palm, index_link_1, index_link_2, index_link_3, index_tip, middle_link_1, middle_link_2,
+                  middle_link_3, middle_tip, ring_link_1, ring_link_2, ring_link_3, ring_tip]
+controller:
+  name: active
+  parameters: {arm_speed_m_s: 0.03, arm_angular_speed_rad_s: 0.3, reference_timeout_s: 7}
+references:
+  - {xyz: [-0.06, 0, 0.32], rpy: [3.14159265, 0, 0]}
+  - {xyz: [-0.06, 0, 0.285], rpy: [3.14159265, 0, 0]}
+  - {xyz: [0.06, 0, 0.285], rpy: [3.14159265, 0, 0]}
+  - {xyz: [0.02, -0.159, 0.31], rpy: [3.74159265, 0, 0]}
+  - {xyz: [0.02, -0.159, 0.282], rpy: [3.74159265, 0, 0]}
+  - {xyz: [-0.055, 0.177, 0.29], rpy: [2.54159265, 0, 0]}
+  - {xyz: [-0.055, 0.177, 0.24], rpy: [2.54159265, 0, 0]}
+  - {xyz: [-0.157, 0.075, 0.28], rpy: [3.14159265, -0.6, 0]}
+  - {xyz: [-0.157, 0.075, 0.24], rpy: [3.14159265, -0.6, 0]}
+duration_s: 50
+seed: 1
+friction: 0.4
