@@ -113,12 +113,15 @@ Eigen::VectorXd solve_arm_ik(const RobotModel& robot, const Eigen::Isometry3d& T
     J.bottomRows<3>() = kRotationWeight * J_w.leftCols(num_arm_dofs);
     const Eigen::Matrix<double, 6, 6> JJt =
         J * J.transpose() + kDamping * kDamping * Eigen::Matrix<double, 6, 6>::Identity();
-    // The task step, plus a pull toward the seed in the task's null space,
-    // so that the solution stays on the seed's branch (elbow, wrist).
+    // The task step, plus (in the first half) a pull toward the seed in the
+    // task's null space, so that the solution stays on the seed's branch
+    // (elbow, wrist); the damped inverse lets some of the pull leak into the
+    // task, so the second half converges without it.
     const Eigen::MatrixXd J_pinv = J.transpose() * JJt.ldlt().solve(Eigen::Matrix<double, 6, 6>::Identity());
     Eigen::VectorXd step = J_pinv * error;
-    step += kSeedPull * (Eigen::MatrixXd::Identity(num_arm_dofs, num_arm_dofs) - J_pinv * J) *
-            (q_seed.head(num_arm_dofs) - q.head(num_arm_dofs));
+    if (iteration < kIterations / 2)
+      step += kSeedPull * (Eigen::MatrixXd::Identity(num_arm_dofs, num_arm_dofs) - J_pinv * J) *
+              (q_seed.head(num_arm_dofs) - q.head(num_arm_dofs));
     if (const double largest = step.cwiseAbs().maxCoeff(); largest > kMaxStep_rad) step *= kMaxStep_rad / largest;
     for (int d = 0; d < num_arm_dofs; ++d)
       q[d] = std::clamp(q[d] + step[d], robot.dof_joint(d).lower_rad, robot.dof_joint(d).upper_rad);

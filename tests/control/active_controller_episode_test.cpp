@@ -1,8 +1,9 @@
 // The active controller in a cup, end to end through sim::explore: a short
-// entry into cup1 makes several contacts without a jam. The issue's target
-// for this episode is a peak below 1.5 N; the controller does not meet it
-// yet (peaks of 8.5 N while the fingers pass the rim), so the bound here only
-// catches jams (the arm pressing a link into the rim gave 50–185 N).
+// entry into cup1 (5 s: the fingertips start above the rim and descend at
+// the scenes' 0.02 m/s) makes several contacts without jamming. The control
+// issue asks for peaks below 1.5 N; this entry peaks at 2.2 N when free links
+// arriving at the approach speed (0.06 m/s) hit the wall, so the bound here
+// is 3 N (a link jammed by the arm gave 50–185 N).
 
 #include <gtest/gtest.h>
 
@@ -26,11 +27,12 @@ std::string cup_scene() {
          "  ring_joint_1: 0.25, ring_joint_2: 0.25, ring_joint_3: 0.25, thumb_joint_0: 0.3}\n"
          "object: {mesh: " + data + "/objects/cup1.ply, pose: {xyz: [0, 0, 0]}}\n"
          "controller: {name: active, parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300,\n"
-         "  arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.05}}\n"
+         "  arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.02}}\n"
          "references:\n"
-         "  - {xyz: [-0.012, 0, 0.25], rpy: [3.14159265, 0, 0]}\n"
+         "  - {xyz: [-0.012, 0, 0.26], rpy: [3.14159265, 0, 0]}\n"
          "  - {xyz: [-0.012, 0, 0.175], rpy: [3.14159265, 0, 0]}\n"
-         "duration_s: 3\n";
+         "duration_s: 5\n"
+         "friction: 0.4\n";
 }
 
 TEST(ActiveControllerEpisode, EntersCupWithSeveralContactsWithoutJamming) {
@@ -52,7 +54,7 @@ TEST(ActiveControllerEpisode, EntersCupWithSeveralContactsWithoutJamming) {
     largest_force_N = std::max(largest_force_N, max_force);
   }
   EXPECT_GE(most_contacts, 3);
-  EXPECT_LT(largest_force_N, 15.0);
+  EXPECT_LT(largest_force_N, 3.0);
 }
 
 }  // namespace

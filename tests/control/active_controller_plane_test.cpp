@@ -1,0 +1,70 @@
+// One fingertip on a plane under the active controller: while the held arm
+// slides the hand along the table, the sensed force stays at f_d = 0.5 N.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "palpate/sim/exploration.hpp"
+#include "palpate/sim/scene.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+using namespace palpate;
+
+std::string plane_scene() {
+  const std::string data = PALPATE_DATA_DIR;
+  // Only the middle fingertip is tactile; it is bent so that the table's
+  // normal has a lever about its joints (a finger pointing straight along
+  // the normal turns torque errors of 1e-3 N·m into 0.1 N). The other
+  // fingers are curled out of the way.
+  return "robot: {arm: " + data + "/robots/lwr.urdf, hand: " + data +
+         "/robots/allegro.urdf, mount_link: lwr_link_7, base: {xyz: [-0.5, 0, 0.35]}}\n"
+         "initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,\n"
+         "  index_joint_1: 0.9, index_joint_2: 0.9, index_joint_3: 0.5,\n"
+         "  middle_joint_1: 0.6, middle_joint_2: 0.6, middle_joint_3: 0.4,\n"
+         "  ring_joint_1: 0.9, ring_joint_2: 0.9, ring_joint_3: 0.5, thumb_joint_0: 0.3}\n"
+         "object: {mesh: " + data + "/objects/table-bump.ply, pose: {xyz: [0, 0.05, 0]}}\n"
+         "sensor: {tactile_links: [middle_tip]}\n"
+         "controller: {name: active, parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300,\n"
+         "  arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15}}\n"
+         "references:\n"
+         "  - {xyz: [-0.12, 0, 0.16], rpy: [3.14159265, 0, 0]}\n"
+         "  - {xyz: [-0.12, 0, 0.132], rpy: [3.14159265, 0, 0]}\n"
+         "  - {xyz: [-0.02, 0, 0.132], rpy: [3.14159265, 0, 0]}\n"
+         "duration_s: 6\n"
+         "friction: 0.4\n";
+}
+
+TEST(ActiveControllerPlane, FingertipHoldsTheDesiredForceWhileSliding) {
+  const std::filesystem::path dir = palpate::testing::fresh_dir("active_plane");
+  const sim::Scene scene = sim::parse_scene(plane_scene(), dir / "plane.yaml");
+  const sim::ExploreResult result = sim::explore(scene, dir / "run", {});
+  ASSERT_EQ(result.info.status, "completed") << result.info.error;
+
+  std::ifstream csv(result.run_dir / "timeseries.csv");
+  std::string line;
+  std::getline(csv, line);
+  int sliding_steps = 0, in_contact = 0;
+  double force_sum = 0.0;
+  while (std::getline(csv, line)) {
+    double t = 0, max_force = 0, mean_force = 0;
+    int contacts = 0, reference = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%d,%lf,%lf,%d", &t, &contacts, &max_force, &mean_force, &reference), 5);
+    if (reference != 2 || t < 2.0 || t > 5.5) continue;  // the slide, once settled
+    ++sliding_steps;
+    if (contacts == 1) {
+      ++in_contact;
+      force_sum += max_force;
+    }
+  }
+  ASSERT_GT(sliding_steps, 3000);
+  // The contact drops out for single steps about every 60 ms (1.2 mm of
+  // sliding) as the tip crosses mesh edges; it is there for the rest.
+  EXPECT_GE(in_contact, 0.9 * sliding_steps);
+  EXPECT_NEAR(force_sum / in_contact, 0.5, 0.05);
+}
+
+}  // namespace
