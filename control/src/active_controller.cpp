@@ -52,7 +52,6 @@ ActiveController::ActiveController(const ActiveControllerOptions& options, const
   const int n = layout.n, m = block_size_;
   g_.setZero(n);
   tau_c_.setZero(n);
-  tau_limits_.setZero(n);
   tau_task_.setZero(n);
   x_.setZero(m);
   x_full_.setZero(n);
@@ -123,20 +122,18 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
     }
   }
 
-  // Hand posture (projected) and joint-limit avoidance (not projected: a
-  // finger pressed along a contact normal folds into its limits exactly in
-  // the directions the projection removes).
+  // Hand posture and joint-limit avoidance, both projected. (Outside the
+  // projection, the avoidance bent the contact forces: cup1 mean 0.51 -> 0.99 N.)
   const double posture_stiffness =
       contacts.empty() ? options_.free_posture_stiffness_N_m_rad : options_.posture_stiffness_N_m_rad;
-  tau_limits_.setZero();
   for (int d = layout_.first_hand_dof; d < n; ++d) {
     const int i = d - b;
     x_[i] += posture_stiffness * (layout_.rest_posture[d] - q[d]);
     const double above_lower = q[d] - dynamics.q_lower()[d], below_upper = dynamics.q_upper()[d] - q[d];
     if (above_lower < options_.lower_limit_margin_rad)
-      tau_limits_[d] += options_.limit_stiffness_N_m_rad * (options_.lower_limit_margin_rad - above_lower);
+      x_[i] += options_.limit_stiffness_N_m_rad * (options_.lower_limit_margin_rad - above_lower);
     if (below_upper < options_.limit_margin_rad)
-      tau_limits_[d] -= options_.limit_stiffness_N_m_rad * (options_.limit_margin_rad - below_upper);
+      x_[i] -= options_.limit_stiffness_N_m_rad * (options_.limit_margin_rad - below_upper);
     B_(i, i) += options_.posture_damping_N_m_s_rad;
   }
   // Over all n joints: P = N_Cᵀ on the projected block (with the arm held,
@@ -154,7 +151,7 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
   if (M_llt_.info() != Eigen::Success) throw std::runtime_error("ActiveController: M is not positive definite");
   implicit_.solve_projected(M_llt_, P_, B_full_, r_, layout_.time_step_s, y_);
 
-  tau_N_m = g_ + y_ + tau_limits_;
+  tau_N_m = g_ + y_;
   if (b == 0) {
     tau_N_m += tau_c_;
   } else {  // the held arm resists the contact forces itself

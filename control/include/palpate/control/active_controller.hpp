@@ -1,18 +1,15 @@
 #pragma once
 // The seed's contact-maximizing controller (DESIGN, Control):
-//   τ = g(q) + τ_c + τ_l + N_Cᵀ (τ_a + τ_t + τ_p)
+//   τ = g(q) + τ_c + N_Cᵀ (τ_a + τ_t + τ_p)
 // - τ_c = Σᵢ Jᵢᵀ (−nᵢ) f_d: open-loop Jacobian-transpose force f_d at every contact;
 // - τ_a = Σⱼ Jⱼᵀ K_v (v_j − Jⱼ q̇): every free tactile link's desired contact
 //   point servoed to the approach velocity of seed eq. 4.4.1 (while at least
 //   one contact exists; before the first one the posture term holds the hand);
 // - τ_t: the arm task (palm impedance along the references), τ_p: weak joint
-//   posture terms toward the rest posture;
+//   posture terms toward the rest posture, with joint-limit avoidance;
 // - N_Cᵀ: the dynamically consistent null space of the contact normal rows
 //   (and, as an option, the tangential rows), so that what explores cannot
-//   change the contact forces;
-// - τ_l: joint-limit avoidance, added outside the projection (a finger pushed
-//   along a contact normal folds into its limits in exactly the directions
-//   the projection removes, and a joint on its limit bends the forces).
+//   change the contact forces.
 // The velocity feedback of τ_a and τ_p is integrated implicitly over the
 // control period (BULLET-NOTES: explicit damping on the light phalanges is at
 // the stability limit at 1 kHz, and so is the arm task's on the wrist's
@@ -108,7 +105,7 @@ class ActiveController final : public Controller {
   int num_approaching_ = 0;
 
   // Workspaces (sized once).
-  Eigen::VectorXd g_, tau_c_, tau_limits_, tau_task_, x_, x_full_, r_, y_;
+  Eigen::VectorXd g_, tau_c_, tau_task_, x_, x_full_, r_, y_;
   Eigen::MatrixXd M_, J_rows_, B_, B_arm_, B_full_, P_;
   Eigen::LLT<Eigen::MatrixXd> M_llt_;
   Eigen::Matrix3Xd J_point_;
