@@ -17,3 +17,7 @@ palpate_bench(sim_dynamics_bench.cpp palpate_sim)
 
 # Simulation: one episode step (skin included) of arm + hand in a cup.
 palpate_bench(sim_step_bench.cpp palpate_sim)
+
+# Surface reconstruction: Poisson and alpha wrapping of 20,000 oriented points.
+palpate_bench(reconstruct_bench.cpp palpate_reconstruct)
+target_link_libraries(reconstruct_bench PRIVATE palpate_evaluate)

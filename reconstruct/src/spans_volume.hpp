@@ -3,6 +3,9 @@
 // Delaunay triangulation have nothing to work with; private to reconstruct/.
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "palpate/core/input_error.hpp"
@@ -10,17 +13,28 @@
 
 namespace palpate::reconstruct {
 
-/// Throws core::InputError naming points.source when the points lie on one
-/// plane (smallest principal extent below 1e-9 of the largest), e.g. a raster
-/// scan of a flat face.
-inline void require_spanning_volume(const OrientedPoints& points, const std::string& method) {
+/// The smallest over the largest principal standard deviation of the points:
+/// 0 on a plane or a line, about 0.3 for a blob or a closed surface.
+inline double thickness_ratio(const OrientedPoints& points) {
   const Eigen::RowVector3d mean = points.points.colwise().mean();
   const Eigen::MatrixX3d centred = points.points.rowwise() - mean;
   const Eigen::Matrix3d covariance = centred.transpose() * centred;
   const Eigen::Vector3d variances = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
-  if (variances(2) > 0.0 && variances(0) > 1e-18 * variances(2)) return;
-  throw core::InputError(points.source, "the " + std::to_string(points.size()) + " points lie on a plane or a line: " +
-                                            method + " needs points that span a volume");
+  return variances(2) > 0.0 ? std::sqrt(std::max(variances(0), 0.0) / variances(2)) : 0.0;
+}
+
+/// Throws core::InputError naming points.source when thickness_ratio(points)
+/// is below `min_ratio` (default: exactly planar up to rounding), e.g. a
+/// raster scan of a flat face.
+inline void require_spanning_volume(const OrientedPoints& points, const std::string& method,
+                                    double min_ratio = 1e-9) {
+  const double ratio = thickness_ratio(points);
+  if (ratio >= min_ratio) return;
+  char text[96];
+  std::snprintf(text, sizeof text, " (thickness ratio %.3g < %.3g)", ratio, min_ratio);
+  throw core::InputError(points.source, "the " + std::to_string(points.size()) +
+                                            " points lie (nearly) on a plane or a line" + text + ": " + method +
+                                            " needs points that span a volume");
 }
 
 }  // namespace palpate::reconstruct

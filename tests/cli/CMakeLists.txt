@@ -7,3 +7,9 @@ add_dependencies(evaluate_cli_test palpate)
 palpate_test(bump_cli_test.cpp palpate_core)
 target_compile_definitions(bump_cli_test PRIVATE PALPATE_BINARY="$<TARGET_FILE:palpate>")
 add_dependencies(bump_cli_test palpate)
+
+# palpate reconstruct (then palpate evaluate on its meshes), run as a user would.
+palpate_test(reconstruct_cli_test.cpp palpate_reconstruct)
+target_link_libraries(reconstruct_cli_test PRIVATE palpate_evaluate)
+target_compile_definitions(reconstruct_cli_test PRIVATE PALPATE_BINARY="$<TARGET_FILE:palpate>")
+add_dependencies(reconstruct_cli_test palpate)

@@ -20,6 +20,17 @@ struct PoissonOptions {
   /// Delaunay ball's centre (how far triangles stray from the implicit
   /// surface), in units of s; > 0.
   double max_surface_distance_spacings = 0.375;
+  /// The surface is meshed inside a sphere about the implicit function's inner
+  /// point, of this many times the points' bounding radius; in [1, 5]. CGAL's
+  /// own function uses 5; 1.5 holds every closed surface through the points and
+  /// cuts off the far sheets that open clouds grow.
+  double bounding_sphere_ratio = 1.5;
+  /// Clouds flatter than this (smallest over largest principal standard
+  /// deviation) are rejected, in [0, 1]: CGAL refines the Delaunay
+  /// triangulation of a nearly flat cloud towards its cap of 10 million
+  /// vertices, minutes and gigabytes (the 0.3 m table scan of data/examples,
+  /// ratio 0.005, ran out of 5 minutes and 4 GB); a band around a cup is 0.2–0.3.
+  double min_thickness_ratio = 0.02;
 
   /// Throws core::InputError naming the bad field (as its CLI option).
   void validate() const;
@@ -31,7 +42,7 @@ struct PoissonOptions {
 
 /// Requires points.has_normals(). Throws core::InputError naming
 /// points.source for fewer than poisson_minimum_points, for points that do not
-/// span 3-D, or when CGAL finds no implicit function or no surface.
+/// span a volume (see min_thickness_ratio), or when CGAL finds no implicit function or no surface.
 [[nodiscard]] core::TriangleMesh reconstruct_poisson(const OrientedPoints& points, const PoissonOptions& options);
 
 }  // namespace palpate::reconstruct

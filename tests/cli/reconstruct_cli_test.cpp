@@ -1,0 +1,185 @@
+// Runs the built `palpate reconstruct` as a user would: every method and mesh
+// format, scored by `palpate evaluate`; occupancy volumes; bad input.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../support/scratch_dir.hpp"
+#include "palpate/core/cloud_io.hpp"
+#include "palpate/evaluate/ground_truth.hpp"
+#include "palpate/evaluate/surface_sampling.hpp"
+#include "palpate/reconstruct/occupancy.hpp"
+
+namespace palpate {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kSpheresYaml = std::string(PALPATE_DATA_DIR) + "/objects/spheres.yaml";
+
+/// `count` uniform samples of the spheres object with its outward normals.
+core::TactileCloud spheres_cloud(Eigen::Index count, bool with_normals = true) {
+  const evaluate::SurfaceSamples samples =
+      evaluate::sample_surface_uniformly(evaluate::load_ground_truth(kSpheresYaml).mesh, count, 4);
+  core::TactileCloud cloud;
+  cloud.has_normals = with_normals;
+  for (Eigen::Index i = 0; i < samples.size(); ++i) {
+    core::TactileSample sample;
+    sample.position = samples.points.row(i).transpose();
+    if (with_normals) sample.normal = samples.normals.row(i).transpose();
+    sample.force_N = 1.0;
+    sample.link = 0;
+    cloud.samples.push_back(sample);
+  }
+  return cloud;
+}
+
+struct ProgramRun {
+  int exit_code = -1;
+  std::string stdout_text;
+  std::string stderr_text;
+};
+
+class ReconstructCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = testing::fresh_dir("reconstruct_cli");
+    core::write_cloud(spheres_cloud(4000), dir_ / "cloud.ply");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static std::string read(const fs::path& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  ProgramRun run(const std::string& arguments) const {
+    const fs::path out = dir_ / "stdout.txt";
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string command =
+        std::string("'") + PALPATE_BINARY + "' " + arguments + " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    ProgramRun result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.stdout_text = read(out);
+    result.stderr_text = read(err);
+    return result;
+  }
+
+  // Built with append: GCC 12 warns (-Wrestrict, a false positive) on "'" + string.
+  std::string path(const std::string& name) const {
+    std::string quoted = "'";
+    quoted.append((dir_ / name).string()).append("'");
+    return quoted;
+  }
+
+  /// Exit 2, one stderr line containing `expected`, no mesh.ply.
+  void expect_bad_input(const std::string& arguments, const std::string& expected) const {
+    const ProgramRun result = run("reconstruct " + arguments);
+    EXPECT_EQ(result.exit_code, 2) << arguments;
+    EXPECT_THAT(result.stderr_text, HasSubstr(expected)) << arguments;
+    EXPECT_EQ(std::count(result.stderr_text.begin(), result.stderr_text.end(), '\n'), 1) << result.stderr_text;
+    EXPECT_FALSE(fs::exists(dir_ / "mesh.ply")) << arguments;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ReconstructCli, EveryMethodWritesAMeshThatEvaluateScores) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"poisson", "mesh.ply"}, {"alpha-wrap", "mesh.obj"}, {"afsr", "mesh.stl"}, {"gp3", "mesh.ply"}};
+  for (const auto& [method, file] : cases) {
+    const ProgramRun made =
+        run("reconstruct " + path("cloud.ply") + " --method " + method + " --out " + path(file));
+    ASSERT_EQ(made.exit_code, 0) << method << ": " << made.stderr_text;
+    EXPECT_THAT(made.stdout_text, HasSubstr(" faces, closed "));
+    EXPECT_THAT(made.stdout_text, HasSubstr("wall time"));
+    // The closed methods say so.
+    if (std::string(method) == "poisson" || std::string(method) == "alpha-wrap") {
+      EXPECT_THAT(made.stdout_text, HasSubstr("closed yes, manifold yes")) << method << "\n" << made.stdout_text;
+    }
+    const ProgramRun scored = run("evaluate --gt '" + kSpheresYaml + "' --cloud " + path("cloud.ply") + " --mesh " +
+                                  path(file) + " --samples 20000 --out " + path("metrics.json"));
+    ASSERT_EQ(scored.exit_code, 0) << method << ": " << scored.stderr_text;
+    const nlohmann::json json = nlohmann::json::parse(read(dir_ / "metrics.json"));
+    EXPECT_GE(json["fscore"]["0.005"]["f"].get<double>(), 0.9) << method;
+    fs::remove(dir_ / file);
+  }
+}
+
+TEST_F(ReconstructCli, BadInputsExitTwoWithOneLineAndNoOutput) {
+  const std::string out = " --out " + path("mesh.ply");
+  const std::string cloud = path("cloud.ply");
+  expect_bad_input(cloud + " --method marching-cubes" + out, "unknown method 'marching-cubes'");
+  expect_bad_input(cloud + " --method poisson --out " + path("mesh.vtk"), "unsupported mesh extension '.vtk'");
+  expect_bad_input(cloud + out, "--method");
+  expect_bad_input(cloud + " --method poisson", "--out");
+  expect_bad_input(path("missing.ply") + " --method poisson" + out, "missing.ply");
+  expect_bad_input(cloud + " --method alpha-wrap --voxel -1" + out, "--voxel");
+  expect_bad_input(cloud + " --method alpha-wrap --relative-alpha 0" + out, "--relative-alpha");
+
+  core::TactileCloud with_nan = spheres_cloud(100);
+  with_nan.samples[7].position.y() = std::numeric_limits<double>::quiet_NaN();
+  core::write_cloud(with_nan, dir_ / "nan.pcd");
+  expect_bad_input(path("nan.pcd") + " --method alpha-wrap" + out, "nan.pcd");
+
+  core::TactileCloud three = spheres_cloud(3);
+  core::write_cloud(three, dir_ / "three.pcd");
+  expect_bad_input(path("three.pcd") + " --method poisson --voxel 0" + out,
+                   "poisson needs at least 7 points after preprocessing, got 3");
+  expect_bad_input(path("three.pcd") + " --method afsr --voxel 0" + out, "afsr needs at least 4 points");
+
+  core::write_cloud(spheres_cloud(2000, /*with_normals=*/false), dir_ / "no_normals.pcd");
+  expect_bad_input(path("no_normals.pcd") + " --method poisson --no-estimate-normals" + out, "no normals");
+  // Estimation on (the default) makes the same cloud work.
+  EXPECT_EQ(run("reconstruct " + path("no_normals.pcd") + " --method poisson" + out).exit_code, 0);
+  fs::remove(dir_ / "mesh.ply");
+
+  expect_bad_input("--occupancy " + path("no_run"), "no_run");
+  expect_bad_input("", "give a CLOUD");
+}
+
+TEST_F(ReconstructCli, OccupancyVolumesOfARun) {
+  // A 20 mm cube swept 0.1 m along x past one contact.
+  reconstruct::LinkVolume cube;
+  cube.link = 0;
+  cube.size_m = Eigen::Vector3d::Constant(0.02);
+  reconstruct::OccupancyRecorder recorder({cube}, dir_ / "occupancy.bt");
+  std::vector<Eigen::Isometry3d> T_world_link(1, Eigen::Isometry3d::Identity());
+  core::Contact contact;
+  contact.position = Eigen::Vector3d(0.05, 0.011, 0.0);
+  const std::vector<core::Contact> contacts{contact};
+  for (int step = 0; step <= 100; ++step) {
+    T_world_link[0].translation().x() = 0.001 * step;
+    core::StepRecord record;
+    record.contacts = contacts;
+    record.T_world_link = T_world_link;
+    recorder.record(record);
+  }
+  recorder.finish();
+
+  const ProgramRun own_box = run("reconstruct --occupancy " + path(""));
+  ASSERT_EQ(own_box.exit_code, 0) << own_box.stderr_text;
+  EXPECT_THAT(own_box.stdout_text, HasSubstr("of the occupied voxels"));
+  EXPECT_THAT(own_box.stdout_text, HasSubstr("occupied       0.008 cm3 (100.0 %)"));
+  const ProgramRun object_box = run("reconstruct --occupancy " + path("occupancy.bt") + " --gt '" + kSpheresYaml + "'");
+  ASSERT_EQ(object_box.exit_code, 0) << object_box.stderr_text;
+  EXPECT_THAT(object_box.stdout_text, HasSubstr("of the ground truth"));
+  EXPECT_THAT(object_box.stdout_text, HasSubstr("free"));
+  EXPECT_THAT(object_box.stdout_text, HasSubstr("unknown"));
+}
+
+}  // namespace
+}  // namespace palpate
