@@ -8,8 +8,9 @@ palpate_test(bump_cli_test.cpp palpate_core)
 target_compile_definitions(bump_cli_test PRIVATE PALPATE_BINARY="$<TARGET_FILE:palpate>")
 add_dependencies(bump_cli_test palpate)
 
-# palpate reconstruct (then palpate evaluate on its meshes), run as a user would.
-palpate_test(reconstruct_cli_test.cpp palpate_reconstruct)
+# palpate reconstruct (then palpate evaluate on its meshes), run as a user would;
+# a dozen runs of the program, CGAL included: slow under the sanitizers.
+palpate_test(reconstruct_cli_test.cpp palpate_reconstruct LABELS slow)
 target_link_libraries(reconstruct_cli_test PRIVATE palpate_evaluate)
 target_compile_definitions(reconstruct_cli_test PRIVATE PALPATE_BINARY="$<TARGET_FILE:palpate>")
 add_dependencies(reconstruct_cli_test palpate)

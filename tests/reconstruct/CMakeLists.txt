@@ -1,6 +1,7 @@
 # Surface reconstruction (against the committed objects, hence palpate_evaluate
 # for their ground truth and the metrics) and occupancy.
-palpate_test(surface_reconstruction_test.cpp palpate_reconstruct)
+# Dense clouds of 20,000 points through CGAL: seconds each, too slow under the sanitizers.
+palpate_test(surface_reconstruction_test.cpp palpate_reconstruct LABELS slow)
 target_link_libraries(surface_reconstruction_test PRIVATE palpate_evaluate)
 palpate_test(occupancy_test.cpp palpate_reconstruct)
 palpate_test(sparse_cloud_test.cpp palpate_reconstruct)
