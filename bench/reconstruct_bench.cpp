@@ -1,15 +1,18 @@
 // Poisson and alpha wrapping of 20,000 oriented points drawn uniformly on cup1
-// and on the spheres object (target: each ≤ 3 s on one core), and the
-// preprocessing of a 100,000-sample cloud.
+// and on the spheres object (target: each ≤ 3 s on one core), the
+// preprocessing of a 100,000-sample cloud, and one 1 ms episode step of the
+// occupancy recorder with a hand's worth of links.
 
 #include <benchmark/benchmark.h>
 
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "palpate/evaluate/ground_truth.hpp"
 #include "palpate/evaluate/surface_sampling.hpp"
+#include "palpate/reconstruct/occupancy.hpp"
 #include "palpate/reconstruct/surface_reconstruction.hpp"
 
 namespace palpate::bench {
@@ -84,6 +87,40 @@ void BM_Preprocess(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(kept);
 }
 BENCHMARK(BM_Preprocess)->Unit(benchmark::kMillisecond);
+
+// 20 finger-segment boxes (20 × 20 × 40 mm) 25 mm apart, all moving at
+// 0.05 m/s (0.05 mm per 1 ms step), 2 mm voxels, four contacts per step:
+// each link is re-marked every 20 steps, so this is the mean step cost.
+void BM_OccupancyStep(benchmark::State& state) {
+  constexpr int kLinks = 20;
+  std::vector<reconstruct::LinkVolume> volumes;
+  for (int link = 0; link < kLinks; ++link) {
+    reconstruct::LinkVolume volume;
+    volume.link = link;
+    volume.size_m = Eigen::Vector3d(0.02, 0.02, 0.04);
+    volumes.push_back(volume);
+  }
+  reconstruct::OccupancyRecorder recorder(volumes, "/dev/null");
+  std::vector<Eigen::Isometry3d> T_world_link(kLinks, Eigen::Isometry3d::Identity());
+  std::vector<core::Contact> contacts(4);
+  long long step = 0;
+  for (auto _ : state) {
+    const double x_m = 0.00005 * static_cast<double>(step++);
+    for (int link = 0; link < kLinks; ++link) {
+      T_world_link[link].translation() = Eigen::Vector3d(x_m, 0.025 * (link % 5), 0.05 * (link / 5));
+    }
+    for (std::size_t c = 0; c < contacts.size(); ++c) {
+      contacts[c].position = Eigen::Vector3d(x_m, 0.025 * static_cast<double>(c) + 0.011, 0.0);
+    }
+    core::StepRecord record;
+    record.t_s = 0.001 * static_cast<double>(step);
+    record.contacts = contacts;
+    record.T_world_link = T_world_link;
+    recorder.record(record);
+  }
+  state.counters["markings"] = static_cast<double>(recorder.markings());
+}
+BENCHMARK(BM_OccupancyStep)->Unit(benchmark::kMicrosecond)->Iterations(4000);
 
 }  // namespace
 }  // namespace palpate::bench

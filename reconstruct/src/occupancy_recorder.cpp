@@ -3,6 +3,7 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -70,7 +71,12 @@ struct OccupancyRecorder::Map {
         occupied_log_odds(tree.getClampingThresMaxLog()),
         free_log_odds(tree.getClampingThresMinLog()) {}
 
-  void mark_free(const LinkVolume& volume, const Eigen::Isometry3d& T_world_shape) {
+  /// Marks the voxels whose centres lie inside the shape at T_world_shape,
+  /// skipping those that were inside at `T_world_shape_before` (the previous
+  /// marking, if any): they were marked then, and contacts since only made
+  /// some of them occupied, which marking must not undo anyway.
+  void mark_free(const LinkVolume& volume, const Eigen::Isometry3d& T_world_shape,
+                 const std::optional<Eigen::Isometry3d>& T_world_shape_before) {
     ++markings;
     const Eigen::Vector3d half_world = T_world_shape.linear().cwiseAbs() * half_extents(volume);
     const Eigen::Vector3d centre = T_world_shape.translation();
@@ -83,14 +89,18 @@ struct OccupancyRecorder::Map {
       return;  // outside the map's ±(2^15 · resolution) range: nothing the hand can reach
     }
     const Eigen::Isometry3d T_shape_world = T_world_shape.inverse();
+    const Eigen::Isometry3d T_before_world =
+        T_world_shape_before ? T_world_shape_before->inverse() : Eigen::Isometry3d::Identity();
     octomap::OcTreeKey key;
     for (key[0] = low[0]; key[0] <= high[0]; ++key[0]) {
       for (key[1] = low[1]; key[1] <= high[1]; ++key[1]) {
         for (key[2] = low[2]; key[2] <= high[2]; ++key[2]) {
           const octomap::point3d c = tree.keyToCoord(key);
-          if (!contains(volume, T_shape_world * Eigen::Vector3d(c.x(), c.y(), c.z()))) continue;
+          const Eigen::Vector3d p_world(c.x(), c.y(), c.z());
+          if (!contains(volume, T_shape_world * p_world)) continue;
+          if (T_world_shape_before && contains(volume, T_before_world * p_world)) continue;
           const octomap::OcTreeNode* node = tree.search(key);
-          if (node != nullptr && tree.isNodeOccupied(node)) continue;  // touched: stays occupied
+          if (node != nullptr && (tree.isNodeOccupied(node) || node->getLogOdds() <= free_log_odds)) continue;
           tree.setNodeValue(key, free_log_odds, /*lazy_eval=*/true);
         }
       }
@@ -142,7 +152,8 @@ void OccupancyRecorder::record(const core::StepRecord& step) {
               tracked.reach_m;
       if (moved_m < remark_m) continue;
     }
-    map.mark_free(tracked.volume, T_world_shape);
+    map.mark_free(tracked.volume, T_world_shape,
+                  tracked.marked ? std::optional(tracked.T_world_shape_marked) : std::nullopt);
     tracked.marked = true;
     tracked.T_world_shape_marked = T_world_shape;
   }
