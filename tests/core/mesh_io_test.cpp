@@ -89,5 +89,17 @@ TEST(MeshIo, WriteRejectsUnknownExtensionAndLeavesNothing) {
   EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 
+TEST(MeshIo, OutputPathCheckAgreesWithWrite) {
+  for (const char* name : {"mesh.ply", "mesh.OBJ", "mesh.stl"}) EXPECT_NO_THROW(check_mesh_output_path(name)) << name;
+  for (const char* name : {"mesh.off", "mesh.vtk", "mesh"}) {
+    try {
+      check_mesh_output_path(name);
+      ADD_FAILURE() << name;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("unsupported mesh extension"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace palpate::core

@@ -3,11 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
+#include <random>
 #include <vector>
 
 #include "palpate/core/input_error.hpp"
 #include "palpate/reconstruct/surface_reconstruction.hpp"
+#include "palpate/evaluate/sphere_union.hpp"
 #include "reconstruct_test_clouds.hpp"
 
 namespace palpate::reconstruct {
@@ -175,6 +179,56 @@ TEST(Preprocessing, VoxelGridMergesRepeatedContacts) {
   EXPECT_EQ(points.size(), 100);
   ASSERT_TRUE(points.has_normals());
   EXPECT_FALSE(points.normals_estimated);
+}
+
+/// Distance to the surface of the spheres object: the union's signed distance
+/// is the smallest of the spheres' (exact outside, a bound inside).
+double distance_to_spheres(const Eigen::Vector3d& p) {
+  double distance = std::numeric_limits<double>::infinity();
+  for (const evaluate::Sphere& sphere : evaluate::SphereUnionParams{}.spheres) {
+    distance = std::min(distance, (p - sphere.center_m).norm() - sphere.radius_m);
+  }
+  return std::abs(distance);
+}
+
+TEST(Preprocessing, MovingLeastSquaresPullsNoisySamplesToTheSurfaceKeepingNormalsOut) {
+  const evaluate::SurfaceSamples samples =
+      evaluate::sample_surface_uniformly(testing::load_object("spheres").mesh, 20000, 8);
+  core::TactileCloud cloud = testing::cloud_from(samples);
+  std::mt19937_64 random(3);
+  std::normal_distribution<double> noise(0.0, 0.001);
+  double noisy_mean_m = 0.0;
+  for (core::TactileSample& sample : cloud.samples) {
+    sample.position += noise(random) * sample.normal;
+    noisy_mean_m += distance_to_spheres(sample.position) / static_cast<double>(cloud.size());
+  }
+  PreprocessOptions options;
+  options.voxel_size_m = 0.0;
+  options.outlier_neighbours = 0;
+  options.mls_radius_m = 0.008;
+  const OrientedPoints points = preprocess(cloud, options, /*need_normals=*/true, "noisy");
+  ASSERT_GT(points.size(), 19000);
+  ASSERT_TRUE(points.has_normals());
+  const std::vector<evaluate::Sphere> spheres = evaluate::SphereUnionParams{}.spheres;
+  double smoothed_mean_m = 0.0;
+  Eigen::Index outward = 0;
+  for (Eigen::Index i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d p = points.points.row(i).transpose();
+    smoothed_mean_m += distance_to_spheres(p) / static_cast<double>(points.size());
+    // Out of the union: away from the centre of the sphere whose surface is nearest.
+    const evaluate::Sphere* nearest = nullptr;
+    for (const evaluate::Sphere& sphere : spheres) {
+      if (nearest == nullptr || std::abs((p - sphere.center_m).norm() - sphere.radius_m) <
+                                    std::abs((p - nearest->center_m).norm() - nearest->radius_m)) {
+        nearest = &sphere;
+      }
+    }
+    if (points.normals.row(i).dot((p - nearest->center_m).normalized()) > 0.5) ++outward;
+  }
+  std::printf("mean distance to the surface: noisy %.3f mm, after MLS %.3f mm\n", 1e3 * noisy_mean_m,
+              1e3 * smoothed_mean_m);
+  EXPECT_LT(smoothed_mean_m, 0.6 * noisy_mean_m);
+  EXPECT_GT(outward, 0.97 * static_cast<double>(points.size()));
 }
 
 }  // namespace
