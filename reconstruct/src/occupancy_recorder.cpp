@@ -3,6 +3,7 @@
 #include <octomap/OcTree.h>
 
 #include <cmath>
+#include <iomanip>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -162,9 +163,16 @@ void OccupancyRecorder::record(const core::StepRecord& step) {
 void OccupancyRecorder::finish() {
   Map& map = *map_;
   map.tree.updateInnerOccupancy();
+  map.tree.toMaxLikelihood();
+  map.tree.prune();
+  // OctoMap's writeBinary prints " done." on stderr (fprintf, so it cannot be
+  // muted); this is its header, field for field, followed by its data writer.
   core::write_file_atomically(map.out_path, [&](std::ostream& out) {
-    const MutedStdErr muted;
-    if (!map.tree.writeBinary(out)) throw std::runtime_error("OctoMap could not write " + map.out_path.string());
+    out << "# Octomap OcTree binary file\n# written by palpate\nid " << map.tree.getTreeType()
+        << "\nsize " << map.tree.size() << "\nres " << std::setprecision(17) << map.tree.getResolution()
+        << "\ndata\n";
+    map.tree.writeBinaryData(out);
+    if (!out) throw std::runtime_error("could not write " + map.out_path.string());
   });
 }
 

@@ -16,8 +16,8 @@ namespace palpate::reconstruct {
 /// box or not.
 [[nodiscard]] OccupancyVolumes measure_tree(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box);
 
-/// OctoMap's binary reader and writer report progress (" done.") and errors on
-/// std::cerr; palpate reports to its caller instead, so they are muted meanwhile.
+/// OctoMap's binary reader reports errors on std::cerr; palpate reports to its
+/// caller instead (one line), so std::cerr is muted meanwhile.
 class MutedStdErr {
  public:
   MutedStdErr() : saved_(std::cerr.rdbuf(sink_.rdbuf())) {}
