@@ -85,6 +85,8 @@ void run_occupancy(const ReconstructArguments& arguments) {
 void run_reconstruct(ReconstructArguments& arguments) {
   if (!arguments.occupancy.empty()) {
     run_occupancy(arguments);
+  } else if (!arguments.truth.empty()) {
+    throw core::InputError(std::string("--gt"), "only with --occupancy (score meshes with palpate evaluate)");
   } else if (!arguments.cloud.empty()) {
     run_surface(arguments);
   } else {

@@ -149,6 +149,7 @@ TEST_F(ReconstructCli, BadInputsExitTwoWithOneLineAndNoOutput) {
 
   expect_bad_input("--occupancy " + path("no_run"), "no_run");
   expect_bad_input("", "give a CLOUD");
+  expect_bad_input(cloud + " --method alpha-wrap --gt '" + kSpheresYaml + "'" + out, "--gt: only with --occupancy");
 }
 
 TEST_F(ReconstructCli, OccupancyVolumesOfARun) {
