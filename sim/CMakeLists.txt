@@ -6,6 +6,8 @@ add_library(palpate_sim
   src/compose.cpp
   src/bullet_multibody.cpp
   src/bullet_colliders.cpp
+  src/box_triangle_filter.cpp
+  src/coplanar_merge.cpp
   src/multibody_kernels.cpp
   src/multibody_dynamics.cpp
   src/world.cpp
@@ -13,6 +15,7 @@ add_library(palpate_sim
   src/episode.cpp
   src/run_directory.cpp
   src/scene.cpp
+  src/exploration.cpp
 )
 target_include_directories(palpate_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Debian's BulletConfig gives its include directory relative to BULLET_ROOT_DIR.
