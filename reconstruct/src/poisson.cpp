@@ -54,9 +54,9 @@ core::TriangleMesh reconstruct_poisson(const OrientedPoints& points, const Poiss
   const double spacing_m = average_spacing_m(points.points, options.spacing_neighbours);
 
   // CGAL's poisson_surface_reconstruction_delaunay, with the mesher's bounding
-  // sphere drawn around the points rather than 5 times larger: on open clouds
-  // (a scan of one face) the level set runs out to that sphere, and meshing
-  // it there costs minutes and gigabytes for a surface nobody touched.
+  // sphere drawn around the points rather than 5 times larger: the level set
+  // of an open cloud (a band inside a cup) runs out to that sphere, and all of
+  // it beyond the points is surface nobody touched.
   using Function = CGAL::Poisson_reconstruction_function<Kernel>;
   using Triangulation = CGAL::Surface_mesher::Surface_mesh_default_triangulation_3_generator<Kernel>::Type;
   using Complex = CGAL::Surface_mesh_complex_2_in_triangulation_3<Triangulation>;
