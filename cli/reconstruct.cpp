@@ -140,9 +140,6 @@ void add_reconstruct_command(CLI::App& app) {
   command->add_option("--poisson-distance", o.poisson.max_surface_distance_spacings,
                       "Poisson: maximum distance of triangles to the implicit surface, in units of s")
       ->capture_default_str();
-  command->add_option("--poisson-sphere", o.poisson.bounding_sphere_ratio,
-                      "Poisson: mesh inside this many times the points' bounding radius")
-      ->capture_default_str();
   command->add_option("--poisson-min-thickness", o.poisson.min_thickness_ratio,
                       "Poisson: reject clouds flatter than this (smallest / largest principal spread)")
       ->capture_default_str();

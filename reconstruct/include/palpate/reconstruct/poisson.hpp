@@ -20,11 +20,6 @@ struct PoissonOptions {
   /// Delaunay ball's centre (how far triangles stray from the implicit
   /// surface), in units of s; > 0.
   double max_surface_distance_spacings = 0.375;
-  /// The surface is meshed inside a sphere about the implicit function's inner
-  /// point, of this many times the points' bounding radius; in [1, 5]. CGAL's
-  /// own function uses 5; 1.5 holds every closed surface through the points and
-  /// cuts off the far sheets that open clouds grow.
-  double bounding_sphere_ratio = 1.5;
   /// Clouds flatter than this (smallest over largest principal standard
   /// deviation) are rejected, in [0, 1]: CGAL refines the Delaunay
   /// triangulation of a nearly flat cloud towards its cap of 10 million
