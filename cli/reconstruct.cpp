@@ -85,6 +85,8 @@ void run_occupancy(const ReconstructArguments& arguments) {
 void run_reconstruct(ReconstructArguments& arguments) {
   if (!arguments.occupancy.empty()) {
     run_occupancy(arguments);
+  } else if (!arguments.truth.empty()) {
+    throw core::InputError(std::string("--gt"), "only with --occupancy (score meshes with palpate evaluate)");
   } else if (!arguments.cloud.empty()) {
     run_surface(arguments);
   } else {
@@ -137,6 +139,9 @@ void add_reconstruct_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--poisson-distance", o.poisson.max_surface_distance_spacings,
                       "Poisson: maximum distance of triangles to the implicit surface, in units of s")
+      ->capture_default_str();
+  command->add_option("--poisson-min-thickness", o.poisson.min_thickness_ratio,
+                      "Poisson: reject clouds flatter than this (smallest / largest principal spread)")
       ->capture_default_str();
   // Alpha wrapping.
   command->add_option("--relative-alpha", o.alpha_wrap.relative_alpha, "alpha-wrap: alpha = bbox diagonal / this")

@@ -2,8 +2,10 @@
 
 #include "palpate/reconstruct/poisson.hpp"
 
+#include <CGAL/exceptions.h>
 #include <CGAL/poisson_surface_reconstruction.h>
 #include <CGAL/property_map.h>
+
 
 #include <utility>
 #include <vector>
@@ -20,6 +22,7 @@ void PoissonOptions::validate() const {
   require_in_range(min_triangle_angle_deg, 1e-9, 30.0, "--poisson-angle");
   require_positive(max_triangle_radius_spacings, "--poisson-radius");
   require_positive(max_surface_distance_spacings, "--poisson-distance");
+  require_in_range(min_thickness_ratio, 0.0, 1.0, "--poisson-min-thickness");
 }
 
 Eigen::Index poisson_minimum_points(const PoissonOptions& options) {
@@ -34,7 +37,7 @@ core::TriangleMesh reconstruct_poisson(const OrientedPoints& points, const Poiss
                                               " points after preprocessing, got " + std::to_string(points.size()));
   }
   if (!points.has_normals()) throw core::InputError(points.source, "poisson needs normals");
-  require_spanning_volume(points, "poisson");
+  require_spanning_volume(points, "poisson", options.min_thickness_ratio);
 
   using PointWithNormal = std::pair<Kernel::Point_3, Kernel::Vector_3>;
   std::vector<PointWithNormal> input;
@@ -44,11 +47,20 @@ core::TriangleMesh reconstruct_poisson(const OrientedPoints& points, const Poiss
                        Kernel::Vector_3(points.normals(i, 0), points.normals(i, 1), points.normals(i, 2)));
   }
   const double spacing_m = average_spacing_m(points.points, options.spacing_neighbours);
+
   SurfaceMesh mesh;
-  const bool solved = CGAL::poisson_surface_reconstruction_delaunay(
-      input.begin(), input.end(), CGAL::First_of_pair_property_map<PointWithNormal>(),
-      CGAL::Second_of_pair_property_map<PointWithNormal>(), mesh, spacing_m, options.min_triangle_angle_deg,
-      options.max_triangle_radius_spacings, options.max_surface_distance_spacings);
+  bool solved = false;
+  try {
+    solved = CGAL::poisson_surface_reconstruction_delaunay(
+        input.begin(), input.end(), CGAL::First_of_pair_property_map<PointWithNormal>(),
+        CGAL::Second_of_pair_property_map<PointWithNormal>(), mesh, spacing_m, options.min_triangle_angle_deg,
+        options.max_triangle_radius_spacings, options.max_surface_distance_spacings);
+  } catch (const CGAL::Failure_exception& e) {
+    // CGAL's checks fire on some inputs (nearly planar clouds): a property of
+    // the data the user gave, not a bug the user can do anything else about.
+    throw core::InputError(points.source, "poisson failed on these " + std::to_string(points.size()) +
+                                              " points (CGAL: " + e.message() + "); try alpha-wrap");
+  }
   if (!solved || mesh.number_of_faces() == 0) {
     throw core::InputError(points.source, "poisson found no surface through the " + std::to_string(points.size()) +
                                               " points (too few, or normals inconsistent)");
