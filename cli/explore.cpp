@@ -1,5 +1,5 @@
 // palpate explore: run a scene (robot, object, controller) and write its run
-// directory: tactile.pcd/.ply, timeseries.csv, run.json.
+// directory: tactile.pcd/.ply, timeseries.csv, occupancy.bt, run.json.
 
 #include <unistd.h>
 
@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "palpate/control/controller_factory.hpp"
+#include "palpate/reconstruct/occupancy.hpp"
 #include "palpate/sim/exploration.hpp"
 #include "palpate/sim/scene.hpp"
 
@@ -25,7 +26,41 @@ struct ExploreArguments {
   std::optional<std::string> controller;
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
+  bool occupancy = true;
+  reconstruct::OccupancyOptions occupancy_options;
 };
+
+/// The collision shapes of the hand's links (the palm and what hangs from
+/// it), as the occupancy recorder sweeps them.
+std::vector<reconstruct::LinkVolume> hand_volumes(const sim::RobotModel& robot) {
+  std::vector<reconstruct::LinkVolume> volumes;
+  const std::optional<int> palm = robot.find_link(sim::kPalmLink);
+  for (int link = 0; link < robot.num_links(); ++link) {
+    bool in_hand = false;
+    for (int i = link; i >= 0 && !in_hand; i = robot.links[i].parent) in_hand = palm && i == *palm;
+    if (!in_hand) continue;
+    for (const sim::CollisionShape& shape : robot.links[link].collisions) {
+      reconstruct::LinkVolume volume;
+      volume.link = link;
+      volume.T_link_shape = shape.T_link_shape;
+      if (const auto* box = std::get_if<sim::BoxGeometry>(&shape.geometry)) {
+        volume.kind = reconstruct::LinkVolume::Kind::box;
+        volume.size_m = box->size_m;
+      } else if (const auto* cylinder = std::get_if<sim::CylinderGeometry>(&shape.geometry)) {
+        volume.kind = reconstruct::LinkVolume::Kind::cylinder;
+        volume.radius_m = cylinder->radius_m;
+        volume.length_m = cylinder->length_m;
+      } else if (const auto* sphere = std::get_if<sim::SphereGeometry>(&shape.geometry)) {
+        volume.kind = reconstruct::LinkVolume::Kind::sphere;
+        volume.radius_m = sphere->radius_m;
+      } else {
+        continue;  // a mesh link: not swept
+      }
+      volumes.push_back(volume);
+    }
+  }
+  return volumes;
+}
 
 /// The live progress line on stderr: rewritten in place on a terminal, one
 /// line every few seconds in a pipe or a CI log.
@@ -58,6 +93,7 @@ class ProgressLine final : public core::StepRecorder {
 };
 
 void run_explore(const ExploreArguments& arguments) {
+  arguments.occupancy_options.validate();
   const sim::Scene scene = sim::load_scene(arguments.scene);
   sim::ExploreSettings settings;
   settings.controller = arguments.controller;
@@ -67,6 +103,12 @@ void run_explore(const ExploreArguments& arguments) {
   settings.recorders.push_back([duration_s](const sim::RunDirectory&, const sim::RobotModel&) {
     return std::make_unique<ProgressLine>(duration_s);
   });
+  if (arguments.occupancy) {
+    settings.recorders.push_back([options = arguments.occupancy_options](const sim::RunDirectory& run,
+                                                                         const sim::RobotModel& robot) {
+      return std::make_unique<reconstruct::OccupancyRecorder>(hand_volumes(robot), run.file("occupancy.bt"), options);
+    });
+  }
   const sim::ExploreResult result = sim::explore(scene, arguments.out, settings);
   const sim::RunInfo& info = result.info;
   const core::ContactStatistics& s = info.summary;
@@ -86,7 +128,7 @@ void add_explore_command(CLI::App& app) {
   auto arguments = std::make_shared<ExploreArguments>();
   CLI::App* command = app.add_subcommand(
       "explore", "Run a scene: the hand explores the object under a controller; writes the run directory "
-                 "(tactile.pcd, tactile.ply, timeseries.csv, run.json)");
+                 "(tactile.pcd, tactile.ply, timeseries.csv, occupancy.bt, run.json)");
   command->add_option("SCENE", arguments->scene, "Scene file (YAML), e.g. data/scenes/exp2-cup4.yaml")->required();
   std::string names;
   for (const std::string& name : control::controller_names()) names += (names.empty() ? "" : "|") + name;
@@ -94,6 +136,10 @@ void add_explore_command(CLI::App& app) {
   command->add_option("--seed", arguments->seed, "Seed of the sensor noise instead of the scene's");
   command->add_option("--duration", arguments->duration_s, "Simulated duration instead of the scene's, s");
   command->add_option("--out", arguments->out, "Run directory to create (must not exist)")->required();
+  command->add_flag("!--no-occupancy", arguments->occupancy, "Do not record the OctoMap occupancy (occupancy.bt)");
+  command->add_option("--occupancy-resolution", arguments->occupancy_options.resolution_m,
+                      "Voxel edge of occupancy.bt, m")
+      ->capture_default_str();
   command->callback([arguments] { run_explore(*arguments); });
 }
 
