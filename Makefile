@@ -41,7 +41,7 @@ demo: build
 	$(PALPATE) explore $(DEMO_SCENE) --controller active --out $(DEMO_DIR)/exp2-cup4-active
 	$(PALPATE) evaluate --gt data/objects/cup4.yaml --region inside \
 	  --cloud $(DEMO_DIR)/exp2-cup4-active/tactile.pcd --out $(DEMO_DIR)/exp2-cup4-active/metrics.json
-	@echo "demo run directory: $(DEMO_DIR)/exp2-cup4-active (tactile.pcd/.ply, timeseries.csv, run.json, metrics.json)"
+	@echo "demo run directory: $(DEMO_DIR)/exp2-cup4-active (tactile.pcd/.ply, timeseries.csv, occupancy.bt, run.json, metrics.json)"
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/*_bench; do echo "== $$b"; $$b --benchmark_min_time=0.5; done
