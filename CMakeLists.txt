@@ -24,6 +24,11 @@ if(PALPATE_SANITIZE)
   # standard library once the sanitizers instrument the code.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g1 -fno-sanitize-recover=undefined
                       -Wno-maybe-uninitialized)
+  # Under __SANITIZE_ADDRESS__ Eigen stops trusting malloc's 16-byte
+  # alignment and frees through its own aligned allocator, while Debian's
+  # prebuilt PCL allocates clouds with plain malloc: freeing a PCL cloud from
+  # our code then reads out of bounds. Keep Eigen on malloc, as PCL is.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -46,7 +46,8 @@ ActiveController::ActiveController(const ActiveControllerOptions& options, const
       block_size_(layout.n - block_start_),
       max_rows_((options.tangential_rows ? 3 : 1) * static_cast<int>(layout.tactile_surfaces.size())),
       null_space_(block_size_, max_rows_, options.damping),
-      implicit_(layout.n) {
+      implicit_(layout.n),
+      M_llt_(layout.n) {
   options_.validate();
   layout_.check();
   const int n = layout.n, m = block_size_;
@@ -63,7 +64,6 @@ ActiveController::ActiveController(const ActiveControllerOptions& options, const
   B_arm_.setZero(n, n);
   B_full_.setZero(n, n);
   P_.setZero(n, n);
-  M_llt_ = Eigen::LLT<Eigen::MatrixXd>(n);
   J_point_.setZero(3, n);
   int max_link = 0;
   for (const LinkSurface& surface : layout.tactile_surfaces) max_link = std::max(max_link, surface.link);

@@ -13,7 +13,7 @@ void JointPdOptions::validate() const {
 }
 
 JointPdController::JointPdController(const JointPdOptions& options, const HandArmLayout& layout, ArmTask arm_task)
-    : options_(options), layout_(layout), arm_task_(std::move(arm_task)), implicit_(layout.n) {
+    : options_(options), layout_(layout), arm_task_(std::move(arm_task)), implicit_(layout.n), M_llt_(layout.n) {
   options_.validate();
   layout_.check();
   const int n = layout.n;
@@ -23,7 +23,6 @@ JointPdController::JointPdController(const JointPdOptions& options, const HandAr
   y_.setZero(n);
   M_.setZero(n, n);
   B_.setZero(n, n);
-  M_llt_ = Eigen::LLT<Eigen::MatrixXd>(n);
 }
 
 void JointPdController::compute(const Dynamics& dynamics, std::span<const core::Contact> /*contacts*/, double t_s,
