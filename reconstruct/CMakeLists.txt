@@ -24,3 +24,10 @@ target_link_libraries(palpate_reconstruct
   PRIVATE CGAL::CGAL CGAL::Eigen3_support ${PALPATE_RECONSTRUCT_PCL_LIBRARIES} ${OCTOMAP_LIBRARIES})
 target_include_directories(palpate_reconstruct SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(palpate_reconstruct PRIVATE ${PCL_DEFINITIONS})
+
+if(PALPATE_SANITIZE)
+  # CGAL 5.5's Poisson_reconstruction_function::Cell_hint::get() forms a
+  # reference through its null hint before the first locate (UBSan "reference
+  # binding to null pointer", inside CGAL); the rest of UBSan stays on here.
+  set_source_files_properties(src/poisson.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=null")
+endif()
