@@ -36,9 +36,7 @@ std::vector<reconstruct::LinkVolume> hand_volumes(const sim::RobotModel& robot) 
   std::vector<reconstruct::LinkVolume> volumes;
   const std::optional<int> palm = robot.find_link(sim::kPalmLink);
   for (int link = 0; link < robot.num_links(); ++link) {
-    bool in_hand = false;
-    for (int i = link; i >= 0 && !in_hand; i = robot.links[i].parent) in_hand = palm && i == *palm;
-    if (!in_hand) continue;
+    if (!palm || !sim::in_subtree(robot, link, *palm)) continue;
     for (const sim::CollisionShape& shape : robot.links[link].collisions) {
       reconstruct::LinkVolume volume;
       volume.link = link;

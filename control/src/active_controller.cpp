@@ -102,7 +102,6 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
   // Free tactile links approach (eq. 4.4.1), once there is a surface to approach.
   x_.setZero();
   B_.setZero();
-  num_approaching_ = 0;
   if (!contacts.empty()) {
     for (const LinkSurface& surface : layout_.tactile_surfaces) {
       if (in_contact_[surface.link]) continue;
@@ -118,7 +117,6 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
       if (J_block.squaredNorm() == 0.0) continue;  // moved only by joints outside the projection
       x_.noalias() += options_.approach_gain_N_s_m * (J_block.transpose() * v_desired);
       B_.noalias() += options_.approach_gain_N_s_m * (J_block.transpose() * J_block);
-      ++num_approaching_;
     }
   }
 

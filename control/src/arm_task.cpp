@@ -17,13 +17,12 @@ void require_non_negative(double value, const std::string& name) {
   if (!(value >= 0.0)) throw core::InputError(name, "must be >= 0");
 }
 
-/// The rotation vector (axis · angle, world frame) that turns R_from into R_to.
+}  // namespace
+
 Eigen::Vector3d rotation_error(const Eigen::Matrix3d& R_to, const Eigen::Matrix3d& R_from) {
   const Eigen::AngleAxisd error(R_to * R_from.transpose());
   return error.angle() * error.axis();
 }
-
-}  // namespace
 
 void ArmTaskOptions::validate() const {
   require_positive(stiffness_N_m, "arm_stiffness_N_m");
@@ -55,13 +54,12 @@ void angular_jacobian(const Dynamics& dynamics, int link, Eigen::Ref<Eigen::Matr
 }
 
 ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<Eigen::Isometry3d> references, int palm_link,
-                 int num_arm_dofs, const Eigen::VectorXd& rest_posture, double time_step_s)
+                 int num_arm_dofs, const Eigen::VectorXd& rest_posture)
     : options_(options),
       references_(std::move(references)),
       palm_link_(palm_link),
       num_arm_dofs_(num_arm_dofs),
       rest_posture_(rest_posture),
-      time_step_s_(time_step_s),
       J_v_(3, rest_posture.size()),
       J_w_(3, rest_posture.size()),
       J_scratch_(3, rest_posture.size()),
@@ -69,7 +67,6 @@ ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<Eigen::Isometry3d> r
   options_.validate();
   if (num_arm_dofs < 0 || num_arm_dofs > rest_posture.size())
     throw std::invalid_argument("ArmTask: num_arm_dofs out of range");
-  if (!(time_step_s > 0.0)) throw std::invalid_argument("ArmTask: time_step_s must be positive");
 }
 
 void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, double t_s) {

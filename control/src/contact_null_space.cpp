@@ -89,13 +89,6 @@ void ContactNullSpace::project(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen
   out.noalias() -= J_C_.topRows(k_).transpose() * lambda_y;
 }
 
-void ContactNullSpace::apply_inverse_mass(const Eigen::Ref<const Eigen::VectorXd>& x,
-                                          Eigen::Ref<Eigen::VectorXd> out) const {
-  require(x.size() == m_ && out.size() == m_, "x and out must have size m");
-  out = x;
-  M_llt_.solveInPlace(out);
-}
-
 void ContactNullSpace::projector_transpose(Eigen::Ref<Eigen::MatrixXd> N_T) const {
   require(N_T.rows() == m_ && N_T.cols() == m_, "N_T must be m x m");
   N_T.setIdentity();

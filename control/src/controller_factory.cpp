@@ -120,7 +120,7 @@ std::unique_ptr<Controller> make_controller(std::string_view name, const Paramet
   if (layout.palm_link < 0) throw core::InputError(std::string(name), "the controller needs a palm link");
 
   ArmTask arm_task(read_arm_task(parameters), std::move(references), layout.palm_link, layout.first_hand_dof,
-                   layout.rest_posture, layout.time_step_s);
+                   layout.rest_posture);
   if (name == "active") return std::make_unique<ActiveController>(read_active(parameters), layout, std::move(arm_task));
   const JointPdOptions gains =
       name == "low-compliance" ? JointPdOptions::low_compliance() : JointPdOptions::high_compliance();

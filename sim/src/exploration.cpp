@@ -24,17 +24,6 @@ namespace {
 constexpr double kIkPositionTolerance_m = 1e-4;
 constexpr double kIkOrientationTolerance_rad = 1e-3;
 
-Eigen::Vector3d rotation_error(const Eigen::Matrix3d& R_to, const Eigen::Matrix3d& R_from) {
-  const Eigen::AngleAxisd error(R_to * R_from.transpose());
-  return error.angle() * error.axis();
-}
-
-bool in_subtree(const RobotModel& robot, int link, int root) {
-  for (int i = link; i >= 0; i = robot.links[i].parent)
-    if (i == root) return true;
-  return false;
-}
-
 std::optional<control::LinkSurface> link_surface(const RobotModel& robot, int link) {
   for (const CollisionShape& shape : robot.links[link].collisions) {
     control::LinkSurface surface;
@@ -58,6 +47,12 @@ std::optional<control::LinkSurface> link_surface(const RobotModel& robot, int li
 }
 
 }  // namespace
+
+bool in_subtree(const RobotModel& robot, int link, int root) {
+  for (int i = link; i >= 0; i = robot.links[i].parent)
+    if (i == root) return true;
+  return false;
+}
 
 control::HandArmLayout hand_arm_layout(const RobotModel& robot, const Eigen::VectorXd& rest_posture,
                                        double time_step_s) {
@@ -102,7 +97,7 @@ Eigen::VectorXd solve_arm_ik(const RobotModel& robot, const Eigen::Isometry3d& T
     dynamics.set_state(q, zero);
     const Eigen::Isometry3d T = dynamics.link_pose(link);
     error.head<3>() = T_world_target.translation() - T.translation();
-    error.tail<3>() = kRotationWeight * rotation_error(T_world_target.linear(), T.linear());
+    error.tail<3>() = kRotationWeight * control::rotation_error(T_world_target.linear(), T.linear());
     if (error.head<3>().norm() < kIkPositionTolerance_m &&
         error.tail<3>().norm() < kRotationWeight * kIkOrientationTolerance_rad)
       break;
@@ -130,7 +125,7 @@ Eigen::VectorXd solve_arm_ik(const RobotModel& robot, const Eigen::Isometry3d& T
   const Eigen::Isometry3d T = dynamics.link_pose(link);
   if (position_error_m) *position_error_m = (T_world_target.translation() - T.translation()).norm();
   if (orientation_error_rad)
-    *orientation_error_rad = rotation_error(T_world_target.linear(), T.linear()).norm();
+    *orientation_error_rad = control::rotation_error(T_world_target.linear(), T.linear()).norm();
   return q;
 }
 

@@ -87,9 +87,6 @@ class ActiveController final : public Controller {
 
   [[nodiscard]] const ActiveControllerOptions& options() const { return options_; }
   [[nodiscard]] const ArmTask& arm_task() const { return arm_task_; }
-  /// The desired contact points and approach velocities of the last tick
-  /// (free links only), world frame: what the seed's Fig. 4.13 draws.
-  [[nodiscard]] int num_approaching() const { return num_approaching_; }
 
  private:
   ActiveControllerOptions options_;
@@ -102,7 +99,6 @@ class ActiveController final : public Controller {
   int max_rows_;
   ContactNullSpace null_space_;
   ImplicitDamping implicit_;
-  int num_approaching_ = 0;
 
   // Workspaces (sized once).
   Eigen::VectorXd g_, tau_c_, tau_task_, x_, x_full_, r_, y_;

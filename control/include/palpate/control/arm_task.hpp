@@ -48,10 +48,9 @@ class ArmTask {
  public:
   /// `palm_link` is the model link whose frame tracks the references (world
   /// frame T_world_palm each); the arm is joints [0, num_arm_dofs) and
-  /// `rest_posture` (size n) holds their rest positions; time_step_s is the
-  /// control period (s, > 0).
+  /// `rest_posture` (size n) holds their rest positions.
   ArmTask(const ArmTaskOptions& options, std::vector<Eigen::Isometry3d> references, int palm_link,
-          int num_arm_dofs, const Eigen::VectorXd& rest_posture, double time_step_s);
+          int num_arm_dofs, const Eigen::VectorXd& rest_posture);
 
   /// Advances the commanded frame to time t_s (s; non-decreasing) and writes
   /// the task's torques split as τ = tau_task − B q̇: tau_task (size n) holds
@@ -78,7 +77,6 @@ class ArmTask {
   int palm_link_;
   int num_arm_dofs_;
   Eigen::VectorXd rest_posture_;
-  double time_step_s_;
 
   bool started_ = false;
   int index_ = 0;
@@ -90,6 +88,9 @@ class ArmTask {
   Eigen::Vector3d w_commanded_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3Xd J_v_, J_w_, J_scratch_, J_difference_;
 };
+
+/// The rotation vector (axis · angle, world frame) that turns R_from into R_to.
+[[nodiscard]] Eigen::Vector3d rotation_error(const Eigen::Matrix3d& R_to, const Eigen::Matrix3d& R_from);
 
 /// J_w (3 × n), the angular-velocity Jacobian of `link` (ω = J_w q̇), from
 /// point Jacobians: for the points p and p + e_a of a rigid link, their

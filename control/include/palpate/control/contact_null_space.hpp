@@ -32,9 +32,6 @@ class ContactNullSpace {
   /// out = N_Cᵀ x (size m each; out may not alias x).
   void project(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
 
-  /// out = M⁻¹ x with the factor of the last update (size m each).
-  void apply_inverse_mass(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
-
   /// The Cholesky factor of M from the last update.
   [[nodiscard]] const Eigen::LLT<Eigen::MatrixXd>& mass_factor() const { return M_llt_; }
 

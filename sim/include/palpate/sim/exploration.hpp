@@ -61,6 +61,9 @@ ExploreResult explore(const Scene& scene, const std::filesystem::path& out_dir, 
 [[nodiscard]] control::HandArmLayout hand_arm_layout(const RobotModel& robot, const Eigen::VectorXd& rest_posture,
                                                      double time_step_s);
 
+/// Whether `link` is `root` or hangs from it (model link indices).
+[[nodiscard]] bool in_subtree(const RobotModel& robot, int link, int root);
+
 /// Arm joint angles (joints [0, num_arm_dofs) of q_seed changed, within their
 /// limits) that put `link` at T_world_target, by damped least squares from
 /// q_seed. Returns q; the residual is reported through the pointers if given.
