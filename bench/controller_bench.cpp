@@ -33,7 +33,7 @@ void BM_ActiveControllerTick(benchmark::State& state) {
   const control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
   const std::map<std::string, std::string> parameters = {{"arm_held", full_projection ? "0" : "1"}};
   const std::unique_ptr<control::Controller> controller =
-      control::make_controller("active", parameters, layout, {dynamics.link_pose(layout.palm_link)});
+      control::make_controller("active", parameters, layout, {{dynamics.link_pose(layout.palm_link), {}}});
 
   // k contacts on the first k tactile hand links past the palm, each at its
   // shape's centre with a normal toward the link.

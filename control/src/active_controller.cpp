@@ -97,7 +97,7 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
   }
   null_space_.update(M_.block(b, b, m, m), J_rows_.block(0, b, rows, m));
 
-  arm_task_.compute(dynamics, t_s, tau_task_, B_arm_);
+  arm_task_.compute(dynamics, contacts, t_s, tau_task_, B_arm_);
 
   // Free tactile links approach (eq. 4.4.1), once there is a surface to approach.
   x_.setZero();

@@ -53,7 +53,7 @@ void angular_jacobian(const Dynamics& dynamics, int link, Eigen::Ref<Eigen::Matr
   J_w.row(1) = difference.row(0);
 }
 
-ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<Eigen::Isometry3d> references, int palm_link,
+ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> references, int palm_link,
                  int num_arm_dofs, const Eigen::VectorXd& rest_posture)
     : options_(options),
       references_(std::move(references)),
@@ -69,7 +69,17 @@ ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<Eigen::Isometry3d> r
     throw std::invalid_argument("ArmTask: num_arm_dofs out of range");
 }
 
-void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, double t_s) {
+bool ArmTask::touching(std::span<const core::Contact> contacts) const {
+  const auto& groups = references_[index_].until_touching;
+  if (groups.empty()) return false;
+  return std::all_of(groups.begin(), groups.end(), [&](const std::vector<int>& group) {
+    return std::any_of(contacts.begin(), contacts.end(), [&](const core::Contact& contact) {
+      return std::find(group.begin(), group.end(), contact.link) != group.end();
+    });
+  });
+}
+
+void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const core::Contact> contacts, double t_s) {
   if (!started_) {
     started_ = true;
     T_world_commanded_ = T_world_palm;
@@ -81,7 +91,15 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, double t_s) {
   w_commanded_.setZero();
   if (references_.empty()) return;
 
-  const Eigen::Isometry3d& target = references_[index_];
+  const bool last = index_ + 1 == static_cast<int>(references_.size());
+  if (!last && touching(contacts)) {
+    const Eigen::Vector3d not_made = references_[index_].T_world_palm.translation() - T_world_commanded_.translation();
+    for (std::size_t later = index_ + 1; later < references_.size(); ++later)
+      references_[later].T_world_palm.translation() -= not_made;
+    ++index_;
+    segment_start_s_ = t_s;
+  }
+  const Eigen::Isometry3d& target = references_[index_].T_world_palm;
   const Eigen::Vector3d to_target = target.translation() - T_world_commanded_.translation();
   const Eigen::Vector3d turn = rotation_error(target.linear(), T_world_commanded_.linear());
   const bool arrived = to_target.norm() < 1e-9 && turn.norm() < 1e-9;
@@ -100,17 +118,16 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, double t_s) {
   }
   const bool palm_there = (target.translation() - T_world_palm.translation()).norm() < options_.tolerance_m &&
                           rotation_error(target.linear(), T_world_palm.linear()).norm() < options_.tolerance_rad;
-  const bool last = index_ + 1 == static_cast<int>(references_.size());
-  if (!last && ((arrived && palm_there) || t_s - segment_start_s_ > options_.timeout_s)) {
+  if (index_ + 1 < static_cast<int>(references_.size()) && ((arrived && palm_there) || t_s - segment_start_s_ > options_.timeout_s)) {
     ++index_;
     segment_start_s_ = t_s;
   }
 }
 
-void ArmTask::compute(const Dynamics& dynamics, double t_s, Eigen::Ref<Eigen::VectorXd> tau_task,
-                      Eigen::Ref<Eigen::MatrixXd> B) {
+void ArmTask::compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,
+                      Eigen::Ref<Eigen::VectorXd> tau_task, Eigen::Ref<Eigen::MatrixXd> B) {
   const Eigen::Isometry3d T_world_palm = dynamics.link_pose(palm_link_);
-  advance(T_world_palm, t_s);
+  advance(T_world_palm, contacts, t_s);
 
   dynamics.point_jacobian(palm_link_, T_world_palm.translation(), J_v_);
   angular_jacobian(dynamics, palm_link_, J_w_, J_scratch_, J_difference_);

@@ -106,7 +106,7 @@ const std::vector<std::string>& controller_names() {
 }
 
 std::unique_ptr<Controller> make_controller(std::string_view name, const Parameters& parameters,
-                                            const HandArmLayout& layout, std::vector<Eigen::Isometry3d> references) {
+                                            const HandArmLayout& layout, std::vector<ArmReference> references) {
   const auto& names = controller_names();
   if (std::find(names.begin(), names.end(), name) == names.end())
     throw core::InputError(std::string(name), "unknown controller (controllers: " + joined(names) + ")");

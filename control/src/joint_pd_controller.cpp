@@ -25,13 +25,13 @@ JointPdController::JointPdController(const JointPdOptions& options, const HandAr
   B_.setZero(n, n);
 }
 
-void JointPdController::compute(const Dynamics& dynamics, std::span<const core::Contact> /*contacts*/, double t_s,
+void JointPdController::compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,
                                 Eigen::Ref<Eigen::VectorXd> tau_N_m) {
   const int n = layout_.n, b = layout_.first_hand_dof, m = layout_.num_hand_dofs();
   if (dynamics.n() != n || tau_N_m.size() != n) throw std::invalid_argument("JointPdController: n mismatch");
   dynamics.gravity_torques(g_);
   dynamics.mass_matrix(M_);
-  arm_task_.compute(dynamics, t_s, tau_task_, B_);
+  arm_task_.compute(dynamics, contacts, t_s, tau_task_, B_);
   M_llt_.compute(M_);
   if (M_llt_.info() != Eigen::Success) throw std::runtime_error("JointPdController: M is not positive definite");
 

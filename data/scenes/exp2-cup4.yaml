@@ -34,7 +34,7 @@ controller:
   parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15}
 references:
   - {xyz: [-0.012, 0, 0.30], rpy: [3.14159265, 0, 0]}
-  - {xyz: [-0.012, 0, 0.18], rpy: [3.14159265, 0, 0]}
+  - {xyz: [-0.012, 0, 0.18], rpy: [3.14159265, 0, 0], until_touching: [index_link_0, middle_link_0, ring_link_0]}
   - {xyz: [0, -0.012, 0.18], rpy: [3.14159265, 0, 1.5707963]}
   - {xyz: [0, -0.012, 0.30], rpy: [3.14159265, 0, 1.5707963]}
 duration_s: 30

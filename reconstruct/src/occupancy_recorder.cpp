@@ -2,11 +2,13 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "octree_volumes.hpp"
 #include "option_checks.hpp"
@@ -27,7 +29,7 @@ Eigen::Vector3d half_extents(const LinkVolume& volume) {
   return Eigen::Vector3d::Zero();
 }
 
-bool contains(const LinkVolume& volume, const Eigen::Vector3d& p_shape) {
+inline bool contains(const LinkVolume& volume, const Eigen::Vector3d& p_shape) {
   switch (volume.kind) {
     case LinkVolume::Kind::box: return (p_shape.cwiseAbs().array() <= (volume.size_m / 2.0).array()).all();
     case LinkVolume::Kind::cylinder:
@@ -36,6 +38,30 @@ bool contains(const LinkVolume& volume, const Eigen::Vector3d& p_shape) {
     case LinkVolume::Kind::sphere: return p_shape.squaredNorm() <= volume.radius_m * volume.radius_m;
   }
   return false;
+}
+
+/// The steps k ∈ [0, last] for which p + k·step lies in the box |x| ≤ half
+/// (a little widened: the caller tests each point exactly), as [first, last];
+/// first > last when there are none.
+std::pair<int, int> steps_inside(const Eigen::Vector3d& p, const Eigen::Vector3d& step, const Eigen::Vector3d& half,
+                                 int last) {
+  constexpr double kSlack = 1e-9;
+  double k_low = 0.0;
+  double k_high = last;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double bound = half[axis] + kSlack;
+    if (step[axis] == 0.0) {
+      if (std::abs(p[axis]) > bound) return {1, 0};
+      continue;
+    }
+    double a = (-bound - p[axis]) / step[axis];
+    double b = (bound - p[axis]) / step[axis];
+    if (a > b) std::swap(a, b);
+    k_low = std::max(k_low, a);
+    k_high = std::min(k_high, b);
+  }
+  if (k_low > k_high) return {1, 0};
+  return {static_cast<int>(std::ceil(k_low)), static_cast<int>(std::floor(k_high))};
 }
 
 void check_volume(const LinkVolume& volume) {
@@ -89,17 +115,30 @@ struct OccupancyRecorder::Map {
         !tree.coordToKeyChecked(octomap::point3d(hi.x(), hi.y(), hi.z()), high)) {
       return;  // outside the map's ±(2^15 · resolution) range: nothing the hand can reach
     }
+    // Voxel centres are visited in key order, so their shape-frame
+    // coordinates advance by fixed steps: p_shape = p_first + i·step_x + j·step_y + k·step_z.
+    const Eigen::Vector3d p_first_world(tree.keyToCoord(low[0]), tree.keyToCoord(low[1]), tree.keyToCoord(low[2]));
+    const double resolution = tree.getResolution();
     const Eigen::Isometry3d T_shape_world = T_world_shape.inverse();
+    const Eigen::Matrix3d steps = T_shape_world.linear() * resolution;
+    const Eigen::Vector3d p_first = T_shape_world * p_first_world;
     const Eigen::Isometry3d T_before_world =
         T_world_shape_before ? T_world_shape_before->inverse() : Eigen::Isometry3d::Identity();
+    const Eigen::Matrix3d steps_before = T_before_world.linear() * resolution;
+    const Eigen::Vector3d p_first_before = T_before_world * p_first_world;
+    const Eigen::Vector3d half = half_extents(volume);
     octomap::OcTreeKey key;
     for (key[0] = low[0]; key[0] <= high[0]; ++key[0]) {
+      const int i = key[0] - low[0];
       for (key[1] = low[1]; key[1] <= high[1]; ++key[1]) {
-        for (key[2] = low[2]; key[2] <= high[2]; ++key[2]) {
-          const octomap::point3d c = tree.keyToCoord(key);
-          const Eigen::Vector3d p_world(c.x(), c.y(), c.z());
-          if (!contains(volume, T_shape_world * p_world)) continue;
-          if (T_world_shape_before && contains(volume, T_before_world * p_world)) continue;
+        const int j = key[1] - low[1];
+        const Eigen::Vector3d p_row = p_first + i * steps.col(0) + j * steps.col(1);
+        const Eigen::Vector3d p_row_before = p_first_before + i * steps_before.col(0) + j * steps_before.col(1);
+        const auto [k_first, k_last] = steps_inside(p_row, steps.col(2), half, high[2] - low[2]);
+        for (int k = k_first; k <= k_last; ++k) {
+          key[2] = static_cast<octomap::key_type>(low[2] + k);
+          if (!contains(volume, p_row + k * steps.col(2))) continue;
+          if (T_world_shape_before && contains(volume, p_row_before + k * steps_before.col(2))) continue;
           const octomap::OcTreeNode* node = tree.search(key);
           if (node != nullptr && (tree.isNodeOccupied(node) || node->getLogOdds() <= free_log_odds)) continue;
           tree.setNodeValue(key, free_log_odds, /*lazy_eval=*/true);

@@ -129,6 +129,32 @@ Eigen::VectorXd solve_arm_ik(const RobotModel& robot, const Eigen::Isometry3d& T
   return q;
 }
 
+namespace {
+
+/// The scene's reference frames for the arm task, each `until_touching` link
+/// name resolved to the tactile links at or below it.
+std::vector<control::ArmReference> arm_references(const Scene& scene, const RobotModel& robot,
+                                                  const control::HandArmLayout& layout) {
+  std::vector<control::ArmReference> references;
+  for (std::size_t i = 0; i < scene.reference_frames.size(); ++i) {
+    control::ArmReference& reference = references.emplace_back();
+    reference.T_world_palm = scene.reference_frames[i];
+    if (i >= scene.reference_until_touching.size()) continue;
+    for (const std::string& name : scene.reference_until_touching[i]) {
+      const std::string key = "references[" + std::to_string(i) + "].until_touching";
+      const std::optional<int> root = robot.find_link(name);
+      if (!root) throw core::InputError(scene.file, key + ": no link '" + name + "' in the robot");
+      std::vector<int>& group = reference.until_touching.emplace_back();
+      for (const control::LinkSurface& surface : layout.tactile_surfaces)
+        if (in_subtree(robot, surface.link, *root)) group.push_back(surface.link);
+      if (group.empty()) throw core::InputError(scene.file, key + ": no tactile link at or below '" + name + "'");
+    }
+  }
+  return references;
+}
+
+}  // namespace
+
 ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_dir, const ExploreSettings& settings) {
   Scene scene = scene_in;
   if (settings.controller) scene.controller = *settings.controller;
@@ -157,9 +183,10 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
     }
     layout.rest_posture = q0;
   }
+  std::vector<control::ArmReference> references = arm_references(scene, robot, layout);
   std::unique_ptr<control::Controller> controller;
   try {
-    controller = control::make_controller(scene.controller, scene.controller_parameters, layout, scene.reference_frames);
+    controller = control::make_controller(scene.controller, scene.controller_parameters, layout, std::move(references));
   } catch (const core::InputError& error) {
     throw core::InputError(scene.file, std::string("controller: ") + error.what());
   }

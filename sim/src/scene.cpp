@@ -87,8 +87,9 @@ class Reader {
     return {number(node[0], path), number(node[1], path), number(node[2], path)};
   }
 
-  [[nodiscard]] Eigen::Isometry3d pose(const YAML::Node& node, const std::string& path) const {
-    check_map(node, path, {"xyz", "rpy"});
+  [[nodiscard]] Eigen::Isometry3d pose(const YAML::Node& node, const std::string& path,
+                                       std::initializer_list<const char*> allowed = {"xyz", "rpy"}) const {
+    check_map(node, path, allowed);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     if (const YAML::Node xyz = node["xyz"]) T.translation() = vector3(xyz, join(path, "xyz"));
     if (const YAML::Node rpy = node["rpy"]) {
@@ -164,8 +165,16 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
   }
   if (const YAML::Node references = root["references"]) {
     if (!references.IsSequence()) r.fail(references, "key 'references': expected a list of poses");
-    for (std::size_t i = 0; i < references.size(); ++i)
-      scene.reference_frames.push_back(r.pose(references[i], "references[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < references.size(); ++i) {
+      const std::string path = "references[" + std::to_string(i) + "]";
+      scene.reference_frames.push_back(r.pose(references[i], path, {"xyz", "rpy", "until_touching"}));
+      std::vector<std::string>& links = scene.reference_until_touching.emplace_back();
+      if (const YAML::Node touching = references[i]["until_touching"]) {
+        if (!touching.IsSequence() || touching.size() == 0)
+          r.fail(touching, "key '" + path + ".until_touching': expected a list of link names");
+        for (const YAML::Node& link : touching) links.push_back(r.text(link, path + ".until_touching"));
+      }
+    }
   }
   const YAML::Node duration = r.required(root, "", "duration_s");
   scene.duration_s = r.number(duration, "duration_s");

@@ -7,6 +7,7 @@
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btBvhTriangleMeshShape.h>
+#include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btTriangleInfoMap.h>
 #include <BulletCollision/CollisionShapes/btTriangleMesh.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
@@ -49,6 +50,38 @@ bool adjust_internal_edge_contact(btManifoldPoint& point, const btCollisionObjec
   return true;
 }
 
+/// Whether the object collides through spheres only.
+bool spheres_only(const btCollisionObject* object) {
+  const btCollisionShape* shape = object->getCollisionShape();
+  if (!shape->isCompound()) return shape->getShapeType() == SPHERE_SHAPE_PROXYTYPE;
+  const auto* compound = static_cast<const btCompoundShape*>(shape);
+  for (int child = 0; child < compound->getNumChildShapes(); ++child)
+    if (compound->getChildShape(child)->getShapeType() != SPHERE_SHAPE_PROXYTYPE) return false;
+  return compound->getNumChildShapes() > 0;
+}
+
+/// A dispatcher that gives every contact manifold the breaking threshold of
+/// WorldOptions, where Bullet scales it with each shape's size through a
+/// process-wide factor.
+class ManifoldDispatcher : public btCollisionDispatcher {
+ public:
+  ManifoldDispatcher(btCollisionConfiguration* configuration, const WorldOptions& options)
+      : btCollisionDispatcher(configuration),
+        breaking_threshold_m_(options.contact_breaking_threshold_m),
+        sphere_breaking_threshold_m_(options.sphere_contact_breaking_threshold_m) {}
+
+  btPersistentManifold* getNewManifold(const btCollisionObject* body0, const btCollisionObject* body1) override {
+    btPersistentManifold* manifold = btCollisionDispatcher::getNewManifold(body0, body1);
+    const bool sphere = spheres_only(body0) || spheres_only(body1);
+    manifold->setContactBreakingThreshold(sphere ? sphere_breaking_threshold_m_ : breaking_threshold_m_);
+    return manifold;
+  }
+
+ private:
+  double breaking_threshold_m_;
+  double sphere_breaking_threshold_m_;
+};
+
 }  // namespace
 
 void WorldOptions::validate() const {
@@ -62,6 +95,10 @@ void WorldOptions::validate() const {
     bad_option("collision_margin_m", "must be > 0 m", collision_margin_m);
   if (!(contact_processing_threshold_m > 0.0) || !std::isfinite(contact_processing_threshold_m))
     bad_option("contact_processing_threshold_m", "must be > 0 m", contact_processing_threshold_m);
+  if (!(contact_breaking_threshold_m > 0.0) || !std::isfinite(contact_breaking_threshold_m))
+    bad_option("contact_breaking_threshold_m", "must be > 0 m", contact_breaking_threshold_m);
+  if (!(sphere_contact_breaking_threshold_m > 0.0) || !std::isfinite(sphere_contact_breaking_threshold_m))
+    bad_option("sphere_contact_breaking_threshold_m", "must be > 0 m", sphere_contact_breaking_threshold_m);
 }
 
 struct World::Impl {
@@ -72,7 +109,7 @@ struct World::Impl {
       : options(world_options),
         n(robot.num_dofs()),
         configuration(std::make_unique<btDefaultCollisionConfiguration>()),
-        dispatcher(std::make_unique<btCollisionDispatcher>(configuration.get())),
+        dispatcher(std::make_unique<ManifoldDispatcher>(configuration.get(), options)),
         box_triangle_filter(*configuration->getCollisionAlgorithmCreateFunc(BOX_SHAPE_PROXYTYPE, TRIANGLE_SHAPE_PROXYTYPE)),
         broadphase(std::make_unique<btDbvtBroadphase>()),
         solver(std::make_unique<btMultiBodyConstraintSolver>()),
@@ -178,7 +215,7 @@ struct World::Impl {
   int n;
   // Declared in construction order; destroyed in reverse, world after its contents.
   std::unique_ptr<btDefaultCollisionConfiguration> configuration;
-  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<ManifoldDispatcher> dispatcher;
   BoxTriangleFilter box_triangle_filter;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<btMultiBodyConstraintSolver> solver;

@@ -19,8 +19,8 @@ std::string error_of(const std::string& name, const std::map<std::string, std::s
   const sim::RobotModel robot = sim::test::arm_with_hand();
   const control::HandArmLayout layout =
       sim::hand_arm_layout(robot, Eigen::VectorXd::Zero(robot.num_dofs()), 1e-3);
-  std::vector<Eigen::Isometry3d> references;
-  if (with_references) references.push_back(Eigen::Isometry3d::Identity());
+  std::vector<control::ArmReference> references;
+  if (with_references) references.push_back({});
   try {
     (void)control::make_controller(name, parameters, layout, references);
   } catch (const core::InputError& error) {

@@ -44,7 +44,7 @@ TEST(JointPdController, HandTorqueIsPdOnTheEndOfStepVelocity) {
     Eigen::VectorXd qdot = Eigen::VectorXd::Zero(n);
     qdot.segment(7, 16) = 0.2 * Eigen::VectorXd::LinSpaced(16, 1.0, -1.0);
     dynamics.set_state(q, qdot);
-    auto controller = control::make_controller(name, {}, layout, {dynamics.link_pose(layout.palm_link)});
+    auto controller = control::make_controller(name, {}, layout, {{dynamics.link_pose(layout.palm_link), {}}});
 
     Eigen::VectorXd tau(n), g(n);
     controller->compute(dynamics, {}, 0.0, tau);

@@ -9,13 +9,16 @@
 // (Exp 2) and a soft one as impedance tracking of frames (Exp 1 and 3). The
 // task moves on to the next reference when the commanded frame has arrived
 // and the palm is within tolerance of it, or when the reference's timeout has
-// passed; after the last it holds there.
+// passed; after the last it holds there. A reference may also end early on
+// touch (Exp 2: the hand descends into the cup until the fingers touch).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <span>
 #include <vector>
 
 #include "palpate/control/dynamics.hpp"
+#include "palpate/core/contact.hpp"
 
 namespace palpate::control {
 
@@ -44,15 +47,26 @@ struct ArmTaskOptions {
   void validate() const;
 };
 
+/// One frame the palm is to reach.
+struct ArmReference {
+  Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
+  /// Groups of model links (the tactile links of one finger each, say). When
+  /// not empty, the reference also ends once every group has a link in
+  /// contact: the commanded frame stops where it is, and every later
+  /// reference is shifted by the part of this one's translation not made.
+  std::vector<std::vector<int>> until_touching;
+};
+
 class ArmTask {
  public:
   /// `palm_link` is the model link whose frame tracks the references (world
   /// frame T_world_palm each); the arm is joints [0, num_arm_dofs) and
   /// `rest_posture` (size n) holds their rest positions.
-  ArmTask(const ArmTaskOptions& options, std::vector<Eigen::Isometry3d> references, int palm_link,
+  ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> references, int palm_link,
           int num_arm_dofs, const Eigen::VectorXd& rest_posture);
 
-  /// Advances the commanded frame to time t_s (s; non-decreasing) and writes
+  /// Advances the commanded frame to time t_s (s; non-decreasing), given the
+  /// contacts sensed at this tick, and writes
   /// the task's torques split as τ = tau_task − B q̇: tau_task (size n) holds
   /// the stiffness terms and the damping of the commanded velocity, B (n × n,
   /// symmetric positive semidefinite) the damping of the robot's own velocity
@@ -60,8 +74,8 @@ class ArmTask {
   /// caller to integrate implicitly: the wrist's last joint carries so little
   /// inertia that explicit damping of a few N·m·s/rad is unstable at 1 kHz.
   /// Both are zero outside the arm's joints.
-  void compute(const Dynamics& dynamics, double t_s, Eigen::Ref<Eigen::VectorXd> tau_task,
-               Eigen::Ref<Eigen::MatrixXd> B);
+  void compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,
+               Eigen::Ref<Eigen::VectorXd> tau_task, Eigen::Ref<Eigen::MatrixXd> B);
 
   /// The reference being tracked; −1 without references.
   [[nodiscard]] int reference_index() const { return references_.empty() ? -1 : index_; }
@@ -70,10 +84,12 @@ class ArmTask {
   [[nodiscard]] const ArmTaskOptions& options() const { return options_; }
 
  private:
-  void advance(const Eigen::Isometry3d& T_world_palm, double t_s);
+  void advance(const Eigen::Isometry3d& T_world_palm, std::span<const core::Contact> contacts, double t_s);
+  /// Whether every group of the current reference's until_touching has a link in `contacts`.
+  [[nodiscard]] bool touching(std::span<const core::Contact> contacts) const;
 
   ArmTaskOptions options_;
-  std::vector<Eigen::Isometry3d> references_;
+  std::vector<ArmReference> references_;
   int palm_link_;
   int num_arm_dofs_;
   Eigen::VectorXd rest_posture_;

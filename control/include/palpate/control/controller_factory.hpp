@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "palpate/control/controller.hpp"
+#include "palpate/control/arm_task.hpp"
 #include "palpate/control/hand_arm_layout.hpp"
 
 namespace palpate::control {
@@ -40,6 +41,6 @@ namespace palpate::control {
 [[nodiscard]] std::unique_ptr<Controller> make_controller(std::string_view name,
                                                           const std::map<std::string, std::string>& parameters,
                                                           const HandArmLayout& layout,
-                                                          std::vector<Eigen::Isometry3d> references);
+                                                          std::vector<ArmReference> references);
 
 }  // namespace palpate::control

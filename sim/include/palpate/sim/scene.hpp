@@ -27,6 +27,10 @@
 //     parameters: {f_d: 0.5}       # optional; free-form scalars, read by the controller
 //   references:                    # optional; reference frames tracked in sequence
 //     - {xyz: [0.5, 0.1, 0.3], rpy: [3.14159, 0, 0]}
+//     - {xyz: [0.5, 0.1, 0.2], until_touching: [index_link_0, middle_link_0]}
+//                                  # optional; the reference ends early once a tactile
+//                                  #   link below each named link touches; later
+//                                  #   references shift by the distance not travelled
 //   duration_s: 35.0               # required; > 0
 //   seed: 1                        # optional; default 0; seeds the sensor noise
 //   friction: 0.4                  # optional; default 1; Coulomb coefficient of every
@@ -81,6 +85,8 @@ struct Scene {
   std::map<std::string, std::string> controller_parameters;
 
   std::vector<Eigen::Isometry3d> reference_frames;
+  /// Per reference frame, the links of its `until_touching` (empty: none).
+  std::vector<std::vector<std::string>> reference_until_touching;
   double duration_s = 0.0;
   std::uint64_t seed = 0;
   /// WorldOptions::friction_coefficient of the run.

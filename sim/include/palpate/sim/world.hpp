@@ -39,6 +39,20 @@ struct WorldOptions {
   /// Contact points farther apart than this are not processed, m; > 0
   /// (Bullet's default of infinity made steps 2.5–3× slower; 0 chattered).
   double contact_processing_threshold_m = 1e-4;
+  /// A cached contact point of a box or cylinder is dropped once its two
+  /// sides separate or slide apart by more than this, m; > 0; it is also how
+  /// far apart new points are found. Bullet's default (2 % of a shape's
+  /// extent, about 0.6 mm on a phalanx) kept stale points while a link slid
+  /// over a curved mesh, until they were dropped all at once: the link lost
+  /// its force for a step, then hit back (exp2-cup4: 96 one-step dropouts and
+  /// 217 steps above 1 N; with these defaults, 3 and 25).
+  double contact_breaking_threshold_m = 2e-5;
+  /// The same for spheres (the fingertips), m; > 0. A sphere's one point is
+  /// found anew each step, so staleness matters less than finding the surface
+  /// ahead: at 20 µm, tips sliding on exp1-table lost contact for a step 6×
+  /// as often as with Bullet's 0.4 mm (1070 steps against 173); at 0.2 mm,
+  /// 376, while the cup's spikes stay few.
+  double sphere_contact_breaking_threshold_m = 2e-4;
   /// Bullet's internal-edge utility on static meshes: contact normals at the
   /// edges shared by two triangles are corrected toward the mesh's surface
   /// normal, so that sliding across triangulated surfaces gives no force

@@ -1,0 +1,75 @@
+// The arm task's early end on touch (Exp 2: descend until the fingers touch):
+// it waits for every group, stops the commanded frame where it is, and
+// shifts the later references by the descent not made.
+
+#include "palpate/control/arm_task.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "palpate/sim/exploration.hpp"
+#include "palpate/sim/multibody_dynamics.hpp"
+#include "sim_test_robots.hpp"
+
+namespace {
+
+using namespace palpate;
+
+core::Contact contact_on(int link) {
+  core::Contact contact;
+  contact.link = link;
+  contact.force_N = 0.5;
+  return contact;
+}
+
+TEST(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
+  const sim::RobotModel robot = sim::test::arm_with_hand();
+  const int n = robot.num_dofs();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  q[1] = 0.5;
+  q[3] = -1.0;
+  sim::MultibodyDynamics dynamics(robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81));
+  dynamics.set_state(q, Eigen::VectorXd::Zero(n));
+  const control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
+  const int finger_a = layout.tactile_surfaces[1].link, finger_b = layout.tactile_surfaces[2].link;
+
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  control::ArmReference above{start, {}};
+  control::ArmReference down{start, {{finger_a}, {finger_b}}};
+  down.T_world_palm.translation().z() -= 0.1;
+  control::ArmReference aside = down;
+  aside.until_touching.clear();
+  aside.T_world_palm.translation().x() += 0.05;
+  control::ArmTaskOptions options;
+  options.speed_m_s = 0.02;
+  control::ArmTask task(options, {above, down, aside}, layout.palm_link, layout.first_hand_dof, q);
+
+  Eigen::VectorXd tau(n);
+  Eigen::MatrixXd B(n, n);
+  double t_s = 0.0;
+  auto tick = [&](const std::vector<core::Contact>& contacts) {
+    task.compute(dynamics, contacts, t_s, tau, B);
+    t_s += 1e-3;
+  };
+  for (int i = 0; i < 500; ++i) tick({});
+  ASSERT_EQ(task.reference_index(), 1);
+  const double z_descending = task.commanded().translation().z();
+  EXPECT_NEAR(z_descending, start.translation().z() - 0.01, 1e-4);
+
+  // One finger touching is not enough.
+  for (int i = 0; i < 10; ++i) tick({contact_on(finger_a)});
+  EXPECT_EQ(task.reference_index(), 1);
+  EXPECT_LT(task.commanded().translation().z(), z_descending);
+
+  tick({contact_on(finger_b), contact_on(finger_a)});
+  EXPECT_EQ(task.reference_index(), 2);
+  const Eigen::Vector3d p_stop = task.commanded().translation();
+  for (int i = 0; i < 1000; ++i) tick({});
+  const Eigen::Vector3d p_after = task.commanded().translation();
+  EXPECT_NEAR(p_after.z(), p_stop.z(), 1e-9);  // no further descent toward the unshifted 'aside'
+  EXPECT_NEAR(p_after.x() - p_stop.x(), 0.02, 1e-6);
+  EXPECT_NEAR(p_after.y(), p_stop.y(), 1e-9);
+}
+
+}  // namespace
