@@ -1,12 +1,15 @@
 // The active controller in a cup, end to end through sim::explore: a short
 // entry into cup1 (5 s: the fingertips start above the rim and descend at
-// the scenes' 0.02 m/s) makes several contacts without jamming. The control
-// issue asks for peaks below 1.5 N; this entry peaks at 2.2 N when free links
-// arriving at the approach speed (0.06 m/s) hit the wall, so the bound here
-// is 3 N (a link jammed by the arm gave 50–185 N).
+// the scenes' 0.02 m/s until every non-thumb finger touches) makes several
+// contacts without jamming. The control issue asks for peaks below 1.5 N;
+// this entry peaks at 1.75 N, when a free link servoed toward the wall at
+// the approach speed (K_v·λ = 0.9 N, eq. 4.4.1) hits it, so the bound here
+// is 2 N (a link jammed by the arm gave 50–185 N; before contact manifolds
+// broke at 20 µm, stale points gave 2.2 N).
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 
 #include "palpate/sim/exploration.hpp"
@@ -30,7 +33,8 @@ std::string cup_scene() {
          "  arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.02}}\n"
          "references:\n"
          "  - {xyz: [-0.012, 0, 0.26], rpy: [3.14159265, 0, 0]}\n"
-         "  - {xyz: [-0.012, 0, 0.175], rpy: [3.14159265, 0, 0]}\n"
+         "  - {xyz: [-0.012, 0, 0.175], rpy: [3.14159265, 0, 0],\n"
+         "     until_touching: [index_link_0, middle_link_0, ring_link_0]}\n"
          "duration_s: 5\n"
          "friction: 0.4\n";
 }
@@ -53,8 +57,9 @@ TEST(ActiveControllerEpisode, EntersCupWithSeveralContactsWithoutJamming) {
     most_contacts = std::max(most_contacts, contacts);
     largest_force_N = std::max(largest_force_N, max_force);
   }
+  std::printf("most contacts %d, largest force %.3f N\n", most_contacts, largest_force_N);
   EXPECT_GE(most_contacts, 3);
-  EXPECT_LT(largest_force_N, 3.0);
+  EXPECT_LT(largest_force_N, 2.0);
 }
 
 }  // namespace

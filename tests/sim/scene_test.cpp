@@ -35,7 +35,7 @@ controller:
   parameters: {f_d: 0.5, lambda: 0.04}
 references:
   - {xyz: [0.5, 0.1, 0.3]}
-  - {rpy: [3.141592653589793, 0, 0]}
+  - {rpy: [3.141592653589793, 0, 0], until_touching: [index_link_0, ring_link_0]}
 duration_s: 12.5
 seed: 42
 )";
@@ -68,6 +68,9 @@ TEST(Scene, ReadsEveryField) {
   EXPECT_EQ(scene.controller_parameters.at("lambda"), "0.04");
   ASSERT_EQ(scene.reference_frames.size(), 2u);
   EXPECT_TRUE(scene.reference_frames[1].linear().col(1).isApprox(Eigen::Vector3d(0, -1, 0), 1e-12));
+  ASSERT_EQ(scene.reference_until_touching.size(), 2u);
+  EXPECT_TRUE(scene.reference_until_touching[0].empty());
+  EXPECT_EQ(scene.reference_until_touching[1], (std::vector<std::string>{"index_link_0", "ring_link_0"}));
   EXPECT_EQ(scene.duration_s, 12.5);
   EXPECT_EQ(scene.seed, 42u);
 }
@@ -113,6 +116,10 @@ TEST(Scene, WrongTypeNamesFileLineAndKey) {
   expect_error(edited("seed: 42", "seed: -3"), "24:", "key 'seed': expected a non-negative integer");
   expect_error(edited("  force_noise_N", "  force_noise_N: -0.01"), "16:", "key 'sensor.force_noise_N': must be ≥ 0");
   expect_error(edited("duration_s", "duration_s: 0"), "23:", "key 'duration_s': must be > 0");
+  expect_error(edited("  - {rpy", "  - {rpy: [0, 0, 0], until_touching: index_link_0}"), "22:",
+               "key 'references[1].until_touching': expected a list of link names");
+  expect_error(edited("  - {rpy", "  - {rpy: [0, 0, 0], until: [index_link_0]}"), "22:",
+               "unknown key 'references[1].until'");
 }
 
 TEST(Scene, MissingKeyNamesFileLineAndKey) {
