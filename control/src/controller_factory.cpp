@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
-#include <functional>
+#include <set>
 #include <utility>
 
 #include "palpate/control/active_controller.hpp"
@@ -24,28 +24,36 @@ double parse_number(const std::string& key, const std::string& text) {
   return value;
 }
 
-/// Reads the parameters a controller knows into its options.
+/// Reads the parameters a controller knows into its options, and keeps the
+/// names it was asked for: the known parameters.
 class ParameterReader {
  public:
   explicit ParameterReader(const Parameters& parameters) : parameters_(parameters) {}
   void number(const std::string& key, double& field) {
+    known_.insert(key);
     if (const auto it = parameters_.find(key); it != parameters_.end()) field = parse_number(key, it->second);
   }
   void flag(const std::string& key, bool& field) {
+    known_.insert(key);
     if (const auto it = parameters_.find(key); it != parameters_.end()) {
       const double value = parse_number(key, it->second);
       if (value != 0.0 && value != 1.0) throw core::InputError(key, "must be 0 or 1");
       field = value == 1.0;
     }
   }
+  /// Throws core::InputError for the first parameter no read asked for.
+  void reject_unknown() const {
+    for (const auto& [key, value] : parameters_)
+      if (!known_.contains(key)) throw core::InputError(key, "unknown controller parameter");
+  }
 
  private:
   const Parameters& parameters_;
+  std::set<std::string> known_;
 };
 
-ArmTaskOptions read_arm_task(const Parameters& parameters) {
+ArmTaskOptions read_arm_task(ParameterReader& read) {
   ArmTaskOptions options;
-  ParameterReader read(parameters);
   read.number("arm_stiffness_N_m", options.stiffness_N_m);
   read.number("arm_damping_N_s_m", options.damping_N_s_m);
   read.number("arm_rotational_stiffness_N_m_rad", options.rotational_stiffness_N_m_rad);
@@ -61,9 +69,8 @@ ArmTaskOptions read_arm_task(const Parameters& parameters) {
   return options;
 }
 
-ActiveControllerOptions read_active(const Parameters& parameters) {
+ActiveControllerOptions read_active(ParameterReader& read) {
   ActiveControllerOptions options;
-  ParameterReader read(parameters);
   read.number("f_d", options.contact_force_N);
   read.number("approach_speed_m_s", options.approach_speed_m_s);
   read.number("approach_gain_N_s_m", options.approach_gain_N_s_m);
@@ -79,17 +86,6 @@ ActiveControllerOptions read_active(const Parameters& parameters) {
   read.flag("arm_held", options.arm_held);
   options.validate();
   return options;
-}
-
-const std::vector<std::string>& known_parameters() {
-  static const std::vector<std::string> keys = {
-      "arm_stiffness_N_m", "arm_damping_N_s_m", "arm_rotational_stiffness_N_m_rad",
-      "arm_rotational_damping_N_m_s_rad", "arm_speed_m_s", "arm_angular_speed_rad_s", "reference_tolerance_m",
-      "reference_tolerance_rad", "reference_timeout_s", "arm_posture_stiffness_N_m_rad",
-      "arm_posture_damping_N_m_s_rad", "f_d", "approach_speed_m_s", "approach_gain_N_s_m", "distal_fraction",
-      "posture_stiffness_N_m_rad", "posture_damping_N_m_s_rad", "free_posture_stiffness_N_m_rad", "limit_margin_rad", "lower_limit_margin_rad", "limit_stiffness_N_m_rad",
-      "tangential_rows", "damping", "arm_held"};
-  return keys;
 }
 
 std::string joined(const std::vector<std::string>& words) {
@@ -110,18 +106,19 @@ std::unique_ptr<Controller> make_controller(std::string_view name, const Paramet
   const auto& names = controller_names();
   if (std::find(names.begin(), names.end(), name) == names.end())
     throw core::InputError(std::string(name), "unknown controller (controllers: " + joined(names) + ")");
-  for (const auto& [key, value] : parameters) {
-    const auto& keys = known_parameters();
-    if (std::find(keys.begin(), keys.end(), key) == keys.end())
-      throw core::InputError(key, "unknown controller parameter");
-  }
+  // Every controller reads the arm task's and the active controller's
+  // parameters, so that one scene serves all three and a bad value is an
+  // error whichever runs.
+  ParameterReader read(parameters);
+  const ArmTaskOptions arm_options = read_arm_task(read);
+  const ActiveControllerOptions active_options = read_active(read);
+  read.reject_unknown();
   if (layout.first_hand_dof > 0 && references.empty())
     throw core::InputError(std::string(name), "the controller needs reference frames for the arm (the scene's `references`)");
   if (layout.palm_link < 0) throw core::InputError(std::string(name), "the controller needs a palm link");
 
-  ArmTask arm_task(read_arm_task(parameters), std::move(references), layout.palm_link, layout.first_hand_dof,
-                   layout.rest_posture);
-  if (name == "active") return std::make_unique<ActiveController>(read_active(parameters), layout, std::move(arm_task));
+  ArmTask arm_task(arm_options, std::move(references), layout.palm_link, layout.first_hand_dof, layout.rest_posture);
+  if (name == "active") return std::make_unique<ActiveController>(active_options, layout, std::move(arm_task));
   const JointPdOptions gains =
       name == "low-compliance" ? JointPdOptions::low_compliance() : JointPdOptions::high_compliance();
   return std::make_unique<JointPdController>(gains, layout, std::move(arm_task));

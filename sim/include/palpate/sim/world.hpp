@@ -45,13 +45,16 @@ struct WorldOptions {
   /// extent, about 0.6 mm on a phalanx) kept stale points while a link slid
   /// over a curved mesh, until they were dropped all at once: the link lost
   /// its force for a step, then hit back (exp2-cup4: 96 one-step dropouts and
-  /// 217 steps above 1 N; with these defaults, 3 and 25).
-  double contact_breaking_threshold_m = 2e-5;
+  /// 217 steps above 1 N; with these defaults, 9 and 27). At 20 µm the cups
+  /// did a little better, but links sliding over the convex spheres object
+  /// spent twice as many steps above 1 N.
+  double contact_breaking_threshold_m = 5e-5;
   /// The same for spheres (the fingertips), m; > 0. A sphere's one point is
   /// found anew each step, so staleness matters less than finding the surface
   /// ahead: at 20 µm, tips sliding on exp1-table lost contact for a step 6×
   /// as often as with Bullet's 0.4 mm (1070 steps against 173); at 0.2 mm,
-  /// 376, while the cup's spikes stay few.
+  /// 375, while the cups' spikes stay few (at 0.4 mm: 87 steps above 1 N on
+  /// exp2-cup4).
   double sphere_contact_breaking_threshold_m = 2e-4;
   /// Bullet's internal-edge utility on static meshes: contact normals at the
   /// edges shared by two triangles are corrected toward the mesh's surface
