@@ -46,8 +46,7 @@ ActiveController::ActiveController(const ActiveControllerOptions& options, const
       block_size_(layout.n - block_start_),
       max_rows_((options.tangential_rows ? 3 : 1) * static_cast<int>(layout.tactile_surfaces.size())),
       null_space_(block_size_, max_rows_, options.damping),
-      implicit_(layout.n),
-      M_llt_(layout.n) {
+      implicit_(layout.n, max_rows_) {
   options_.validate();
   layout_.check();
   const int n = layout.n, m = block_size_;
@@ -60,11 +59,12 @@ ActiveController::ActiveController(const ActiveControllerOptions& options, const
   y_.setZero(n);
   M_.setZero(n, n);
   J_rows_.setZero(std::max(max_rows_, 1), n);
+  V_.setZero(std::max(max_rows_, 1), n);
   B_.setZero(m, m);
   B_arm_.setZero(n, n);
   B_full_.setZero(n, n);
-  P_.setZero(n, n);
   J_point_.setZero(3, n);
+  moving_.assign(m, 0);
   int max_link = 0;
   for (const LinkSurface& surface : layout.tactile_surfaces) max_link = std::max(max_link, surface.link);
   in_contact_.assign(max_link + 1, 0);
@@ -96,6 +96,10 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
     if (contact.link >= 0 && contact.link < static_cast<int>(in_contact_.size())) in_contact_[contact.link] = 1;
   }
   null_space_.update(M_.block(b, b, m, m), J_rows_.block(0, b, rows, m));
+  // Over all n joints, N_Cᵀ (the identity on the held arm's joints) is
+  // I − J_rowsᵀ V with both zero outside the projection's columns.
+  J_rows_.topLeftCorner(rows, b).setZero();
+  V_.block(0, b, rows, m) = null_space_.lambda_J_M_inv();
 
   arm_task_.compute(dynamics, t_s, tau_task_, B_arm_);
 
@@ -114,9 +118,20 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
                                                           options_.approach_speed_m_s);
       dynamics.point_jacobian(surface.link, p_desired, J_point_);
       const auto J_block = J_point_.middleCols(b, m);
-      if (J_block.squaredNorm() == 0.0) continue;  // moved only by joints outside the projection
-      x_.noalias() += options_.approach_gain_N_s_m * (J_block.transpose() * v_desired);
-      B_.noalias() += options_.approach_gain_N_s_m * (J_block.transpose() * J_block);
+      // Jᵀ J couples only the joints that move the link (the arm's and its
+      // finger's: 11 of 23): the m × m product cost more than the rest of the loop.
+      int num_moving = 0;
+      for (int j = 0; j < m; ++j)
+        if (!J_block.col(j).isZero(0.0)) moving_[num_moving++] = j;
+      // None: moved only by joints outside the projection.
+      for (int u = 0; u < num_moving; ++u) {
+        const int j = moving_[u];
+        x_[j] += options_.approach_gain_N_s_m * J_block.col(j).dot(v_desired);
+        for (int w = 0; w < num_moving; ++w) {
+          const int i = moving_[w];
+          B_(i, j) += options_.approach_gain_N_s_m * J_block.col(i).dot(J_block.col(j));
+        }
+      }
     }
   }
 
@@ -142,12 +157,9 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
   x_full_ = tau_task_;
   x_full_.segment(b, m) += x_;
   x_full_.noalias() -= B_full_ * qdot;
-  P_.setIdentity();
-  null_space_.projector_transpose(P_.block(b, b, m, m));
-  r_.noalias() = P_ * x_full_;
-  M_llt_.compute(M_);
-  if (M_llt_.info() != Eigen::Success) throw std::runtime_error("ActiveController: M is not positive definite");
-  implicit_.solve_projected(M_llt_, P_, B_full_, r_, layout_.time_step_s, y_);
+  r_ = x_full_;
+  null_space_.project(x_full_.segment(b, m), r_.segment(b, m));
+  implicit_.solve_projected(M_, B_full_, J_rows_.topRows(rows), V_.topRows(rows), r_, layout_.time_step_s, y_);
 
   tau_N_m = g_ + y_;
   if (b == 0) {

@@ -127,9 +127,12 @@ void ArmTask::compute(const Dynamics& dynamics, double t_s, Eigen::Ref<Eigen::Ve
   tau_task.noalias() += J_w_.transpose() * torque_N_m;
   tau_task.head(a) += options_.posture_stiffness_N_m_rad * (rest_posture_.head(a) - dynamics.q().head(a));
 
-  B.noalias() = options_.damping_N_s_m * (J_v_.transpose() * J_v_);
-  B.noalias() += options_.rotational_damping_N_m_s_rad * (J_w_.transpose() * J_w_);
-  B.diagonal().head(a).array() += options_.posture_damping_N_m_s_rad;
+  // Only the arm's block is nonzero: n × n products cost four times as much.
+  B.setZero();
+  auto B_arm = B.topLeftCorner(a, a);
+  B_arm.noalias() = options_.damping_N_s_m * (J_v_.leftCols(a).transpose() * J_v_.leftCols(a));
+  B_arm.noalias() += options_.rotational_damping_N_m_s_rad * (J_w_.leftCols(a).transpose() * J_w_.leftCols(a));
+  B_arm.diagonal().array() += options_.posture_damping_N_m_s_rad;
 }
 
 }  // namespace palpate::control

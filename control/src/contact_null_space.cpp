@@ -8,8 +8,10 @@
 namespace palpate::control {
 namespace {
 
-void require(bool condition, const std::string& what) {
-  if (!condition) throw std::invalid_argument("ContactNullSpace: " + what);
+// A C string, so that a check that passes builds no std::string (update()
+// and project() allocate nothing).
+void require(bool condition, const char* what) {
+  if (!condition) throw std::invalid_argument(std::string("ContactNullSpace: ") + what);
 }
 
 /// Relative to the largest pivot: what round-off leaves of a dependent row.

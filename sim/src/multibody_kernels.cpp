@@ -25,7 +25,9 @@ MultibodyKernels::MultibodyKernels(const BulletMultibody& multibody)
       composite_inertia_(multibody.body->getNumLinks()),
       motion_axis_(multibody.body->getNumLinks()),
       subtree_mass_(multibody.body->getNumLinks()),
-      subtree_moment_(multibody.body->getNumLinks()) {
+      subtree_moment_(multibody.body->getNumLinks()),
+      axis_world_(multibody.body->getNumLinks(), Eigen::Vector3d::Zero()),
+      axis_point_world_(multibody.body->getNumLinks(), Eigen::Vector3d::Zero()) {
   T_body_link_.reserve(multibody.T_link_body.size());
   for (const Eigen::Isometry3d& T_link_body : multibody.T_link_body) T_body_link_.push_back(T_link_body.inverse());
   // Size Bullet's scratch arrays once: later resizes to the same size keep
@@ -41,7 +43,17 @@ MultibodyKernels::MultibodyKernels(const BulletMultibody& multibody)
   }
 }
 
-void MultibodyKernels::update_kinematics(btMultiBody& body) { body.forwardKinematics(world_to_local_, local_origin_); }
+void MultibodyKernels::update_kinematics(btMultiBody& body) {
+  body.forwardKinematics(world_to_local_, local_origin_);
+  for (int i = 0; i < body.getNumLinks(); ++i) {
+    const btMultibodyLink& link = body.getLink(i);
+    if (link.m_jointType != btMultibodyLink::eRevolute) continue;
+    // The body frame's origin is the COM; m_dVector runs from the joint to it.
+    const btMatrix3x3& R = link.m_cachedWorldTransform.getBasis();
+    axis_world_[i] = to_eigen(R * link.getAxisTop(0));
+    axis_point_world_[i] = to_eigen(link.m_cachedWorldTransform.getOrigin() - R * link.m_dVector);
+  }
+}
 
 void MultibodyKernels::refresh_articulated_inertia(btMultiBody& body) {
   body.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, scratch_r_, scratch_v_, scratch_m_,
@@ -52,13 +64,6 @@ void MultibodyKernels::refresh_articulated_inertia(btMultiBody& body) {
 
 Eigen::Isometry3d MultibodyKernels::link_pose(const btMultiBody& body, int link) const {
   return to_eigen(body_world_transform(body, link - 1)) * T_body_link_[link];
-}
-
-void MultibodyKernels::joint_axis(const btMultibodyLink& link, Eigen::Vector3d& a, Eigen::Vector3d& p) {
-  // The body frame's origin is the COM; m_dVector runs from the joint to it.
-  const btMatrix3x3& R = link.m_cachedWorldTransform.getBasis();
-  a = to_eigen(R * link.getAxisTop(0));
-  p = to_eigen(link.m_cachedWorldTransform.getOrigin() - R * link.m_dVector);
 }
 
 void MultibodyKernels::gravity_torques(const btMultiBody& body, const Eigen::Vector3d& gravity_world,
@@ -76,12 +81,11 @@ void MultibodyKernels::gravity_torques(const btMultiBody& body, const Eigen::Vec
       subtree_mass_[parent] += subtree_mass_[i];
       subtree_moment_[parent] += subtree_moment_[i];
     }
-  Eigen::Vector3d a, p;
   for (int i = 0; i < num_links; ++i) {
     const btMultibodyLink& link = body.getLink(i);
     if (link.m_jointType != btMultibodyLink::eRevolute) continue;
-    joint_axis(link, a, p);
-    tau[link.m_dofOffset] = -gravity_world.dot(a.cross(subtree_moment_[i] - subtree_mass_[i] * p));
+    tau[link.m_dofOffset] =
+        -gravity_world.dot(axis_world_[i].cross(subtree_moment_[i] - subtree_mass_[i] * axis_point_world_[i]));
   }
 }
 
@@ -121,9 +125,7 @@ void MultibodyKernels::mass_matrix(const btMultiBody& body, Eigen::Ref<Eigen::Ma
     I.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
     if (link.m_jointType == btMultibodyLink::eRevolute) {
       // ω = a q̇, and the velocity of the body point at the origin is p × a q̇.
-      Eigen::Vector3d a, p;
-      joint_axis(link, a, p);
-      motion_axis_[i] << a, p.cross(a);
+      motion_axis_[i] << axis_world_[i], axis_point_world_[i].cross(axis_world_[i]);
     }
   }
   // Bullet numbers parents before children: accumulate from the leaves.
@@ -149,13 +151,11 @@ void MultibodyKernels::mass_matrix(const btMultiBody& body, Eigen::Ref<Eigen::Ma
 void MultibodyKernels::point_jacobian(const btMultiBody& body, int link, const Eigen::Vector3d& p_world,
                                       Eigen::Ref<Eigen::Matrix3Xd> J) const {
   J.setZero();
-  Eigen::Vector3d a, p;
   // Model link 0 is the fixed base (Bullet −1): no joint moves it.
   for (int i = link - 1; i >= 0; i = body.getLink(i).m_parent) {
     const btMultibodyLink& on_path = body.getLink(i);
     if (on_path.m_jointType != btMultibodyLink::eRevolute) continue;
-    joint_axis(on_path, a, p);
-    J.col(on_path.m_dofOffset) = a.cross(p_world - p);
+    J.col(on_path.m_dofOffset) = axis_world_[i].cross(p_world - axis_point_world_[i]);
   }
 }
 

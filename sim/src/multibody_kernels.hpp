@@ -69,9 +69,11 @@ class MultibodyKernels {
   mutable std::vector<double> subtree_mass_;
   mutable std::vector<Eigen::Vector3d> subtree_moment_;
 
-  /// Joint axis a and a point p on it, world frame, of a revolute Bullet link,
-  /// at the last forward kinematics.
-  static void joint_axis(const btMultibodyLink& link, Eigen::Vector3d& a, Eigen::Vector3d& p);
+  // Per Bullet link, at the last update_kinematics: the joint axis a and a
+  // point p on it, world frame (revolute links; unused for fixed ones).
+  // Cached because a controller tick asks for some 30 point Jacobians.
+  std::vector<Eigen::Vector3d> axis_world_;
+  std::vector<Eigen::Vector3d> axis_point_world_;
   btAlignedObjectArray<btQuaternion> world_to_local_;
   btAlignedObjectArray<btVector3> local_origin_;
 };

@@ -102,9 +102,12 @@ class ActiveController final : public Controller {
 
   // Workspaces (sized once).
   Eigen::VectorXd g_, tau_c_, tau_task_, x_, x_full_, r_, y_;
-  Eigen::MatrixXd M_, J_rows_, B_, B_arm_, B_full_, P_;
-  Eigen::LLT<Eigen::MatrixXd> M_llt_;
+  /// J_rows_ and V_ (max_rows × n): the contact rows and Λ J_C M⁻¹, zero
+  /// outside the projection's columns.
+  Eigen::MatrixXd M_, J_rows_, V_, B_, B_arm_, B_full_;
   Eigen::Matrix3Xd J_point_;
+  /// The projection's joints that move the link being approached.
+  std::vector<int> moving_;
   std::vector<char> in_contact_;
 };
 

@@ -38,6 +38,9 @@ class ContactNullSpace {
   /// N_Cᵀ as a matrix (m × m).
   void projector_transpose(Eigen::Ref<Eigen::MatrixXd> N_T) const;
 
+  /// Λ J_C M⁻¹ (rows() × m) from the last update: N_Cᵀ = I − J_Cᵀ (Λ J_C M⁻¹).
+  [[nodiscard]] Eigen::Block<const Eigen::MatrixXd> lambda_J_M_inv() const { return lambda_J_M_inv_.topRows(k_); }
+
   [[nodiscard]] int m() const { return m_; }
   [[nodiscard]] int rows() const { return k_; }
   /// The number of independent rows found in the last update (≤ rows()).

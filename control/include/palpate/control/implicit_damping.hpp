@@ -16,22 +16,36 @@ namespace palpate::control {
 
 class ImplicitDamping {
  public:
-  /// For m joints; the workspace is sized once.
-  explicit ImplicitDamping(int m);
+  /// For m joints and projectors of rank up to max_rows (ImplicitDamping::solve_projected);
+  /// the workspace is sized once.
+  explicit ImplicitDamping(int m, int max_rows = 0);
 
   /// τ for P = I. M_factor: the Cholesky factor of the joints' mass matrix
   /// (m × m); B: m × m; rhs = x − B q̇; dt > 0.
   void solve(const Eigen::LLT<Eigen::MatrixXd>& M_factor, const Eigen::Ref<const Eigen::MatrixXd>& B,
              const Eigen::Ref<const Eigen::VectorXd>& rhs, double dt, Eigen::Ref<Eigen::VectorXd> tau);
 
-  /// τ for P = P_matrix (m × m); projected_rhs = P (x − B q̇).
-  void solve_projected(const Eigen::LLT<Eigen::MatrixXd>& M_factor, const Eigen::Ref<const Eigen::MatrixXd>& P_matrix,
-                       const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::VectorXd>& projected_rhs,
-                       double dt, Eigen::Ref<Eigen::VectorXd> tau);
+  /// τ for the low-rank P = I − Jᵀ V: J and V are k × m with k ≤ max_rows
+  /// (the projector N_Cᵀ = I − J_Cᵀ Λ J_C M⁻¹ has J = J_C, V = Λ J_C M⁻¹;
+  /// ContactNullSpace::lambda_J_M_inv). M: the joints' mass matrix (m × m);
+  /// B: m × m, symmetric positive semidefinite; projected_rhs = P (x − B q̇); dt > 0.
+  /// Throws std::runtime_error when M + dt B is not positive definite or the
+  /// system is singular.
+  void solve_projected(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::MatrixXd>& B,
+                       const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::MatrixXd>& V,
+                       const Eigen::Ref<const Eigen::VectorXd>& projected_rhs, double dt,
+                       Eigen::Ref<Eigen::VectorXd> tau);
 
  private:
+  int max_rows_;
   Eigen::MatrixXd M_inv_B_, S_;
   Eigen::PartialPivLU<Eigen::MatrixXd> S_lu_;
+  // solve_projected: K = M + dt B and its factor; K⁻¹ Jᵀ (m × max_rows),
+  // dt V B (max_rows × m), the k × k correction, and vectors.
+  Eigen::MatrixXd K_;
+  Eigen::LLT<Eigen::MatrixXd> K_llt_;
+  Eigen::MatrixXd K_inv_J_T_, W_, C_;
+  Eigen::VectorXd w_, c_;
 };
 
 }  // namespace palpate::control
