@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace palpate::control {
 namespace {
@@ -17,6 +18,35 @@ void require(bool condition, const char* what) {
 /// Relative to the largest pivot: what round-off leaves of a dependent row.
 constexpr double kRelativePivotTolerance = 1e-12;
 
+/// P A Pᵀ = L D Lᵀ for the symmetric positive semidefinite A (k × k, lower
+/// triangle read), in place: L unit lower triangular below the diagonal, D
+/// on it, P the row swaps i ↔ transpositions[i] in order of i. Diagonal
+/// pivoting on the largest remaining |D|, as Eigen's LDLT, which reallocates
+/// whenever k changes. temp: size ≥ k.
+void ldlt_in_place(Eigen::Ref<Eigen::MatrixXd> A, std::vector<int>& transpositions, Eigen::Ref<Eigen::VectorXd> temp) {
+  const Eigen::Index k = A.rows();
+  for (Eigen::Index j = 0; j < k; ++j) {
+    Eigen::Index biggest = 0;
+    A.diagonal().tail(k - j).cwiseAbs().maxCoeff(&biggest);
+    biggest += j;
+    transpositions[j] = static_cast<int>(biggest);
+    if (biggest != j) {  // swap j and biggest symmetrically, in the lower triangle
+      A.row(j).head(j).swap(A.row(biggest).head(j));
+      A.col(j).tail(k - biggest - 1).swap(A.col(biggest).tail(k - biggest - 1));
+      std::swap(A(j, j), A(biggest, biggest));
+      for (Eigen::Index i = j + 1; i < biggest; ++i) std::swap(A(i, j), A(biggest, i));
+    }
+    const Eigen::Index below = k - j - 1;
+    if (j > 0) {
+      temp.head(j) = A.diagonal().head(j).cwiseProduct(A.row(j).head(j).transpose());
+      A(j, j) -= A.row(j).head(j).dot(temp.head(j));
+      if (below > 0) A.col(j).tail(below).noalias() -= A.bottomLeftCorner(below, j) * temp.head(j);
+    }
+    // A zero pivot of a semidefinite A has a zero column below it.
+    if (below > 0 && A(j, j) != 0.0) A.col(j).tail(below) /= A(j, j);
+  }
+}
+
 }  // namespace
 
 ContactNullSpace::ContactNullSpace(int m, int max_rows, double damping)
@@ -26,8 +56,9 @@ ContactNullSpace::ContactNullSpace(int m, int max_rows, double damping)
       M_llt_(m),
       J_C_(Eigen::MatrixXd::Zero(std::max(max_rows, 1), m)),
       M_inv_J_T_(Eigen::MatrixXd::Zero(m, std::max(max_rows, 1))),
-      A_padded_(Eigen::MatrixXd::Identity(std::max(max_rows, 1), std::max(max_rows, 1))),
-      A_ldlt_(std::max(max_rows, 1)),
+      A_(Eigen::MatrixXd::Zero(std::max(max_rows, 1), std::max(max_rows, 1))),
+      transpositions_(std::max(max_rows, 1), 0),
+      ldlt_temp_(std::max(max_rows, 1)),
       lambda_J_M_inv_(Eigen::MatrixXd::Zero(std::max(max_rows, 1), m)),
       row_values_(std::max(max_rows, 1)) {
   require(m > 0, "m must be positive");
@@ -50,36 +81,37 @@ void ContactNullSpace::update(const Eigen::Ref<const Eigen::MatrixXd>& M,
   M_inv_J_T = J_C.transpose();
   M_llt_.solveInPlace(M_inv_J_T);
 
-  A_padded_.setIdentity();
-  auto A = A_padded_.topLeftCorner(k_, k_);
+  auto A = A_.topLeftCorner(k_, k_);
   A.noalias() = J_C * M_inv_J_T;
   const double mean_diagonal = A.trace() / k_;
   A.diagonal().array() += damping_ * mean_diagonal;
-  A_ldlt_.compute(A_padded_);
+  ldlt_in_place(A, transpositions_, ldlt_temp_);
 
-  // Pivots of the padding are 1; those of A scale with its diagonal.
-  const auto D = A_ldlt_.vectorD();
-  pivot_tolerance_ = kRelativePivotTolerance * std::max(mean_diagonal, D.cwiseAbs().maxCoeff());
-  for (Eigen::Index i = 0; i < D.size(); ++i)
+  // Pivots scale with A's diagonal. The floor of 1 is the unit pivot the
+  // factor had while it was padded to max_rows (identity below A), kept so
+  // that rows are dropped as before.
+  const auto D = A.diagonal();
+  const double padding_pivot = k_ < max_rows_ ? 1.0 : 0.0;
+  pivot_tolerance_ = kRelativePivotTolerance * std::max({mean_diagonal, D.cwiseAbs().maxCoeff(), padding_pivot});
+  for (Eigen::Index i = 0; i < k_; ++i)
     if (std::abs(D[i]) > pivot_tolerance_) ++rank_;
-  rank_ -= max_rows_ - k_;
 
-  // Λ (J_C M⁻¹) = Pᵀ L⁻ᵀ D⁺ L⁻¹ P (M⁻¹ J_Cᵀ)ᵀ on the padded system: the padding
-  // rows of the right-hand side are zero and stay zero.
-  auto X = lambda_J_M_inv_.topRows(max_rows_);
-  X.setZero();
-  X.topRows(k_) = M_inv_J_T.transpose();
-  X = A_ldlt_.transpositionsP() * X;
-  A_ldlt_.matrixL().solveInPlace(X);
-  for (Eigen::Index i = 0; i < D.size(); ++i) {
+  // Λ (J_C M⁻¹) = Pᵀ L⁻ᵀ D⁺ L⁻¹ P (M⁻¹ J_Cᵀ)ᵀ.
+  auto X = lambda_J_M_inv_.topRows(k_);
+  X = M_inv_J_T.transpose();
+  for (int i = 0; i < k_; ++i)
+    if (transpositions_[i] != i) X.row(i).swap(X.row(transpositions_[i]));
+  A.triangularView<Eigen::UnitLower>().solveInPlace(X);
+  for (Eigen::Index i = 0; i < k_; ++i) {
     if (std::abs(D[i]) > pivot_tolerance_) {
       X.row(i) /= D[i];
     } else {
       X.row(i).setZero();
     }
   }
-  A_ldlt_.matrixU().solveInPlace(X);
-  X = A_ldlt_.transpositionsP().transpose() * X;
+  A.transpose().triangularView<Eigen::UnitUpper>().solveInPlace(X);
+  for (int i = k_ - 1; i >= 0; --i)
+    if (transpositions_[i] != i) X.row(i).swap(X.row(transpositions_[i]));
 }
 
 void ContactNullSpace::project(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const {

@@ -15,6 +15,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <vector>
 
 namespace palpate::control {
 
@@ -57,10 +58,11 @@ class ContactNullSpace {
   Eigen::MatrixXd J_C_;
   /// M⁻¹ J_Cᵀ, m × max_rows (the first k columns used).
   Eigen::MatrixXd M_inv_J_T_;
-  /// J_C M⁻¹ J_Cᵀ in its top-left k × k block, identity elsewhere, so that
-  /// the factor has one size whatever k is.
-  Eigen::MatrixXd A_padded_;
-  Eigen::LDLT<Eigen::MatrixXd> A_ldlt_;
+  /// J_C M⁻¹ J_Cᵀ + ε I in its top-left k × k block, then its LDLᵀ factor
+  /// (with the row swaps in transpositions_, and scratch).
+  Eigen::MatrixXd A_;
+  std::vector<int> transpositions_;
+  Eigen::VectorXd ldlt_temp_;
   /// Pivots of A_ldlt_ at or below this are treated as zero.
   double pivot_tolerance_ = 0.0;
   /// Λ J_C M⁻¹, max_rows × m (the first k rows used).
