@@ -86,8 +86,9 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
   for (const core::Contact& contact : contacts) {
     if (rows + (options_.tangential_rows ? 3 : 1) > max_rows_) break;
     dynamics.point_jacobian(contact.link, contact.position, J_point_);
-    tau_c_.noalias() -= options_.contact_force_N * (J_point_.transpose() * contact.normal);
-    J_rows_.row(rows++).noalias() = contact.normal.transpose() * J_point_;
+    // The normal row nᵀJ is also the force's Jᵀn.
+    J_rows_.row(rows).noalias() = contact.normal.transpose() * J_point_;
+    tau_c_ -= options_.contact_force_N * J_rows_.row(rows++).transpose();
     if (options_.tangential_rows) {
       const auto [t1, t2] = tangents(contact.normal);
       J_rows_.row(rows++).noalias() = t1.transpose() * J_point_;
