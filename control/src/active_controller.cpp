@@ -120,11 +120,11 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
       dynamics.point_jacobian(surface.link, p_desired, J_point_);
       const auto J_block = J_point_.middleCols(b, m);
       // Jᵀ J couples only the joints that move the link (the arm's and its
-      // finger's: 11 of 23): the m × m product cost more than the rest of the loop.
+      // finger's, 11 of 23; none when only joints outside the projection
+      // move it): the m × m product cost more than the rest of the loop.
       int num_moving = 0;
       for (int j = 0; j < m; ++j)
         if (!J_block.col(j).isZero(0.0)) moving_[num_moving++] = j;
-      // None: moved only by joints outside the projection.
       for (int u = 0; u < num_moving; ++u) {
         const int j = moving_[u];
         x_[j] += options_.approach_gain_N_s_m * J_block.col(j).dot(v_desired);

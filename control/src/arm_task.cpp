@@ -127,7 +127,7 @@ void ArmTask::compute(const Dynamics& dynamics, double t_s, Eigen::Ref<Eigen::Ve
   tau_task.noalias() += J_w_.transpose() * torque_N_m;
   tau_task.head(a) += options_.posture_stiffness_N_m_rad * (rest_posture_.head(a) - dynamics.q().head(a));
 
-  // Only the arm's block is nonzero: n × n products cost four times as much.
+  // Only the arm's block is nonzero: the n × n products cost ten times as much.
   B.setZero();
   auto B_arm = B.topLeftCorner(a, a);
   B_arm.noalias() = options_.damping_N_s_m * (J_v_.leftCols(a).transpose() * J_v_.leftCols(a));

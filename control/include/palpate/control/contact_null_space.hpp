@@ -63,7 +63,7 @@ class ContactNullSpace {
   Eigen::MatrixXd A_;
   std::vector<int> transpositions_;
   Eigen::VectorXd ldlt_temp_;
-  /// Pivots of A_ldlt_ at or below this are treated as zero.
+  /// Pivots (D of the factor) at or below this are treated as zero.
   double pivot_tolerance_ = 0.0;
   /// Λ J_C M⁻¹, max_rows × m (the first k rows used).
   Eigen::MatrixXd lambda_J_M_inv_;
