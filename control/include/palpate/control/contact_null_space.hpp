@@ -15,6 +15,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <vector>
 
 namespace palpate::control {
 
@@ -38,6 +39,9 @@ class ContactNullSpace {
   /// N_Cᵀ as a matrix (m × m).
   void projector_transpose(Eigen::Ref<Eigen::MatrixXd> N_T) const;
 
+  /// Λ J_C M⁻¹ (rows() × m) from the last update: N_Cᵀ = I − J_Cᵀ (Λ J_C M⁻¹).
+  [[nodiscard]] Eigen::Block<const Eigen::MatrixXd> lambda_J_M_inv() const { return lambda_J_M_inv_.topRows(k_); }
+
   [[nodiscard]] int m() const { return m_; }
   [[nodiscard]] int rows() const { return k_; }
   /// The number of independent rows found in the last update (≤ rows()).
@@ -54,11 +58,12 @@ class ContactNullSpace {
   Eigen::MatrixXd J_C_;
   /// M⁻¹ J_Cᵀ, m × max_rows (the first k columns used).
   Eigen::MatrixXd M_inv_J_T_;
-  /// J_C M⁻¹ J_Cᵀ in its top-left k × k block, identity elsewhere, so that
-  /// the factor has one size whatever k is.
-  Eigen::MatrixXd A_padded_;
-  Eigen::LDLT<Eigen::MatrixXd> A_ldlt_;
-  /// Pivots of A_ldlt_ at or below this are treated as zero.
+  /// J_C M⁻¹ J_Cᵀ + ε I in its top-left k × k block, then its LDLᵀ factor
+  /// (with the row swaps in transpositions_, and scratch).
+  Eigen::MatrixXd A_;
+  std::vector<int> transpositions_;
+  Eigen::VectorXd ldlt_temp_;
+  /// Pivots (D of the factor) at or below this are treated as zero.
   double pivot_tolerance_ = 0.0;
   /// Λ J_C M⁻¹, max_rows × m (the first k rows used).
   Eigen::MatrixXd lambda_J_M_inv_;
