@@ -40,16 +40,14 @@ inline bool contains(const LinkVolume& volume, const Eigen::Vector3d& p_shape) {
   return false;
 }
 
-/// The steps k ∈ [0, last] for which p + k·step lies in the box |x| ≤ half
-/// (a little widened: the caller tests each point exactly), as [first, last];
-/// first > last when there are none.
+/// The steps k ∈ [0, last] for which p + k·step lies in the box
+/// |x| ≤ half + slack, as [first, last]; first > last when there are none.
 std::pair<int, int> steps_inside(const Eigen::Vector3d& p, const Eigen::Vector3d& step, const Eigen::Vector3d& half,
-                                 int last) {
-  constexpr double kSlack = 1e-9;
+                                 int last, double slack) {
   double k_low = 0.0;
   double k_high = last;
   for (int axis = 0; axis < 3; ++axis) {
-    const double bound = half[axis] + kSlack;
+    const double bound = half[axis] + slack;
     if (step[axis] == 0.0) {
       if (std::abs(p[axis]) > bound) return {1, 0};
       continue;
@@ -134,8 +132,20 @@ struct OccupancyRecorder::Map {
         const int j = key[1] - low[1];
         const Eigen::Vector3d p_row = p_first + i * steps.col(0) + j * steps.col(1);
         const Eigen::Vector3d p_row_before = p_first_before + i * steps_before.col(0) + j * steps_before.col(1);
-        const auto [k_first, k_last] = steps_inside(p_row, steps.col(2), half, high[2] - low[2]);
+        // Candidates: the column's span in the shape's bounding box, widened
+        // (each is tested exactly); a box's span at the previous marking,
+        // narrowed, holds only voxels marked then, and is skipped.
+        constexpr double kSlack = 1e-9;
+        const auto [k_first, k_last] = steps_inside(p_row, steps.col(2), half, high[2] - low[2], kSlack);
+        const auto [skip_first, skip_last] =
+            T_world_shape_before && volume.kind == LinkVolume::Kind::box
+                ? steps_inside(p_row_before, steps_before.col(2), half, high[2] - low[2], -kSlack)
+                : std::pair{1, 0};
         for (int k = k_first; k <= k_last; ++k) {
+          if (k >= skip_first && k <= skip_last) {
+            k = skip_last;
+            continue;
+          }
           key[2] = static_cast<octomap::key_type>(low[2] + k);
           if (!contains(volume, p_row + k * steps.col(2))) continue;
           if (T_world_shape_before && contains(volume, p_row_before + k * steps_before.col(2))) continue;
