@@ -14,3 +14,9 @@ palpate_test(reconstruct_cli_test.cpp palpate_reconstruct LABELS slow)
 target_link_libraries(reconstruct_cli_test PRIVATE palpate_evaluate)
 target_compile_definitions(reconstruct_cli_test PRIVATE PALPATE_BINARY="$<TARGET_FILE:palpate>")
 add_dependencies(reconstruct_cli_test palpate)
+
+# palpate explore's bad input, run as a user would.
+palpate_test(explore_cli_test.cpp palpate_core)
+target_compile_definitions(explore_cli_test PRIVATE PALPATE_BINARY="$<TARGET_FILE:palpate>")
+target_include_directories(explore_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+add_dependencies(explore_cli_test palpate)

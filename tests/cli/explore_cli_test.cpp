@@ -1,0 +1,72 @@
+// `palpate explore` on bad input, run as a user would: one error line naming
+// the scene file and the problem, exit code 2, and no run directory.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "support/cli_run.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A 2 s Exp 2 scene on cup1 with `controller` and `until` as the second
+/// reference's until_touching list.
+std::string cup_scene(const std::string& controller, const std::string& parameters, const std::string& until) {
+  const std::string data = PALPATE_DATA_DIR;
+  return "robot: {arm: " + data + "/robots/lwr.urdf, hand: " + data +
+         "/robots/allegro.urdf, mount_link: lwr_link_7, base: {xyz: [-0.6, 0, 0.5]}}\n"
+         "initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6}\n"
+         "object: {mesh: " + data + "/objects/cup1.ply}\n"
+         "controller: {name: " + controller + ", parameters: {" + parameters + "}}\n"
+         "references:\n"
+         "  - {xyz: [-0.012, 0, 0.30], rpy: [3.14159265, 0, 0]}\n"
+         "  - {xyz: [-0.012, 0, 0.25], rpy: [3.14159265, 0, 0], until_touching: [" + until + "]}\n"
+         "duration_s: 2\n";
+}
+
+class ExploreCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = palpate::testing::fresh_dir(std::string("explore_cli_") +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Runs explore on `scene`; expects exit 2, one stderr line holding the
+  /// scene file and `what`, and no run directory.
+  void expect_rejected(const std::string& scene, const std::string& what) {
+    const fs::path file = dir_ / "scene.yaml";
+    std::ofstream(file) << scene;
+    const fs::path run = dir_ / "run";
+    const auto result = palpate::testing::run_palpate("explore \"" + file.string() + "\" --out \"" + run.string() + "\"", dir_);
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    EXPECT_NE(result.err.find(file.string()), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find(what), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(run));
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ExploreCli, RejectsAnUnknownController) {
+  expect_rejected(cup_scene("gentle", "", "index_link_0"), "unknown controller");
+}
+
+TEST_F(ExploreCli, RejectsParametersOutOfRange) {
+  expect_rejected(cup_scene("active", "f_d: 0", "index_link_0"), "f_d");
+  expect_rejected(cup_scene("low-compliance", "arm_stiffness_N_m: -5", "index_link_0"), "arm_stiffness_N_m");
+  expect_rejected(cup_scene("active", "stiffnes: 3", "index_link_0"), "unknown controller parameter");
+}
+
+TEST_F(ExploreCli, RejectsUntilTouchingLinksThatAreNotThere) {
+  expect_rejected(cup_scene("active", "", "index_link_0, sixth_finger"), "no link 'sixth_finger'");
+}
+
+}  // namespace
