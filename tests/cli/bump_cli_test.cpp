@@ -1,7 +1,6 @@
 // Runs the built `palpate bump` as a user would, on small files in a temp dir.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,11 +11,11 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <sstream>
 #include <string>
 
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/mesh_io.hpp"
+#include "support/cli_run.hpp"
 
 namespace {
 
@@ -51,13 +50,6 @@ TactileCloud table_cloud() {
   return cloud;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 class BumpCli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -82,12 +74,10 @@ class BumpCli : public ::testing::Test {
 
   // Exit code of `palpate bump ARGS`; stdout and stderr land in out_ and err_.
   int run(const std::string& arguments) {
-    const std::string command = std::string("\"") + PALPATE_BINARY + "\" bump " + arguments + " > \"" +
-                                (dir_ / "stdout").string() + "\" 2> \"" + (dir_ / "stderr").string() + "\"";
-    const int status = std::system(command.c_str());
-    out_ = read_text(dir_ / "stdout");
-    err_ = read_text(dir_ / "stderr");
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const palpate::testing::CliResult result = palpate::testing::run_palpate("bump " + arguments, dir_);
+    out_ = result.out;
+    err_ = result.err;
+    return result.exit_code;
   }
   std::string quoted(const std::string& name) const {
     std::string text = "\"";
@@ -103,7 +93,7 @@ class BumpCli : public ::testing::Test {
 TEST_F(BumpCli, LocatesTheBumpAndScoresItAgainstTheTruth) {
   ASSERT_EQ(run(quoted("tactile.pcd") + " --truth " + quoted("table.yaml") + " --out " + quoted("bump.json")), 0)
       << err_;
-  const nlohmann::json j = nlohmann::json::parse(read_text(dir_ / "bump.json"));
+  const nlohmann::json j = nlohmann::json::parse(palpate::testing::read_text(dir_ / "bump.json"));
   EXPECT_TRUE(j.at("detected").get<bool>());
   EXPECT_NEAR(j.at("center").at(0).get<double>(), kCenterX, 0.002);
   EXPECT_NEAR(j.at("center").at(1).get<double>(), kCenterY, 0.002);
@@ -120,7 +110,7 @@ TEST_F(BumpCli, LocatesTheBumpAndScoresItAgainstTheTruth) {
 
 TEST_F(BumpCli, WithoutTruthThereIsNoScore) {
   ASSERT_EQ(run(quoted("tactile.pcd") + " --out " + quoted("bump.json")), 0) << err_;
-  const nlohmann::json j = nlohmann::json::parse(read_text(dir_ / "bump.json"));
+  const nlohmann::json j = nlohmann::json::parse(palpate::testing::read_text(dir_ / "bump.json"));
   EXPECT_TRUE(j.at("detected").get<bool>());
   EXPECT_FALSE(j.contains("hit"));
 }

@@ -2,17 +2,15 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <sstream>
 
+#include "../support/cli_run.hpp"
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/mesh_io.hpp"
 
@@ -58,12 +56,6 @@ core::TactileCloud half_square_cloud() {
   return cloud;
 }
 
-struct ProgramRun {
-  int exit_code = -1;
-  std::string stdout_text;
-  std::string stderr_text;
-};
-
 class EvaluateCli : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -76,24 +68,8 @@ class EvaluateCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  static std::string read(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-
-  ProgramRun run(const std::string& arguments) const {
-    const fs::path out = dir_ / "stdout.txt";
-    const fs::path err = dir_ / "stderr.txt";
-    const std::string command = std::string("'") + PALPATE_BINARY + "' evaluate " + arguments + " >'" +
-                                out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    ProgramRun result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.stdout_text = read(out);
-    result.stderr_text = read(err);
-    return result;
+  palpate::testing::CliResult run(const std::string& arguments) const {
+    return palpate::testing::run_palpate("evaluate " + arguments, dir_);
   }
 
   std::string path(const std::string& name) const {
@@ -105,10 +81,10 @@ class EvaluateCli : public ::testing::Test {
   /// Runs with bad arguments and checks the failure contract: exit 2, one
   /// stderr line containing `expected`, no metrics.json.
   void expect_bad_input(const std::string& arguments, const std::string& expected) const {
-    const ProgramRun result = run(arguments + " --samples 2000 --out " + path("metrics.json"));
+    const palpate::testing::CliResult result = run(arguments + " --samples 2000 --out " + path("metrics.json"));
     EXPECT_EQ(result.exit_code, 2) << arguments;
-    EXPECT_THAT(result.stderr_text, HasSubstr(expected)) << arguments;
-    EXPECT_EQ(std::count(result.stderr_text.begin(), result.stderr_text.end(), '\n'), 1) << result.stderr_text;
+    EXPECT_THAT(result.err, HasSubstr(expected)) << arguments;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
     EXPECT_FALSE(fs::exists(dir_ / "metrics.json")) << arguments;
   }
 
@@ -116,11 +92,11 @@ class EvaluateCli : public ::testing::Test {
 };
 
 TEST_F(EvaluateCli, WritesMetricsWithTheKeys) {
-  const ProgramRun result = run("--gt " + path("square.yaml") + " --cloud " + path("cloud.pcd") + " --mesh " +
+  const palpate::testing::CliResult result = run("--gt " + path("square.yaml") + " --cloud " + path("cloud.pcd") + " --mesh " +
                          path("reconstruction.ply") + " --samples 20000 --seed 3 --out " + path("metrics.json"));
-  ASSERT_EQ(result.exit_code, 0) << result.stderr_text;
-  EXPECT_THAT(result.stdout_text, HasSubstr("coverage"));
-  const nlohmann::json json = nlohmann::json::parse(read(dir_ / "metrics.json"));
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_THAT(result.out, HasSubstr("coverage"));
+  const nlohmann::json json = nlohmann::json::parse(palpate::testing::read_text(dir_ / "metrics.json"));
   for (const char* key : {"coverage", "coverage_over_time", "accuracy", "chamfer", "hausdorff", "normal_consistency",
                           "fscore", "inputs", "region"}) {
     EXPECT_TRUE(json.contains(key)) << key;

@@ -3,21 +3,20 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "../support/cli_run.hpp"
 #include "../support/scratch_dir.hpp"
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/evaluate/ground_truth.hpp"
 #include "palpate/evaluate/surface_sampling.hpp"
 #include "palpate/reconstruct/occupancy.hpp"
+#include "reconstruct/reconstruct_test_clouds.hpp"
 
 namespace palpate {
 namespace {
@@ -29,26 +28,9 @@ const std::string kSpheresYaml = std::string(PALPATE_DATA_DIR) + "/objects/spher
 
 /// `count` uniform samples of the spheres object with its outward normals.
 core::TactileCloud spheres_cloud(Eigen::Index count, bool with_normals = true) {
-  const evaluate::SurfaceSamples samples =
-      evaluate::sample_surface_uniformly(evaluate::load_ground_truth(kSpheresYaml).mesh, count, 4);
-  core::TactileCloud cloud;
-  cloud.has_normals = with_normals;
-  for (Eigen::Index i = 0; i < samples.size(); ++i) {
-    core::TactileSample sample;
-    sample.position = samples.points.row(i).transpose();
-    if (with_normals) sample.normal = samples.normals.row(i).transpose();
-    sample.force_N = 1.0;
-    sample.link = 0;
-    cloud.samples.push_back(sample);
-  }
-  return cloud;
+  return testing::cloud_from(evaluate::sample_surface_uniformly(testing::load_object("spheres").mesh, count, 4),
+                             with_normals);
 }
-
-struct ProgramRun {
-  int exit_code = -1;
-  std::string stdout_text;
-  std::string stderr_text;
-};
 
 class ReconstructCli : public ::testing::Test {
  protected:
@@ -58,24 +40,8 @@ class ReconstructCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  static std::string read(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-
-  ProgramRun run(const std::string& arguments) const {
-    const fs::path out = dir_ / "stdout.txt";
-    const fs::path err = dir_ / "stderr.txt";
-    const std::string command =
-        std::string("'") + PALPATE_BINARY + "' " + arguments + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(command.c_str());
-    ProgramRun result;
-    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    result.stdout_text = read(out);
-    result.stderr_text = read(err);
-    return result;
+  palpate::testing::CliResult run(const std::string& arguments) const {
+    return palpate::testing::run_palpate(arguments, dir_);
   }
 
   // Built with append: GCC 12 warns (-Wrestrict, a false positive) on "'" + string.
@@ -87,10 +53,10 @@ class ReconstructCli : public ::testing::Test {
 
   /// Exit 2, one stderr line containing `expected`, no mesh.ply.
   void expect_bad_input(const std::string& arguments, const std::string& expected) const {
-    const ProgramRun result = run("reconstruct " + arguments);
+    const palpate::testing::CliResult result = run("reconstruct " + arguments);
     EXPECT_EQ(result.exit_code, 2) << arguments;
-    EXPECT_THAT(result.stderr_text, HasSubstr(expected)) << arguments;
-    EXPECT_EQ(std::count(result.stderr_text.begin(), result.stderr_text.end(), '\n'), 1) << result.stderr_text;
+    EXPECT_THAT(result.err, HasSubstr(expected)) << arguments;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
     EXPECT_FALSE(fs::exists(dir_ / "mesh.ply")) << arguments;
   }
 
@@ -101,19 +67,19 @@ TEST_F(ReconstructCli, EveryMethodWritesAMeshThatEvaluateScores) {
   const std::pair<const char*, const char*> cases[] = {
       {"poisson", "mesh.ply"}, {"alpha-wrap", "mesh.obj"}, {"afsr", "mesh.stl"}, {"gp3", "mesh.ply"}};
   for (const auto& [method, file] : cases) {
-    const ProgramRun made =
+    const palpate::testing::CliResult made =
         run("reconstruct " + path("cloud.ply") + " --method " + method + " --out " + path(file));
-    ASSERT_EQ(made.exit_code, 0) << method << ": " << made.stderr_text;
-    EXPECT_THAT(made.stdout_text, HasSubstr(" faces, closed "));
-    EXPECT_THAT(made.stdout_text, HasSubstr("wall time"));
+    ASSERT_EQ(made.exit_code, 0) << method << ": " << made.err;
+    EXPECT_THAT(made.out, HasSubstr(" faces, closed "));
+    EXPECT_THAT(made.out, HasSubstr("wall time"));
     // The closed methods say so.
     if (std::string(method) == "poisson" || std::string(method) == "alpha-wrap") {
-      EXPECT_THAT(made.stdout_text, HasSubstr("closed yes, manifold yes")) << method << "\n" << made.stdout_text;
+      EXPECT_THAT(made.out, HasSubstr("closed yes, manifold yes")) << method << "\n" << made.out;
     }
-    const ProgramRun scored = run("evaluate --gt '" + kSpheresYaml + "' --cloud " + path("cloud.ply") + " --mesh " +
+    const palpate::testing::CliResult scored = run("evaluate --gt '" + kSpheresYaml + "' --cloud " + path("cloud.ply") + " --mesh " +
                                   path(file) + " --samples 20000 --out " + path("metrics.json"));
-    ASSERT_EQ(scored.exit_code, 0) << method << ": " << scored.stderr_text;
-    const nlohmann::json json = nlohmann::json::parse(read(dir_ / "metrics.json"));
+    ASSERT_EQ(scored.exit_code, 0) << method << ": " << scored.err;
+    const nlohmann::json json = nlohmann::json::parse(palpate::testing::read_text(dir_ / "metrics.json"));
     EXPECT_GE(json["fscore"]["0.005"]["f"].get<double>(), 0.9) << method;
     fs::remove(dir_ / file);
   }
@@ -171,15 +137,15 @@ TEST_F(ReconstructCli, OccupancyVolumesOfARun) {
   }
   recorder.finish();
 
-  const ProgramRun own_box = run("reconstruct --occupancy " + path(""));
-  ASSERT_EQ(own_box.exit_code, 0) << own_box.stderr_text;
-  EXPECT_THAT(own_box.stdout_text, HasSubstr("of the occupied voxels"));
-  EXPECT_THAT(own_box.stdout_text, HasSubstr("occupied       0.008 cm3 (100.0 %)"));
-  const ProgramRun object_box = run("reconstruct --occupancy " + path("occupancy.bt") + " --gt '" + kSpheresYaml + "'");
-  ASSERT_EQ(object_box.exit_code, 0) << object_box.stderr_text;
-  EXPECT_THAT(object_box.stdout_text, HasSubstr("of the ground truth"));
-  EXPECT_THAT(object_box.stdout_text, HasSubstr("free"));
-  EXPECT_THAT(object_box.stdout_text, HasSubstr("unknown"));
+  const palpate::testing::CliResult own_box = run("reconstruct --occupancy " + path(""));
+  ASSERT_EQ(own_box.exit_code, 0) << own_box.err;
+  EXPECT_THAT(own_box.out, HasSubstr("of the occupied voxels"));
+  EXPECT_THAT(own_box.out, HasSubstr("occupied       0.008 cm3 (100.0 %)"));
+  const palpate::testing::CliResult object_box = run("reconstruct --occupancy " + path("occupancy.bt") + " --gt '" + kSpheresYaml + "'");
+  ASSERT_EQ(object_box.exit_code, 0) << object_box.err;
+  EXPECT_THAT(object_box.out, HasSubstr("of the ground truth"));
+  EXPECT_THAT(object_box.out, HasSubstr("free"));
+  EXPECT_THAT(object_box.out, HasSubstr("unknown"));
 }
 
 }  // namespace
