@@ -2,10 +2,10 @@
 // entry into cup1 (5 s: the fingertips start above the rim and descend at
 // the scenes' 0.02 m/s until every non-thumb finger touches) makes several
 // contacts without jamming. The control issue asks for peaks below 1.5 N;
-// this entry peaks at 1.75 N, when a free link servoed toward the wall at
+// this entry peaks at 1.50 N, when a free link servoed toward the wall at
 // the approach speed (K_v·λ = 0.9 N, eq. 4.4.1) hits it, so the bound here
-// is 2 N (a link jammed by the arm gave 50–185 N; before contact manifolds
-// broke at 20 µm, stale points gave 2.2 N).
+// is 2 N (a link jammed by the arm gave 50–185 N; with Bullet's contact
+// breaking threshold, stale contact points gave 2.2 N).
 
 #include <gtest/gtest.h>
 
