@@ -2,6 +2,12 @@
 # about the axis, and leaves. The arm is position-controlled (a stiff palm
 # impedance along the references); choose the hand's controller with
 # `palpate explore --controller active|low-compliance|high-compliance`.
+# The hand descends until every non-thumb finger touches (or to the depth
+# of the second reference), then turns and lifts from there. The active
+# controller's joint-limit margins are 0.15 rad here, not 0.3: the fingers
+# reach further out to the wall (cup1: 4.42 contacts against 3.44, same
+# forces); on the spheres of Exp 1 the smaller margins let joints reach
+# their limits and jam (max force 1.5 ± 3.8 N).
 name: exp2-cup4
 robot:
   arm: ../robots/lwr.urdf
@@ -31,7 +37,8 @@ object:
   pose: {xyz: [0, 0, 0]}
 controller:
   name: active
-  parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15}
+  parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15,
+    limit_margin_rad: 0.15, lower_limit_margin_rad: 0.15}
 references:
   - {xyz: [-0.012, 0, 0.30], rpy: [3.14159265, 0, 0]}
   - {xyz: [-0.012, 0, 0.18], rpy: [3.14159265, 0, 0], until_touching: [index_link_0, middle_link_0, ring_link_0]}
