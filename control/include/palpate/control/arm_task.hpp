@@ -54,6 +54,7 @@ struct ArmReference {
   /// not empty, the reference also ends once every group has a link in
   /// contact: the commanded frame stops where it is, and every later
   /// reference is shifted by the part of this one's translation not made.
+  /// The last reference never ends, so there it has no effect.
   std::vector<std::vector<int>> until_touching;
 };
 
