@@ -42,29 +42,27 @@ reconstruct::OrientedPoints oriented_points(std::int64_t object) {
   return points;
 }
 
-void BM_Poisson(benchmark::State& state) {
+/// One surface method (a reconstruct_* function with default options) on the
+/// object state.range(0).
+template <class Method>
+void run_method(benchmark::State& state, Method method) {
   const reconstruct::OrientedPoints points = oriented_points(state.range(0));
   state.SetLabel(object_name(state.range(0)));
   Eigen::Index faces = 0;
   for (auto _ : state) {
-    const core::TriangleMesh mesh = reconstruct::reconstruct_poisson(points, {});
-    faces = mesh.num_faces();
+    faces = method(points).num_faces();
     benchmark::DoNotOptimize(faces);
   }
   state.counters["faces"] = static_cast<double>(faces);
 }
+
+void BM_Poisson(benchmark::State& state) {
+  run_method(state, [](const reconstruct::OrientedPoints& p) { return reconstruct::reconstruct_poisson(p, {}); });
+}
 BENCHMARK(BM_Poisson)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 void BM_AlphaWrap(benchmark::State& state) {
-  const reconstruct::OrientedPoints points = oriented_points(state.range(0));
-  state.SetLabel(object_name(state.range(0)));
-  Eigen::Index faces = 0;
-  for (auto _ : state) {
-    const core::TriangleMesh mesh = reconstruct::reconstruct_alpha_wrap(points, {});
-    faces = mesh.num_faces();
-    benchmark::DoNotOptimize(faces);
-  }
-  state.counters["faces"] = static_cast<double>(faces);
+  run_method(state, [](const reconstruct::OrientedPoints& p) { return reconstruct::reconstruct_alpha_wrap(p, {}); });
 }
 BENCHMARK(BM_AlphaWrap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
 

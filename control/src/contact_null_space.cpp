@@ -87,14 +87,12 @@ void ContactNullSpace::update(const Eigen::Ref<const Eigen::MatrixXd>& M,
   A.diagonal().array() += damping_ * mean_diagonal;
   ldlt_in_place(A, transpositions_, ldlt_temp_);
 
-  // Pivots scale with A's diagonal. The floor of 1 is the unit pivot the
-  // factor had while it was padded to max_rows (identity below A), kept so
-  // that rows are dropped as before.
+  // Pivots (D of the factor) at or below this are treated as zero; they
+  // scale with A's diagonal.
   const auto D = A.diagonal();
-  const double padding_pivot = k_ < max_rows_ ? 1.0 : 0.0;
-  pivot_tolerance_ = kRelativePivotTolerance * std::max({mean_diagonal, D.cwiseAbs().maxCoeff(), padding_pivot});
+  const double pivot_tolerance = kRelativePivotTolerance * std::max(mean_diagonal, D.cwiseAbs().maxCoeff());
   for (Eigen::Index i = 0; i < k_; ++i)
-    if (std::abs(D[i]) > pivot_tolerance_) ++rank_;
+    if (std::abs(D[i]) > pivot_tolerance) ++rank_;
 
   // Λ (J_C M⁻¹) = Pᵀ L⁻ᵀ D⁺ L⁻¹ P (M⁻¹ J_Cᵀ)ᵀ.
   auto X = lambda_J_M_inv_.topRows(k_);
@@ -103,7 +101,7 @@ void ContactNullSpace::update(const Eigen::Ref<const Eigen::MatrixXd>& M,
     if (transpositions_[i] != i) X.row(i).swap(X.row(transpositions_[i]));
   A.triangularView<Eigen::UnitLower>().solveInPlace(X);
   for (Eigen::Index i = 0; i < k_; ++i) {
-    if (std::abs(D[i]) > pivot_tolerance_) {
+    if (std::abs(D[i]) > pivot_tolerance) {
       X.row(i) /= D[i];
     } else {
       X.row(i).setZero();

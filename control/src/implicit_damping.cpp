@@ -32,9 +32,7 @@ void solve_in_place(Eigen::Ref<Eigen::MatrixXd> C, Eigen::Ref<Eigen::VectorXd> d
 
 ImplicitDamping::ImplicitDamping(int m, int max_rows)
     : max_rows_(std::max(max_rows, 0)),
-      M_inv_B_(Eigen::MatrixXd::Zero(m, m)),
-      S_(Eigen::MatrixXd::Zero(m, m)),
-      S_lu_(m),
+      no_rows_(0, m),
       K_(Eigen::MatrixXd::Zero(m, m)),
       K_llt_(m),
       K_inv_J_T_(Eigen::MatrixXd::Zero(m, std::max(max_rows_, 1))),
@@ -43,15 +41,9 @@ ImplicitDamping::ImplicitDamping(int m, int max_rows)
       w_(Eigen::VectorXd::Zero(m)),
       c_(Eigen::VectorXd::Zero(std::max(max_rows_, 1))) {}
 
-void ImplicitDamping::solve(const Eigen::LLT<Eigen::MatrixXd>& M_factor, const Eigen::Ref<const Eigen::MatrixXd>& B,
+void ImplicitDamping::solve(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::MatrixXd>& B,
                             const Eigen::Ref<const Eigen::VectorXd>& rhs, double dt, Eigen::Ref<Eigen::VectorXd> tau) {
-  // B M⁻¹ = (M⁻¹ B)ᵀ, as B and M are symmetric.
-  M_inv_B_ = B;
-  M_factor.solveInPlace(M_inv_B_);
-  S_.setIdentity();
-  S_.noalias() += dt * M_inv_B_.transpose();
-  S_lu_.compute(S_);
-  tau = S_lu_.solve(rhs);
+  solve_projected(M, B, no_rows_, no_rows_, rhs, dt, tau);
 }
 
 void ImplicitDamping::solve_projected(const Eigen::Ref<const Eigen::MatrixXd>& M,

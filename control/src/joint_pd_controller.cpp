@@ -13,7 +13,7 @@ void JointPdOptions::validate() const {
 }
 
 JointPdController::JointPdController(const JointPdOptions& options, const HandArmLayout& layout, ArmTask arm_task)
-    : options_(options), layout_(layout), arm_task_(std::move(arm_task)), implicit_(layout.n), M_llt_(layout.n) {
+    : options_(options), layout_(layout), arm_task_(std::move(arm_task)), implicit_(layout.n) {
   options_.validate();
   layout_.check();
   const int n = layout.n;
@@ -32,8 +32,6 @@ void JointPdController::compute(const Dynamics& dynamics, std::span<const core::
   dynamics.gravity_torques(g_);
   dynamics.mass_matrix(M_);
   arm_task_.compute(dynamics, contacts, t_s, tau_task_, B_);
-  M_llt_.compute(M_);
-  if (M_llt_.info() != Eigen::Success) throw std::runtime_error("JointPdController: M is not positive definite");
 
   // y = τ − g solves (I + dt B M⁻¹) y = x − B q̇ over all joints, B being the
   // arm task's damping and D on the hand's joints: the damping of each acts
@@ -42,7 +40,7 @@ void JointPdController::compute(const Dynamics& dynamics, std::span<const core::
   rhs_ = tau_task_;
   rhs_.segment(b, m) += options_.p_gain * (layout_.rest_posture.segment(b, m) - dynamics.q().segment(b, m));
   rhs_.noalias() -= B_ * dynamics.qdot();
-  implicit_.solve(M_llt_, B_, rhs_, layout_.time_step_s, y_);
+  implicit_.solve(M_, B_, rhs_, layout_.time_step_s, y_);
 
   tau_N_m = g_ + y_;
   tau_N_m = tau_N_m.cwiseMax(-dynamics.effort_limit()).cwiseMin(dynamics.effort_limit());

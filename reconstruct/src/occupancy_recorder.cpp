@@ -29,7 +29,7 @@ Eigen::Vector3d half_extents(const LinkVolume& volume) {
   return Eigen::Vector3d::Zero();
 }
 
-inline bool contains(const LinkVolume& volume, const Eigen::Vector3d& p_shape) {
+bool contains(const LinkVolume& volume, const Eigen::Vector3d& p_shape) {
   switch (volume.kind) {
     case LinkVolume::Kind::box: return (p_shape.cwiseAbs().array() <= (volume.size_m / 2.0).array()).all();
     case LinkVolume::Kind::cylinder:

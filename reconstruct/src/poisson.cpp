@@ -6,7 +6,6 @@
 #include <CGAL/poisson_surface_reconstruction.h>
 #include <CGAL/property_map.h>
 
-
 #include <utility>
 #include <vector>
 
@@ -47,7 +46,6 @@ core::TriangleMesh reconstruct_poisson(const OrientedPoints& points, const Poiss
                        Kernel::Vector_3(points.normals(i, 0), points.normals(i, 1), points.normals(i, 2)));
   }
   const double spacing_m = average_spacing_m(points.points, options.spacing_neighbours);
-
   SurfaceMesh mesh;
   bool solved = false;
   try {

@@ -136,11 +136,10 @@ namespace {
 std::vector<control::ArmReference> arm_references(const Scene& scene, const RobotModel& robot,
                                                   const control::HandArmLayout& layout) {
   std::vector<control::ArmReference> references;
-  for (std::size_t i = 0; i < scene.reference_frames.size(); ++i) {
+  for (std::size_t i = 0; i < scene.references.size(); ++i) {
     control::ArmReference& reference = references.emplace_back();
-    reference.T_world_palm = scene.reference_frames[i];
-    if (i >= scene.reference_until_touching.size()) continue;
-    for (const std::string& name : scene.reference_until_touching[i]) {
+    reference.T_world_palm = scene.references[i].T_world_palm;
+    for (const std::string& name : scene.references[i].until_touching) {
       const std::string key = "references[" + std::to_string(i) + "].until_touching";
       const std::optional<int> root = robot.find_link(name);
       if (!root) throw core::InputError(scene.file, key + ": no link '" + name + "' in the robot");
@@ -171,9 +170,9 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   const core::TriangleMesh object = core::read_mesh(scene.object_mesh);
   Eigen::VectorXd q0 = initial_posture(scene, robot);
   control::HandArmLayout layout = hand_arm_layout(robot, q0, world_options.time_step_s);
-  if (layout.first_hand_dof > 0 && !scene.reference_frames.empty()) {
+  if (layout.first_hand_dof > 0 && !scene.references.empty()) {
     double position_error_m = 0.0, orientation_error_rad = 0.0;
-    q0 = solve_arm_ik(robot, scene.T_world_base, layout.palm_link, scene.reference_frames.front(), q0,
+    q0 = solve_arm_ik(robot, scene.T_world_base, layout.palm_link, scene.references.front().T_world_palm, q0,
                       layout.first_hand_dof, &position_error_m, &orientation_error_rad);
     if (position_error_m > 1e-3 || orientation_error_rad > 1e-2) {
       std::ostringstream text;

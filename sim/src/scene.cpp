@@ -167,8 +167,9 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
     if (!references.IsSequence()) r.fail(references, "key 'references': expected a list of poses");
     for (std::size_t i = 0; i < references.size(); ++i) {
       const std::string path = "references[" + std::to_string(i) + "]";
-      scene.reference_frames.push_back(r.pose(references[i], path, {"xyz", "rpy", "until_touching"}));
-      std::vector<std::string>& links = scene.reference_until_touching.emplace_back();
+      Scene::Reference& reference = scene.references.emplace_back();
+      reference.T_world_palm = r.pose(references[i], path, {"xyz", "rpy", "until_touching"});
+      std::vector<std::string>& links = reference.until_touching;
       if (const YAML::Node touching = references[i]["until_touching"]) {
         if (!touching.IsSequence() || touching.size() == 0)
           r.fail(touching, "key '" + path + ".until_touching': expected a list of link names");

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -79,11 +78,7 @@ class BumpCli : public ::testing::Test {
     err_ = result.err;
     return result.exit_code;
   }
-  std::string quoted(const std::string& name) const {
-    std::string text = "\"";
-    text.append((dir_ / name).string()).append("\"");
-    return text;
-  }
+  std::string quoted(const std::string& name) const { return palpate::testing::quoted(dir_ / name); }
 
   fs::path dir_;
   std::string out_;
@@ -117,10 +112,7 @@ TEST_F(BumpCli, WithoutTruthThereIsNoScore) {
 
 // Bad input: exit code 2, one line naming the culprit, no output file.
 void expect_bad_input(int code, const std::string& err, const std::string& culprit, const fs::path& out) {
-  EXPECT_EQ(code, 2);
-  EXPECT_NE(err.find(culprit), std::string::npos) << err;
-  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-  EXPECT_FALSE(fs::exists(out));
+  palpate::testing::expect_rejected({code, "", err}, culprit, out);
 }
 
 TEST_F(BumpCli, TruthWithoutBumpIsBadInput) {

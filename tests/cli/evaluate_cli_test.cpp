@@ -3,7 +3,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -72,20 +71,13 @@ class EvaluateCli : public ::testing::Test {
     return palpate::testing::run_palpate("evaluate " + arguments, dir_);
   }
 
-  std::string path(const std::string& name) const {
-    std::string quoted = "'";
-    quoted.append((dir_ / name).string()).append("'");
-    return quoted;
-  }
+  std::string path(const std::string& name) const { return palpate::testing::quoted(dir_ / name); }
 
-  /// Runs with bad arguments and checks the failure contract: exit 2, one
-  /// stderr line containing `expected`, no metrics.json.
+  /// Runs with bad arguments: the bad-input contract, naming `expected`, and no metrics.json.
   void expect_bad_input(const std::string& arguments, const std::string& expected) const {
-    const palpate::testing::CliResult result = run(arguments + " --samples 2000 --out " + path("metrics.json"));
-    EXPECT_EQ(result.exit_code, 2) << arguments;
-    EXPECT_THAT(result.err, HasSubstr(expected)) << arguments;
-    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
-    EXPECT_FALSE(fs::exists(dir_ / "metrics.json")) << arguments;
+    SCOPED_TRACE(arguments);
+    palpate::testing::expect_rejected(run(arguments + " --samples 2000 --out " + path("metrics.json")), expected,
+                                      dir_ / "metrics.json");
   }
 
   fs::path dir_;

@@ -3,11 +3,11 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "support/arm_hand_scene.hpp"
 #include "support/cli_run.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -19,8 +19,7 @@ namespace fs = std::filesystem;
 /// reference's until_touching list.
 std::string cup_scene(const std::string& controller, const std::string& parameters, const std::string& until) {
   const std::string data = PALPATE_DATA_DIR;
-  return "robot: {arm: " + data + "/robots/lwr.urdf, hand: " + data +
-         "/robots/allegro.urdf, mount_link: lwr_link_7, base: {xyz: [-0.6, 0, 0.5]}}\n"
+  return palpate::testing::arm_hand_robot_yaml("[-0.6, 0, 0.5]") +
          "initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6}\n"
          "object: {mesh: " + data + "/objects/cup1.ply}\n"
          "controller: {name: " + controller + ", parameters: {" + parameters + "}}\n"
@@ -44,12 +43,10 @@ class ExploreCli : public ::testing::Test {
     const fs::path file = dir_ / "scene.yaml";
     std::ofstream(file) << scene;
     const fs::path run = dir_ / "run";
-    const auto result = palpate::testing::run_palpate("explore \"" + file.string() + "\" --out \"" + run.string() + "\"", dir_);
-    EXPECT_EQ(result.exit_code, 2) << result.err;
-    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+    const auto result = palpate::testing::run_palpate(
+        "explore " + palpate::testing::quoted(file) + " --out " + palpate::testing::quoted(run), dir_);
+    palpate::testing::expect_rejected(result, what, run);
     EXPECT_NE(result.err.find(file.string()), std::string::npos) << result.err;
-    EXPECT_NE(result.err.find(what), std::string::npos) << result.err;
-    EXPECT_FALSE(fs::exists(run));
   }
 
   fs::path dir_;

@@ -4,7 +4,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -44,20 +43,12 @@ class ReconstructCli : public ::testing::Test {
     return palpate::testing::run_palpate(arguments, dir_);
   }
 
-  // Built with append: GCC 12 warns (-Wrestrict, a false positive) on "'" + string.
-  std::string path(const std::string& name) const {
-    std::string quoted = "'";
-    quoted.append((dir_ / name).string()).append("'");
-    return quoted;
-  }
+  std::string path(const std::string& name) const { return palpate::testing::quoted(dir_ / name); }
 
-  /// Exit 2, one stderr line containing `expected`, no mesh.ply.
+  /// The bad-input contract, naming `expected`, and no mesh.ply.
   void expect_bad_input(const std::string& arguments, const std::string& expected) const {
-    const palpate::testing::CliResult result = run("reconstruct " + arguments);
-    EXPECT_EQ(result.exit_code, 2) << arguments;
-    EXPECT_THAT(result.err, HasSubstr(expected)) << arguments;
-    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
-    EXPECT_FALSE(fs::exists(dir_ / "mesh.ply")) << arguments;
+    SCOPED_TRACE(arguments);
+    palpate::testing::expect_rejected(run("reconstruct " + arguments), expected, dir_ / "mesh.ply");
   }
 
   fs::path dir_;

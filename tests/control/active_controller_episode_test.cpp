@@ -14,6 +14,7 @@
 
 #include "palpate/sim/exploration.hpp"
 #include "palpate/sim/scene.hpp"
+#include "support/arm_hand_scene.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace {
@@ -22,8 +23,7 @@ using namespace palpate;
 
 std::string cup_scene() {
   const std::string data = PALPATE_DATA_DIR;
-  return "robot: {arm: " + data + "/robots/lwr.urdf, hand: " + data +
-         "/robots/allegro.urdf, mount_link: lwr_link_7, base: {xyz: [-0.6, 0, 0.5]}}\n"
+  return palpate::testing::arm_hand_robot_yaml("[-0.6, 0, 0.5]") +
          "initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,\n"
          "  index_joint_1: 0.25, index_joint_2: 0.25, index_joint_3: 0.25,\n"
          "  middle_joint_1: 0.25, middle_joint_2: 0.25, middle_joint_3: 0.25,\n"

@@ -8,6 +8,7 @@
 
 #include "palpate/sim/exploration.hpp"
 #include "palpate/sim/scene.hpp"
+#include "support/arm_hand_scene.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace {
@@ -20,8 +21,7 @@ std::string plane_scene() {
   // normal has a lever about its joints (a finger pointing straight along
   // the normal turns torque errors of 1e-3 N·m into 0.1 N). The other
   // fingers are curled out of the way.
-  return "robot: {arm: " + data + "/robots/lwr.urdf, hand: " + data +
-         "/robots/allegro.urdf, mount_link: lwr_link_7, base: {xyz: [-0.5, 0, 0.35]}}\n"
+  return palpate::testing::arm_hand_robot_yaml("[-0.5, 0, 0.35]") +
          "initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,\n"
          "  index_joint_1: 0.9, index_joint_2: 0.9, index_joint_3: 0.5,\n"
          "  middle_joint_1: 0.6, middle_joint_2: 0.6, middle_joint_3: 0.4,\n"

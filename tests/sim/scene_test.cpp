@@ -66,11 +66,10 @@ TEST(Scene, ReadsEveryField) {
   EXPECT_EQ(scene.sensor.position_noise_m, 0.0);
   EXPECT_EQ(scene.controller, "active");
   EXPECT_EQ(scene.controller_parameters.at("lambda"), "0.04");
-  ASSERT_EQ(scene.reference_frames.size(), 2u);
-  EXPECT_TRUE(scene.reference_frames[1].linear().col(1).isApprox(Eigen::Vector3d(0, -1, 0), 1e-12));
-  ASSERT_EQ(scene.reference_until_touching.size(), 2u);
-  EXPECT_TRUE(scene.reference_until_touching[0].empty());
-  EXPECT_EQ(scene.reference_until_touching[1], (std::vector<std::string>{"index_link_0", "ring_link_0"}));
+  ASSERT_EQ(scene.references.size(), 2u);
+  EXPECT_TRUE(scene.references[1].T_world_palm.linear().col(1).isApprox(Eigen::Vector3d(0, -1, 0), 1e-12));
+  EXPECT_TRUE(scene.references[0].until_touching.empty());
+  EXPECT_EQ(scene.references[1].until_touching, (std::vector<std::string>{"index_link_0", "ring_link_0"}));
   EXPECT_EQ(scene.duration_s, 12.5);
   EXPECT_EQ(scene.seed, 42u);
 }

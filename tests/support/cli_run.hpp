@@ -2,8 +2,10 @@
 // Runs the built `palpate` as a user would, capturing its exit code, stdout
 // and stderr (PALPATE_BINARY is the executable's path, set by CMake).
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -33,6 +35,23 @@ inline CliResult run_palpate(const std::string& arguments, const std::filesystem
                               "\" 2> \"" + err.string() + "\"";
   const int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
+}
+
+/// `path` in single quotes, for a command line.
+inline std::string quoted(const std::filesystem::path& path) {
+  // Built with append: GCC 12 warns (-Wrestrict, a false positive) on "'" + string.
+  std::string text = "'";
+  text.append(path.string()).append("'");
+  return text;
+}
+
+/// The contract for bad input: exit code 2, one line on stderr that names
+/// `culprit`, and no `output` written.
+inline void expect_rejected(const CliResult& result, const std::string& culprit, const std::filesystem::path& output) {
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_NE(result.err.find(culprit), std::string::npos) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(output)) << output;
 }
 
 }  // namespace palpate::testing

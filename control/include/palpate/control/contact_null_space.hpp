@@ -33,9 +33,6 @@ class ContactNullSpace {
   /// out = N_Cᵀ x (size m each; out may not alias x).
   void project(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Ref<Eigen::VectorXd> out) const;
 
-  /// The Cholesky factor of M from the last update.
-  [[nodiscard]] const Eigen::LLT<Eigen::MatrixXd>& mass_factor() const { return M_llt_; }
-
   /// N_Cᵀ as a matrix (m × m).
   void projector_transpose(Eigen::Ref<Eigen::MatrixXd> N_T) const;
 
@@ -63,8 +60,6 @@ class ContactNullSpace {
   Eigen::MatrixXd A_;
   std::vector<int> transpositions_;
   Eigen::VectorXd ldlt_temp_;
-  /// Pivots (D of the factor) at or below this are treated as zero.
-  double pivot_tolerance_ = 0.0;
   /// Λ J_C M⁻¹, max_rows × m (the first k rows used).
   Eigen::MatrixXd lambda_J_M_inv_;
   mutable Eigen::VectorXd row_values_;

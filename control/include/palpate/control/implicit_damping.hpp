@@ -10,7 +10,6 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 namespace palpate::control {
 
@@ -20,9 +19,8 @@ class ImplicitDamping {
   /// the workspace is sized once.
   explicit ImplicitDamping(int m, int max_rows = 0);
 
-  /// τ for P = I. M_factor: the Cholesky factor of the joints' mass matrix
-  /// (m × m); B: m × m; rhs = x − B q̇; dt > 0.
-  void solve(const Eigen::LLT<Eigen::MatrixXd>& M_factor, const Eigen::Ref<const Eigen::MatrixXd>& B,
+  /// τ for P = I: solve_projected without rows.
+  void solve(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::MatrixXd>& B,
              const Eigen::Ref<const Eigen::VectorXd>& rhs, double dt, Eigen::Ref<Eigen::VectorXd> tau);
 
   /// τ for the low-rank P = I − Jᵀ V: J and V are k × m with k ≤ max_rows
@@ -38,8 +36,8 @@ class ImplicitDamping {
 
  private:
   int max_rows_;
-  Eigen::MatrixXd M_inv_B_, S_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> S_lu_;
+  /// J and V of P = I (0 × m).
+  Eigen::MatrixXd no_rows_;
   // solve_projected: K = M + dt B and its factor; K⁻¹ Jᵀ (m × max_rows),
   // dt V B (max_rows × m), the k × k correction, and vectors.
   Eigen::MatrixXd K_;

@@ -48,7 +48,6 @@ class JointPdController final : public Controller {
   ImplicitDamping implicit_;
   Eigen::VectorXd g_, tau_task_, rhs_, y_;
   Eigen::MatrixXd M_, B_;
-  Eigen::LLT<Eigen::MatrixXd> M_llt_;
 };
 
 }  // namespace palpate::control

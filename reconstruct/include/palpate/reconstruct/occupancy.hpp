@@ -60,10 +60,11 @@ struct OccupancyVolumes {
 /// A core::StepRecorder for the episode loop: per step it marks each contact's
 /// voxel occupied and, for every link volume that has moved enough since its
 /// last marking, the voxels whose centres lie inside it free (unless occupied).
-/// Cost per marking: a containment test per voxel of the shape's world
-/// bounding box, and an octree update only for the voxels the shape newly
-/// covers (which allocates OctoMap nodes); give it the hand's links rather
-/// than the arm's. finish() writes `out_path` (OctoMap
+/// Cost per marking: a containment test per voxel that the shape's own box
+/// covers, along the world bounding box's voxel columns (for a box shape,
+/// less the part each column had at the previous marking), and an octree
+/// update only for the voxels the shape newly covers (which allocates
+/// OctoMap nodes); give it the hand's links rather than the arm's. finish() writes `out_path` (OctoMap
 /// binary, .bt, maximum likelihood; octovis reads it) atomically.
 class OccupancyRecorder final : public core::StepRecorder {
  public:

@@ -84,9 +84,13 @@ struct Scene {
   /// Free-form scalar parameters of the controller, as written.
   std::map<std::string, std::string> controller_parameters;
 
-  std::vector<Eigen::Isometry3d> reference_frames;
-  /// Per reference frame, the links of its `until_touching` (empty: none).
-  std::vector<std::vector<std::string>> reference_until_touching;
+  /// The palm's reference frames, each with the links of its
+  /// `until_touching` (empty: none).
+  struct Reference {
+    Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
+    std::vector<std::string> until_touching;
+  };
+  std::vector<Reference> references;
   double duration_s = 0.0;
   std::uint64_t seed = 0;
   /// WorldOptions::friction_coefficient of the run.

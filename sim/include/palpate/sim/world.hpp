@@ -52,9 +52,9 @@ struct WorldOptions {
   /// The same for spheres (the fingertips), m; > 0. A sphere's one point is
   /// found anew each step, so staleness matters less than finding the surface
   /// ahead: at 20 µm, tips sliding on exp1-table lost contact for a step 6×
-  /// as often as with Bullet's 0.4 mm (1070 steps against 173); at 0.2 mm,
-  /// 375, while the cups' spikes stay few (at 0.4 mm: 87 steps above 1 N on
-  /// exp2-cup4).
+  /// as often as with Bullet's default (2 % of the tip's extent, about
+  /// 0.4 mm): 1070 steps against 173; at 0.2 mm, 375. Bullet's default in
+  /// turn left exp2-cup4 87 steps above 1 N, 0.2 mm 25 (boxes at 20 µm).
   double sphere_contact_breaking_threshold_m = 2e-4;
   /// Bullet's internal-edge utility on static meshes: contact normals at the
   /// edges shared by two triangles are corrected toward the mesh's surface
