@@ -1,5 +1,6 @@
 #include "palpate/control/arm_task.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -9,6 +10,9 @@
 
 namespace palpate::control {
 namespace {
+
+// Regularizes J Jᵀ of the palm rows near the arm's singularities (m², rad²).
+constexpr double kPostureProjectionDamping = 1e-9;
 
 void require_positive(double value, const std::string& name) {
   if (!(value > 0.0)) throw core::InputError(name, "must be > 0");
@@ -63,7 +67,9 @@ ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> refere
       J_v_(3, rest_posture.size()),
       J_w_(3, rest_posture.size()),
       J_scratch_(3, rest_posture.size()),
-      J_difference_(3, rest_posture.size()) {
+      J_difference_(3, rest_posture.size()),
+      palm_rows_(6, num_arm_dofs),
+      posture_projector_(num_arm_dofs, num_arm_dofs) {
   options_.validate();
   if (num_arm_dofs < 0 || num_arm_dofs > rest_posture.size())
     throw std::invalid_argument("ArmTask: num_arm_dofs out of range");
@@ -142,14 +148,25 @@ void ArmTask::compute(const Dynamics& dynamics, std::span<const core::Contact> c
       options_.rotational_damping_N_m_s_rad * w_commanded_;
   tau_task.noalias() = J_v_.transpose() * force_N;
   tau_task.noalias() += J_w_.transpose() * torque_N_m;
-  tau_task.head(a) += options_.posture_stiffness_N_m_rad * (rest_posture_.head(a) - dynamics.q().head(a));
+
+  // The posture acts only in the null space of the palm's six rows: unprojected,
+  // its pull on the joints that turn the hand held the palm 11 mm and a few
+  // degrees off the turned reference in Exp 2, longer than the tolerance.
+  palm_rows_.topRows<3>() = J_v_.leftCols(a);
+  palm_rows_.bottomRows<3>() = J_w_.leftCols(a);
+  Eigen::Matrix<double, 6, 6> gram = palm_rows_ * palm_rows_.transpose();
+  gram.diagonal().array() += kPostureProjectionDamping;
+  posture_projector_.setIdentity();
+  posture_projector_.noalias() -= palm_rows_.transpose() * gram.llt().solve(palm_rows_);
+  tau_task.head(a).noalias() +=
+      posture_projector_ * (options_.posture_stiffness_N_m_rad * (rest_posture_.head(a) - dynamics.q().head(a)));
 
   // Only the arm's block is nonzero: the n × n products cost ten times as much.
   B.setZero();
   auto B_arm = B.topLeftCorner(a, a);
   B_arm.noalias() = options_.damping_N_s_m * (J_v_.leftCols(a).transpose() * J_v_.leftCols(a));
   B_arm.noalias() += options_.rotational_damping_N_m_s_rad * (J_w_.leftCols(a).transpose() * J_w_.leftCols(a));
-  B_arm.diagonal().array() += options_.posture_damping_N_m_s_rad;
+  B_arm.noalias() += options_.posture_damping_N_m_s_rad * posture_projector_;
 }
 
 }  // namespace palpate::control

@@ -2,8 +2,11 @@
 # about the axis, and leaves. The arm is position-controlled (a stiff palm
 # impedance along the references); choose the hand's controller with
 # `palpate explore --controller active|low-compliance|high-compliance`.
-# The hand descends until every non-thumb finger touches (or to the depth
-# of the second reference), then turns and lifts from there. The active
+# The hand first enters until its fingertips are 2–3 cm below the rim
+# (the second reference), then descends until every non-thumb finger
+# touches (or to the depth of the third), turns slowly (0.1 rad/s: 90° in
+# 16 s) and lifts from there. Without the first stage the spread fingertips
+# touch the rim's top and the hand stops with every contact on the rim. The active
 # controller's joint-limit margins are 0.15 rad here, not 0.3: the fingers
 # reach further out to the wall (cup1: 4.42 contacts against 3.44, same
 # forces); on the spheres of Exp 1 the smaller margins let joints reach
@@ -38,9 +41,10 @@ object:
 controller:
   name: active
   parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15,
-    limit_margin_rad: 0.15, lower_limit_margin_rad: 0.15}
+    limit_margin_rad: 0.15, lower_limit_margin_rad: 0.15, arm_angular_speed_rad_s: 0.1}
 references:
   - {xyz: [-0.012, 0, 0.30], rpy: [3.14159265, 0, 0]}
+  - {xyz: [-0.012, 0, 0.21], rpy: [3.14159265, 0, 0]}
   - {xyz: [-0.012, 0, 0.175], rpy: [3.14159265, 0, 0], until_touching: [index_link_0, middle_link_0, ring_link_0]}
   - {xyz: [0, -0.012, 0.175], rpy: [3.14159265, 0, 1.5707963]}
   - {xyz: [0, -0.012, 0.30], rpy: [3.14159265, 0, 1.5707963]}

@@ -1,6 +1,7 @@
 // The arm task's early end on touch (Exp 2: descend until the fingers touch):
 // it waits for every group, stops the commanded frame where it is, and
-// shifts the later references by the descent not made.
+// shifts the later references by the descent not made. Its posture term
+// moves only the redundant elbow: it puts no wrench on the palm.
 
 #include "palpate/control/arm_task.hpp"
 
@@ -70,6 +71,46 @@ TEST(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
   EXPECT_NEAR(p_after.z(), p_stop.z(), 1e-9);  // no further descent toward the unshifted 'aside'
   EXPECT_NEAR(p_after.x() - p_stop.x(), 0.02, 1e-6);
   EXPECT_NEAR(p_after.y(), p_stop.y(), 1e-9);
+}
+
+TEST(ArmTask, PostureTermPutsNoWrenchOnThePalm) {
+  const sim::RobotModel robot = sim::test::arm_with_hand();
+  const int n = robot.num_dofs();
+  Eigen::VectorXd rest = Eigen::VectorXd::Zero(n);
+  rest[1] = 0.5;
+  rest[3] = -1.0;
+  Eigen::VectorXd q = rest;
+  q.head(7) += Eigen::VectorXd::LinSpaced(7, 0.3, -0.3);  // the turned hand's arm, far from rest
+  sim::MultibodyDynamics dynamics(robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81));
+  dynamics.set_state(q, Eigen::VectorXd::Zero(n));
+  const control::HandArmLayout layout = sim::hand_arm_layout(robot, rest, 1e-3);
+  const int a = layout.first_hand_dof;
+  ASSERT_EQ(a, 7);
+
+  // At the first tick the commanded frame is the palm's own: only the posture acts.
+  control::ArmTaskOptions options;
+  options.posture_stiffness_N_m_rad = 5.0;
+  control::ArmTask task(options, {{dynamics.link_pose(layout.palm_link), {}}}, layout.palm_link, a, rest);
+  Eigen::VectorXd tau(n);
+  Eigen::MatrixXd B(n, n);
+  task.compute(dynamics, {}, 0.0, tau, B);
+
+  Eigen::Matrix3Xd J_v(3, n), J_w(3, n), J_p(3, n), difference(3, n);
+  dynamics.point_jacobian(layout.palm_link, dynamics.link_pose(layout.palm_link).translation(), J_v);
+  control::angular_jacobian(dynamics, layout.palm_link, J_w, J_p, difference);
+  Eigen::Matrix<double, 6, Eigen::Dynamic> J_palm(6, a);
+  J_palm << J_v.leftCols(a), J_w.leftCols(a);
+  // The palm wrench equivalent to τ is (J Jᵀ)⁻¹ J τ: zero iff J τ is.
+  const Eigen::VectorXd tau_posture = tau.head(a);
+  EXPECT_GT(tau_posture.norm(), 0.05);  // the elbow is still pulled toward rest
+  EXPECT_LT((J_palm * tau_posture).norm(), 1e-6 * J_palm.norm() * tau_posture.norm());
+  const Eigen::VectorXd unprojected = options.posture_stiffness_N_m_rad * (rest - q).head(a);
+  EXPECT_GT((J_palm * unprojected).norm(), 0.1 * J_palm.norm() * unprojected.norm());  // the test can fail
+  // The posture damping is projected alike: it resists no palm motion.
+  const Eigen::MatrixXd B_palm_free = B.topLeftCorner(a, a) -
+                                      options.damping_N_s_m * J_v.leftCols(a).transpose() * J_v.leftCols(a) -
+                                      options.rotational_damping_N_m_s_rad * J_w.leftCols(a).transpose() * J_w.leftCols(a);
+  EXPECT_LT((B_palm_free * J_palm.transpose()).norm(), 1e-6 * options.posture_damping_N_m_s_rad * J_palm.norm());
 }
 
 }  // namespace

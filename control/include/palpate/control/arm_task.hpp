@@ -38,7 +38,9 @@ struct ArmTaskOptions {
   /// Time allowed per reference, s; > 0.
   double timeout_s = 15.0;
   /// Joint posture term on the arm toward its rest posture (N·m/rad,
-  /// N·m·s/rad); ≥ 0. It keeps the redundant elbow where it started.
+  /// N·m·s/rad); ≥ 0. It keeps the redundant elbow where it started, and is
+  /// projected into the null space of the palm's six rows so that it never
+  /// pulls the palm off its commanded frame.
   double posture_stiffness_N_m_rad = 5.0;
   double posture_damping_N_m_s_rad = 1.0;
 
@@ -71,7 +73,7 @@ class ArmTask {
   /// the task's torques split as τ = tau_task − B q̇: tau_task (size n) holds
   /// the stiffness terms and the damping of the commanded velocity, B (n × n,
   /// symmetric positive semidefinite) the damping of the robot's own velocity
-  /// (Cartesian J_vᵀ D J_v + J_wᵀ D_r J_w, plus the posture damping), for the
+  /// (Cartesian J_vᵀ D J_v + J_wᵀ D_r J_w, plus the projected posture damping), for the
   /// caller to integrate implicitly: the wrist's last joint carries so little
   /// inertia that explicit damping of a few N·m·s/rad is unstable at 1 kHz.
   /// Both are zero outside the arm's joints.
@@ -104,6 +106,9 @@ class ArmTask {
   Eigen::Vector3d v_commanded_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_commanded_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3Xd J_v_, J_w_, J_scratch_, J_difference_;
+  /// The palm's rows over the arm's joints (6 × a) and I − J⁺J of them (a × a).
+  Eigen::Matrix<double, 6, Eigen::Dynamic> palm_rows_;
+  Eigen::MatrixXd posture_projector_;
 };
 
 /// The rotation vector (axis · angle, world frame) that turns R_from into R_to.
