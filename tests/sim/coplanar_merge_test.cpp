@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "palpate/core/mesh_io.hpp"
@@ -194,13 +196,43 @@ TEST(CoplanarMerge, FlatStripNextToACurvedOneKeepsTheSharedVertices) {
   expect_same_surface(mesh, merged);
 }
 
+/// Each triangle split into four at its edges' midpoints, shared by the
+/// neighbours across each edge.
+core::TriangleMesh subdivided(const core::TriangleMesh& mesh) {
+  std::map<std::pair<int, int>, int> midpoint_of;
+  std::vector<Eigen::Vector3d> vertices;
+  for (Eigen::Index v = 0; v < mesh.num_vertices(); ++v) vertices.push_back(mesh.vertices.row(v).transpose());
+  const auto midpoint = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    const auto [it, added] = midpoint_of.try_emplace({key.first, key.second}, static_cast<int>(vertices.size()));
+    if (added) vertices.push_back(0.5 * (vertices[a] + vertices[b]));
+    return it->second;
+  };
+  core::TriangleMesh out;
+  out.faces.resize(4 * mesh.num_faces(), 3);
+  for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
+    const int a = mesh.faces(f, 0), b = mesh.faces(f, 1), c = mesh.faces(f, 2);
+    const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    out.faces.row(4 * f) << a, ab, ca;
+    out.faces.row(4 * f + 1) << ab, b, bc;
+    out.faces.row(4 * f + 2) << ca, bc, c;
+    out.faces.row(4 * f + 3) << ab, bc, ca;
+  }
+  out.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+  for (std::size_t v = 0; v < vertices.size(); ++v) out.vertices.row(static_cast<Eigen::Index>(v)) = vertices[v].transpose();
+  return out;
+}
+
 TEST(CoplanarMerge, FacettedCupKeepsItsSurface) {
-  // The modelled cup's wall is a prism of planar facets, each a column of cells.
+  // The modelled cup's wall is a prism of planar facets, each a single
+  // column of two triangles; split into a grid of cells, it merges back.
   const core::TriangleMesh cup = core::read_mesh(std::filesystem::path(PALPATE_DATA_DIR) / "objects/cup1.inside.ply");
-  const core::TriangleMesh merged = merge_coplanar_faces(cup);
-  std::printf("cup1.inside: %ld -> %ld faces\n", static_cast<long>(cup.num_faces()), static_cast<long>(merged.num_faces()));
-  EXPECT_LT(merged.num_faces(), cup.num_faces() / 10);
-  expect_same_surface(cup, merged);
+  const core::TriangleMesh fine = subdivided(subdivided(cup));
+  const core::TriangleMesh merged = merge_coplanar_faces(fine);
+  std::printf("cup1.inside: %ld faces, split %ld, merged %ld\n", static_cast<long>(cup.num_faces()),
+              static_cast<long>(fine.num_faces()), static_cast<long>(merged.num_faces()));
+  EXPECT_LT(merged.num_faces(), fine.num_faces() / 4);
+  expect_same_surface(fine, merged);
 }
 
 }  // namespace

@@ -59,6 +59,15 @@ double bottom_inner_radius(const CupParams& params) { return wall_radius_at(para
 RevolutionProfile cup_profile(const CupParams& params) {
   const CupHeights h = heights_of(params);
   const double step = params.profile_step_m;
+  // Straight parts of the profile are single pieces: rows of faces on a flat
+  // or conical wall add no shape, only triangles for the simulation's
+  // narrowphase to test (a finger link's box overlapped about 250 of them).
+  // The waist bends with a radius of at least 0.13 m: chords of twice the
+  // step deviate from it by 0.025 mm, as much as the segments' chords from
+  // the circle (0.023 mm at 128).
+  constexpr double straight = std::numeric_limits<double>::infinity();
+  const bool straight_wall = params.shape == CupShape::cylinder || params.shape == CupShape::tapered;
+  const double wall_step = straight_wall ? straight : 2.0 * step;
   const double rim = params.rim_inner_diameter_m / 2.0;
   const double wall = params.wall_m;
   RevolutionProfile profile = start_profile({0.0, 0.0});
@@ -70,15 +79,15 @@ RevolutionProfile cup_profile(const CupParams& params) {
     const double outer = rim + wall;
     const double foot = params.foot_diameter_m / 2.0;
     const double foot_top = equator - std::sqrt(outer * outer - foot * foot);
-    append_line(profile, {foot, 0.0}, step, kOutside);
-    append_line(profile, {foot, foot_top}, step, kOutside);
+    append_line(profile, {foot, 0.0}, straight, kOutside);
+    append_line(profile, {foot, foot_top}, straight, kOutside);
     const double start_angle = std::atan2(foot_top - equator, foot);
     append_arc(profile, {0.0, equator}, -start_angle, step, kOutside);
     profile.points_rz.back() = {outer, equator};  // exact equator, so the straight wall is vertical
-    append_line(profile, {outer, h.wall_top_m}, step, kOutside);
+    append_line(profile, {outer, h.wall_top_m}, straight, kOutside);
     append_arc(profile, {rim + wall / 2.0, h.wall_top_m}, std::numbers::pi, step, kRim);
     profile.points_rz.back() = {rim, h.wall_top_m};
-    append_line(profile, {rim, equator}, step, kInside);
+    append_line(profile, {rim, equator}, straight, kInside);
     append_arc(profile, {0.0, equator}, -std::numbers::pi / 2.0, step, kInside);
     profile.points_rz.back() = {0.0, h.inner_bottom_m};
     return profile;
@@ -87,17 +96,17 @@ RevolutionProfile cup_profile(const CupParams& params) {
   // Cylinder, tapered and waisted: vertical outside below the inner bottom,
   // then the inner wall's curve shifted out by the wall thickness.
   const double base = bottom_inner_radius(params) + wall;
-  append_line(profile, {base, 0.0}, step, kOutside);
-  append_line(profile, {base, h.inner_bottom_m}, step, kOutside);
+  append_line(profile, {base, 0.0}, straight, kOutside);
+  append_line(profile, {base, h.inner_bottom_m}, straight, kOutside);
   const auto wall_point = [&](double t, double shift) {
     const double z = h.inner_bottom_m + (h.wall_top_m - h.inner_bottom_m) * t;
     return Eigen::Vector2d(wall_radius_at(params, z) + shift, z);
   };
-  append_curve(profile, [&](double t) { return wall_point(t, wall); }, step, kOutside);
+  append_curve(profile, [&](double t) { return wall_point(t, wall); }, wall_step, kOutside);
   append_arc(profile, {rim + wall / 2.0, h.wall_top_m}, std::numbers::pi, step, kRim);
   profile.points_rz.back() = {rim, h.wall_top_m};
-  append_curve(profile, [&](double t) { return wall_point(1.0 - t, 0.0); }, step, kInside);
-  append_line(profile, {0.0, h.inner_bottom_m}, step, kInside);
+  append_curve(profile, [&](double t) { return wall_point(1.0 - t, 0.0); }, wall_step, kInside);
+  append_line(profile, {0.0, h.inner_bottom_m}, straight, kInside);
   return profile;
 }
 
