@@ -63,4 +63,41 @@ TEST(ActiveControllerEpisode, EntersCupWithSeveralContactsWithoutJamming) {
   EXPECT_LT(largest_force_N, 2.5);
 }
 
+// Exp 2's held arm turns the hand 90° about the vertical and is then on the
+// turned frame, so the lift starts as soon as the turn is done (7.9 s at
+// 0.2 rad/s), not at the 15 s timeout. The arm's posture term once held
+// the palm 11 mm off it.
+TEST(ActiveControllerEpisode, HeldArmTurnsThePalmOntoItsReference) {
+  const std::filesystem::path dir = palpate::testing::fresh_dir("active_turn");
+  const std::string data = PALPATE_DATA_DIR;
+  const std::string yaml =
+      palpate::testing::arm_hand_robot_yaml("[-0.6, 0, 0.5]") +
+      "initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6}\n"
+      "object: {mesh: " + data + "/objects/cup1.ply, pose: {xyz: [1.0, 1.0, 0]}}\n"
+      "controller: {name: active, parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300,\n"
+      "  arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15}}\n"
+      "references:\n"
+      "  - {xyz: [-0.012, 0, 0.25], rpy: [3.14159265, 0, 0]}\n"
+      "  - {xyz: [0, -0.012, 0.25], rpy: [3.14159265, 0, 1.5707963]}\n"
+      "  - {xyz: [0, -0.012, 0.30], rpy: [3.14159265, 0, 1.5707963]}\n"
+      "duration_s: 10\n";
+  const sim::Scene scene = sim::parse_scene(yaml, dir / "turn.yaml");
+  const sim::ExploreResult result = sim::explore(scene, dir / "run", {});
+  ASSERT_EQ(result.info.status, "completed") << result.info.error;
+
+  std::ifstream csv(result.run_dir / "timeseries.csv");
+  std::string line;
+  std::getline(csv, line);
+  double lift_starts_s = -1.0;
+  while (std::getline(csv, line)) {
+    double t = 0, max_force = 0, mean_force = 0;
+    int contacts = 0, reference = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%d,%lf,%lf,%d", &t, &contacts, &max_force, &mean_force, &reference), 5);
+    if (reference == 2 && lift_starts_s < 0) lift_starts_s = t;
+  }
+  std::printf("the lift starts at %.3f s\n", lift_starts_s);
+  EXPECT_GT(lift_starts_s, 7.8);  // the commanded frame turns 1.57 rad at 0.2 rad/s
+  EXPECT_LT(lift_starts_s, 9.0);
+}
+
 }  // namespace
