@@ -212,6 +212,8 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   info.scene = scene.file.string();
   info.controller = scene.controller;
   info.seed = scene.seed;
+  info.object_mesh = scene.object_mesh.lexically_normal().string();
+  info.T_world_object = scene.T_world_object;
   const auto start = std::chrono::steady_clock::now();
   try {
     episode.run(EpisodeOptions{.duration_s = scene.duration_s});

@@ -3,7 +3,12 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <LinearMath/btScalar.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <system_error>
 
@@ -14,6 +19,22 @@ namespace palpate::sim {
 namespace {
 
 nlohmann::json to_json(const core::MeanStd& value) { return {{"mean", value.mean}, {"std", value.std}}; }
+
+/// Position (m) and orientation as a unit quaternion [x, y, z, w] and as
+/// roll-pitch-yaw (rad, the scenes' convention: R = Rz(yaw) Ry(pitch) Rx(roll)).
+nlohmann::json to_json(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d p = pose.translation();
+  const Eigen::Quaterniond q(pose.linear());
+  const Eigen::Matrix3d R = pose.linear();
+  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  const double roll = std::atan2(R(2, 1), R(2, 2)), yaw = std::atan2(R(1, 0), R(0, 0));
+  return {{"xyz", {p.x(), p.y(), p.z()}}, {"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}}, {"rpy", {roll, pitch, yaw}}};
+}
+
+std::string eigen_version() {
+  return std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+         std::to_string(EIGEN_MINOR_VERSION);
+}
 
 }  // namespace
 
@@ -44,6 +65,8 @@ void RunDirectory::commit(const RunInfo& info) {
       {"controller", info.controller},
       {"seed", info.seed},
       {"palpate_version", PALPATE_VERSION},
+      {"versions", {{"palpate", PALPATE_VERSION}, {"bullet", btGetVersion()}, {"eigen", eigen_version()}}},
+      {"object", {{"mesh", info.object_mesh}, {"pose", to_json(info.T_world_object)}}},
       {"status", info.status},
       {"error", info.error},
       {"wall_s", info.wall_s},

@@ -1,8 +1,12 @@
-// `palpate explore` on bad input, run as a user would: one error line naming
-// the scene file and the problem, exit code 2, and no run directory.
+// `palpate explore` run as a user would: on bad input, one error line naming
+// the scene file and the problem, exit code 2, and no run directory; on good
+// input, a run.json that says what was explored where and with what.
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -64,6 +68,32 @@ TEST_F(ExploreCli, RejectsParametersOutOfRange) {
 
 TEST_F(ExploreCli, RejectsUntilTouchingLinksThatAreNotThere) {
   expect_rejected(cup_scene("active", "", "index_link_0, sixth_finger"), "no link 'sixth_finger'");
+}
+
+TEST_F(ExploreCli, RunJsonRecordsTheObjectPoseAndTheVersions) {
+  std::string scene = cup_scene("active", "", "index_link_0");
+  const std::string object = "object: {mesh: " + std::string(PALPATE_DATA_DIR) + "/objects/cup1.ply}";
+  scene.replace(scene.find(object), object.size(),
+                "object: {mesh: " + std::string(PALPATE_DATA_DIR) +
+                    "/objects/../objects/cup1.ply, pose: {xyz: [0.01, -0.02, 0], rpy: [0, 0, 0.5]}}");
+  const fs::path file = dir_ / "scene.yaml";
+  std::ofstream(file) << scene;
+  const fs::path run = dir_ / "run";
+  const auto result = palpate::testing::run_palpate(
+      "explore " + palpate::testing::quoted(file) + " --duration 0.05 --out " + palpate::testing::quoted(run), dir_);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+
+  const nlohmann::json info = nlohmann::json::parse(palpate::testing::read_text(run / "run.json"));
+  EXPECT_EQ(info["object"]["mesh"], (fs::path(PALPATE_DATA_DIR) / "objects/cup1.ply").lexically_normal().string());
+  const auto& pose = info["object"]["pose"];
+  EXPECT_NEAR(pose["xyz"][0].get<double>(), 0.01, 1e-12);
+  EXPECT_NEAR(pose["xyz"][1].get<double>(), -0.02, 1e-12);
+  EXPECT_NEAR(pose["rpy"][2].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(pose["quaternion_xyzw"][2].get<double>(), std::sin(0.25), 1e-12);
+  EXPECT_NEAR(pose["quaternion_xyzw"][3].get<double>(), std::cos(0.25), 1e-12);
+  EXPECT_GE(info["versions"]["bullet"].get<int>(), 300);
+  EXPECT_EQ(info["versions"]["palpate"], info["palpate_version"]);
+  EXPECT_FALSE(info["versions"]["eigen"].get<std::string>().empty());
 }
 
 }  // namespace

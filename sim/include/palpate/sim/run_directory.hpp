@@ -11,6 +11,7 @@
 // the error in run.json, because what it recorded up to then is valid.
 
 #include <cstdint>
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -24,6 +25,10 @@ struct RunInfo {
   std::string scene;
   std::string controller;
   std::uint64_t seed = 0;
+  /// The object explored: its mesh file and its pose in the world (an
+  /// exported cloud is in world coordinates; this maps it onto the mesh).
+  std::string object_mesh;
+  Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();
   /// "completed" or "diverged".
   std::string status = "completed";
   /// The divergence message when status is "diverged", else empty.
@@ -48,7 +53,7 @@ class RunDirectory {
   /// Where a file called `name` goes before commit (inside the temporary directory).
   [[nodiscard]] std::filesystem::path file(std::string_view name) const;
 
-  /// Writes run.json (info plus palpate's version, real_time_factor =
+  /// Writes run.json (info plus the versions of palpate, Bullet and Eigen, real_time_factor =
   /// sim_s / wall_s and peak_rss_mb of this process) and renames the
   /// temporary directory to the final one. Call once, after the recorders' finish().
   void commit(const RunInfo& info);
