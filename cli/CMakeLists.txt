@@ -5,6 +5,7 @@ add_executable(palpate
   bump.cpp
   objects.cpp
   reconstruct.cpp
+  report.cpp
 )
 target_link_libraries(palpate PRIVATE palpate_core palpate_sim palpate_reconstruct palpate_evaluate CLI11::CLI11)
 target_compile_definitions(palpate PRIVATE PALPATE_VERSION="${PROJECT_VERSION}"

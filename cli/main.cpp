@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   palpate::cli::add_bump_command(app);
   palpate::cli::add_objects_command(app);
   palpate::cli::add_reconstruct_command(app);
+  palpate::cli::add_report_command(app);
 
   try {
     app.parse(argc, argv);

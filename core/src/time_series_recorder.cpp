@@ -3,10 +3,15 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <fstream>
 #include <ostream>
 #include <string>
+#include <string_view>
+#include <system_error>
+#include <type_traits>
 
 #include "palpate/core/atomic_file.hpp"
+#include "palpate/core/input_error.hpp"
 
 namespace palpate::core {
 namespace {
@@ -27,6 +32,20 @@ struct RunningMeanStd {
   }
 };
 
+constexpr const char* kHeader = "t,n_contacts,max_force,mean_force,reference_index";
+
+/// Parses the next comma-separated field of `rest` whole as T and drops it from `rest`.
+template <typename T>
+bool parse_field(std::string_view& rest, T& value) {
+  const std::size_t comma = rest.find(',');
+  const std::string_view field = rest.substr(0, comma);
+  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (error != std::errc() || end != field.data() + field.size() || field.empty()) return false;
+  rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+  if constexpr (std::is_floating_point_v<T>) return std::isfinite(value);
+  return true;
+}
+
 void put_number(std::ostream& out, double value) {
   char buffer[32];
   const auto end = std::to_chars(buffer, buffer + sizeof(buffer), value).ptr;
@@ -44,6 +63,28 @@ ContactStatistics contact_statistics(std::span<const TimeSeriesRow> rows) {
     mean_force.add(row.mean_force_N);
   }
   return ContactStatistics{contacts.count, contacts.result(), max_force.result(), mean_force.result()};
+}
+
+std::vector<TimeSeriesRow> read_time_series_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open the time series");
+  std::string line;
+  if (!std::getline(in, line) || line != kHeader)
+    throw InputError(path, 1, std::string("expected the header '") + kHeader + "'");
+  std::vector<TimeSeriesRow> rows;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::string_view rest = line;
+    TimeSeriesRow row;
+    const bool parsed = parse_field(rest, row.t_s) && parse_field(rest, row.n_contacts) &&
+                        parse_field(rest, row.max_force_N) && parse_field(rest, row.mean_force_N) &&
+                        parse_field(rest, row.reference_index) && rest.empty() && line.back() != ',';
+    if (!parsed) throw InputError(path, number, "expected 5 numbers: t,n_contacts,max_force,mean_force,reference_index");
+    if (row.n_contacts < 0 || row.max_force_N < 0.0 || row.mean_force_N < 0.0)
+      throw InputError(path, number, "negative contact count or force");
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 void write_time_series_csv(std::span<const TimeSeriesRow> rows, const std::filesystem::path& path) {

@@ -21,3 +21,6 @@ target_link_libraries(reconstruct_cli_test PRIVATE palpate_evaluate)
 
 # palpate explore's bad input.
 palpate_cli_test(explore_cli_test.cpp palpate_core)
+
+# palpate report.
+palpate_cli_test(report_cli_test.cpp palpate_core)

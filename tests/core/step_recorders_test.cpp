@@ -1,14 +1,18 @@
 // core's step recorders: the tactile cloud and the time series with its
-// summary statistics (mean ± std over the steps in contact).
+// summary statistics (mean ± std over the steps in contact), and the time
+// series read back.
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "palpate/core/cloud_io.hpp"
+#include "palpate/core/input_error.hpp"
 #include "palpate/core/tactile_cloud_recorder.hpp"
 #include "palpate/core/time_series_recorder.hpp"
 
@@ -85,6 +89,49 @@ TEST(TimeSeriesRecorder, WritesTheCsvAtFinish) {
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_EQ(text.str(), "t,n_contacts,max_force,mean_force,reference_index\n0.001,1,0.5,0.5,-1\n");
+}
+
+TEST(TimeSeriesCsv, ReadsBackWhatWasWrittenExactly) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "palpate_time_series_csv";
+  fs::create_directories(dir);
+  const std::vector<TimeSeriesRow> rows = {{0.001, 0, 0.0, 0.0, 0}, {0.002, 3, 0.7123456789012345, 0.1 + 0.2, 2},
+                                           {1e-3 * 3, 1, 1e-12, 1e-12, -1}};
+  write_time_series_csv(rows, dir / "timeseries.csv");
+  const std::vector<TimeSeriesRow> back = read_time_series_csv(dir / "timeseries.csv");
+  ASSERT_EQ(back.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(back[i].t_s, rows[i].t_s);
+    EXPECT_EQ(back[i].n_contacts, rows[i].n_contacts);
+    EXPECT_EQ(back[i].max_force_N, rows[i].max_force_N);
+    EXPECT_EQ(back[i].mean_force_N, rows[i].mean_force_N);
+    EXPECT_EQ(back[i].reference_index, rows[i].reference_index);
+  }
+}
+
+TEST(TimeSeriesCsv, MalformedFilesAreRejectedNamingFileAndLine) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "palpate_time_series_csv_bad";
+  fs::create_directories(dir);
+  const std::string header = "t,n_contacts,max_force,mean_force,reference_index\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"t,n,max\n0,0,0\n", ":1: expected the header"},
+      {header + "0,0,0,0,0\n0.001,1,0.5,0.5\n", ":3: expected 5 numbers"},
+      {header + "0,1,nan,0.5,0\n", ":2: expected 5 numbers"},
+      {header + "0,1,0.5,0.5,0,\n", ":2: expected 5 numbers"},
+      {header + "0,one,0.5,0.5,0\n", ":2: expected 5 numbers"},
+      {header + "0,-1,0.5,0.5,0\n", ":2: negative contact count or force"},
+      {header + "0,1,-0.5,0.5,0\n", ":2: negative contact count or force"},
+  };
+  for (const auto& [text, message] : cases) {
+    const fs::path file = dir / "timeseries.csv";
+    std::ofstream(file) << text;
+    try {
+      static_cast<void>(read_time_series_csv(file));
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(file.string() + message), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(static_cast<void>(read_time_series_csv(dir / "missing.csv")), InputError);
 }
 
 TEST(TactileCloudRecorder, KeepsEveryContactWithItsTimeAndWritesReadableClouds) {

@@ -20,3 +20,7 @@ palpate_test(mesh_boolean_test.cpp palpate_evaluate)
 palpate_test(surface_of_revolution_test.cpp palpate_evaluate)
 palpate_test(objects_test.cpp palpate_evaluate)
 palpate_test(objects_generation_test.cpp palpate_evaluate LABELS slow)
+
+# Tables of exploration runs (palpate report).
+palpate_test(experiment_table_test.cpp palpate_evaluate)
+target_include_directories(experiment_table_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -39,6 +39,11 @@ struct ContactStatistics {
 /// Statistics over the rows with n_contacts ≥ 1 (all zero when there are none).
 [[nodiscard]] ContactStatistics contact_statistics(std::span<const TimeSeriesRow> rows);
 
+/// Reads a file written by write_time_series_csv. Throws InputError naming the
+/// file and line on a missing file, another header, a short or long line, a
+/// field that is not a finite number, or a negative count or force.
+[[nodiscard]] std::vector<TimeSeriesRow> read_time_series_csv(const std::filesystem::path& path);
+
 /// CSV with the header `t,n_contacts,max_force,mean_force,reference_index`
 /// and one line per row; numbers in their shortest exact decimal form (so
 /// equal runs give byte-identical files). Written atomically.

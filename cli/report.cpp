@@ -1,0 +1,60 @@
+// palpate report: the tables of a set of exploration runs, like the thesis'
+// Table 4.3 (a column per controller, pooled over its runs) and a row per run.
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "palpate/core/atomic_file.hpp"
+#include "palpate/core/input_error.hpp"
+#include "palpate/evaluate/experiment_table.hpp"
+
+namespace palpate::cli {
+namespace {
+
+struct ReportArguments {
+  std::vector<std::filesystem::path> runs;
+  std::filesystem::path out;
+  std::filesystem::path csv;
+};
+
+void run_report(const ReportArguments& arguments) {
+  // Every run is read before anything is written.
+  std::vector<evaluate::RunRecord> runs;
+  for (const std::filesystem::path& dir : arguments.runs) {
+    if (!std::filesystem::is_directory(dir)) throw core::InputError(dir, "not a run directory");
+    runs.push_back(evaluate::read_run_record(dir));
+  }
+  const std::vector<evaluate::ControllerPool> pools = evaluate::pool_by_controller(runs);
+  const std::string markdown = "Per controller (mean ± std over the steps with a contact, all runs pooled):\n\n" +
+                               evaluate::controllers_markdown(pools) + "\nPer run:\n\n" +
+                               evaluate::runs_markdown(runs);
+  std::cout << markdown;
+  if (!arguments.out.empty()) {
+    core::write_file_atomically(arguments.out, [&](std::ostream& out) { out << markdown; });
+    std::cout << "wrote " << arguments.out.string() << "\n";
+  }
+  if (!arguments.csv.empty()) {
+    core::write_file_atomically(arguments.csv, [&](std::ostream& out) { out << evaluate::runs_csv(runs); });
+    std::cout << "wrote " << arguments.csv.string() << "\n";
+  }
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& app) {
+  auto arguments = std::make_shared<ReportArguments>();
+  CLI::App* command = app.add_subcommand(
+      "report",
+      "Tables of exploration runs like the thesis' Table 4.3: contacts, max and mean force per controller "
+      "(pooled over its runs) and per run, from each run directory's run.json and timeseries.csv");
+  command->add_option("RUN_DIR", arguments->runs, "Run directories written by palpate explore")->required();
+  command->add_option("--out", arguments->out, "Also write the tables (Markdown) to this file");
+  command->add_option("--csv", arguments->csv, "Write one CSV row per run, full precision, to this file");
+  command->callback([arguments] { run_report(*arguments); });
+}
+
+}  // namespace palpate::cli

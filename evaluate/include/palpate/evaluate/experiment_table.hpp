@@ -1,0 +1,61 @@
+#pragma once
+// Tables of exploration runs, as the thesis reports them (Table 4.3): for each
+// controller, the number of simultaneous contacts and the largest and mean
+// contact force of each time step, mean ± std over the steps with a contact,
+// pooled over all of that controller's runs (the thesis pools its four cups).
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "palpate/core/time_series_recorder.hpp"
+
+namespace palpate::evaluate {
+
+/// What one run directory (palpate explore) holds for the tables.
+struct RunRecord {
+  std::filesystem::path dir;
+  /// The scene file's stem ("exp2-cup1").
+  std::string scene;
+  std::string controller;
+  std::uint64_t seed = 0;
+  /// "completed" or "diverged".
+  std::string status;
+  double sim_s = 0.0;
+  double real_time_factor = 0.0;
+  /// Recomputed from timeseries.csv, the per-step record.
+  core::ContactStatistics statistics;
+};
+
+/// Reads DIR/run.json and DIR/timeseries.csv. Throws core::InputError naming
+/// the file on a missing file, malformed JSON, a missing or mistyped key, or
+/// a malformed time series.
+[[nodiscard]] RunRecord read_run_record(const std::filesystem::path& dir);
+
+/// One controller's runs pooled: statistics over the union of their steps
+/// with a contact (not the mean of the runs' means).
+struct ControllerPool {
+  std::string controller;
+  int runs = 0;
+  core::ContactStatistics statistics;
+};
+
+/// Controllers in the order they first appear in `runs`.
+[[nodiscard]] std::vector<ControllerPool> pool_by_controller(std::span<const RunRecord> runs);
+
+/// Mean and population std of the union of two samples of n_a and n_b values.
+[[nodiscard]] core::MeanStd pooled(const core::MeanStd& a, long long n_a, const core::MeanStd& b, long long n_b);
+
+/// Markdown: one row per run (scene, controller, seed, steps in contact, the
+/// three statistics, real-time factor, status).
+[[nodiscard]] std::string runs_markdown(std::span<const RunRecord> runs);
+/// Markdown, Table 4.3's layout: a column per controller, a row per statistic.
+[[nodiscard]] std::string controllers_markdown(std::span<const ControllerPool> pools);
+/// CSV, one row per run, full precision: dir,scene,controller,seed,status,
+/// steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,
+/// mean_force_mean,mean_force_std,sim_s,real_time_factor.
+[[nodiscard]] std::string runs_csv(std::span<const RunRecord> runs);
+
+}  // namespace palpate::evaluate

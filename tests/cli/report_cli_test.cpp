@@ -1,0 +1,67 @@
+// `palpate report` run as a user would: the tables of two small runs, and on
+// bad input one error line naming the file, exit code 2, and no table written.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "palpate/core/time_series_recorder.hpp"
+#include "support/cli_run.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using palpate::testing::quoted;
+
+/// A run directory as palpate explore writes it, with `steps` steps of
+/// `contacts` contacts at `force_N`.
+void write_run(const fs::path& dir, const std::string& controller, int steps, int contacts, double force_N) {
+  fs::create_directories(dir);
+  std::vector<palpate::core::TimeSeriesRow> rows;
+  for (int i = 0; i < steps; ++i) rows.push_back({1e-3 * i, contacts, force_N, force_N, 1});
+  palpate::core::write_time_series_csv(rows, dir / "timeseries.csv");
+  std::ofstream(dir / "run.json") << "{\"scene\": \"scenes/exp2-cup1.yaml\", \"controller\": \"" << controller
+                                  << "\", \"seed\": 1, \"status\": \"completed\", \"sim_s\": 1.0, "
+                                     "\"real_time_factor\": 6.5}\n";
+}
+
+TEST(ReportCli, PrintsAndWritesTheTables) {
+  const fs::path dir = palpate::testing::fresh_dir("report_cli_tables");
+  write_run(dir / "a", "active", 100, 5, 0.5);
+  write_run(dir / "b", "low-compliance", 300, 2, 0.25);
+  const auto result = palpate::testing::run_palpate("report " + quoted(dir / "a") + " " + quoted(dir / "b") +
+                                                        " --out " + quoted(dir / "table.md") + " --csv " +
+                                                        quoted(dir / "runs.csv"),
+                                                    dir);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("| Nb. contacts | 5.00 ± 0.00 | 2.00 ± 0.00 |"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("| Max force (N) | 0.50 ± 0.00 | 0.25 ± 0.00 |"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("| exp2-cup1 | low-compliance | 1 | 300 |"), std::string::npos) << result.out;
+  const std::string table = palpate::testing::read_text(dir / "table.md");
+  EXPECT_NE(table.find("| | active | low-compliance |"), std::string::npos) << table;
+  const std::string csv = palpate::testing::read_text(dir / "runs.csv");
+  EXPECT_NE(csv.find(",exp2-cup1,active,1,completed,100,5,0,0.5,0,0.5,0,1,6.5\n"), std::string::npos) << csv;
+}
+
+TEST(ReportCli, RejectsARunWithoutItsRecordAndWritesNothing) {
+  const fs::path dir = palpate::testing::fresh_dir("report_cli_bad");
+  write_run(dir / "a", "active", 10, 1, 0.5);
+  fs::create_directories(dir / "not-a-run");
+  const fs::path out = dir / "table.md";
+  auto result = palpate::testing::run_palpate(
+      "report " + quoted(dir / "a") + " " + quoted(dir / "not-a-run") + " --out " + quoted(out), dir);
+  palpate::testing::expect_rejected(result, (dir / "not-a-run" / "run.json").string(), out);
+
+  std::ofstream(dir / "a" / "timeseries.csv", std::ios::app) << "0.5,1,NaN,0.5,1\n";
+  result = palpate::testing::run_palpate("report " + quoted(dir / "a") + " --out " + quoted(out), dir);
+  palpate::testing::expect_rejected(result, (dir / "a" / "timeseries.csv").string() + ":12:", out);
+
+  result = palpate::testing::run_palpate("report " + quoted(dir / "missing") + " --out " + quoted(out), dir);
+  palpate::testing::expect_rejected(result, "not a run directory", out);
+}
+
+}  // namespace
