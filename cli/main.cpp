@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   palpate::cli::add_objects_command(app);
   palpate::cli::add_reconstruct_command(app);
   palpate::cli::add_report_command(app);
+  palpate::cli::add_sweep_command(app);
 
   try {
     app.parse(argc, argv);

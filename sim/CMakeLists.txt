@@ -15,6 +15,7 @@ add_library(palpate_sim
   src/episode.cpp
   src/run_directory.cpp
   src/scene.cpp
+  src/sweep.cpp
   src/exploration.cpp
 )
 target_include_directories(palpate_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

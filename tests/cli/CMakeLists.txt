@@ -24,3 +24,6 @@ palpate_cli_test(explore_cli_test.cpp palpate_core)
 
 # palpate report.
 palpate_cli_test(report_cli_test.cpp palpate_core)
+
+# palpate sweep (runs palpate explore as child processes).
+palpate_cli_test(sweep_cli_test.cpp palpate_core)
