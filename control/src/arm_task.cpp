@@ -150,8 +150,8 @@ void ArmTask::compute(const Dynamics& dynamics, std::span<const core::Contact> c
   tau_task.noalias() += J_w_.transpose() * torque_N_m;
 
   // The posture acts only in the null space of the palm's six rows: unprojected,
-  // its pull on the joints that turn the hand held the palm 11 mm and a few
-  // degrees off the turned reference in Exp 2, longer than the tolerance.
+  // its pull on the joints that turn the hand held the palm 11 mm off the
+  // turned reference of Exp 2, beyond the tolerance, until the timeout.
   palm_rows_.topRows<3>() = J_v_.leftCols(a);
   palm_rows_.bottomRows<3>() = J_w_.leftCols(a);
   Eigen::Matrix<double, 6, 6> gram = palm_rows_ * palm_rows_.transpose();
