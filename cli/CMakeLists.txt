@@ -7,6 +7,8 @@ add_executable(palpate
   reconstruct.cpp
   report.cpp
   sweep.cpp
+  child_process.cpp
+  box_plots.cpp
 )
 target_link_libraries(palpate PRIVATE palpate_core palpate_sim palpate_reconstruct palpate_evaluate CLI11::CLI11)
 target_compile_definitions(palpate PRIVATE PALPATE_VERSION="${PROJECT_VERSION}"

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "box_plots.hpp"
 #include "commands.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
@@ -19,6 +20,7 @@ struct ReportArguments {
   std::vector<std::filesystem::path> runs;
   std::filesystem::path out;
   std::filesystem::path csv;
+  std::filesystem::path plots;
 };
 
 void run_report(const ReportArguments& arguments) {
@@ -41,6 +43,11 @@ void run_report(const ReportArguments& arguments) {
     core::write_file_atomically(arguments.csv, [&](std::ostream& out) { out << evaluate::runs_csv(runs); });
     std::cout << "wrote " << arguments.csv.string() << "\n";
   }
+  if (!arguments.plots.empty()) {
+    write_box_plots(runs, arguments.plots);
+    std::cout << "wrote " << (arguments.plots / "contacts.svg").string() << " and "
+              << (arguments.plots / "max_force.svg").string() << "\n";
+  }
 }
 
 }  // namespace
@@ -54,6 +61,9 @@ void add_report_command(CLI::App& app) {
   command->add_option("RUN_DIR", arguments->runs, "Run directories written by palpate explore")->required();
   command->add_option("--out", arguments->out, "Also write the tables (Markdown) to this file");
   command->add_option("--csv", arguments->csv, "Write one CSV row per run, full precision, to this file");
+  command->add_option("--plots", arguments->plots,
+                      "Draw box plots of each run's contacts and max force (contacts.svg, max_force.svg, with "
+                      "their data and gnuplot script) into this directory");
   command->callback([arguments] { run_report(*arguments); });
 }
 

@@ -1,18 +1,12 @@
 // palpate sweep: run every scene × controller × seed of a sweep file, each as
 // its own `palpate explore` process (up to --jobs at once) into OUT/NAME, then
-// write OUT/report.md and OUT/runs.csv (palpate report's tables of them all).
+// write OUT/report.md, OUT/runs.csv and OUT/plots/ (palpate report's tables
+// and box plots of them all).
 // A run whose directory already holds a run.json is kept, so an interrupted
 // sweep resumes where it stopped.
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -23,13 +17,13 @@
 #include <string>
 #include <vector>
 
+#include "box_plots.hpp"
+#include "child_process.hpp"
 #include "commands.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/evaluate/experiment_table.hpp"
 #include "palpate/sim/sweep.hpp"
-
-extern char** environ;
 
 namespace palpate::cli {
 namespace {
@@ -58,27 +52,15 @@ std::string last_line(const fs::path& file) {
 
 /// Starts `palpate explore` for `run`, its output going to `log`.
 pid_t start_explore(const sim::SweepRun& run, const fs::path& run_dir, const fs::path& log) {
-  std::vector<std::string> words = {"palpate",      "explore", run.scene.string(), "--controller", run.controller,
-                                    "--seed",       std::to_string(run.seed),      "--out",        run_dir.string()};
+  std::vector<std::string> arguments = {"explore", run.scene.string(), "--controller", run.controller,
+                                        "--seed",  std::to_string(run.seed), "--out",      run_dir.string()};
   if (run.duration_s) {
     std::ostringstream duration;
     duration.precision(17);
     duration << *run.duration_s;
-    words.insert(words.end(), {"--duration", duration.str()});
+    arguments.insert(arguments.end(), {"--duration", duration.str()});
   }
-  std::vector<char*> argv;
-  for (std::string& word : words) argv.push_back(word.data());
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  pid_t pid = 0;
-  const int error = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) throw std::runtime_error("cannot start palpate explore for " + run.name + ": " + std::strerror(error));
-  return pid;
+  return start_child(own_executable(), arguments, {.output = log, .directory = std::nullopt});
 }
 
 void run_sweep(const SweepArguments& arguments) {
@@ -109,14 +91,12 @@ void run_sweep(const SweepArguments& arguments) {
       const sim::SweepRun& run = *pending[next++];
       running[start_explore(run, arguments.out / run.name, log_of(run))] = &run;
     }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-    const auto it = running.find(pid);
+    const FinishedChild child = wait_for_child();
+    const auto it = running.find(child.pid);
     if (it == running.end()) continue;
     const sim::SweepRun& run = *it->second;
     running.erase(it);
-    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    const bool ok = child.succeeded;
     const std::string line = last_line(log_of(run));
     fs::remove(log_of(run), ec);
     std::printf("[%zu/%zu] %s: %s%s\n", ++done, pending.size(), run.name.c_str(), ok ? "" : "failed: ", line.c_str());
@@ -131,8 +111,10 @@ void run_sweep(const SweepArguments& arguments) {
                                evaluate::runs_markdown(records);
   core::write_file_atomically(arguments.out / "report.md", [&](std::ostream& out) { out << markdown; });
   core::write_file_atomically(arguments.out / "runs.csv", [&](std::ostream& out) { out << evaluate::runs_csv(records); });
+  if (!records.empty()) write_box_plots(records, arguments.out / "plots");
   std::cout << "\n" << evaluate::controllers_markdown(evaluate::pool_by_controller(records)) << "\nwrote "
-            << (arguments.out / "report.md").string() << " and " << (arguments.out / "runs.csv").string() << "\n";
+            << (arguments.out / "report.md").string() << ", " << (arguments.out / "runs.csv").string() << " and "
+            << (arguments.out / "plots").string() << "/\n";
   if (!failed.empty()) {
     std::string names;
     for (const std::string& name : failed) names += (names.empty() ? "" : ", ") + name;
@@ -148,7 +130,8 @@ void add_sweep_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "sweep",
       "Run every scene × controller × seed of a sweep file (data/sweeps/) into OUT/<scene>-<controller>-seed<N>, "
-      "keeping runs already there, then write OUT/report.md and OUT/runs.csv (palpate report's tables)");
+      "keeping runs already there, then write OUT/report.md, OUT/runs.csv and OUT/plots/ (palpate report's tables "
+      "and box plots)");
   command->add_option("SWEEP", arguments->sweep, "Sweep file (YAML: scenes, controllers, seeds, duration_s)")
       ->required();
   command->add_option("--out", arguments->out, "Output directory of the runs and the report")->required();

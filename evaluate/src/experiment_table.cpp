@@ -55,7 +55,34 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
+double quantile(const std::vector<double>& sorted, double p) {
+  const double position = p * static_cast<double>(sorted.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (position - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
+/// Gnuplot's quoted string: a backslash or quote escaped.
+std::string gnuplot_string(const std::string& text) {
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
 }  // namespace
+
+BoxSummary box_summary(std::vector<double> values) {
+  if (values.empty()) return {};
+  std::sort(values.begin(), values.end());
+  BoxSummary box{0.0, quantile(values, 0.25), quantile(values, 0.5), quantile(values, 0.75), 0.0};
+  const double reach = 1.5 * (box.q3 - box.q1);
+  box.whisker_low = *std::lower_bound(values.begin(), values.end(), box.q1 - reach);
+  box.whisker_high = *(std::upper_bound(values.begin(), values.end(), box.q3 + reach) - 1);
+  return box;
+}
 
 RunRecord read_run_record(const std::filesystem::path& dir) {
   const std::filesystem::path json_file = dir / "run.json";
@@ -70,6 +97,14 @@ RunRecord read_run_record(const std::filesystem::path& dir) {
   record.real_time_factor = required<double>(run, "real_time_factor", json_file);
   const std::vector<core::TimeSeriesRow> rows = core::read_time_series_csv(dir / "timeseries.csv");
   record.statistics = core::contact_statistics(rows);
+  std::vector<double> contacts, max_force;
+  for (const core::TimeSeriesRow& row : rows) {
+    if (row.n_contacts < 1) continue;
+    contacts.push_back(row.n_contacts);
+    max_force.push_back(row.max_force_N);
+  }
+  record.contacts_box = box_summary(std::move(contacts));
+  record.max_force_box = box_summary(std::move(max_force));
   return record;
 }
 
@@ -148,6 +183,42 @@ std::string runs_csv(std::span<const RunRecord> runs) {
         << exact(s.mean_force_N.mean) << ',' << exact(s.mean_force_N.std) << ',' << exact(run.sim_s) << ','
         << exact(run.real_time_factor) << '\n';
   }
+  return out.str();
+}
+
+std::string box_plot_data(std::span<const RunRecord> runs) {
+  std::vector<std::string> controllers;
+  std::ostringstream out;
+  out << "# x label controller_index | contacts: whisker_low q1 median q3 whisker_high | max force (N): the same\n";
+  int x = 0;
+  for (const RunRecord& run : runs) {
+    auto known = std::find(controllers.begin(), controllers.end(), run.controller);
+    if (known == controllers.end()) known = controllers.insert(controllers.end(), run.controller);
+    out << ++x << ' ' << gnuplot_string(run.scene + " " + run.controller) << ' ' << (known - controllers.begin() + 1);
+    for (const BoxSummary* box : {&run.contacts_box, &run.max_force_box})
+      out << ' ' << exact(box->whisker_low) << ' ' << exact(box->q1) << ' ' << exact(box->median) << ' '
+          << exact(box->q3) << ' ' << exact(box->whisker_high);
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string box_plot_script(std::span<const RunRecord> runs, const std::string& data_file) {
+  std::ostringstream out;
+  out << "# Written by palpate report; run: gnuplot box_plots.gp (in this folder)\n"
+      << "set terminal svg size " << 200 + 60 * runs.size() << ",480 dynamic font 'sans,11'\n"
+      << "set style fill solid 0.35 border -1\nset boxwidth 0.6\nset xtics rotate by -35 noenhanced\n"
+      << "set key off\nset grid ytics\nset bmargin 9\nset rmargin 12\nset xrange [0.3:" << runs.size() + 0.7 << "]\n"
+      << "if (!exists(\"suffix\")) suffix = ''\n";
+  const auto plot = [&](const char* output, const char* title, const char* ylabel, int first) {
+    // candlesticks: x:box_min:whisker_min:whisker_max:box_max, then the colour.
+    out << "set output '" << output << "'.suffix\nset title '" << title << "'\nset ylabel '" << ylabel << "'\n"
+        << "plot " << gnuplot_string(data_file) << " using 1:" << first + 1 << ':' << first << ':' << first + 4
+        << ':' << first + 3 << ":3:xtic(2) with candlesticks lc variable whiskerbars, '' using 1:" << first + 2
+        << ':' << first + 2 << ':' << first + 2 << ':' << first + 2 << " with candlesticks lt -1 lw 2\n";
+  };
+  plot("contacts.svg", "Number of simultaneous contacts (steps with a contact)", "contacts", 4);
+  plot("max_force.svg", "Maximum contact force (steps with a contact)", "max force (N)", 9);
   return out.str();
 }
 

@@ -1,5 +1,6 @@
-// `palpate report` run as a user would: the tables of two small runs, and on
-// bad input one error line naming the file, exit code 2, and no table written.
+// `palpate report` run as a user would: the tables and box plots of two small
+// runs, and on bad input one error line naming the file, exit code 2, and no
+// table written.
 
 #include <gtest/gtest.h>
 
@@ -35,7 +36,8 @@ TEST(ReportCli, PrintsAndWritesTheTables) {
   write_run(dir / "b", "low-compliance", 300, 2, 0.25);
   const auto result = palpate::testing::run_palpate("report " + quoted(dir / "a") + " " + quoted(dir / "b") +
                                                         " --out " + quoted(dir / "table.md") + " --csv " +
-                                                        quoted(dir / "runs.csv"),
+                                                        quoted(dir / "runs.csv") + " --plots " +
+                                                        quoted(dir / "plots"),
                                                     dir);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("| Nb. contacts | 5.00 ± 0.00 | 2.00 ± 0.00 |"), std::string::npos) << result.out;
@@ -43,6 +45,10 @@ TEST(ReportCli, PrintsAndWritesTheTables) {
   EXPECT_NE(result.out.find("| exp2-cup1 | low-compliance | 1 | 300 |"), std::string::npos) << result.out;
   const std::string table = palpate::testing::read_text(dir / "table.md");
   EXPECT_NE(table.find("| | active | low-compliance |"), std::string::npos) << table;
+  for (const char* file : {"contacts.svg", "max_force.svg", "box_plots.dat", "box_plots.gp"})
+    EXPECT_TRUE(fs::exists(dir / "plots" / file)) << file;
+  EXPECT_NE(palpate::testing::read_text(dir / "plots" / "contacts.svg").find("<svg"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "plots" / "contacts.svg.tmp"));
   const std::string csv = palpate::testing::read_text(dir / "runs.csv");
   EXPECT_NE(csv.find(",exp2-cup1,active,1,completed,100,5,0,0.5,0,0.5,0,1,6.5\n"), std::string::npos) << csv;
 }

@@ -86,6 +86,9 @@ TEST(ExperimentTable, PoolsAControllersRunsOverTheUnionOfTheirSteps) {
   EXPECT_NE(per_run.find("| exp2-cup1 | active | 3 |"), std::string::npos) << per_run;
   const std::string csv = runs_csv(runs);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+  const std::string data = box_plot_data(runs);
+  EXPECT_NE(data.find("\n2 \"exp2-cup1 low-compliance\" 2 "), std::string::npos) << data;  // colour by controller
+  EXPECT_NE(data.find("\n3 \"exp2-cup2 active\" 1 "), std::string::npos) << data;
 }
 
 TEST(ExperimentTable, PooledMatchesTheConcatenatedSample) {
@@ -97,6 +100,21 @@ TEST(ExperimentTable, PooledMatchesTheConcatenatedSample) {
   const core::MeanStd none = pooled({}, 0, {}, 0);
   EXPECT_EQ(none.mean, 0.0);
   EXPECT_EQ(none.std, 0.0);
+}
+
+TEST(ExperimentTable, BoxSummaryHasTukeysWhiskers) {
+  const BoxSummary box = box_summary({9, 1, 8, 2, 7, 3, 6, 4, 5});
+  EXPECT_DOUBLE_EQ(box.q1, 3.0);
+  EXPECT_DOUBLE_EQ(box.median, 5.0);
+  EXPECT_DOUBLE_EQ(box.q3, 7.0);
+  EXPECT_DOUBLE_EQ(box.whisker_low, 1.0);
+  EXPECT_DOUBLE_EQ(box.whisker_high, 9.0);
+  // An outlier beyond 1.5 interquartile ranges is left out of the whiskers.
+  const BoxSummary outlier = box_summary({1, 2, 3, 4, 5, 6, 7, 8, 9, 100, -50});
+  EXPECT_DOUBLE_EQ(outlier.whisker_high, 9.0);
+  EXPECT_DOUBLE_EQ(outlier.whisker_low, 1.0);
+  EXPECT_DOUBLE_EQ(box_summary({2.5, 0.5}).median, 1.5);
+  EXPECT_DOUBLE_EQ(box_summary({}).median, 0.0);
 }
 
 TEST(ExperimentTable, ARunDirectoryWithoutItsRecordIsNamed) {

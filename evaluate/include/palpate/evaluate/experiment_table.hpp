@@ -14,6 +14,20 @@
 
 namespace palpate::evaluate {
 
+/// A box plot's five numbers (Tukey): quartiles, median, and the whiskers at
+/// the most extreme values within 1.5 interquartile ranges of the box.
+struct BoxSummary {
+  double whisker_low = 0.0;
+  double q1 = 0.0;
+  double median = 0.0;
+  double q3 = 0.0;
+  double whisker_high = 0.0;
+};
+
+/// Of `values` (any order; all zero when empty). Quartiles interpolate
+/// linearly between order statistics.
+[[nodiscard]] BoxSummary box_summary(std::vector<double> values);
+
 /// What one run directory (palpate explore) holds for the tables.
 struct RunRecord {
   std::filesystem::path dir;
@@ -27,6 +41,9 @@ struct RunRecord {
   double real_time_factor = 0.0;
   /// Recomputed from timeseries.csv, the per-step record.
   core::ContactStatistics statistics;
+  /// Distributions over the steps with a contact (the thesis' Figure 4.14).
+  BoxSummary contacts_box;
+  BoxSummary max_force_box;
 };
 
 /// Reads DIR/run.json and DIR/timeseries.csv. Throws core::InputError naming
@@ -57,5 +74,11 @@ struct ControllerPool {
 /// steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,
 /// mean_force_mean,mean_force_std,sim_s,real_time_factor.
 [[nodiscard]] std::string runs_csv(std::span<const RunRecord> runs);
+
+/// Box plots of the runs' number of contacts and max force, one box per run
+/// coloured by controller (the thesis' Figure 4.14): a data file and the
+/// gnuplot script that draws `contacts.svg` and `max_force.svg` from it.
+[[nodiscard]] std::string box_plot_data(std::span<const RunRecord> runs);
+[[nodiscard]] std::string box_plot_script(std::span<const RunRecord> runs, const std::string& data_file);
 
 }  // namespace palpate::evaluate

@@ -1,0 +1,25 @@
+#include "box_plots.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "child_process.hpp"
+#include "palpate/core/atomic_file.hpp"
+
+namespace palpate::cli {
+
+void write_box_plots(const std::vector<evaluate::RunRecord>& runs, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  core::write_file_atomically(dir / "box_plots.dat", [&](std::ostream& out) { out << evaluate::box_plot_data(runs); });
+  core::write_file_atomically(dir / "box_plots.gp",
+                              [&](std::ostream& out) { out << evaluate::box_plot_script(runs, "box_plots.dat"); });
+  const ChildOptions in_dir{.output = std::nullopt, .directory = dir};
+  const FinishedChild gnuplot = wait_for_child(start_child("gnuplot", {"-e", "suffix='.tmp'", "box_plots.gp"}, in_dir));
+  if (!gnuplot.succeeded)
+    throw std::runtime_error("gnuplot failed on " + (dir / "box_plots.gp").string() + " (exit " +
+                             std::to_string(gnuplot.exit_code) + ")");
+  for (const char* svg : {"contacts.svg", "max_force.svg"})
+    std::filesystem::rename(dir / (std::string(svg) + ".tmp"), dir / svg);
+}
+
+}  // namespace palpate::cli

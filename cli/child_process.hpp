@@ -1,0 +1,40 @@
+#pragma once
+// Child processes of the palpate program (sweep runs palpate explore, report
+// runs gnuplot): started with posix_spawn, waited for by pid.
+
+#include <sys/types.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace palpate::cli {
+
+struct ChildOptions {
+  /// Both stdout and stderr go to this file (truncated) when set.
+  std::optional<std::filesystem::path> output;
+  /// The child's working directory when set.
+  std::optional<std::filesystem::path> directory;
+};
+
+/// Starts `program` (a path, or a name looked up on PATH) with `arguments`
+/// (argv[1…]). Throws std::runtime_error when it cannot be started.
+pid_t start_child(const std::string& program, const std::vector<std::string>& arguments,
+                  const ChildOptions& options = {});
+
+struct FinishedChild {
+  pid_t pid = -1;
+  /// Exited with status 0.
+  bool succeeded = false;
+  /// The exit status, or −1 when a signal ended it.
+  int exit_code = -1;
+};
+
+/// Waits for the child `pid`, or for any child when −1.
+FinishedChild wait_for_child(pid_t pid = -1);
+
+/// This program's own executable (/proc/self/exe).
+[[nodiscard]] std::string own_executable();
+
+}  // namespace palpate::cli
