@@ -23,6 +23,8 @@
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/evaluate/experiment_table.hpp"
+#include "palpate/sim/exploration.hpp"
+#include "palpate/sim/scene.hpp"
 #include "palpate/sim/sweep.hpp"
 
 namespace palpate::cli {
@@ -64,9 +66,16 @@ pid_t start_explore(const sim::SweepRun& run, const fs::path& run_dir, const fs:
 }
 
 void run_sweep(const SweepArguments& arguments) {
-  // Every scene is read and checked before the output directory is made.
+  // Every run is checked as explore would before the output directory is made.
   const sim::Sweep sweep = sim::load_sweep(arguments.sweep);
   const std::vector<sim::SweepRun> runs = sim::sweep_runs(sweep);
+  for (const sim::SweepRun& run : runs) {
+    sim::ExploreSettings settings;
+    settings.controller = run.controller;
+    settings.seed = run.seed;
+    settings.duration_s = run.duration_s;
+    sim::check_explore(sim::load_scene(run.scene), settings);
+  }
   std::error_code ec;
   if (fs::exists(arguments.out, ec) && !fs::is_directory(arguments.out, ec))
     throw core::InputError(arguments.out, "exists and is not a directory");

@@ -152,10 +152,20 @@ std::vector<control::ArmReference> arm_references(const Scene& scene, const Robo
   return references;
 }
 
-}  // namespace
+/// Everything a run needs, read and checked before anything is written.
+struct PreparedRun {
+  Scene scene;
+  WorldOptions world_options;
+  RobotModel robot;
+  core::TriangleMesh object;
+  Eigen::VectorXd q0;
+  std::unique_ptr<control::Controller> controller;
+};
 
-ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_dir, const ExploreSettings& settings) {
-  Scene scene = scene_in;
+PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
+  PreparedRun prepared;
+  Scene& scene = prepared.scene;
+  scene = scene_in;
   if (settings.controller) scene.controller = *settings.controller;
   if (settings.seed) scene.seed = *settings.seed;
   if (settings.duration_s) {
@@ -163,12 +173,13 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
     scene.duration_s = *settings.duration_s;
   }
 
-  // Read and check everything before anything is written.
-  WorldOptions world_options;
+  WorldOptions& world_options = prepared.world_options;
   world_options.friction_coefficient = scene.friction_coefficient;
-  const RobotModel robot = build_scene_robot(scene);
-  const core::TriangleMesh object = core::read_mesh(scene.object_mesh);
-  Eigen::VectorXd q0 = initial_posture(scene, robot);
+  prepared.robot = build_scene_robot(scene);
+  const RobotModel& robot = prepared.robot;
+  prepared.object = core::read_mesh(scene.object_mesh);
+  Eigen::VectorXd& q0 = prepared.q0;
+  q0 = initial_posture(scene, robot);
   control::HandArmLayout layout = hand_arm_layout(robot, q0, world_options.time_step_s);
   if (layout.first_hand_dof > 0 && !scene.references.empty()) {
     double position_error_m = 0.0, orientation_error_rad = 0.0;
@@ -183,15 +194,28 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
     layout.rest_posture = q0;
   }
   std::vector<control::ArmReference> references = arm_references(scene, robot, layout);
-  std::unique_ptr<control::Controller> controller;
   try {
-    controller = control::make_controller(scene.controller, scene.controller_parameters, layout, std::move(references));
+    prepared.controller = control::make_controller(scene.controller, scene.controller_parameters, layout, std::move(references));
   } catch (const core::InputError& error) {
     throw core::InputError(scene.file, std::string("controller: ") + error.what());
   }
+  return prepared;
+}
+
+}  // namespace
+
+void check_explore(const Scene& scene, const ExploreSettings& settings) { static_cast<void>(prepare(scene, settings)); }
+
+ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_dir, const ExploreSettings& settings) {
+  PreparedRun prepared = prepare(scene_in, settings);
+  const Scene& scene = prepared.scene;
+  const RobotModel& robot = prepared.robot;
+  const WorldOptions& world_options = prepared.world_options;
+  const Eigen::VectorXd& q0 = prepared.q0;
+  control::Controller* controller = prepared.controller.get();
 
   World world(robot, scene.T_world_base, world_options);
-  world.add_static_mesh(object, scene.T_world_object);
+  world.add_static_mesh(prepared.object, scene.T_world_object);
   world.set_state(q0, Eigen::VectorXd::Zero(robot.num_dofs()));
   MultibodyDynamics dynamics(robot, scene.T_world_base, world_options.gravity_m_s2);
   TactileSkin skin(robot, scene.sensor, world_options.time_step_s, scene.seed);

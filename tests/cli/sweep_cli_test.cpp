@@ -71,6 +71,14 @@ TEST(SweepCli, RejectsABadSweepAndMakesNoOutput) {
   result = palpate::testing::run_palpate("sweep " + quoted(dir / "sweep.yaml") + " --out " + quoted(out), dir);
   palpate::testing::expect_rejected(result, "missing.yaml", out);
 
+  // Found only by building the run: the arm cannot reach the first reference.
+  std::string far = short_scene(-0.012);
+  far.replace(far.find("[-0.012000, 0, 0.30]"), 20, "[-0.012000, 0, 1.50]");
+  std::ofstream(dir / "far.yaml") << far;
+  std::ofstream(dir / "sweep.yaml") << "scenes: [near.yaml, far.yaml]\n";
+  result = palpate::testing::run_palpate("sweep " + quoted(dir / "sweep.yaml") + " --out " + quoted(out), dir);
+  palpate::testing::expect_rejected(result, "cannot reach the first reference", out);
+
   result = palpate::testing::run_palpate(
       "sweep " + quoted(dir / "sweep.yaml") + " --out " + quoted(out) + " --jobs 0", dir);
   palpate::testing::expect_rejected(result, "--jobs", out);

@@ -54,6 +54,11 @@ struct ExploreResult {
 /// anything is written. A diverged run is committed with status "diverged".
 ExploreResult explore(const Scene& scene, const std::filesystem::path& out_dir, const ExploreSettings& settings);
 
+/// Everything explore() reads and checks before it writes (robot, object,
+/// initial posture, the arm's reach of the first reference, the controller
+/// and its parameters), without running: throws what explore() would.
+void check_explore(const Scene& scene, const ExploreSettings& settings);
+
 /// The controllers' view of `robot`: arm joints before the hand's (the hand
 /// being the subtree of kPalmLink), the tactile links' first collision
 /// shapes, the rest posture. Throws core::InputError (naming robot.source)
