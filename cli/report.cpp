@@ -30,10 +30,7 @@ void run_report(const ReportArguments& arguments) {
     if (!std::filesystem::is_directory(dir)) throw core::InputError(dir, "not a run directory");
     runs.push_back(evaluate::read_run_record(dir));
   }
-  const std::vector<evaluate::ControllerPool> pools = evaluate::pool_by_controller(runs);
-  const std::string markdown = "Per controller (mean ± std over the steps with a contact, all runs pooled):\n\n" +
-                               evaluate::controllers_markdown(pools) + "\nPer run:\n\n" +
-                               evaluate::runs_markdown(runs);
+  const std::string markdown = evaluate::report_markdown(runs);
   std::cout << markdown;
   if (!arguments.out.empty()) {
     core::write_file_atomically(arguments.out, [&](std::ostream& out) { out << markdown; });

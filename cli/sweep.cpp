@@ -23,8 +23,6 @@
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/evaluate/experiment_table.hpp"
-#include "palpate/sim/exploration.hpp"
-#include "palpate/sim/scene.hpp"
 #include "palpate/sim/sweep.hpp"
 
 namespace palpate::cli {
@@ -67,15 +65,7 @@ pid_t start_explore(const sim::SweepRun& run, const fs::path& run_dir, const fs:
 
 void run_sweep(const SweepArguments& arguments) {
   // Every run is checked as explore would before the output directory is made.
-  const sim::Sweep sweep = sim::load_sweep(arguments.sweep);
-  const std::vector<sim::SweepRun> runs = sim::sweep_runs(sweep);
-  for (const sim::SweepRun& run : runs) {
-    sim::ExploreSettings settings;
-    settings.controller = run.controller;
-    settings.seed = run.seed;
-    settings.duration_s = run.duration_s;
-    sim::check_explore(sim::load_scene(run.scene), settings);
-  }
+  const std::vector<sim::SweepRun> runs = sim::sweep_runs(sim::load_sweep(arguments.sweep));
   std::error_code ec;
   if (fs::exists(arguments.out, ec) && !fs::is_directory(arguments.out, ec))
     throw core::InputError(arguments.out, "exists and is not a directory");
@@ -116,9 +106,8 @@ void run_sweep(const SweepArguments& arguments) {
   std::vector<evaluate::RunRecord> records;
   for (const sim::SweepRun& run : runs)
     if (fs::exists(arguments.out / run.name / "run.json")) records.push_back(evaluate::read_run_record(arguments.out / run.name));
-  const std::string markdown = evaluate::controllers_markdown(evaluate::pool_by_controller(records)) + "\n" +
-                               evaluate::runs_markdown(records);
-  core::write_file_atomically(arguments.out / "report.md", [&](std::ostream& out) { out << markdown; });
+  core::write_file_atomically(arguments.out / "report.md",
+                              [&](std::ostream& out) { out << evaluate::report_markdown(records); });
   core::write_file_atomically(arguments.out / "runs.csv", [&](std::ostream& out) { out << evaluate::runs_csv(records); });
   if (!records.empty()) write_box_plots(records, arguments.out / "plots");
   std::cout << "\n" << evaluate::controllers_markdown(evaluate::pool_by_controller(records)) << "\nwrote "

@@ -69,7 +69,9 @@ ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> refere
       J_scratch_(3, rest_posture.size()),
       J_difference_(3, rest_posture.size()),
       palm_rows_(6, num_arm_dofs),
-      posture_projector_(num_arm_dofs, num_arm_dofs) {
+      gram_inv_palm_rows_(6, num_arm_dofs),
+      posture_projector_(num_arm_dofs, num_arm_dofs),
+      posture_error_(num_arm_dofs) {
   options_.validate();
   if (num_arm_dofs < 0 || num_arm_dofs > rest_posture.size())
     throw std::invalid_argument("ArmTask: num_arm_dofs out of range");
@@ -97,8 +99,8 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   w_commanded_.setZero();
   if (references_.empty()) return;
 
-  const bool last = index_ + 1 == static_cast<int>(references_.size());
-  if (!last && touching(contacts)) {
+  const auto has_next = [&] { return index_ + 1 < static_cast<int>(references_.size()); };
+  if (has_next() && touching(contacts)) {
     const Eigen::Vector3d not_made = references_[index_].T_world_palm.translation() - T_world_commanded_.translation();
     for (std::size_t later = index_ + 1; later < references_.size(); ++later)
       references_[later].T_world_palm.translation() -= not_made;
@@ -124,7 +126,7 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   }
   const bool palm_there = (target.translation() - T_world_palm.translation()).norm() < options_.tolerance_m &&
                           rotation_error(target.linear(), T_world_palm.linear()).norm() < options_.tolerance_rad;
-  if (index_ + 1 < static_cast<int>(references_.size()) && ((arrived && palm_there) || t_s - segment_start_s_ > options_.timeout_s)) {
+  if (has_next() && ((arrived && palm_there) || t_s - segment_start_s_ > options_.timeout_s)) {
     ++index_;
     segment_start_s_ = t_s;
   }
@@ -156,10 +158,12 @@ void ArmTask::compute(const Dynamics& dynamics, std::span<const core::Contact> c
   palm_rows_.bottomRows<3>() = J_w_.leftCols(a);
   Eigen::Matrix<double, 6, 6> gram = palm_rows_ * palm_rows_.transpose();
   gram.diagonal().array() += kPostureProjectionDamping;
+  gram_inv_palm_rows_ = palm_rows_;
+  Eigen::LLT<Eigen::Matrix<double, 6, 6>>(gram).solveInPlace(gram_inv_palm_rows_);
   posture_projector_.setIdentity();
-  posture_projector_.noalias() -= palm_rows_.transpose() * gram.llt().solve(palm_rows_);
-  tau_task.head(a).noalias() +=
-      posture_projector_ * (options_.posture_stiffness_N_m_rad * (rest_posture_.head(a) - dynamics.q().head(a)));
+  posture_projector_.noalias() -= palm_rows_.transpose() * gram_inv_palm_rows_;
+  posture_error_ = rest_posture_.head(a) - dynamics.q().head(a);
+  tau_task.head(a).noalias() += options_.posture_stiffness_N_m_rad * (posture_projector_ * posture_error_);
 
   // Only the arm's block is nonzero: the n × n products cost ten times as much.
   B.setZero();

@@ -88,12 +88,6 @@ ActiveControllerOptions read_active(ParameterReader& read) {
   return options;
 }
 
-std::string joined(const std::vector<std::string>& words) {
-  std::string text;
-  for (const std::string& word : words) text += (text.empty() ? "" : ", ") + word;
-  return text;
-}
-
 }  // namespace
 
 const std::vector<std::string>& controller_names() {
@@ -101,11 +95,17 @@ const std::vector<std::string>& controller_names() {
   return names;
 }
 
+std::string controller_name_list() {
+  std::string text;
+  for (const std::string& name : controller_names()) text += (text.empty() ? "" : ", ") + name;
+  return text;
+}
+
 std::unique_ptr<Controller> make_controller(std::string_view name, const Parameters& parameters,
                                             const HandArmLayout& layout, std::vector<ArmReference> references) {
   const auto& names = controller_names();
   if (std::find(names.begin(), names.end(), name) == names.end())
-    throw core::InputError(std::string(name), "unknown controller (controllers: " + joined(names) + ")");
+    throw core::InputError(std::string(name), "unknown controller (controllers: " + controller_name_list() + ")");
   // Every controller reads the arm task's and the active controller's
   // parameters, so that one scene serves all three and a bad value is an
   // error whichever runs.

@@ -171,6 +171,11 @@ std::string controllers_markdown(std::span<const ControllerPool> pools) {
   return out.str();
 }
 
+std::string report_markdown(std::span<const RunRecord> runs) {
+  return "Per controller (mean ± std over the steps with a contact, all runs pooled):\n\n" +
+         controllers_markdown(pool_by_controller(runs)) + "\nPer run:\n\n" + runs_markdown(runs);
+}
+
 std::string runs_csv(std::span<const RunRecord> runs) {
   std::ostringstream out;
   out << "dir,scene,controller,seed,status,steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,"

@@ -212,7 +212,6 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   const RobotModel& robot = prepared.robot;
   const WorldOptions& world_options = prepared.world_options;
   const Eigen::VectorXd& q0 = prepared.q0;
-  control::Controller* controller = prepared.controller.get();
 
   World world(robot, scene.T_world_base, world_options);
   world.add_static_mesh(prepared.object, scene.T_world_object);
@@ -223,7 +222,7 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   RunDirectory run(out_dir);
   core::TactileCloudRecorder cloud({run.file("tactile.pcd"), run.file("tactile.ply")});
   core::TimeSeriesRecorder series(run.file("timeseries.csv"));
-  Episode episode(robot, world, dynamics, skin, *controller);
+  Episode episode(robot, world, dynamics, skin, *prepared.controller);
   episode.add_recorder(cloud);
   episode.add_recorder(series);
   std::vector<std::unique_ptr<core::StepRecorder>> extra;

@@ -4,13 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
-#include <sstream>
 
 #include "palpate/core/input_error.hpp"
 #include "palpate/sim/compose.hpp"
 #include "palpate/sim/urdf_loader.hpp"
+#include "text_file.hpp"
 #include "yaml_reader.hpp"
 
 namespace palpate::sim {
@@ -111,11 +110,7 @@ Scene parse_scene(const std::string& yaml, const std::filesystem::path& source) 
 }
 
 Scene load_scene(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw core::InputError(file, "cannot open scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scene(text.str(), file);
+  return parse_scene(read_text_file(file, "cannot open scene file"), file);
 }
 
 RobotModel build_scene_robot(const Scene& scene) {

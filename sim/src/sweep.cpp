@@ -1,12 +1,12 @@
 #include "palpate/sim/sweep.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "palpate/control/controller_factory.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/sim/exploration.hpp"
 #include "palpate/sim/scene.hpp"
+#include "text_file.hpp"
 #include "yaml_reader.hpp"
 
 namespace palpate::sim {
@@ -26,11 +26,8 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& source) 
     const std::vector<std::string>& known = control::controller_names();
     for (const YAML::Node& controller : controllers) {
       const std::string name = r.text(controller, "controllers");
-      if (std::find(known.begin(), known.end(), name) == known.end()) {
-        std::string list;
-        for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-        r.fail(controller, "unknown controller '" + name + "' (known: " + list + ")");
-      }
+      if (std::find(known.begin(), known.end(), name) == known.end())
+        r.fail(controller, "unknown controller '" + name + "' (known: " + control::controller_name_list() + ")");
       sweep.controllers.push_back(name);
     }
   }
@@ -46,11 +43,7 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& source) 
 }
 
 Sweep load_sweep(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw core::InputError(file, "cannot open sweep file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sweep(text.str(), file);
+  return parse_sweep(read_text_file(file, "cannot open sweep file"), file);
 }
 
 std::vector<SweepRun> sweep_runs(const Sweep& sweep) {
@@ -62,6 +55,11 @@ std::vector<SweepRun> sweep_runs(const Sweep& sweep) {
     const std::vector<std::uint64_t> seeds =
         sweep.seeds.empty() ? std::vector<std::uint64_t>{scene.seed} : sweep.seeds;
     for (const std::string& controller : controllers) {
+      // The seed changes none of what explore checks.
+      ExploreSettings settings;
+      settings.controller = controller;
+      settings.duration_s = sweep.duration_s;
+      check_explore(scene, settings);
       for (const std::uint64_t seed : seeds) {
         SweepRun run{file, controller, seed, sweep.duration_s,
                      file.stem().string() + "-" + controller + "-seed" + std::to_string(seed)};

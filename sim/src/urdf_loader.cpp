@@ -7,13 +7,13 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
 
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/mesh_io.hpp"
+#include "text_file.hpp"
 
 namespace palpate::sim {
 namespace {
@@ -291,11 +291,7 @@ RobotModel parse_urdf(const std::string& urdf_xml, const std::filesystem::path& 
 }
 
 RobotModel load_urdf(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw core::InputError(file, "cannot open the URDF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_urdf(text.str(), file);
+  return parse_urdf(read_text_file(file, "cannot open the URDF file"), file);
 }
 
 }  // namespace palpate::sim

@@ -24,12 +24,18 @@ core::Contact contact_on(int link) {
   return contact;
 }
 
+/// The arm bent at its shoulder and elbow, the hand straight.
+Eigen::VectorXd bent_arm(const sim::RobotModel& robot) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());
+  q[1] = 0.5;
+  q[3] = -1.0;
+  return q;
+}
+
 TEST(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
   const sim::RobotModel robot = sim::test::arm_with_hand();
   const int n = robot.num_dofs();
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
-  q[1] = 0.5;
-  q[3] = -1.0;
+  const Eigen::VectorXd q = bent_arm(robot);
   sim::MultibodyDynamics dynamics(robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81));
   dynamics.set_state(q, Eigen::VectorXd::Zero(n));
   const control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
@@ -76,9 +82,7 @@ TEST(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
 TEST(ArmTask, PostureTermPutsNoWrenchOnThePalm) {
   const sim::RobotModel robot = sim::test::arm_with_hand();
   const int n = robot.num_dofs();
-  Eigen::VectorXd rest = Eigen::VectorXd::Zero(n);
-  rest[1] = 0.5;
-  rest[3] = -1.0;
+  const Eigen::VectorXd rest = bent_arm(robot);
   Eigen::VectorXd q = rest;
   q.head(7) += Eigen::VectorXd::LinSpaced(7, 0.3, -0.3);  // the turned hand's arm, far from rest
   sim::MultibodyDynamics dynamics(robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81));

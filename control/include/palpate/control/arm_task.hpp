@@ -106,9 +106,12 @@ class ArmTask {
   Eigen::Vector3d v_commanded_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_commanded_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3Xd J_v_, J_w_, J_scratch_, J_difference_;
-  /// The palm's rows over the arm's joints (6 × a) and I − J⁺J of them (a × a).
-  Eigen::Matrix<double, 6, Eigen::Dynamic> palm_rows_;
+  /// The palm's rows J over the arm's joints (6 × a), (J Jᵀ)⁻¹ J, I − J⁺J
+  /// (a × a) and the arm's distance to its rest posture (a): sized once, as
+  /// the task runs at 1 kHz.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> palm_rows_, gram_inv_palm_rows_;
   Eigen::MatrixXd posture_projector_;
+  Eigen::VectorXd posture_error_;
 };
 
 /// The rotation vector (axis · angle, world frame) that turns R_from into R_to.

@@ -34,6 +34,8 @@ namespace palpate::control {
 
 /// "active", "low-compliance", "high-compliance".
 [[nodiscard]] const std::vector<std::string>& controller_names();
+/// The same, joined by ", ", for messages.
+[[nodiscard]] std::string controller_name_list();
 
 /// Throws core::InputError for an unknown name (listing the known ones), an
 /// unknown parameter, a value that is not a number, a value out of range

@@ -70,6 +70,8 @@ struct ControllerPool {
 [[nodiscard]] std::string runs_markdown(std::span<const RunRecord> runs);
 /// Markdown, Table 4.3's layout: a column per controller, a row per statistic.
 [[nodiscard]] std::string controllers_markdown(std::span<const ControllerPool> pools);
+/// Both tables under headings: what palpate report prints and sweep writes.
+[[nodiscard]] std::string report_markdown(std::span<const RunRecord> runs);
 /// CSV, one row per run, full precision: dir,scene,controller,seed,status,
 /// steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,
 /// mean_force_mean,mean_force_std,sim_s,real_time_factor.

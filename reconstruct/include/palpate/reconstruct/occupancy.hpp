@@ -64,8 +64,9 @@ struct OccupancyVolumes {
 /// covers, along the world bounding box's voxel columns (for a box shape,
 /// less the part each column had at the previous marking), and an octree
 /// update only for the voxels the shape newly covers (which allocates
-/// OctoMap nodes); give it the hand's links rather than the arm's. finish() writes `out_path` (OctoMap
-/// binary, .bt, maximum likelihood; octovis reads it) atomically.
+/// OctoMap nodes); give it the hand's links rather than the arm's. finish()
+/// writes `out_path` (OctoMap binary, .bt, maximum likelihood; octovis reads
+/// it) atomically.
 class OccupancyRecorder final : public core::StepRecorder {
  public:
   /// Throws core::InputError for bad options and std::invalid_argument for a

@@ -41,8 +41,9 @@ struct SweepRun {
 [[nodiscard]] Sweep load_sweep(const std::filesystem::path& file);
 
 /// The runs, scene by scene, then controller, then seed. Loads every scene
-/// (its errors propagate) for its default controller and seed; two runs with
-/// the same name are an error naming the sweep.
+/// (for its default controller and seed) and checks every run as explore()
+/// would before it writes (check_explore); their errors propagate. Two runs
+/// with the same name are an error naming the sweep.
 [[nodiscard]] std::vector<SweepRun> sweep_runs(const Sweep& sweep);
 
 }  // namespace palpate::sim
