@@ -32,16 +32,12 @@ test-sanitize: bootstrap
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SANITIZE_DIR) -L fast --output-on-failure -j$(JOBS)
 
-# The main job on the default scene: the active controller explores cup4
-# (Exp 2), then the run's cloud is scored on the cup's inside.
-DEMO_SCENE ?= data/scenes/exp2-cup4.yaml
+# The main job on the default scene (`palpate demo`): the active controller
+# explores cup4 (Exp 2), then the run's cloud is scored on the cup's inside.
 demo: build
 	@mkdir -p $(DEMO_DIR)
 	@rm -rf $(DEMO_DIR)/exp2-cup4-active
-	$(PALPATE) explore $(DEMO_SCENE) --controller active --out $(DEMO_DIR)/exp2-cup4-active
-	$(PALPATE) evaluate --gt data/objects/cup4.yaml --region inside \
-	  --cloud $(DEMO_DIR)/exp2-cup4-active/tactile.pcd --out $(DEMO_DIR)/exp2-cup4-active/metrics.json
-	@echo "demo run directory: $(DEMO_DIR)/exp2-cup4-active (tactile.pcd/.ply, timeseries.csv, occupancy.bt, run.json, metrics.json)"
+	$(PALPATE) demo --out $(DEMO_DIR)/exp2-cup4-active
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/*_bench; do echo "== $$b"; $$b --benchmark_min_time=0.5; done

@@ -7,6 +7,7 @@ add_executable(palpate
   reconstruct.cpp
   report.cpp
   sweep.cpp
+  demo.cpp
   child_process.cpp
   box_plots.cpp
 )

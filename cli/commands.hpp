@@ -14,5 +14,6 @@ void add_objects_command(CLI::App& app);
 void add_reconstruct_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
+void add_demo_command(CLI::App& app);
 
 }  // namespace palpate::cli

@@ -7,29 +7,20 @@
 #include <string>
 
 #include "commands.hpp"
+#include "evaluate_command.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/evaluate/evaluation.hpp"
 
 namespace palpate::cli {
-namespace {
 
-struct EvaluateArguments {
-  evaluate::EvaluationFiles files;
-  std::string reconstruction;
-  evaluate::EvaluationOptions options;
-  long long samples = 0;
-  std::filesystem::path out;
-};
-
-void run_evaluate(EvaluateArguments& arguments) {
+evaluate::MetricsReport run_evaluate(EvaluateArguments& arguments) {
   arguments.options.samples = static_cast<Eigen::Index>(arguments.samples);
   if (!arguments.reconstruction.empty()) arguments.files.reconstruction = arguments.reconstruction;
   const evaluate::MetricsReport report = evaluate::evaluate_files(arguments.files, arguments.options);
   core::write_file_atomically(arguments.out, [&](std::ostream& out) { out << report.to_json() << '\n'; });
   std::cout << report.brief() << "wrote " << arguments.out.string() << "\n";
+  return report;
 }
-
-}  // namespace
 
 void add_evaluate_command(CLI::App& app) {
   auto arguments = std::make_shared<EvaluateArguments>();
@@ -57,7 +48,7 @@ void add_evaluate_command(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--seed", arguments->options.seed, "Seed of the surface samples")->capture_default_str();
   command->add_option("--out", arguments->out, "Output metrics.json")->required();
-  command->callback([arguments] { run_evaluate(*arguments); });
+  command->callback([arguments] { (void)run_evaluate(*arguments); });
 }
 
 }  // namespace palpate::cli

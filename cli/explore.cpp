@@ -12,6 +12,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "explore_command.hpp"
 #include "palpate/control/controller_factory.hpp"
 #include "palpate/reconstruct/occupancy.hpp"
 #include "palpate/sim/exploration.hpp"
@@ -19,16 +20,6 @@
 
 namespace palpate::cli {
 namespace {
-
-struct ExploreArguments {
-  std::filesystem::path scene;
-  std::filesystem::path out;
-  std::optional<std::string> controller;
-  std::optional<std::uint64_t> seed;
-  std::optional<double> duration_s;
-  bool occupancy = true;
-  reconstruct::OccupancyOptions occupancy_options;
-};
 
 /// The collision shapes of the hand's links (the palm and what hangs from
 /// it), as the occupancy recorder sweeps them.
@@ -90,7 +81,9 @@ class ProgressLine final : public core::StepRecorder {
   Clock::time_point start_, last_;
 };
 
-void run_explore(const ExploreArguments& arguments) {
+}  // namespace
+
+sim::ExploreResult run_explore(const ExploreArguments& arguments) {
   arguments.occupancy_options.validate();
   const sim::Scene scene = sim::load_scene(arguments.scene);
   sim::ExploreSettings settings;
@@ -118,9 +111,8 @@ void run_explore(const ExploreArguments& arguments) {
   std::printf("  over %lld steps in contact: contacts %.2f ± %.2f, max force %.2f ± %.2f N, mean force %.2f ± %.2f N\n",
               s.steps_in_contact, s.contacts.mean, s.contacts.std, s.max_force_N.mean, s.max_force_N.std,
               s.mean_force_N.mean, s.mean_force_N.std);
+  return result;
 }
-
-}  // namespace
 
 void add_explore_command(CLI::App& app) {
   auto arguments = std::make_shared<ExploreArguments>();
@@ -138,7 +130,7 @@ void add_explore_command(CLI::App& app) {
   command->add_option("--occupancy-resolution", arguments->occupancy_options.resolution_m,
                       "Voxel edge of occupancy.bt, m")
       ->capture_default_str();
-  command->callback([arguments] { run_explore(*arguments); });
+  command->callback([arguments] { (void)run_explore(*arguments); });
 }
 
 }  // namespace palpate::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   palpate::cli::add_reconstruct_command(app);
   palpate::cli::add_report_command(app);
   palpate::cli::add_sweep_command(app);
+  palpate::cli::add_demo_command(app);
 
   try {
     app.parse(argc, argv);

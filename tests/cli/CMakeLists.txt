@@ -27,3 +27,6 @@ palpate_cli_test(report_cli_test.cpp palpate_core)
 
 # palpate sweep (runs palpate explore as child processes).
 palpate_cli_test(sweep_cli_test.cpp palpate_core)
+
+# palpate demo: the default scene's whole 30 s run and its score.
+palpate_cli_test(demo_cli_test.cpp palpate_core LABELS slow)
