@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "commands.hpp"
 #include "palpate/core/atomic_file.hpp"
@@ -27,14 +28,19 @@ void run_bump(const BumpArguments& arguments) {
   // Everything is checked before the first byte is written.
   arguments.options.validate();
   std::optional<evaluate::BumpTruth> truth;
+  std::optional<evaluate::RunObjectPose> pose;
   if (!arguments.truth.empty()) {
-    const evaluate::GroundTruthObject object = evaluate::load_ground_truth(arguments.truth);
+    evaluate::GroundTruthObject object = evaluate::load_ground_truth(arguments.truth);
     if (!object.bump) throw core::InputError(arguments.truth, "the object has no bump: block");
+    // A run's cloud is in world coordinates, the truth in the object's frame.
+    pose = evaluate::read_run_object_pose(arguments.cloud);
+    if (pose) object = evaluate::placed(std::move(object), pose->T_world_object);
     truth = object.bump;
   }
   const core::TactileCloud cloud = core::read_cloud(arguments.cloud);
   evaluate::BumpReport report = evaluate::localize_bump(cloud, arguments.options, arguments.cloud.string());
   if (truth) report.truth = evaluate::compare_with_truth(report.estimate, *truth);
+  report.object_pose = pose;
   core::write_file_atomically(arguments.out, [&](std::ostream& out) { out << report.to_json() << '\n'; });
   std::cout << report.brief() << "wrote " << arguments.out.string() << "\n";
 }

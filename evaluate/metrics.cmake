@@ -2,6 +2,7 @@
 # ground-truth metadata they read.
 target_sources(palpate_evaluate PRIVATE
   src/ground_truth.cpp
+  src/run_object_pose.cpp
   src/surface_sampling.cpp
   src/point_index.cpp
   src/earliest_time_index.cpp

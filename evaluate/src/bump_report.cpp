@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "object_pose_json.hpp"
 #include "palpate/evaluate/bump.hpp"
 
 namespace palpate::evaluate {
@@ -54,6 +55,7 @@ std::string BumpReport::to_json() const {
     j["center_error"] = optional_json(t.center_error_m);
     j["height_error"] = optional_json(t.height_error_m);
     j["hit"] = t.hit;
+    j["object_pose"] = object_pose_json<nlohmann::json>(report.object_pose);
   }
   return j.dump(2);
 }
@@ -76,6 +78,10 @@ std::string BumpReport::brief() const {
     out << ", settled at t = " << std::setprecision(2) << *report.first_detected_t_s << " s";
   out << "\n" << std::setprecision(1);
   out << "false bumps: " << e.false_bumps << "\n";
+  if (report.truth && report.object_pose &&
+      !report.object_pose->T_world_object.isApprox(Eigen::Isometry3d::Identity())) {
+    out << describe_placement(*report.object_pose) << "\n";
+  }
   if (report.truth && report.truth->center_error_m) {
     out << "truth: center error " << *report.truth->center_error_m * 1e3 << " mm, height error " << std::showpos
         << *report.truth->height_error_m * 1e3 << std::noshowpos << " mm, " << (report.truth->hit ? "hit" : "miss")

@@ -1,11 +1,14 @@
 #include "palpate/evaluate/evaluation.hpp"
 
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/mesh_io.hpp"
 #include "palpate/evaluate/accuracy.hpp"
+#include "palpate/evaluate/run_object_pose.hpp"
 #include "palpate/evaluate/surface_sampling.hpp"
 #include "option_checks.hpp"
 
@@ -72,9 +75,11 @@ MetricsReport evaluate_metrics(const GroundTruthObject& object, const core::Tact
 
 MetricsReport evaluate_files(const EvaluationFiles& files, const EvaluationOptions& options) {
   options.validate();
-  const GroundTruthObject object = load_ground_truth(files.ground_truth);
+  GroundTruthObject object = load_ground_truth(files.ground_truth);
   // An unknown region fails before the slow loads.
   static_cast<void>(region_mesh(object, options.region));
+  const std::optional<RunObjectPose> pose = read_run_object_pose(files.cloud);
+  if (pose) object = placed(std::move(object), pose->T_world_object);
   const core::TactileCloud cloud = core::read_cloud(files.cloud);
   check_cloud(cloud, files.cloud.string());
   std::optional<core::TriangleMesh> reconstruction;
@@ -86,6 +91,7 @@ MetricsReport evaluate_files(const EvaluationFiles& files, const EvaluationOptio
   MetricsReport report =
       evaluate_metrics(object, cloud, reconstruction ? &*reconstruction : nullptr, options);
   report.inputs.cloud_file = files.cloud;
+  report.inputs.object_pose = pose;
   if (files.reconstruction) report.inputs.reconstruction_file = *files.reconstruction;
   return report;
 }

@@ -198,6 +198,20 @@ const core::TriangleMesh& region_mesh(const GroundTruthObject& object, const std
   throw InputError(object.source, "no region '" + name + "' (regions: " + available + ")");
 }
 
+GroundTruthObject placed(GroundTruthObject object, const Eigen::Isometry3d& T_world_object) {
+  const auto place = [&T_world_object](core::TriangleMesh& mesh) {
+    mesh.vertices = ((T_world_object.linear() * mesh.vertices.transpose()).colwise() + T_world_object.translation())
+                        .transpose();
+  };
+  place(object.mesh);
+  for (auto& [name, region] : object.regions) place(region);
+  if (object.bump) {
+    object.bump->center = T_world_object * object.bump->center;
+    object.bump->plane_normal = T_world_object.linear() * object.bump->plane_normal;
+  }
+  return object;
+}
+
 void write_ground_truth_metadata(const GroundTruthObject& object,
                                  const std::map<std::string, std::string>& mesh_files,
                                  const std::string& description, const std::string& frame,

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "object_pose_json.hpp"
+
 namespace palpate::evaluate {
 namespace {
 
@@ -70,7 +72,8 @@ std::string MetricsReport::to_json() const {
                         {"samples", inputs.surface_samples},
                         {"seed", inputs.seed},
                         {"delta", inputs.delta_m},
-                        {"tau", inputs.tau_m}};
+                        {"tau", inputs.tau_m},
+                        {"object_pose", object_pose_json<Json>(inputs.object_pose)}};
   Json measured_against_region = Json::array({"coverage", "coverage_over_time"});
   if (mesh_comparison) {
     for (const char* key : {"chamfer", "hausdorff", "normal_consistency", "fscore"}) {
@@ -109,6 +112,10 @@ std::string MetricsReport::to_json() const {
 
 std::string MetricsReport::brief() const {
   std::ostringstream text;
+  // The usual case, an object at the world origin, prints nothing extra.
+  if (inputs.object_pose && !inputs.object_pose->T_world_object.isApprox(Eigen::Isometry3d::Identity())) {
+    text << describe_placement(*inputs.object_pose) << "\n";
+  }
   text << "region '" << inputs.region << "' of " << inputs.object_name << ": " << inputs.region_area_m2 * 1e4
        << " cm², " << inputs.surface_samples << " samples; cloud: " << inputs.cloud_samples << " samples\n";
   text << "coverage:";

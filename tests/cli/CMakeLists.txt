@@ -30,3 +30,7 @@ palpate_cli_test(sweep_cli_test.cpp palpate_core)
 
 # palpate demo: the default scene's whole 30 s run and its score.
 palpate_cli_test(demo_cli_test.cpp palpate_core LABELS slow)
+
+# evaluate, bump and reconstruct --occupancy on a run whose object was moved.
+palpate_cli_test(placed_object_cli_test.cpp palpate_core)
+palpate_cli_test(placed_object_run_cli_test.cpp palpate_core LABELS slow)

@@ -30,6 +30,7 @@
 
 #include "palpate/core/tactile_cloud.hpp"
 #include "palpate/evaluate/ground_truth.hpp"
+#include "palpate/evaluate/run_object_pose.hpp"
 
 namespace palpate::evaluate {
 
@@ -121,11 +122,14 @@ struct BumpReport {
   /// the bump is not detected or the cloud carries no times.
   std::optional<double> first_detected_t_s;
   std::optional<BumpTruthComparison> truth;  ///< from compare_with_truth, when the truth is known
+  /// The run's object pose the truth was placed at (the cloud is in world
+  /// coordinates); absent when the truth was used as it is.
+  std::optional<RunObjectPose> object_pose;
 
   /// The report as a JSON document (keys: detected, center, height, radius,
   /// observed_rise, bump_samples, first_detected_t, false_bumps, plane {normal,
   /// offset, inliers}, num_samples, options, and with truth: truth,
-  /// center_error, height_error, hit). Absent values are null. SI units.
+  /// center_error, height_error, hit, object_pose). Absent values are null. SI units.
   [[nodiscard]] std::string to_json() const;
   /// A few lines for people.
   [[nodiscard]] std::string brief() const;

@@ -51,7 +51,10 @@ struct EvaluationFiles {
   std::optional<std::filesystem::path> reconstruction;
 };
 
-/// Loads and checks every input, then evaluate_metrics. Throws core::InputError
+/// Loads and checks every input, then evaluate_metrics. A cloud in a run
+/// directory is in world coordinates: the ground truth is first placed where
+/// the run's run.json says the object was (read_run_object_pose), and the
+/// reconstruction is taken to be in the cloud's frame. Throws core::InputError
 /// naming the file or option and the problem; nothing is written.
 [[nodiscard]] MetricsReport evaluate_files(const EvaluationFiles& files, const EvaluationOptions& options);
 

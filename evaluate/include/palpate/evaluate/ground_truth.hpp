@@ -18,6 +18,7 @@
 //     plane_normal: [0, 0, 1]     # unit, pointing out of the object
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -53,6 +54,10 @@ struct GroundTruthObject {
 /// core::InputError naming the object's file and listing the regions it has.
 [[nodiscard]] const core::TriangleMesh& region_mesh(const GroundTruthObject& object,
                                                     const std::string& name);
+
+/// `object` as it sits at T_world_object: its mesh, its regions and its bump
+/// (center, plane normal) in world coordinates, where a run's cloud is.
+[[nodiscard]] GroundTruthObject placed(GroundTruthObject object, const Eigen::Isometry3d& T_world_object);
 
 /// Writes `object`'s metadata YAML at `yaml_path` (atomically), with mesh paths
 /// relative to it; the meshes themselves are written by the caller.

@@ -12,6 +12,7 @@
 #include "palpate/evaluate/coverage.hpp"
 #include "palpate/evaluate/distance_summary.hpp"
 #include "palpate/evaluate/mesh_comparison.hpp"
+#include "palpate/evaluate/run_object_pose.hpp"
 
 namespace palpate::evaluate {
 
@@ -36,6 +37,9 @@ struct EvaluationInputs {
   /// δ of coverage_over_time and τ of the headline F-score, m.
   double delta_m = 0.0;
   double tau_m = 0.0;
+  /// The run's object pose the ground truth was placed at (the cloud is in
+  /// world coordinates); absent when the ground truth was used as it is.
+  std::optional<RunObjectPose> object_pose;
 };
 
 struct MetricsReport {
