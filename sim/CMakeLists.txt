@@ -14,6 +14,7 @@ add_library(palpate_sim
   src/tactile_skin.cpp
   src/episode.cpp
   src/run_directory.cpp
+  src/object_placement.cpp
   src/scene.cpp
   src/sweep.cpp
   src/exploration.cpp

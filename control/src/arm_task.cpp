@@ -40,6 +40,9 @@ void ArmTaskOptions::validate() const {
   require_positive(timeout_s, "reference_timeout_s");
   require_non_negative(posture_stiffness_N_m_rad, "arm_posture_stiffness_N_m_rad");
   require_non_negative(posture_damping_N_m_s_rad, "arm_posture_damping_N_m_s_rad");
+  require_non_negative(force_limit_N, "arm_force_limit_N");
+  require_positive(force_admittance_m_s_N, "arm_force_admittance_m_s_N");
+  require_positive(force_relax_time_s, "arm_force_relax_time_s");
 }
 
 void angular_jacobian(const Dynamics& dynamics, int link, Eigen::Ref<Eigen::Matrix3Xd> J_w,
@@ -97,6 +100,7 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   last_t_s_ = t_s;
   v_commanded_.setZero();
   w_commanded_.setZero();
+  follow_surface(contacts, dt);
   if (references_.empty()) return;
 
   const auto has_next = [&] { return index_ + 1 < static_cast<int>(references_.size()); };
@@ -124,11 +128,24 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
             .toRotationMatrix() *
         T_world_commanded_.linear();
   }
-  const bool palm_there = (target.translation() - T_world_palm.translation()).norm() < options_.tolerance_m &&
+  const bool palm_there =
+      (target.translation() + surface_offset_m_ - T_world_palm.translation()).norm() < options_.tolerance_m &&
                           rotation_error(target.linear(), T_world_palm.linear()).norm() < options_.tolerance_rad;
   if (has_next() && ((arrived && palm_there) || t_s - segment_start_s_ > options_.timeout_s)) {
     ++index_;
     segment_start_s_ = t_s;
+  }
+}
+
+void ArmTask::follow_surface(std::span<const core::Contact> contacts, double dt) {
+  if (options_.force_limit_N <= 0.0 || dt <= 0.0) return;
+  Eigen::Vector3d excess_N = Eigen::Vector3d::Zero();
+  for (const core::Contact& contact : contacts)
+    excess_N += std::max(0.0, contact.force_N - options_.force_limit_N) * contact.normal;
+  if (excess_N.squaredNorm() > 0.0) {
+    surface_offset_m_ += options_.force_admittance_m_s_N * dt * excess_N;
+  } else {
+    surface_offset_m_ *= std::exp(-dt / options_.force_relax_time_s);
   }
 }
 
@@ -143,7 +160,7 @@ void ArmTask::compute(const Dynamics& dynamics, std::span<const core::Contact> c
   J_v_.rightCols(J_v_.cols() - a).setZero();
   J_w_.rightCols(J_w_.cols() - a).setZero();
   const Eigen::Vector3d force_N =
-      options_.stiffness_N_m * (T_world_commanded_.translation() - T_world_palm.translation()) +
+      options_.stiffness_N_m * (T_world_commanded_.translation() + surface_offset_m_ - T_world_palm.translation()) +
       options_.damping_N_s_m * v_commanded_;
   const Eigen::Vector3d torque_N_m =
       options_.rotational_stiffness_N_m_rad * rotation_error(T_world_commanded_.linear(), T_world_palm.linear()) +

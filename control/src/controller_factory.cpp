@@ -65,6 +65,9 @@ ArmTaskOptions read_arm_task(ParameterReader& read) {
   read.number("reference_timeout_s", options.timeout_s);
   read.number("arm_posture_stiffness_N_m_rad", options.posture_stiffness_N_m_rad);
   read.number("arm_posture_damping_N_m_s_rad", options.posture_damping_N_m_s_rad);
+  read.number("arm_force_limit_N", options.force_limit_N);
+  read.number("arm_force_admittance_m_s_N", options.force_admittance_m_s_N);
+  read.number("arm_force_relax_time_s", options.force_relax_time_s);
   options.validate();
   return options;
 }

@@ -12,13 +12,21 @@ initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,
   index_joint_1: 0.25, index_joint_2: 0.25, index_joint_3: 0.25,
   middle_joint_1: 0.25, middle_joint_2: 0.25, middle_joint_3: 0.25,
   ring_joint_1: 0.25, ring_joint_2: 0.25, ring_joint_3: 0.25, thumb_joint_0: 0.3}
-object: {mesh: ../objects/table-bump.ply}
+# Each run sets the object down anew (the thesis repeats each Exp 1
+# exploration 10 times): 5 mm and 2° (standard deviations), drawn from the seed.
+object: {mesh: ../objects/table-bump.ply, placement_noise: {xy_m: 0.005, yaw_rad: 0.035}}
 sensor:
   tactile_links: [palm, index_link_1, index_link_2, index_link_3, index_tip, middle_link_1, middle_link_2,
                   middle_link_3, middle_tip, ring_link_1, ring_link_2, ring_link_3, ring_tip]
 controller:
   name: active
-  parameters: {arm_speed_m_s: 0.02, reference_timeout_s: 15}
+  # Surface following (the thesis adapts the tracked frame from the contacts):
+  # a contact above 1 N backs the palm's target away along its normal at
+  # 0.3 m/s per newton of excess. Without it the strokes jammed on the bump
+  # or the spheres' slopes in some placements (10 seeds each, table / spheres:
+  # peak 9.1 / 23.6 N, pooled max force 0.53 ± 0.27 / 0.68 ± 0.80 N; with it
+  # 5.1 / 11.9 N and 0.51 ± 0.12 / 0.62 ± 0.18 N).
+  parameters: {arm_force_limit_N: 1.0, arm_force_admittance_m_s_N: 0.3, arm_speed_m_s: 0.02, reference_timeout_s: 15}
 references:
   - {xyz: [-0.12, -0.045, 0.20], rpy: [3.14159265, 0, 0]}
   - {xyz: [-0.12, -0.045, 0.178], rpy: [3.14159265, 0, 0]}

@@ -103,6 +103,7 @@ RunRecord read_run_record(const std::filesystem::path& dir) {
     contacts.push_back(row.n_contacts);
     max_force.push_back(row.max_force_N);
   }
+  if (!max_force.empty()) record.peak_force_N = *std::max_element(max_force.begin(), max_force.end());
   record.contacts_box = box_summary(std::move(contacts));
   record.max_force_box = box_summary(std::move(max_force));
   return record;
@@ -118,13 +119,20 @@ core::MeanStd pooled(const core::MeanStd& a, long long n_a, const core::MeanStd&
   return {mean, std::sqrt(std::max(0.0, variance))};
 }
 
-std::vector<ControllerPool> pool_by_controller(std::span<const RunRecord> runs) {
+namespace {
+
+/// Pools `runs` by (scene of the pool, controller); `scene_of` gives a run's
+/// pool scene (empty to pool across scenes).
+template <class SceneOf>
+std::vector<ControllerPool> pool_runs(std::span<const RunRecord> runs, SceneOf scene_of) {
   std::vector<ControllerPool> pools;
   for (const RunRecord& run : runs) {
-    auto pool = std::find_if(pools.begin(), pools.end(),
-                             [&](const ControllerPool& p) { return p.controller == run.controller; });
+    const std::string scene = scene_of(run);
+    auto pool = std::find_if(pools.begin(), pools.end(), [&](const ControllerPool& p) {
+      return p.scene == scene && p.controller == run.controller;
+    });
     if (pool == pools.end()) {
-      pools.push_back({run.controller, 0, {}});
+      pools.push_back({scene, run.controller, 0, {}, 0.0});
       pool = pools.end() - 1;
     }
     core::ContactStatistics& total = pool->statistics;
@@ -133,20 +141,31 @@ std::vector<ControllerPool> pool_by_controller(std::span<const RunRecord> runs) 
     total.max_force_N = pooled(total.max_force_N, total.steps_in_contact, add.max_force_N, add.steps_in_contact);
     total.mean_force_N = pooled(total.mean_force_N, total.steps_in_contact, add.mean_force_N, add.steps_in_contact);
     total.steps_in_contact += add.steps_in_contact;
+    pool->peak_force_N = std::max(pool->peak_force_N, run.peak_force_N);
     ++pool->runs;
   }
   return pools;
 }
 
+}  // namespace
+
+std::vector<ControllerPool> pool_by_controller(std::span<const RunRecord> runs) {
+  return pool_runs(runs, [](const RunRecord&) { return std::string(); });
+}
+
+std::vector<ControllerPool> pool_by_scene_and_controller(std::span<const RunRecord> runs) {
+  return pool_runs(runs, [](const RunRecord& run) { return run.scene; });
+}
+
 std::string runs_markdown(std::span<const RunRecord> runs) {
   std::ostringstream out;
-  out << "| scene | controller | seed | steps in contact | contacts | max force (N) | mean force (N) | real-time factor "
-         "| status |\n|---|---|---|---|---|---|---|---|---|\n";
+  out << "| scene | controller | seed | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) "
+         "| real-time factor | status |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RunRecord& run : runs) {
     const core::ContactStatistics& s = run.statistics;
     out << "| " << run.scene << " | " << run.controller << " | " << run.seed << " | " << s.steps_in_contact << " | "
         << mean_std(s.contacts) << " | " << mean_std(s.max_force_N) << " | " << mean_std(s.mean_force_N) << " | "
-        << fixed(run.real_time_factor, 2) << " | " << run.status << " |\n";
+        << fixed(run.peak_force_N, 2) << " | " << fixed(run.real_time_factor, 2) << " | " << run.status << " |\n";
   }
   return out.str();
 }
@@ -171,22 +190,41 @@ std::string controllers_markdown(std::span<const ControllerPool> pools) {
   return out.str();
 }
 
+std::string scenes_markdown(std::span<const ControllerPool> pools) {
+  std::ostringstream out;
+  out << "| scene | controller | runs | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) "
+         "|\n|---|---|---|---|---|---|---|---|\n";
+  for (const ControllerPool& pool : pools) {
+    const core::ContactStatistics& s = pool.statistics;
+    out << "| " << pool.scene << " | " << pool.controller << " | " << pool.runs << " | " << s.steps_in_contact
+        << " | " << mean_std(s.contacts) << " | " << mean_std(s.max_force_N) << " | " << mean_std(s.mean_force_N)
+        << " | " << fixed(pool.peak_force_N, 2) << " |\n";
+  }
+  return out.str();
+}
+
 std::string report_markdown(std::span<const RunRecord> runs) {
-  return "Per controller (mean ± std over the steps with a contact, all runs pooled):\n\n" +
-         controllers_markdown(pool_by_controller(runs)) + "\nPer run:\n\n" + runs_markdown(runs);
+  std::string text = "Per controller (mean ± std over the steps with a contact, all runs pooled):\n\n" +
+                     controllers_markdown(pool_by_controller(runs));
+  const std::vector<ControllerPool> scenes = pool_by_scene_and_controller(runs);
+  if (std::any_of(scenes.begin(), scenes.end(), [](const ControllerPool& p) { return p.runs > 1; })) {
+    text += "\nPer scene and controller (its seeds pooled; peak: the highest max force of any step):\n\n" +
+            scenes_markdown(scenes);
+  }
+  return text + "\nPer run:\n\n" + runs_markdown(runs);
 }
 
 std::string runs_csv(std::span<const RunRecord> runs) {
   std::ostringstream out;
   out << "dir,scene,controller,seed,status,steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,"
-         "mean_force_mean,mean_force_std,sim_s,real_time_factor\n";
+         "mean_force_mean,mean_force_std,peak_force,sim_s,real_time_factor\n";
   for (const RunRecord& run : runs) {
     const core::ContactStatistics& s = run.statistics;
     out << csv_field(run.dir.string()) << ',' << csv_field(run.scene) << ',' << csv_field(run.controller) << ','
         << run.seed << ',' << csv_field(run.status) << ',' << s.steps_in_contact << ',' << exact(s.contacts.mean)
         << ',' << exact(s.contacts.std) << ',' << exact(s.max_force_N.mean) << ',' << exact(s.max_force_N.std) << ','
-        << exact(s.mean_force_N.mean) << ',' << exact(s.mean_force_N.std) << ',' << exact(run.sim_s) << ','
-        << exact(run.real_time_factor) << '\n';
+        << exact(s.mean_force_N.mean) << ',' << exact(s.mean_force_N.std) << ',' << exact(run.peak_force_N) << ','
+        << exact(run.sim_s) << ',' << exact(run.real_time_factor) << '\n';
   }
   return out.str();
 }

@@ -61,9 +61,15 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
     }
   }
   const YAML::Node object = r.required(root, "", "object");
-  r.check_map(object, "object", {"mesh", "pose"});
+  r.check_map(object, "object", {"mesh", "pose", "placement_noise"});
   scene.object_mesh = r.file(r.required(object, "object", "mesh"), "object.mesh");
   if (const YAML::Node pose = object["pose"]) scene.T_world_object = r.pose(pose, "object.pose");
+  if (const YAML::Node noise = object["placement_noise"]) {
+    r.check_map(noise, "object.placement_noise", {"xy_m", "yaw_rad"});
+    PlacementNoise& placement = scene.object_placement_noise;
+    if (const YAML::Node v = noise["xy_m"]) placement.xy_m = r.non_negative(v, "object.placement_noise.xy_m");
+    if (const YAML::Node v = noise["yaw_rad"]) placement.yaw_rad = r.non_negative(v, "object.placement_noise.yaw_rad");
+  }
   if (const YAML::Node sensor = root["sensor"]) read_sensor(r, sensor, scene);
   const YAML::Node controller = r.required(root, "", "controller");
   r.check_map(controller, "controller", {"name", "parameters"});

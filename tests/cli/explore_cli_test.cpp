@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "palpate/sim/object_placement.hpp"
 #include "support/arm_hand_scene.hpp"
 #include "support/cli_run.hpp"
 #include "support/scratch_dir.hpp"
@@ -94,6 +95,36 @@ TEST_F(ExploreCli, RunJsonRecordsTheObjectPoseAndTheVersions) {
   EXPECT_GE(info["versions"]["bullet"].get<int>(), 300);
   EXPECT_EQ(info["versions"]["palpate"], info["palpate_version"]);
   EXPECT_FALSE(info["versions"]["eigen"].get<std::string>().empty());
+}
+
+TEST_F(ExploreCli, RunJsonRecordsThePlacementDrawnForItsSeed) {
+  std::string scene = cup_scene("active", "", "index_link_0");
+  const std::string object = "object: {mesh: " + std::string(PALPATE_DATA_DIR) + "/objects/cup1.ply}";
+  scene.replace(scene.find(object), object.size(),
+                "object: {mesh: " + std::string(PALPATE_DATA_DIR) +
+                    "/objects/cup1.ply, pose: {xyz: [0.01, 0, 0]}, placement_noise: {xy_m: 0.004, yaw_rad: 0.05}}");
+  const fs::path file = dir_ / "scene.yaml";
+  std::ofstream(file) << scene;
+  const auto placed = [&](int seed) {
+    const fs::path run = dir_ / ("run" + std::to_string(seed));
+    const auto result = palpate::testing::run_palpate("explore " + palpate::testing::quoted(file) +
+                                                          " --duration 0.01 --seed " + std::to_string(seed) +
+                                                          " --out " + palpate::testing::quoted(run),
+                                                      dir_);
+    EXPECT_EQ(result.exit_code, 0) << result.err;
+    const nlohmann::json info = nlohmann::json::parse(palpate::testing::read_text(run / "run.json"));
+    const nlohmann::json& pose = info["object"]["pose"];
+    const auto& q = pose["quaternion_xyzw"];
+    return Eigen::Isometry3d(Eigen::Translation3d(pose["xyz"][0], pose["xyz"][1], pose["xyz"][2]) *
+                             Eigen::Quaterniond(q[3].get<double>(), q[0].get<double>(), q[1].get<double>(),
+                                                q[2].get<double>()));
+  };
+  const Eigen::Isometry3d scene_pose(Eigen::Translation3d(0.01, 0, 0));
+  const Eigen::Isometry3d first = placed(1), second = placed(2);
+  EXPECT_TRUE(first.isApprox(palpate::sim::draw_object_pose(scene_pose, {0.004, 0.05}, 1), 1e-12));
+  EXPECT_TRUE(second.isApprox(palpate::sim::draw_object_pose(scene_pose, {0.004, 0.05}, 2), 1e-12));
+  EXPECT_FALSE(first.isApprox(scene_pose, 1e-6));
+  EXPECT_FALSE(first.isApprox(second, 1e-6));
 }
 
 }  // namespace

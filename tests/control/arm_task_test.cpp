@@ -1,12 +1,15 @@
 // The arm task's early end on touch (Exp 2: descend until the fingers touch):
 // it waits for every group, stops the commanded frame where it is, and
 // shifts the later references by the descent not made. Its posture term
-// moves only the redundant elbow: it puts no wrench on the palm.
+// moves only the redundant elbow: it puts no wrench on the palm. Its surface
+// following backs the palm's target away from contacts pressing harder than
+// the limit, and lets it return once they do not.
 
 #include "palpate/control/arm_task.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "palpate/sim/exploration.hpp"
@@ -115,6 +118,56 @@ TEST(ArmTask, PostureTermPutsNoWrenchOnThePalm) {
                                       options.damping_N_s_m * J_v.leftCols(a).transpose() * J_v.leftCols(a) -
                                       options.rotational_damping_N_m_s_rad * J_w.leftCols(a).transpose() * J_w.leftCols(a);
   EXPECT_LT((B_palm_free * J_palm.transpose()).norm(), 1e-6 * options.posture_damping_N_m_s_rad * J_palm.norm());
+}
+
+TEST(ArmTask, SurfaceFollowingBacksAwayFromContactsThatPressTooHardAndThenReturns) {
+  const sim::RobotModel robot = sim::test::arm_with_hand();
+  const int n = robot.num_dofs();
+  const Eigen::VectorXd q = bent_arm(robot);
+  sim::MultibodyDynamics dynamics(robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81));
+  dynamics.set_state(q, Eigen::VectorXd::Zero(n));
+  const control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
+  const int finger = layout.tactile_surfaces[1].link;
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+
+  control::ArmTaskOptions options;
+  options.force_limit_N = 1.0;
+  options.force_admittance_m_s_N = 0.1;
+  options.force_relax_time_s = 0.5;
+  control::ArmTask task(options, {{start, {}}}, layout.palm_link, layout.first_hand_dof, q);
+  control::ArmTaskOptions off = options;
+  off.force_limit_N = 0.0;
+  control::ArmTask fixed(off, {{start, {}}}, layout.palm_link, layout.first_hand_dof, q);
+  Eigen::VectorXd tau(n), tau_fixed(n);
+  Eigen::MatrixXd B(n, n);
+
+  // Two contacts: one at 3 N (2 N over the limit) on a surface facing +z
+  // and -y, one at 0.5 N that adds nothing.
+  core::Contact hard = contact_on(finger), light = contact_on(finger);
+  hard.force_N = 3.0;
+  hard.normal = Eigen::Vector3d(0.0, -1.0, 1.0).normalized();
+  light.normal = Eigen::Vector3d::UnitX();
+  const std::vector<core::Contact> pressing{hard, light};
+  double t_s = 0.0;
+  for (int i = 0; i <= 100; ++i, t_s += 1e-3) {
+    task.compute(dynamics, pressing, t_s, tau, B);
+    fixed.compute(dynamics, pressing, t_s, tau_fixed, B);
+  }
+  // 100 ticks of 1 ms at 0.1 m/s per newton of the 2 N excess: 20 mm along the hard contact's normal.
+  EXPECT_NEAR((task.surface_offset() - 0.02 * hard.normal).norm(), 0.0, 1e-12);
+  EXPECT_EQ(fixed.surface_offset().norm(), 0.0);
+  // The palm is pulled along the offset: the difference of the torques is Jᵀ K offset.
+  Eigen::Matrix3Xd J_v(3, n);
+  dynamics.point_jacobian(layout.palm_link, start.translation(), J_v);
+  J_v.rightCols(n - layout.first_hand_dof).setZero();
+  const Eigen::VectorXd expected = J_v.transpose() * (options.stiffness_N_m * task.surface_offset());
+  EXPECT_NEAR((tau - tau_fixed - expected).norm(), 0.0, 1e-9 * expected.norm());
+
+  // Without excess the offset relaxes with its time constant.
+  const Eigen::Vector3d offset = task.surface_offset();
+  const std::vector<core::Contact> gentle{light};
+  for (int i = 0; i < 500; ++i, t_s += 1e-3) task.compute(dynamics, gentle, t_s, tau, B);
+  EXPECT_NEAR((task.surface_offset() - std::exp(-1.0) * offset).norm(), 0.0, 1e-12);
 }
 
 }  // namespace

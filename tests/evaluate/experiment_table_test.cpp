@@ -91,6 +91,47 @@ TEST(ExperimentTable, PoolsAControllersRunsOverTheUnionOfTheirSteps) {
   EXPECT_NE(data.find("\n3 \"exp2-cup2 active\" 1 "), std::string::npos) << data;
 }
 
+TEST(ExperimentTable, PoolsEachScenesSeedsApartAndKeepsTheirPeakForce) {
+  const fs::path dir = palpate::testing::fresh_dir("experiment_table_scenes");
+  std::mt19937 rng(11);
+  // Two seeds on cup1, one on cup2, all active (the scene is the directory name's last digit).
+  const auto s1 = random_rows(rng, 400, 5, 0.7), s2 = random_rows(rng, 600, 5, 0.9), other = random_rows(rng, 300, 4, 2.0);
+  write_run(dir / "seed1-1", "active", s1);
+  write_run(dir / "cup-2", "active", other);
+  write_run(dir / "seed2-1", "active", s2);
+  std::vector<RunRecord> runs;
+  for (const char* name : {"seed1-1", "cup-2", "seed2-1"}) runs.push_back(read_run_record(dir / name));
+  const auto peak = [](const std::vector<core::TimeSeriesRow>& rows) {
+    double value = 0.0;
+    for (const core::TimeSeriesRow& row : rows)
+      if (row.n_contacts > 0) value = std::max(value, row.max_force_N);
+    return value;
+  };
+  EXPECT_DOUBLE_EQ(runs[0].peak_force_N, peak(s1));
+
+  const std::vector<ControllerPool> pools = pool_by_scene_and_controller(runs);
+  ASSERT_EQ(pools.size(), 2u);
+  EXPECT_EQ(pools[0].scene, "exp2-cup1");
+  EXPECT_EQ(pools[0].runs, 2);
+  EXPECT_EQ(pools[1].scene, "exp2-cup2");
+  std::vector<core::TimeSeriesRow> seeds = s1;
+  seeds.insert(seeds.end(), s2.begin(), s2.end());
+  EXPECT_NEAR(pools[0].statistics.contacts.mean, core::contact_statistics(seeds).contacts.mean, 1e-12);
+  EXPECT_NEAR(pools[0].statistics.max_force_N.std, core::contact_statistics(seeds).max_force_N.std, 1e-12);
+  EXPECT_DOUBLE_EQ(pools[0].peak_force_N, std::max(peak(s1), peak(s2)));
+  EXPECT_TRUE(pool_by_controller(runs)[0].scene.empty());
+  EXPECT_DOUBLE_EQ(pool_by_controller(runs)[0].peak_force_N, std::max({peak(s1), peak(s2), peak(other)}));
+
+  // The per-scene table appears once a scene has several seeds.
+  const std::string report = report_markdown(runs);
+  EXPECT_NE(report.find("Per scene and controller"), std::string::npos) << report;
+  EXPECT_NE(report.find("| exp2-cup1 | active | 2 | " + std::to_string(pools[0].statistics.steps_in_contact) + " |"),
+            std::string::npos)
+      << report;
+  const std::vector<RunRecord> single(runs.begin(), runs.begin() + 2);
+  EXPECT_EQ(report_markdown(single).find("Per scene and controller"), std::string::npos);
+}
+
 TEST(ExperimentTable, PooledMatchesTheConcatenatedSample) {
   const core::MeanStd a{2.0, 1.0}, b{5.0, 0.0};
   // {1, 3} and {5, 5, 5, 5}: mean 4, variance (9 + 1 + 4 · 1) / 6.

@@ -7,6 +7,7 @@ palpate_test(tactile_skin_test.cpp palpate_sim)
 palpate_test(tactile_skin_sliding_test.cpp palpate_sim)
 palpate_test(episode_test.cpp palpate_sim)
 palpate_test(scene_test.cpp palpate_sim)
+palpate_test(object_placement_test.cpp palpate_sim)
 palpate_test(sweep_test.cpp palpate_sim)
 palpate_test(coplanar_merge_test.cpp palpate_sim)
 # White-box: sim/'s private Bullet kernels.

@@ -127,6 +127,21 @@ TEST(Scene, MissingKeyNamesFileLineAndKey) {
   expect_error(edited("  mount_link: lwr_link_7", ""), "3:", "missing key 'robot.mount_link'");
 }
 
+TEST(Scene, ReadsAndChecksThePlacementNoise) {
+  const Scene plain = parse_scene(kScene, kSource);
+  EXPECT_EQ(plain.object_placement_noise.xy_m, 0.0);
+  EXPECT_EQ(plain.object_placement_noise.yaw_rad, 0.0);
+  const Scene noisy =
+      parse_scene(edited("  pose: {xyz", "  pose: {xyz: [0.5, 0, 0]}\n  placement_noise: {xy_m: 0.005, yaw_rad: 0.03}"),
+                  kSource);
+  EXPECT_EQ(noisy.object_placement_noise.xy_m, 0.005);
+  EXPECT_EQ(noisy.object_placement_noise.yaw_rad, 0.03);
+  expect_error(edited("  pose: {xyz", "  pose: {xyz: [0.5, 0, 0]}\n  placement_noise: {xy_m: -0.005}"), "13:",
+               "key 'object.placement_noise.xy_m': must be ≥ 0");
+  expect_error(edited("  pose: {xyz", "  pose: {xyz: [0.5, 0, 0]}\n  placement_noise: {z_m: 0.005}"), "13:",
+               "unknown key 'object.placement_noise.z_m'");
+}
+
 TEST(Scene, MalformedYamlNamesTheLine) {
   expect_error(edited("  force_noise_N", "  force_noise_N: [0.01"), "", "test-scene.yaml:");
   EXPECT_THROW((void)load_scene(kSource.parent_path() / "no-such-scene.yaml"), core::InputError);

@@ -43,6 +43,15 @@ struct ArmTaskOptions {
   /// pulls the palm off its commanded frame.
   double posture_stiffness_N_m_rad = 5.0;
   double posture_damping_N_m_s_rad = 1.0;
+  /// Surface following (the thesis adapts the tracked frame from the tactile
+  /// contacts): while contacts press harder than force_limit_N, the frame the
+  /// palm is held to backs away along their normals at
+  /// force_admittance_m_s_N per newton of excess, Σᵢ max(0, fᵢ − limit) nᵢ;
+  /// without excess the offset decays back with time constant
+  /// force_relax_time_s. 0 (the default) turns it off; ≥ 0, the others > 0.
+  double force_limit_N = 0.0;
+  double force_admittance_m_s_N = 0.02;
+  double force_relax_time_s = 2.0;
 
   /// Throws core::InputError naming the bad field by its scene parameter
   /// (controller_factory.hpp: arm_stiffness_N_m, …).
@@ -84,10 +93,14 @@ class ArmTask {
   [[nodiscard]] int reference_index() const { return references_.empty() ? -1 : index_; }
   /// The commanded frame after the last compute().
   [[nodiscard]] const Eigen::Isometry3d& commanded() const { return T_world_commanded_; }
+  /// The surface-following offset of the palm's target from the commanded
+  /// frame (world, m) after the last compute(); zero when it is off.
+  [[nodiscard]] const Eigen::Vector3d& surface_offset() const { return surface_offset_m_; }
   [[nodiscard]] const ArmTaskOptions& options() const { return options_; }
 
  private:
   void advance(const Eigen::Isometry3d& T_world_palm, std::span<const core::Contact> contacts, double t_s);
+  void follow_surface(std::span<const core::Contact> contacts, double dt);
   /// Whether every group of the current reference's until_touching has a link in `contacts`.
   [[nodiscard]] bool touching(std::span<const core::Contact> contacts) const;
 
@@ -105,6 +118,7 @@ class ArmTask {
   /// Velocity of the commanded frame over the last tick (feedforward), world frame.
   Eigen::Vector3d v_commanded_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_commanded_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d surface_offset_m_ = Eigen::Vector3d::Zero();
   Eigen::Matrix3Xd J_v_, J_w_, J_scratch_, J_difference_;
   /// The palm's rows J over the arm's joints (6 × a), (J Jᵀ)⁻¹ J, I − J⁺J
   /// (a × a) and the arm's distance to its rest posture (a): sized once, as

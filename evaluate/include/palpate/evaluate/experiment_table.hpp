@@ -44,6 +44,8 @@ struct RunRecord {
   /// Distributions over the steps with a contact (the thesis' Figure 4.14).
   BoxSummary contacts_box;
   BoxSummary max_force_box;
+  /// The highest max force of any step, N (the thesis' "maximum of 1.32 N").
+  double peak_force_N = 0.0;
 };
 
 /// Reads DIR/run.json and DIR/timeseries.csv. Throws core::InputError naming
@@ -51,16 +53,24 @@ struct RunRecord {
 /// a malformed time series.
 [[nodiscard]] RunRecord read_run_record(const std::filesystem::path& dir);
 
-/// One controller's runs pooled: statistics over the union of their steps
-/// with a contact (not the mean of the runs' means).
+/// Runs pooled: statistics over the union of their steps with a contact (not
+/// the mean of the runs' means).
 struct ControllerPool {
+  /// Empty when the pool spans scenes (pool_by_controller).
+  std::string scene;
   std::string controller;
   int runs = 0;
   core::ContactStatistics statistics;
+  /// The highest peak_force_N of the runs, N.
+  double peak_force_N = 0.0;
 };
 
-/// Controllers in the order they first appear in `runs`.
+/// One pool per controller, across scenes, in the order the controllers
+/// first appear in `runs`.
 [[nodiscard]] std::vector<ControllerPool> pool_by_controller(std::span<const RunRecord> runs);
+/// One pool per scene and controller (a scene's seeds pooled), in the order
+/// they first appear in `runs`.
+[[nodiscard]] std::vector<ControllerPool> pool_by_scene_and_controller(std::span<const RunRecord> runs);
 
 /// Mean and population std of the union of two samples of n_a and n_b values.
 [[nodiscard]] core::MeanStd pooled(const core::MeanStd& a, long long n_a, const core::MeanStd& b, long long n_b);
@@ -70,11 +80,16 @@ struct ControllerPool {
 [[nodiscard]] std::string runs_markdown(std::span<const RunRecord> runs);
 /// Markdown, Table 4.3's layout: a column per controller, a row per statistic.
 [[nodiscard]] std::string controllers_markdown(std::span<const ControllerPool> pools);
-/// Both tables under headings: what palpate report prints and sweep writes.
+/// Markdown: one row per pool of pool_by_scene_and_controller (scene,
+/// controller, runs, steps in contact, the three statistics, peak force).
+[[nodiscard]] std::string scenes_markdown(std::span<const ControllerPool> pools);
+/// The tables under headings: what palpate report prints and sweep writes.
+/// The per-scene table appears when some scene and controller has more than
+/// one run (seeds).
 [[nodiscard]] std::string report_markdown(std::span<const RunRecord> runs);
 /// CSV, one row per run, full precision: dir,scene,controller,seed,status,
 /// steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,
-/// mean_force_mean,mean_force_std,sim_s,real_time_factor.
+/// mean_force_mean,mean_force_std,peak_force,sim_s,real_time_factor.
 [[nodiscard]] std::string runs_csv(std::span<const RunRecord> runs);
 
 /// Box plots of the runs' number of contacts and max force, one box per run

@@ -16,6 +16,10 @@
 //   object:                        # required
 //     mesh: ../objects/cup1.ply    # required; any format core::read_mesh reads
 //     pose: {xyz: [0.5, 0, 0]}     # optional; the mesh frame in the world
+//     placement_noise: {xy_m: 0.005, yaw_rad: 0.035}
+//                                  # optional; default 0: each run places the object
+//                                  #   off `pose` by a draw seeded by `seed`
+//                                  #   (sim::draw_object_pose), for repeated trials
 //   sensor:                        # optional; the defaults of sim::SensorModel
 //     tactile_links: [index_tip, middle_tip]  # optional; default: the URDFs' tactile flags
 //     force_threshold_N: 0.01
@@ -32,7 +36,8 @@
 //                                  #   link below each named link touches; later
 //                                  #   references shift by the distance not travelled
 //   duration_s: 35.0               # required; > 0
-//   seed: 1                        # optional; default 0; seeds the sensor noise
+//   seed: 1                        # optional; default 0; seeds the sensor noise and
+//                                  #   the object's placement noise
 //   friction: 0.4                  # optional; default 1; Coulomb coefficient of every
 //                                  #   body (a contact's is the product of its two)
 //
@@ -43,7 +48,7 @@
 // Every problem throws core::InputError "FILE:LINE: message" naming the key
 // (as a path, e.g. `robot.mount.xyz`): malformed YAML, an unknown key, a value
 // of the wrong type, a missing required key, a bad value (duration_s ≤ 0, a
-// negative noise).
+// negative noise or placement noise).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -54,6 +59,7 @@
 #include <string>
 #include <vector>
 
+#include "palpate/sim/object_placement.hpp"
 #include "palpate/sim/robot_model.hpp"
 #include "palpate/sim/tactile_skin.hpp"
 
@@ -74,7 +80,10 @@ struct Scene {
   std::map<std::string, double> initial_posture_rad;
 
   std::filesystem::path object_mesh;
+  /// As written; a run places the object at draw_object_pose(T_world_object,
+  /// object_placement_noise, seed).
   Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();
+  PlacementNoise object_placement_noise;
 
   /// Empty: the URDFs' tactile flags.
   std::vector<std::string> tactile_links;
