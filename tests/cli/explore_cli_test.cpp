@@ -54,6 +54,16 @@ class ExploreCli : public ::testing::Test {
     EXPECT_NE(result.err.find(file.string()), std::string::npos) << result.err;
   }
 
+  /// The active cup scene with its `object:` value replaced, written to DIR/scene.yaml.
+  fs::path write_scene_with_object(const std::string& object_yaml) {
+    std::string scene = cup_scene("active", "", "index_link_0");
+    const std::string object = "{mesh: " + std::string(PALPATE_DATA_DIR) + "/objects/cup1.ply}";
+    scene.replace(scene.find(object), object.size(), object_yaml);
+    const fs::path file = dir_ / "scene.yaml";
+    std::ofstream(file) << scene;
+    return file;
+  }
+
   fs::path dir_;
 };
 
@@ -72,13 +82,9 @@ TEST_F(ExploreCli, RejectsUntilTouchingLinksThatAreNotThere) {
 }
 
 TEST_F(ExploreCli, RunJsonRecordsTheObjectPoseAndTheVersions) {
-  std::string scene = cup_scene("active", "", "index_link_0");
-  const std::string object = "object: {mesh: " + std::string(PALPATE_DATA_DIR) + "/objects/cup1.ply}";
-  scene.replace(scene.find(object), object.size(),
-                "object: {mesh: " + std::string(PALPATE_DATA_DIR) +
-                    "/objects/../objects/cup1.ply, pose: {xyz: [0.01, -0.02, 0], rpy: [0, 0, 0.5]}}");
-  const fs::path file = dir_ / "scene.yaml";
-  std::ofstream(file) << scene;
+  const fs::path file = write_scene_with_object(
+      "{mesh: " + std::string(PALPATE_DATA_DIR) + "/objects/../objects/cup1.ply, pose: {xyz: [0.01, -0.02, 0], "
+      "rpy: [0, 0, 0.5]}}");
   const fs::path run = dir_ / "run";
   const auto result = palpate::testing::run_palpate(
       "explore " + palpate::testing::quoted(file) + " --duration 0.05 --out " + palpate::testing::quoted(run), dir_);
@@ -98,13 +104,9 @@ TEST_F(ExploreCli, RunJsonRecordsTheObjectPoseAndTheVersions) {
 }
 
 TEST_F(ExploreCli, RunJsonRecordsThePlacementDrawnForItsSeed) {
-  std::string scene = cup_scene("active", "", "index_link_0");
-  const std::string object = "object: {mesh: " + std::string(PALPATE_DATA_DIR) + "/objects/cup1.ply}";
-  scene.replace(scene.find(object), object.size(),
-                "object: {mesh: " + std::string(PALPATE_DATA_DIR) +
-                    "/objects/cup1.ply, pose: {xyz: [0.01, 0, 0]}, placement_noise: {xy_m: 0.004, yaw_rad: 0.05}}");
-  const fs::path file = dir_ / "scene.yaml";
-  std::ofstream(file) << scene;
+  const fs::path file = write_scene_with_object(
+      "{mesh: " + std::string(PALPATE_DATA_DIR) +
+      "/objects/cup1.ply, pose: {xyz: [0.01, 0, 0]}, placement_noise: {xy_m: 0.004, yaw_rad: 0.05}}");
   const auto placed = [&](int seed) {
     const fs::path run = dir_ / ("run" + std::to_string(seed));
     const auto result = palpate::testing::run_palpate("explore " + palpate::testing::quoted(file) +

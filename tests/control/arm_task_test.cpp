@@ -35,13 +35,22 @@ Eigen::VectorXd bent_arm(const sim::RobotModel& robot) {
   return q;
 }
 
+/// The test arm and hand standing still in the bent-arm posture.
+struct BentArm {
+  sim::RobotModel robot = sim::test::arm_with_hand();
+  int n = robot.num_dofs();
+  Eigen::VectorXd q = bent_arm(robot);
+  sim::MultibodyDynamics dynamics{robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81)};
+  control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
+  BentArm() { dynamics.set_state(q, Eigen::VectorXd::Zero(n)); }
+};
+
 TEST(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
-  const sim::RobotModel robot = sim::test::arm_with_hand();
-  const int n = robot.num_dofs();
-  const Eigen::VectorXd q = bent_arm(robot);
-  sim::MultibodyDynamics dynamics(robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81));
-  dynamics.set_state(q, Eigen::VectorXd::Zero(n));
-  const control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
+  BentArm arm;
+  const int n = arm.n;
+  const Eigen::VectorXd& q = arm.q;
+  sim::MultibodyDynamics& dynamics = arm.dynamics;
+  const control::HandArmLayout& layout = arm.layout;
   const int finger_a = layout.tactile_surfaces[1].link, finger_b = layout.tactile_surfaces[2].link;
 
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
@@ -121,12 +130,11 @@ TEST(ArmTask, PostureTermPutsNoWrenchOnThePalm) {
 }
 
 TEST(ArmTask, SurfaceFollowingBacksAwayFromContactsThatPressTooHardAndThenReturns) {
-  const sim::RobotModel robot = sim::test::arm_with_hand();
-  const int n = robot.num_dofs();
-  const Eigen::VectorXd q = bent_arm(robot);
-  sim::MultibodyDynamics dynamics(robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81));
-  dynamics.set_state(q, Eigen::VectorXd::Zero(n));
-  const control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
+  BentArm arm;
+  const int n = arm.n;
+  const Eigen::VectorXd& q = arm.q;
+  sim::MultibodyDynamics& dynamics = arm.dynamics;
+  const control::HandArmLayout& layout = arm.layout;
   const int finger = layout.tactile_surfaces[1].link;
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
 
