@@ -4,15 +4,12 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
-#include <utility>
 
 #include "commands.hpp"
 #include "palpate/core/atomic_file.hpp"
-#include "palpate/core/cloud_io.hpp"
-#include "palpate/core/input_error.hpp"
 #include "palpate/evaluate/bump.hpp"
-#include "palpate/evaluate/ground_truth.hpp"
 
 namespace palpate::cli {
 namespace {
@@ -26,21 +23,8 @@ struct BumpArguments {
 
 void run_bump(const BumpArguments& arguments) {
   // Everything is checked before the first byte is written.
-  arguments.options.validate();
-  std::optional<evaluate::BumpTruth> truth;
-  std::optional<evaluate::RunObjectPose> pose;
-  if (!arguments.truth.empty()) {
-    evaluate::GroundTruthObject object = evaluate::load_ground_truth(arguments.truth);
-    if (!object.bump) throw core::InputError(arguments.truth, "the object has no bump: block");
-    // A run's cloud is in world coordinates, the truth in the object's frame.
-    pose = evaluate::read_run_object_pose(arguments.cloud);
-    if (pose) object = evaluate::placed(std::move(object), pose->T_world_object);
-    truth = object.bump;
-  }
-  const core::TactileCloud cloud = core::read_cloud(arguments.cloud);
-  evaluate::BumpReport report = evaluate::localize_bump(cloud, arguments.options, arguments.cloud.string());
-  if (truth) report.truth = evaluate::compare_with_truth(report.estimate, *truth);
-  report.object_pose = pose;
+  const evaluate::BumpReport report = evaluate::bump_files(
+      arguments.cloud, arguments.truth.empty() ? std::nullopt : std::optional(arguments.truth), arguments.options);
   core::write_file_atomically(arguments.out, [&](std::ostream& out) { out << report.to_json() << '\n'; });
   std::cout << report.brief() << "wrote " << arguments.out.string() << "\n";
 }

@@ -12,6 +12,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -23,6 +24,7 @@
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/evaluate/experiment_table.hpp"
+#include "palpate/evaluate/run_scoring.hpp"
 #include "palpate/sim/sweep.hpp"
 
 namespace palpate::cli {
@@ -34,7 +36,32 @@ struct SweepArguments {
   fs::path sweep;
   fs::path out;
   int jobs = 1;
+  bool score = false;
 };
+
+/// palpate evaluate (and bump) of every run not scored yet, against the
+/// ground truth beside its object's mesh.
+void score_runs(const std::vector<sim::SweepRun>& runs, const fs::path& out) {
+  for (const sim::SweepRun& run : runs) {
+    const fs::path dir = out / run.name;
+    if (!fs::exists(dir / "run.json") || fs::exists(dir / "metrics.json")) continue;
+    std::string why_not;
+    const std::optional<evaluate::RunScores> scores = evaluate::score_run(dir, &why_not);
+    if (!scores) {
+      std::printf("%s: not scored (%s)\n", run.name.c_str(), why_not.c_str());
+      continue;
+    }
+    std::printf("%s: coverage@5mm %.1f %% of %s", run.name.c_str(), 100.0 * scores->metrics.coverage.at(0.005),
+                scores->region.c_str());
+    if (scores->bump && scores->bump->truth) {
+      const evaluate::BumpTruthComparison& truth = *scores->bump->truth;
+      if (truth.center_error_m) std::printf(", bump center error %.1f mm", 1e3 * *truth.center_error_m);
+      std::printf(", %s", truth.hit ? "hit" : "miss");
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+}
 
 /// The last non-empty line of a file (a run's summary, or its error).
 std::string last_line(const fs::path& file) {
@@ -103,6 +130,7 @@ void run_sweep(const SweepArguments& arguments) {
     if (!ok) failed.push_back(run.name);
   }
 
+  if (arguments.score) score_runs(runs, arguments.out);
   std::vector<evaluate::RunRecord> records;
   for (const sim::SweepRun& run : runs)
     if (fs::exists(arguments.out / run.name / "run.json")) records.push_back(evaluate::read_run_record(arguments.out / run.name));
@@ -136,6 +164,10 @@ void add_sweep_command(CLI::App& app) {
   command->add_option("--jobs", arguments->jobs, "Runs at once, each a process")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  command->add_flag("--score", arguments->score,
+                    "Also score each run (palpate evaluate, and palpate bump for an object with a bump) against "
+                    "the ground-truth YAML beside its object's mesh, on its first region: RUN/metrics.json, "
+                    "RUN/bump.json, and their columns in the report");
   command->callback([arguments] { run_sweep(*arguments); });
 }
 

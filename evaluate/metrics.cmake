@@ -13,4 +13,5 @@ target_sources(palpate_evaluate PRIVATE
   src/mesh_comparison.cpp
   src/metrics_report.cpp
   src/evaluation.cpp
+  src/run_scoring.cpp
 )

@@ -72,6 +72,33 @@ std::string gnuplot_string(const std::string& text) {
   return quoted + "\"";
 }
 
+/// metrics.json's coverage at 5 mm and bump.json's comparison, when the run has them.
+void read_scores(const std::filesystem::path& dir, RunRecord& record) {
+  const std::filesystem::path metrics_file = dir / "metrics.json";
+  if (std::filesystem::exists(metrics_file)) {
+    const nlohmann::json metrics = read_json(metrics_file);
+    const auto coverage = metrics.find("coverage");
+    if (coverage == metrics.end() || !coverage->is_object() || !coverage->contains("0.005") ||
+        !(*coverage)["0.005"].is_number())
+      throw core::InputError(metrics_file, "no number at coverage.0.005 (is it palpate evaluate's metrics.json?)");
+    record.coverage_5mm = (*coverage)["0.005"].get<double>();
+    const auto region = metrics.find("region");
+    if (region != metrics.end() && region->is_object() && region->contains("name") && (*region)["name"].is_string())
+      record.coverage_region = (*region)["name"].get<std::string>();
+  }
+  const std::filesystem::path bump_file = dir / "bump.json";
+  if (std::filesystem::exists(bump_file)) {
+    const nlohmann::json bump = read_json(bump_file);
+    const auto hit = bump.find("hit");
+    if (hit != bump.end()) {
+      if (!hit->is_boolean()) throw core::InputError(bump_file, "key 'hit' has the wrong type");
+      record.bump_hit = hit->get<bool>();
+      const auto error = bump.find("center_error");
+      if (error != bump.end() && error->is_number()) record.bump_center_error_m = error->get<double>();
+    }
+  }
+}
+
 }  // namespace
 
 BoxSummary box_summary(std::vector<double> values) {
@@ -104,6 +131,7 @@ RunRecord read_run_record(const std::filesystem::path& dir) {
     max_force.push_back(row.max_force_N);
   }
   if (!max_force.empty()) record.peak_force_N = *std::max_element(max_force.begin(), max_force.end());
+  read_scores(dir, record);
   record.contacts_box = box_summary(std::move(contacts));
   record.max_force_box = box_summary(std::move(max_force));
   return record;
@@ -132,7 +160,10 @@ std::vector<ControllerPool> pool_runs(std::span<const RunRecord> runs, SceneOf s
       return p.scene == scene && p.controller == run.controller;
     });
     if (pool == pools.end()) {
-      pools.push_back({scene, run.controller, 0, {}, 0.0});
+      ControllerPool fresh;
+      fresh.scene = scene;
+      fresh.controller = run.controller;
+      pools.push_back(fresh);
       pool = pools.end() - 1;
     }
     core::ContactStatistics& total = pool->statistics;
@@ -142,6 +173,19 @@ std::vector<ControllerPool> pool_runs(std::span<const RunRecord> runs, SceneOf s
     total.mean_force_N = pooled(total.mean_force_N, total.steps_in_contact, add.mean_force_N, add.steps_in_contact);
     total.steps_in_contact += add.steps_in_contact;
     pool->peak_force_N = std::max(pool->peak_force_N, run.peak_force_N);
+    if (run.coverage_5mm) {
+      pool->coverage_5mm = pooled(pool->coverage_5mm, pool->scored, {*run.coverage_5mm, 0.0}, 1);
+      ++pool->scored;
+    }
+    if (run.bump_hit) {
+      ++pool->bumps;
+      pool->bump_hits += *run.bump_hit ? 1 : 0;
+      if (run.bump_center_error_m) {
+        pool->bump_center_error_m =
+            pooled(pool->bump_center_error_m, pool->bumps_detected, {*run.bump_center_error_m, 0.0}, 1);
+        ++pool->bumps_detected;
+      }
+    }
     ++pool->runs;
   }
   return pools;
@@ -158,14 +202,29 @@ std::vector<ControllerPool> pool_by_scene_and_controller(std::span<const RunReco
 }
 
 std::string runs_markdown(std::span<const RunRecord> runs) {
+  const bool coverage = std::any_of(runs.begin(), runs.end(), [](const RunRecord& r) { return r.coverage_5mm.has_value(); });
+  const bool bump = std::any_of(runs.begin(), runs.end(), [](const RunRecord& r) { return r.bump_hit.has_value(); });
   std::ostringstream out;
   out << "| scene | controller | seed | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) "
-         "| real-time factor | status |\n|---|---|---|---|---|---|---|---|---|---|\n";
+         "| real-time factor | status |"
+      << (coverage ? " coverage@5mm |" : "") << (bump ? " bump center error |" : "") << "\n|---|---|---|---|---|---|---|---|---|---|"
+      << (coverage ? "---|" : "") << (bump ? "---|" : "") << "\n";
   for (const RunRecord& run : runs) {
     const core::ContactStatistics& s = run.statistics;
     out << "| " << run.scene << " | " << run.controller << " | " << run.seed << " | " << s.steps_in_contact << " | "
         << mean_std(s.contacts) << " | " << mean_std(s.max_force_N) << " | " << mean_std(s.mean_force_N) << " | "
-        << fixed(run.peak_force_N, 2) << " | " << fixed(run.real_time_factor, 2) << " | " << run.status << " |\n";
+        << fixed(run.peak_force_N, 2) << " | " << fixed(run.real_time_factor, 2) << " | " << run.status << " |";
+    if (coverage)
+      out << ' ' << (run.coverage_5mm ? fixed(100.0 * *run.coverage_5mm, 1) + " % of " + run.coverage_region : "") << " |";
+    if (bump) {
+      out << ' ';
+      if (run.bump_hit) {
+        out << (run.bump_center_error_m ? fixed(1e3 * *run.bump_center_error_m, 1) + " mm, " : "not detected, ")
+            << (*run.bump_hit ? "hit" : "miss");
+      }
+      out << " |";
+    }
+    out << '\n';
   }
   return out.str();
 }
@@ -191,14 +250,30 @@ std::string controllers_markdown(std::span<const ControllerPool> pools) {
 }
 
 std::string scenes_markdown(std::span<const ControllerPool> pools) {
+  const bool coverage = std::any_of(pools.begin(), pools.end(), [](const ControllerPool& p) { return p.scored > 0; });
+  const bool bump = std::any_of(pools.begin(), pools.end(), [](const ControllerPool& p) { return p.bumps > 0; });
   std::ostringstream out;
-  out << "| scene | controller | runs | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) "
-         "|\n|---|---|---|---|---|---|---|---|\n";
+  out << "| scene | controller | runs | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) |"
+      << (coverage ? " coverage@5mm (%) |" : "") << (bump ? " bump: hits, center error (mm) |" : "")
+      << "\n|---|---|---|---|---|---|---|---|" << (coverage ? "---|" : "") << (bump ? "---|" : "") << "\n";
   for (const ControllerPool& pool : pools) {
     const core::ContactStatistics& s = pool.statistics;
     out << "| " << pool.scene << " | " << pool.controller << " | " << pool.runs << " | " << s.steps_in_contact
         << " | " << mean_std(s.contacts) << " | " << mean_std(s.max_force_N) << " | " << mean_std(s.mean_force_N)
-        << " | " << fixed(pool.peak_force_N, 2) << " |\n";
+        << " | " << fixed(pool.peak_force_N, 2) << " |";
+    if (coverage)
+      out << ' ' << (pool.scored > 0 ? mean_std({100.0 * pool.coverage_5mm.mean, 100.0 * pool.coverage_5mm.std}) : "")
+          << " |";
+    if (bump) {
+      out << ' ';
+      if (pool.bumps > 0) {
+        out << pool.bump_hits << '/' << pool.bumps;
+        if (pool.bumps_detected > 0)
+          out << ", " << mean_std({1e3 * pool.bump_center_error_m.mean, 1e3 * pool.bump_center_error_m.std});
+      }
+      out << " |";
+    }
+    out << '\n';
   }
   return out.str();
 }
@@ -217,14 +292,17 @@ std::string report_markdown(std::span<const RunRecord> runs) {
 std::string runs_csv(std::span<const RunRecord> runs) {
   std::ostringstream out;
   out << "dir,scene,controller,seed,status,steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,"
-         "mean_force_mean,mean_force_std,peak_force,sim_s,real_time_factor\n";
+         "mean_force_mean,mean_force_std,peak_force,sim_s,real_time_factor,coverage_5mm,bump_hit,bump_center_error\n";
   for (const RunRecord& run : runs) {
     const core::ContactStatistics& s = run.statistics;
     out << csv_field(run.dir.string()) << ',' << csv_field(run.scene) << ',' << csv_field(run.controller) << ','
         << run.seed << ',' << csv_field(run.status) << ',' << s.steps_in_contact << ',' << exact(s.contacts.mean)
         << ',' << exact(s.contacts.std) << ',' << exact(s.max_force_N.mean) << ',' << exact(s.max_force_N.std) << ','
         << exact(s.mean_force_N.mean) << ',' << exact(s.mean_force_N.std) << ',' << exact(run.peak_force_N) << ','
-        << exact(run.sim_s) << ',' << exact(run.real_time_factor) << '\n';
+        << exact(run.sim_s) << ',' << exact(run.real_time_factor) << ','
+        << (run.coverage_5mm ? exact(*run.coverage_5mm) : "") << ','
+        << (run.bump_hit ? (*run.bump_hit ? "1" : "0") : "") << ','
+        << (run.bump_center_error_m ? exact(*run.bump_center_error_m) : "") << '\n';
   }
   return out.str();
 }

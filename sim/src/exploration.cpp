@@ -234,10 +234,11 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   }
 
   RunInfo info;
-  info.scene = scene.file.string();
+  // Absolute, so that the record is read the same from any directory.
+  info.scene = std::filesystem::absolute(scene.file).lexically_normal().string();
   info.controller = scene.controller;
   info.seed = scene.seed;
-  info.object_mesh = scene.object_mesh.lexically_normal().string();
+  info.object_mesh = std::filesystem::absolute(scene.object_mesh).lexically_normal().string();
   info.T_world_object = scene.T_world_object;
   const auto start = std::chrono::steady_clock::now();
   try {

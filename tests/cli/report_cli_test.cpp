@@ -50,7 +50,7 @@ TEST(ReportCli, PrintsAndWritesTheTables) {
   EXPECT_NE(palpate::testing::read_text(dir / "plots" / "contacts.svg").find("<svg"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "plots" / "contacts.svg.tmp"));
   const std::string csv = palpate::testing::read_text(dir / "runs.csv");
-  EXPECT_NE(csv.find(",exp2-cup1,active,1,completed,100,5,0,0.5,0,0.5,0,0.5,1,6.5\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",exp2-cup1,active,1,completed,100,5,0,0.5,0,0.5,0,0.5,1,6.5,,,\n"), std::string::npos) << csv;
 }
 
 TEST(ReportCli, RejectsARunWithoutItsRecordAndWritesNothing) {

@@ -53,10 +53,13 @@ TEST(SweepCli, RunsEveryCombinationThenKeepsThem) {
   EXPECT_EQ(entries, 7);  // four runs, the two tables and the plots: no logs or temporaries left
   EXPECT_TRUE(fs::exists(out / "plots" / "max_force.svg"));
 
-  result = palpate::testing::run_palpate(command, dir);
+  result = palpate::testing::run_palpate(command + " --score", dir);
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("far-active-seed0: kept (already run)"), std::string::npos) << result.out;
   EXPECT_EQ(result.out.find("[1/"), std::string::npos) << result.out;
+  // The hand stayed in the air: nothing to score, and nothing written for it.
+  EXPECT_NE(result.out.find("far-active-seed0: not scored (no contact was sensed)"), std::string::npos) << result.out;
+  EXPECT_FALSE(fs::exists(out / "far-active-seed0" / "metrics.json"));
 }
 
 TEST(SweepCli, RejectsABadSweepAndMakesNoOutput) {

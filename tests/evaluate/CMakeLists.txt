@@ -10,6 +10,8 @@ palpate_test(mesh_comparison_test.cpp palpate_evaluate)
 palpate_test(evaluation_test.cpp palpate_evaluate)
 palpate_test(run_object_pose_test.cpp palpate_evaluate)
 target_include_directories(run_object_pose_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+palpate_test(run_scoring_test.cpp palpate_evaluate)
+target_include_directories(run_scoring_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 # Bump localization and the synthetic raster scan.
 palpate_test(bump_test.cpp palpate_evaluate)

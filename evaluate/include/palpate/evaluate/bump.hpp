@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -149,5 +150,15 @@ struct BumpReport {
 
 /// Compares `estimate` with `truth`.
 [[nodiscard]] BumpTruthComparison compare_with_truth(const BumpEstimate& estimate, const BumpTruth& truth);
+
+/// What palpate bump does with its files: localize_bump on the cloud file
+/// and, given the object's metadata YAML, compare_with_truth against its bump
+/// block, placed where the run put the object when the cloud sits in a run
+/// directory (read_run_object_pose). Everything is checked before the slow
+/// work: throws core::InputError naming the file (an object without a bump
+/// block, a malformed run.json, the cloud's problems) or the option.
+[[nodiscard]] BumpReport bump_files(const std::filesystem::path& cloud_file,
+                                    const std::optional<std::filesystem::path>& truth_file,
+                                    const BumpOptions& options);
 
 }  // namespace palpate::evaluate

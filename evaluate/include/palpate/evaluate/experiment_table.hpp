@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -46,11 +47,20 @@ struct RunRecord {
   BoxSummary max_force_box;
   /// The highest max force of any step, N (the thesis' "maximum of 1.32 N").
   double peak_force_N = 0.0;
+  /// From DIR/metrics.json (palpate evaluate, or sweep --score) when it is
+  /// there: coverage at 5 mm of its region, a fraction.
+  std::optional<double> coverage_5mm;
+  std::string coverage_region;
+  /// From DIR/bump.json when it holds a comparison with the truth: whether
+  /// it was a hit, and the center error when the bump was detected, m.
+  std::optional<bool> bump_hit;
+  std::optional<double> bump_center_error_m;
 };
 
-/// Reads DIR/run.json and DIR/timeseries.csv. Throws core::InputError naming
-/// the file on a missing file, malformed JSON, a missing or mistyped key, or
-/// a malformed time series.
+/// Reads DIR/run.json and DIR/timeseries.csv, and DIR/metrics.json and
+/// DIR/bump.json when they are there. Throws core::InputError naming the file
+/// on a missing record, malformed JSON, a missing or mistyped key, or a
+/// malformed time series.
 [[nodiscard]] RunRecord read_run_record(const std::filesystem::path& dir);
 
 /// Runs pooled: statistics over the union of their steps with a contact (not
@@ -63,6 +73,15 @@ struct ControllerPool {
   core::ContactStatistics statistics;
   /// The highest peak_force_N of the runs, N.
   double peak_force_N = 0.0;
+  /// Over the runs that have them: coverage at 5 mm (mean, population std;
+  /// `scored` runs), and how many bumps were compared and hit, with the
+  /// center errors of those detected.
+  core::MeanStd coverage_5mm;
+  int scored = 0;
+  int bumps = 0;
+  int bump_hits = 0;
+  core::MeanStd bump_center_error_m;
+  int bumps_detected = 0;
 };
 
 /// One pool per controller, across scenes, in the order the controllers
@@ -89,7 +108,9 @@ struct ControllerPool {
 [[nodiscard]] std::string report_markdown(std::span<const RunRecord> runs);
 /// CSV, one row per run, full precision: dir,scene,controller,seed,status,
 /// steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,
-/// mean_force_mean,mean_force_std,peak_force,sim_s,real_time_factor.
+/// mean_force_mean,mean_force_std,peak_force,sim_s,real_time_factor,
+/// coverage_5mm,bump_hit,bump_center_error (the last three empty when the
+/// run has no metrics.json / bump.json).
 [[nodiscard]] std::string runs_csv(std::span<const RunRecord> runs);
 
 /// Box plots of the runs' number of contacts and max force, one box per run

@@ -21,12 +21,13 @@
 namespace palpate::sim {
 
 struct RunInfo {
-  /// The scene file (or a name for a scene built in code).
+  /// The scene file (or the source name of a scene built in code), made
+  /// absolute by explore.
   std::string scene;
   std::string controller;
   std::uint64_t seed = 0;
-  /// The object explored: its mesh file and its pose in the world (an
-  /// exported cloud is in world coordinates; this maps it onto the mesh).
+  /// The object explored: its mesh file (absolute) and its pose in the world
+  /// (an exported cloud is in world coordinates; this maps it onto the mesh).
   std::string object_mesh;
   Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();
   /// "completed" or "diverged".

@@ -1,0 +1,62 @@
+#include "palpate/evaluate/run_scoring.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "palpate/core/atomic_file.hpp"
+#include "palpate/core/cloud_io.hpp"
+#include "palpate/core/input_error.hpp"
+#include "palpate/evaluate/evaluation.hpp"
+#include "palpate/evaluate/ground_truth.hpp"
+
+namespace palpate::evaluate {
+namespace {
+
+/// run.json's object.mesh; absent for a record without one.
+std::optional<std::filesystem::path> object_mesh_of(const std::filesystem::path& run_json) {
+  std::ifstream in(run_json);
+  if (!in) throw core::InputError(run_json, "cannot open the run's record (is this a run directory of palpate explore?)");
+  nlohmann::json run;
+  try {
+    run = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw core::InputError(run_json, std::string("malformed JSON: ") + e.what());
+  }
+  if (!run.is_object() || !run.contains("object") || !run["object"].is_object() || !run["object"].contains("mesh"))
+    return std::nullopt;
+  if (!run["object"]["mesh"].is_string()) throw core::InputError(run_json, "object.mesh: expected a file name");
+  return std::filesystem::path(run["object"]["mesh"].get<std::string>());
+}
+
+}  // namespace
+
+std::optional<RunScores> score_run(const std::filesystem::path& run_dir, std::string* why_not) {
+  const auto decline = [why_not](const std::string& reason) -> std::optional<RunScores> {
+    if (why_not) *why_not = reason;
+    return std::nullopt;
+  };
+  const std::optional<std::filesystem::path> mesh = object_mesh_of(run_dir / "run.json");
+  if (!mesh) return decline("run.json names no object");
+  std::filesystem::path yaml = *mesh;
+  yaml.replace_extension(".yaml");
+  if (!std::filesystem::is_regular_file(yaml)) return decline("no ground-truth YAML beside " + mesh->string());
+  const std::filesystem::path cloud = run_dir / "tactile.pcd";
+  if (core::read_cloud(cloud).empty()) return decline("no contact was sensed");
+
+  const GroundTruthObject object = load_ground_truth(yaml);
+  RunScores scores;
+  scores.ground_truth = yaml;
+  scores.region = object.regions.empty() ? std::string("all") : object.regions.begin()->first;
+  EvaluationOptions options;
+  options.region = scores.region;
+  scores.metrics = evaluate_files({yaml, cloud, std::nullopt}, options);
+  if (object.bump) scores.bump = bump_files(cloud, yaml, BumpOptions{});
+  core::write_file_atomically(run_dir / "metrics.json",
+                              [&](std::ostream& out) { out << scores.metrics.to_json() << '\n'; });
+  if (scores.bump) {
+    core::write_file_atomically(run_dir / "bump.json", [&](std::ostream& out) { out << scores.bump->to_json() << '\n'; });
+  }
+  return scores;
+}
+
+}  // namespace palpate::evaluate
