@@ -4,24 +4,14 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "json_file.hpp"
 #include "palpate/core/input_error.hpp"
 
 namespace palpate::evaluate {
 namespace {
-
-nlohmann::json read_json(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw core::InputError(file, "cannot open the run's record (is this a run directory of palpate explore?)");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw core::InputError(file, std::string("malformed JSON: ") + e.what());
-  }
-}
 
 template <typename T>
 T required(const nlohmann::json& run, const char* key, const std::filesystem::path& file) {
@@ -76,7 +66,7 @@ std::string gnuplot_string(const std::string& text) {
 void read_scores(const std::filesystem::path& dir, RunRecord& record) {
   const std::filesystem::path metrics_file = dir / "metrics.json";
   if (std::filesystem::exists(metrics_file)) {
-    const nlohmann::json metrics = read_json(metrics_file);
+    const nlohmann::json metrics = read_json_file(metrics_file);
     const auto coverage = metrics.find("coverage");
     if (coverage == metrics.end() || !coverage->is_object() || !coverage->contains("0.005") ||
         !(*coverage)["0.005"].is_number())
@@ -88,7 +78,7 @@ void read_scores(const std::filesystem::path& dir, RunRecord& record) {
   }
   const std::filesystem::path bump_file = dir / "bump.json";
   if (std::filesystem::exists(bump_file)) {
-    const nlohmann::json bump = read_json(bump_file);
+    const nlohmann::json bump = read_json_file(bump_file);
     const auto hit = bump.find("hit");
     if (hit != bump.end()) {
       if (!hit->is_boolean()) throw core::InputError(bump_file, "key 'hit' has the wrong type");
@@ -113,7 +103,7 @@ BoxSummary box_summary(std::vector<double> values) {
 
 RunRecord read_run_record(const std::filesystem::path& dir) {
   const std::filesystem::path json_file = dir / "run.json";
-  const nlohmann::json run = read_json(json_file);
+  const nlohmann::json run = read_json_file(json_file);
   RunRecord record;
   record.dir = dir;
   record.scene = std::filesystem::path(required<std::string>(run, "scene", json_file)).stem().string();

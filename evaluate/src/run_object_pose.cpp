@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
-#include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 
+#include "json_file.hpp"
 #include "palpate/core/input_error.hpp"
 
 namespace palpate::evaluate {
@@ -35,14 +35,8 @@ std::vector<double> finite_numbers(const nlohmann::json& pose, const char* key, 
 
 std::optional<RunObjectPose> read_run_object_pose(const std::filesystem::path& run_file) {
   const std::filesystem::path file = run_file.parent_path() / "run.json";
-  std::ifstream in(file);
-  if (!in) return std::nullopt;
-  nlohmann::json run;
-  try {
-    run = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw core::InputError(file, std::string("malformed JSON: ") + e.what());
-  }
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  const nlohmann::json run = read_json_file(file);
   if (!run.is_object() || !run.contains("object")) return std::nullopt;
   const nlohmann::json& object = run["object"];
   if (!object.is_object() || !object.contains("pose") || !object["pose"].is_object()) {

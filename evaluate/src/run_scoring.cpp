@@ -1,8 +1,8 @@
 #include "palpate/evaluate/run_scoring.hpp"
 
-#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "json_file.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
@@ -14,14 +14,7 @@ namespace {
 
 /// run.json's object.mesh; absent for a record without one.
 std::optional<std::filesystem::path> object_mesh_of(const std::filesystem::path& run_json) {
-  std::ifstream in(run_json);
-  if (!in) throw core::InputError(run_json, "cannot open the run's record (is this a run directory of palpate explore?)");
-  nlohmann::json run;
-  try {
-    run = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw core::InputError(run_json, std::string("malformed JSON: ") + e.what());
-  }
+  const nlohmann::json run = read_json_file(run_json);
   if (!run.is_object() || !run.contains("object") || !run["object"].is_object() || !run["object"].contains("mesh"))
     return std::nullopt;
   if (!run["object"]["mesh"].is_string()) throw core::InputError(run_json, "object.mesh: expected a file name");
