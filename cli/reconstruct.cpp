@@ -8,15 +8,13 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <utility>
 
 #include "commands.hpp"
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/mesh_io.hpp"
-#include "palpate/evaluate/ground_truth.hpp"
-#include "palpate/evaluate/run_object_pose.hpp"
 #include "palpate/evaluate/mesh_validity.hpp"
+#include "palpate/evaluate/run_object_pose.hpp"
 #include "palpate/reconstruct/occupancy.hpp"
 #include "palpate/reconstruct/surface_reconstruction.hpp"
 
@@ -64,16 +62,14 @@ void run_surface(ReconstructArguments& arguments) {
 void run_occupancy(const ReconstructArguments& arguments) {
   std::optional<Eigen::AlignedBox3d> box;
   if (!arguments.truth.empty()) {
-    evaluate::GroundTruthObject object = evaluate::load_ground_truth(arguments.truth);
     // The map is in world coordinates, the truth in the object's frame.
     const std::filesystem::path map = std::filesystem::is_directory(arguments.occupancy)
                                           ? arguments.occupancy / "occupancy.bt"
                                           : arguments.occupancy;
-    if (const auto pose = evaluate::read_run_object_pose(map)) {
-      object = evaluate::placed(std::move(object), pose->T_world_object);
-      if (!pose->T_world_object.isApprox(Eigen::Isometry3d::Identity()))
-        std::printf("%s\n", evaluate::describe_placement(*pose).c_str());
-    }
+    const evaluate::PlacedGroundTruth truth = evaluate::load_placed_ground_truth(arguments.truth, map);
+    if (truth.pose && !truth.pose->T_world_object.isApprox(Eigen::Isometry3d::Identity()))
+      std::printf("%s\n", evaluate::describe_placement(*truth.pose).c_str());
+    const evaluate::GroundTruthObject& object = truth.object;
     box = Eigen::AlignedBox3d(object.mesh.vertices.colwise().minCoeff().transpose(),
                               object.mesh.vertices.colwise().maxCoeff().transpose());
   }

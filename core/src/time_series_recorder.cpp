@@ -79,7 +79,7 @@ std::vector<TimeSeriesRow> read_time_series_csv(const std::filesystem::path& pat
     const bool parsed = parse_field(rest, row.t_s) && parse_field(rest, row.n_contacts) &&
                         parse_field(rest, row.max_force_N) && parse_field(rest, row.mean_force_N) &&
                         parse_field(rest, row.reference_index) && rest.empty() && line.back() != ',';
-    if (!parsed) throw InputError(path, number, "expected 5 numbers: t,n_contacts,max_force,mean_force,reference_index");
+    if (!parsed) throw InputError(path, number, std::string("expected 5 numbers: ") + kHeader);
     if (row.n_contacts < 0 || row.max_force_N < 0.0 || row.mean_force_N < 0.0)
       throw InputError(path, number, "negative contact count or force");
     rows.push_back(row);
@@ -89,7 +89,7 @@ std::vector<TimeSeriesRow> read_time_series_csv(const std::filesystem::path& pat
 
 void write_time_series_csv(std::span<const TimeSeriesRow> rows, const std::filesystem::path& path) {
   write_file_atomically(path, [&](std::ostream& out) {
-    out << "t,n_contacts,max_force,mean_force,reference_index\n";
+    out << kHeader << '\n';
     for (const TimeSeriesRow& row : rows) {
       put_number(out, row.t_s);
       out << ',' << row.n_contacts << ',';

@@ -1,9 +1,7 @@
-#include <utility>
-
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/evaluate/bump.hpp"
-#include "palpate/evaluate/ground_truth.hpp"
+#include "palpate/evaluate/run_object_pose.hpp"
 
 namespace palpate::evaluate {
 
@@ -13,12 +11,11 @@ BumpReport bump_files(const std::filesystem::path& cloud_file, const std::option
   std::optional<BumpTruth> truth;
   std::optional<RunObjectPose> pose;
   if (truth_file) {
-    GroundTruthObject object = load_ground_truth(*truth_file);
-    if (!object.bump) throw core::InputError(*truth_file, "the object has no bump: block");
     // A run's cloud is in world coordinates, the truth in the object's frame.
-    pose = read_run_object_pose(cloud_file);
-    if (pose) object = placed(std::move(object), pose->T_world_object);
-    truth = object.bump;
+    const PlacedGroundTruth placed_truth = load_placed_ground_truth(*truth_file, cloud_file);
+    if (!placed_truth.object.bump) throw core::InputError(*truth_file, "the object has no bump: block");
+    truth = placed_truth.object.bump;
+    pose = placed_truth.pose;
   }
   const core::TactileCloud cloud = core::read_cloud(cloud_file);
   BumpReport report = localize_bump(cloud, options, cloud_file.string());

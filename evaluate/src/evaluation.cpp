@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <optional>
-#include <utility>
 
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
@@ -75,11 +74,9 @@ MetricsReport evaluate_metrics(const GroundTruthObject& object, const core::Tact
 
 MetricsReport evaluate_files(const EvaluationFiles& files, const EvaluationOptions& options) {
   options.validate();
-  GroundTruthObject object = load_ground_truth(files.ground_truth);
+  const PlacedGroundTruth truth = load_placed_ground_truth(files.ground_truth, files.cloud);
   // An unknown region fails before the slow loads.
-  static_cast<void>(region_mesh(object, options.region));
-  const std::optional<RunObjectPose> pose = read_run_object_pose(files.cloud);
-  if (pose) object = placed(std::move(object), pose->T_world_object);
+  static_cast<void>(region_mesh(truth.object, options.region));
   const core::TactileCloud cloud = core::read_cloud(files.cloud);
   check_cloud(cloud, files.cloud.string());
   std::optional<core::TriangleMesh> reconstruction;
@@ -89,9 +86,9 @@ MetricsReport evaluate_files(const EvaluationFiles& files, const EvaluationOptio
   }
 
   MetricsReport report =
-      evaluate_metrics(object, cloud, reconstruction ? &*reconstruction : nullptr, options);
+      evaluate_metrics(truth.object, cloud, reconstruction ? &*reconstruction : nullptr, options);
   report.inputs.cloud_file = files.cloud;
-  report.inputs.object_pose = pose;
+  report.inputs.object_pose = truth.pose;
   if (files.reconstruction) report.inputs.reconstruction_file = *files.reconstruction;
   return report;
 }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "json_file.hpp"
@@ -52,6 +53,13 @@ std::optional<RunObjectPose> read_run_object_pose(const std::filesystem::path& r
   pose.run_json = file;
   pose.T_world_object = Eigen::Translation3d(xyz[0], xyz[1], xyz[2]) * rotation;
   return pose;
+}
+
+PlacedGroundTruth load_placed_ground_truth(const std::filesystem::path& ground_truth,
+                                           const std::filesystem::path& run_file) {
+  PlacedGroundTruth truth{load_ground_truth(ground_truth), read_run_object_pose(run_file)};
+  if (truth.pose) truth.object = placed(std::move(truth.object), truth.pose->T_world_object);
+  return truth;
 }
 
 std::string describe_placement(const RunObjectPose& pose) {

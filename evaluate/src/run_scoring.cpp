@@ -7,7 +7,7 @@
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/evaluate/evaluation.hpp"
-#include "palpate/evaluate/ground_truth.hpp"
+#include "palpate/evaluate/run_object_pose.hpp"
 
 namespace palpate::evaluate {
 namespace {
@@ -33,17 +33,27 @@ std::optional<RunScores> score_run(const std::filesystem::path& run_dir, std::st
   std::filesystem::path yaml = *mesh;
   yaml.replace_extension(".yaml");
   if (!std::filesystem::is_regular_file(yaml)) return decline("no ground-truth YAML beside " + mesh->string());
-  const std::filesystem::path cloud = run_dir / "tactile.pcd";
-  if (core::read_cloud(cloud).empty()) return decline("no contact was sensed");
+  const std::filesystem::path cloud_file = run_dir / "tactile.pcd";
+  const core::TactileCloud cloud = core::read_cloud(cloud_file);
+  if (cloud.empty()) return decline("no contact was sensed");
+  if (const std::string defect = core::find_cloud_defect(cloud); !defect.empty())
+    throw core::InputError(cloud_file, defect);
 
-  const GroundTruthObject object = load_ground_truth(yaml);
+  // The object and the cloud are read once for both scores.
+  const PlacedGroundTruth truth = load_placed_ground_truth(yaml, cloud_file);
   RunScores scores;
   scores.ground_truth = yaml;
-  scores.region = object.regions.empty() ? std::string("all") : object.regions.begin()->first;
+  scores.region = truth.object.regions.empty() ? std::string("all") : truth.object.regions.begin()->first;
   EvaluationOptions options;
   options.region = scores.region;
-  scores.metrics = evaluate_files({yaml, cloud, std::nullopt}, options);
-  if (object.bump) scores.bump = bump_files(cloud, yaml, BumpOptions{});
+  scores.metrics = evaluate_metrics(truth.object, cloud, nullptr, options);
+  scores.metrics.inputs.cloud_file = cloud_file;
+  scores.metrics.inputs.object_pose = truth.pose;
+  if (truth.object.bump) {
+    BumpReport& bump = scores.bump.emplace(localize_bump(cloud, BumpOptions{}, cloud_file.string()));
+    bump.truth = compare_with_truth(bump.estimate, *truth.object.bump);
+    bump.object_pose = truth.pose;
+  }
   core::write_file_atomically(run_dir / "metrics.json",
                               [&](std::ostream& out) { out << scores.metrics.to_json() << '\n'; });
   if (scores.bump) {

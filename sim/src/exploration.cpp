@@ -169,7 +169,6 @@ PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
   if (settings.controller) scene.controller = *settings.controller;
   if (settings.seed) scene.seed = *settings.seed;
   scene.T_world_object = draw_object_pose(scene.T_world_object, scene.object_placement_noise, scene.seed);
-  scene.object_placement_noise = {};
   if (settings.duration_s) {
     if (!(*settings.duration_s > 0.0)) throw core::InputError(std::string("--duration"), "must be > 0 s");
     scene.duration_s = *settings.duration_s;

@@ -10,9 +10,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
-#include <fstream>
 
+#include "palpate/core/time_series_recorder.hpp"
 #include "palpate/sim/exploration.hpp"
 #include "palpate/sim/scene.hpp"
 #include "support/arm_hand_scene.hpp"
@@ -46,17 +47,11 @@ TEST(ActiveControllerEpisode, EntersCupWithSeveralContactsWithoutJamming) {
   const sim::ExploreResult result = sim::explore(scene, dir / "run", {});
   ASSERT_EQ(result.info.status, "completed") << result.info.error;
 
-  std::ifstream csv(result.run_dir / "timeseries.csv");
-  std::string line;
-  std::getline(csv, line);
   int most_contacts = 0;
   double largest_force_N = 0.0;
-  while (std::getline(csv, line)) {
-    double t = 0, max_force = 0, mean_force = 0;
-    int contacts = 0, reference = 0;
-    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%d,%lf,%lf,%d", &t, &contacts, &max_force, &mean_force, &reference), 5);
-    most_contacts = std::max(most_contacts, contacts);
-    largest_force_N = std::max(largest_force_N, max_force);
+  for (const core::TimeSeriesRow& row : core::read_time_series_csv(result.run_dir / "timeseries.csv")) {
+    most_contacts = std::max(most_contacts, row.n_contacts);
+    largest_force_N = std::max(largest_force_N, row.max_force_N);
   }
   std::printf("most contacts %d, largest force %.3f N\n", most_contacts, largest_force_N);
   EXPECT_GE(most_contacts, 3);
@@ -85,15 +80,9 @@ TEST(ActiveControllerEpisode, HeldArmTurnsThePalmOntoItsReference) {
   const sim::ExploreResult result = sim::explore(scene, dir / "run", {});
   ASSERT_EQ(result.info.status, "completed") << result.info.error;
 
-  std::ifstream csv(result.run_dir / "timeseries.csv");
-  std::string line;
-  std::getline(csv, line);
   double lift_starts_s = -1.0;
-  while (std::getline(csv, line)) {
-    double t = 0, max_force = 0, mean_force = 0;
-    int contacts = 0, reference = 0;
-    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%d,%lf,%lf,%d", &t, &contacts, &max_force, &mean_force, &reference), 5);
-    if (reference == 2 && lift_starts_s < 0) lift_starts_s = t;
+  for (const core::TimeSeriesRow& row : core::read_time_series_csv(result.run_dir / "timeseries.csv")) {
+    if (row.reference_index == 2 && lift_starts_s < 0) lift_starts_s = row.t_s;
   }
   std::printf("the lift starts at %.3f s\n", lift_starts_s);
   EXPECT_GT(lift_starts_s, 7.8);  // the commanded frame turns 1.57 rad at 0.2 rad/s

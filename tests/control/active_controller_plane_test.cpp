@@ -3,9 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <fstream>
 
+#include "palpate/core/time_series_recorder.hpp"
 #include "palpate/sim/exploration.hpp"
 #include "palpate/sim/scene.hpp"
 #include "support/arm_hand_scene.hpp"
@@ -44,20 +43,14 @@ TEST(ActiveControllerPlane, FingertipHoldsTheDesiredForceWhileSliding) {
   const sim::ExploreResult result = sim::explore(scene, dir / "run", {});
   ASSERT_EQ(result.info.status, "completed") << result.info.error;
 
-  std::ifstream csv(result.run_dir / "timeseries.csv");
-  std::string line;
-  std::getline(csv, line);
   int sliding_steps = 0, in_contact = 0;
   double force_sum = 0.0;
-  while (std::getline(csv, line)) {
-    double t = 0, max_force = 0, mean_force = 0;
-    int contacts = 0, reference = 0;
-    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%d,%lf,%lf,%d", &t, &contacts, &max_force, &mean_force, &reference), 5);
-    if (reference != 2 || t < 2.0 || t > 5.5) continue;  // the slide, once settled
+  for (const core::TimeSeriesRow& row : core::read_time_series_csv(result.run_dir / "timeseries.csv")) {
+    if (row.reference_index != 2 || row.t_s < 2.0 || row.t_s > 5.5) continue;  // the slide, once settled
     ++sliding_steps;
-    if (contacts == 1) {
+    if (row.n_contacts == 1) {
       ++in_contact;
-      force_sum += max_force;
+      force_sum += row.max_force_N;
     }
   }
   ASSERT_GT(sliding_steps, 3000);

@@ -35,22 +35,20 @@ Eigen::VectorXd bent_arm(const sim::RobotModel& robot) {
   return q;
 }
 
-/// The test arm and hand standing still in the bent-arm posture.
-struct BentArm {
+/// The test arm and hand standing still in the bent-arm posture, which is
+/// also the layout's rest posture.
+class ArmTask : public ::testing::Test {
+ protected:
+  ArmTask() { dynamics.set_state(q, Eigen::VectorXd::Zero(n)); }
+
   sim::RobotModel robot = sim::test::arm_with_hand();
   int n = robot.num_dofs();
   Eigen::VectorXd q = bent_arm(robot);
   sim::MultibodyDynamics dynamics{robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81)};
   control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
-  BentArm() { dynamics.set_state(q, Eigen::VectorXd::Zero(n)); }
 };
 
-TEST(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
-  BentArm arm;
-  const int n = arm.n;
-  const Eigen::VectorXd& q = arm.q;
-  sim::MultibodyDynamics& dynamics = arm.dynamics;
-  const control::HandArmLayout& layout = arm.layout;
+TEST_F(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
   const int finger_a = layout.tactile_surfaces[1].link, finger_b = layout.tactile_surfaces[2].link;
 
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
@@ -91,15 +89,11 @@ TEST(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
   EXPECT_NEAR(p_after.y(), p_stop.y(), 1e-9);
 }
 
-TEST(ArmTask, PostureTermPutsNoWrenchOnThePalm) {
-  const sim::RobotModel robot = sim::test::arm_with_hand();
-  const int n = robot.num_dofs();
-  const Eigen::VectorXd rest = bent_arm(robot);
-  Eigen::VectorXd q = rest;
-  q.head(7) += Eigen::VectorXd::LinSpaced(7, 0.3, -0.3);  // the turned hand's arm, far from rest
-  sim::MultibodyDynamics dynamics(robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81));
-  dynamics.set_state(q, Eigen::VectorXd::Zero(n));
-  const control::HandArmLayout layout = sim::hand_arm_layout(robot, rest, 1e-3);
+TEST_F(ArmTask, PostureTermPutsNoWrenchOnThePalm) {
+  const Eigen::VectorXd rest = q;
+  Eigen::VectorXd turned = rest;
+  turned.head(7) += Eigen::VectorXd::LinSpaced(7, 0.3, -0.3);  // the turned hand's arm, far from rest
+  dynamics.set_state(turned, Eigen::VectorXd::Zero(n));
   const int a = layout.first_hand_dof;
   ASSERT_EQ(a, 7);
 
@@ -120,7 +114,7 @@ TEST(ArmTask, PostureTermPutsNoWrenchOnThePalm) {
   const Eigen::VectorXd tau_posture = tau.head(a);
   EXPECT_GT(tau_posture.norm(), 0.05);  // the elbow is still pulled toward rest
   EXPECT_LT((J_palm * tau_posture).norm(), 1e-6 * J_palm.norm() * tau_posture.norm());
-  const Eigen::VectorXd unprojected = options.posture_stiffness_N_m_rad * (rest - q).head(a);
+  const Eigen::VectorXd unprojected = options.posture_stiffness_N_m_rad * (rest - turned).head(a);
   EXPECT_GT((J_palm * unprojected).norm(), 0.1 * J_palm.norm() * unprojected.norm());  // the test can fail
   // The posture damping is projected alike: it resists no palm motion.
   const Eigen::MatrixXd B_palm_free = B.topLeftCorner(a, a) -
@@ -129,12 +123,7 @@ TEST(ArmTask, PostureTermPutsNoWrenchOnThePalm) {
   EXPECT_LT((B_palm_free * J_palm.transpose()).norm(), 1e-6 * options.posture_damping_N_m_s_rad * J_palm.norm());
 }
 
-TEST(ArmTask, SurfaceFollowingBacksAwayFromContactsThatPressTooHardAndThenReturns) {
-  BentArm arm;
-  const int n = arm.n;
-  const Eigen::VectorXd& q = arm.q;
-  sim::MultibodyDynamics& dynamics = arm.dynamics;
-  const control::HandArmLayout& layout = arm.layout;
+TEST_F(ArmTask, SurfaceFollowingBacksAwayFromContactsThatPressTooHardAndThenReturns) {
   const int finger = layout.tactile_surfaces[1].link;
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
 

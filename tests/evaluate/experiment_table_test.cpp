@@ -8,9 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <random>
 #include <string>
 #include <vector>
@@ -44,6 +44,12 @@ void write_run(const fs::path& dir, const std::string& controller, const std::ve
                                      "\"real_time_factor\": 7.25, \"summary\": {}}\n";
 }
 
+std::vector<RunRecord> read_runs(const fs::path& dir, std::initializer_list<const char*> names) {
+  std::vector<RunRecord> runs;
+  for (const char* name : names) runs.push_back(read_run_record(dir / name));
+  return runs;
+}
+
 TEST(ExperimentTable, PoolsAControllersRunsOverTheUnionOfTheirSteps) {
   const fs::path dir = palpate::testing::fresh_dir("experiment_table_pool");
   std::mt19937 rng(5);
@@ -51,8 +57,7 @@ TEST(ExperimentTable, PoolsAControllersRunsOverTheUnionOfTheirSteps) {
   write_run(dir / "active-1", "active", a1);
   write_run(dir / "low-1", "low-compliance", b1);
   write_run(dir / "active-2", "active", a2);
-  std::vector<RunRecord> runs;
-  for (const char* name : {"active-1", "low-1", "active-2"}) runs.push_back(read_run_record(dir / name));
+  const std::vector<RunRecord> runs = read_runs(dir, {"active-1", "low-1", "active-2"});
   EXPECT_EQ(runs[0].scene, "exp2-cup1");
   EXPECT_EQ(runs[2].scene, "exp2-cup2");
   EXPECT_EQ(runs[1].controller, "low-compliance");
@@ -99,8 +104,7 @@ TEST(ExperimentTable, PoolsEachScenesSeedsApartAndKeepsTheirPeakForce) {
   write_run(dir / "seed1-1", "active", s1);
   write_run(dir / "cup-2", "active", other);
   write_run(dir / "seed2-1", "active", s2);
-  std::vector<RunRecord> runs;
-  for (const char* name : {"seed1-1", "cup-2", "seed2-1"}) runs.push_back(read_run_record(dir / name));
+  const std::vector<RunRecord> runs = read_runs(dir, {"seed1-1", "cup-2", "seed2-1"});
   const auto peak = [](const std::vector<core::TimeSeriesRow>& rows) {
     double value = 0.0;
     for (const core::TimeSeriesRow& row : rows)

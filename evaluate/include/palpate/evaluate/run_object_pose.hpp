@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 
+#include "palpate/evaluate/ground_truth.hpp"
+
 namespace palpate::evaluate {
 
 struct RunObjectPose {
@@ -24,6 +26,17 @@ struct RunObjectPose {
 /// (xyz not 3 finite numbers, quaternion_xyzw not 4 finite numbers of unit
 /// norm to 1e-6).
 [[nodiscard]] std::optional<RunObjectPose> read_run_object_pose(const std::filesystem::path& run_file);
+
+/// The ground truth as the run that wrote `run_file` had it: loaded, then
+/// placed at read_run_object_pose(run_file) when there is one. Throws what
+/// load_ground_truth and read_run_object_pose throw.
+struct PlacedGroundTruth {
+  GroundTruthObject object;
+  /// The pose applied; absent when the object was left in its own frame.
+  std::optional<RunObjectPose> pose;
+};
+[[nodiscard]] PlacedGroundTruth load_placed_ground_truth(const std::filesystem::path& ground_truth,
+                                                         const std::filesystem::path& run_file);
 
 /// One line for people: where the ground truth was placed, and from which run.json.
 [[nodiscard]] std::string describe_placement(const RunObjectPose& pose);
