@@ -2,6 +2,12 @@
 # strokes the top of the table with the bump, two lines 85 mm apart, while
 # the torque-controlled arm tracks the references by impedance in the null
 # space of the contacts. The thumb is unused (not tactile). 35 s.
+# The strokes hold the palm 0.105 m above the top (z 0.155), low enough for
+# each finger's distal link to lie on the table beside its tip: the thesis
+# has two links per finger on average. From 0.128 m (z 0.178) only the tips
+# touched (10 placements: 3.02 contacts against 5.38, coverage@5mm of the
+# top 15 % against 26 %); from 0.100 to 0.110 m, 4.8–5.4 contacts and the
+# bump found in all 10; from 0.09 m it was missed in 3 of 10.
 name: exp1-table
 robot:
   arm: ../robots/lwr.urdf
@@ -29,10 +35,10 @@ controller:
   parameters: {arm_force_limit_N: 1.0, arm_force_admittance_m_s_N: 0.3, arm_speed_m_s: 0.02, reference_timeout_s: 15}
 references:
   - {xyz: [-0.12, -0.045, 0.20], rpy: [3.14159265, 0, 0]}
-  - {xyz: [-0.12, -0.045, 0.178], rpy: [3.14159265, 0, 0]}
-  - {xyz: [0.08, -0.045, 0.178], rpy: [3.14159265, 0, 0]}
-  - {xyz: [0.08, 0.04, 0.178], rpy: [3.14159265, 0, 0]}
-  - {xyz: [-0.12, 0.04, 0.178], rpy: [3.14159265, 0, 0]}
+  - {xyz: [-0.12, -0.045, 0.155], rpy: [3.14159265, 0, 0]}
+  - {xyz: [0.08, -0.045, 0.155], rpy: [3.14159265, 0, 0]}
+  - {xyz: [0.08, 0.04, 0.155], rpy: [3.14159265, 0, 0]}
+  - {xyz: [-0.12, 0.04, 0.155], rpy: [3.14159265, 0, 0]}
 duration_s: 35
 seed: 1
 friction: 0.4
