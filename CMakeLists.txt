@@ -39,7 +39,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(CGAL REQUIRED)
-# Debian's VTK (pulled in by PCL's io component) links MPI::MPI_C without finding it.
+# Sweeps across machines (palpate sweep --mpi); Debian's VTK (pulled in by
+# PCL's io component) also links MPI::MPI_C without finding it.
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search sample_consensus segmentation
              features filters surface)

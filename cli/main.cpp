@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "mpi_world.hpp"
 #include "palpate/core/input_error.hpp"
 
 namespace {
@@ -35,6 +36,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "palpate: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const palpate::cli::ReportedByAnotherProcess& e) {
+    return e.exit_code;
   } catch (const palpate::core::InputError& e) {
     std::cerr << "palpate: error: " << e.what() << "\n";
     return kExitBadInput;

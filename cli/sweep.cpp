@@ -4,6 +4,9 @@
 // and box plots of them all).
 // A run whose directory already holds a run.json is kept, so an interrupted
 // sweep resumes where it stopped.
+// With --mpi, under mpirun, process r of N takes runs r, r + N, … of the
+// sweep's list (each process up to --jobs at once), and process 0 writes the
+// report once all are done; OUT must be on a file system all of them see.
 
 #include <algorithm>
 #include <cstdio>
@@ -21,6 +24,7 @@
 #include "box_plots.hpp"
 #include "child_process.hpp"
 #include "commands.hpp"
+#include "mpi_world.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/evaluate/experiment_table.hpp"
@@ -37,12 +41,14 @@ struct SweepArguments {
   fs::path out;
   int jobs = 1;
   bool score = false;
+  bool mpi = false;
 };
 
 /// palpate evaluate (and bump) of every run not scored yet, against the
 /// ground truth beside its object's mesh.
-void score_runs(const std::vector<sim::SweepRun>& runs, const fs::path& out) {
-  for (const sim::SweepRun& run : runs) {
+void score_runs(const std::vector<const sim::SweepRun*>& runs, const fs::path& out) {
+  for (const sim::SweepRun* run_pointer : runs) {
+    const sim::SweepRun& run = *run_pointer;
     const fs::path dir = out / run.name;
     if (!fs::exists(dir / "run.json") || fs::exists(dir / "metrics.json")) continue;
     std::string why_not;
@@ -90,24 +96,56 @@ pid_t start_explore(const sim::SweepRun& run, const fs::path& run_dir, const fs:
   return start_child(own_executable(), arguments, {.output = log, .directory = std::nullopt});
 }
 
-void run_sweep(const SweepArguments& arguments) {
-  // Every run is checked as explore would before the output directory is made.
-  const std::vector<sim::SweepRun> runs = sim::sweep_runs(sim::load_sweep(arguments.sweep));
-  std::error_code ec;
-  if (fs::exists(arguments.out, ec) && !fs::is_directory(arguments.out, ec))
-    throw core::InputError(arguments.out, "exists and is not a directory");
-  fs::create_directories(arguments.out);
+/// The sweep's runs, checked as explore would, and the output directory
+/// (made by process 0). Under MPI every process checks; all stop if any
+/// fails, and the error is printed once: by process 0 if it failed, else by
+/// each process that did.
+std::vector<sim::SweepRun> prepare_sweep(const SweepArguments& arguments, const MpiWorld* mpi) {
+  std::vector<sim::SweepRun> runs;
+  std::exception_ptr failure;
+  try {
+    runs = sim::sweep_runs(sim::load_sweep(arguments.sweep));
+    std::error_code ec;
+    if (fs::exists(arguments.out, ec) && !fs::is_directory(arguments.out, ec))
+      throw core::InputError(arguments.out, "exists and is not a directory");
+    if (!mpi || mpi->rank() == 0) fs::create_directories(arguments.out);
+  } catch (const core::InputError&) {
+    failure = std::current_exception();
+  }
+  if (!mpi) {
+    if (failure) std::rethrow_exception(failure);
+    return runs;
+  }
+  if (mpi->sum(failure ? 1 : 0) == 0) return runs;
+  const bool first_failed = mpi->first_process_value(static_cast<bool>(failure));
+  if (failure && (mpi->rank() == 0 || !first_failed)) std::rethrow_exception(failure);
+  throw ReportedByAnotherProcess{2};
+}
 
-  std::vector<const sim::SweepRun*> pending;
-  for (const sim::SweepRun& run : runs) {
-    if (fs::exists(arguments.out / run.name / "run.json")) {
-      std::printf("%s: kept (already run)\n", run.name.c_str());
+void run_sweep(const SweepArguments& arguments) {
+  std::optional<MpiWorld> mpi;
+  if (arguments.mpi) mpi.emplace();
+  const int rank = mpi ? mpi->rank() : 0, processes = mpi ? mpi->size() : 1;
+  // Every run is checked as explore would before the output directory is made.
+  const std::vector<sim::SweepRun> runs = prepare_sweep(arguments, mpi ? &*mpi : nullptr);
+
+  // Split on the sweep's list, not on what is left to run: each process
+  // decides alone, and a run another process just finished is not taken twice.
+  std::vector<const sim::SweepRun*> mine, pending;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (static_cast<int>(i % processes) == rank) mine.push_back(&runs[i]);
+  for (const sim::SweepRun* run : mine) {
+    if (fs::exists(arguments.out / run->name / "run.json")) {
+      std::printf("%s: kept (already run)\n", run->name.c_str());
     } else {
-      pending.push_back(&run);
+      pending.push_back(run);
     }
   }
   std::fflush(stdout);
+  const std::string on_process =
+      mpi ? " on process " + std::to_string(rank) + " of " + std::to_string(processes) : std::string();
 
+  std::error_code ec;
   std::map<pid_t, const sim::SweepRun*> running;
   std::vector<std::string> failed;
   std::size_t next = 0, done = 0;
@@ -125,12 +163,21 @@ void run_sweep(const SweepArguments& arguments) {
     const bool ok = child.succeeded;
     const std::string line = last_line(log_of(run));
     fs::remove(log_of(run), ec);
-    std::printf("[%zu/%zu] %s: %s%s\n", ++done, pending.size(), run.name.c_str(), ok ? "" : "failed: ", line.c_str());
+    std::printf("[%zu/%zu%s] %s: %s%s\n", ++done, pending.size(), on_process.c_str(), run.name.c_str(),
+                ok ? "" : "failed: ", line.c_str());
     std::fflush(stdout);
     if (!ok) failed.push_back(run.name);
   }
 
-  if (arguments.score) score_runs(runs, arguments.out);
+  if (arguments.score) score_runs(mine, arguments.out);
+  // Every process is done once each has counted its own.
+  const long total_failed = mpi ? mpi->sum(static_cast<long>(failed.size())) : static_cast<long>(failed.size());
+  const long total_pending = mpi ? mpi->sum(static_cast<long>(pending.size())) : static_cast<long>(pending.size());
+  if (rank != 0) {
+    if (total_failed > 0) throw ReportedByAnotherProcess{1};
+    return;
+  }
+
   std::vector<evaluate::RunRecord> records;
   for (const sim::SweepRun& run : runs)
     if (fs::exists(arguments.out / run.name / "run.json")) records.push_back(evaluate::read_run_record(arguments.out / run.name));
@@ -141,10 +188,11 @@ void run_sweep(const SweepArguments& arguments) {
   std::cout << "\n" << evaluate::controllers_markdown(evaluate::pool_by_controller(records)) << "\nwrote "
             << (arguments.out / "report.md").string() << ", " << (arguments.out / "runs.csv").string() << " and "
             << (arguments.out / "plots").string() << "/\n";
-  if (!failed.empty()) {
+  if (total_failed > 0) {
     std::string names;
     for (const std::string& name : failed) names += (names.empty() ? "" : ", ") + name;
-    throw std::runtime_error(std::to_string(failed.size()) + " of " + std::to_string(pending.size()) +
+    if (total_failed > static_cast<long>(failed.size())) names += (names.empty() ? "" : ", ") + std::string("and others");
+    throw std::runtime_error(std::to_string(total_failed) + " of " + std::to_string(total_pending) +
                              " runs failed: " + names);
   }
 }
@@ -168,6 +216,10 @@ void add_sweep_command(CLI::App& app) {
                     "Also score each run (palpate evaluate, and palpate bump for an object with a bump) against "
                     "the ground-truth YAML beside its object's mesh, on its first region: RUN/metrics.json, "
                     "RUN/bump.json, and their columns in the report");
+  command->add_flag("--mpi", arguments->mpi,
+                    "Share the runs among the processes of an MPI job (mpirun -np N palpate sweep … --mpi): "
+                    "process r takes runs r, r + N, … (up to --jobs at once), process 0 writes the report; OUT "
+                    "must be on a file system every process sees");
   command->callback([arguments] { run_sweep(*arguments); });
 }
 

@@ -28,6 +28,11 @@ palpate_cli_test(report_cli_test.cpp palpate_core)
 # palpate sweep (runs palpate explore as child processes).
 palpate_cli_test(sweep_cli_test.cpp palpate_core)
 
+# palpate sweep --mpi under mpirun, two processes (slow: Open MPI's own
+# allocations are leaks to LeakSanitizer).
+palpate_cli_test(sweep_mpi_cli_test.cpp palpate_core LABELS slow)
+target_compile_definitions(sweep_mpi_cli_test PRIVATE PALPATE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+
 # palpate demo: the default scene's whole 30 s run and its score.
 palpate_cli_test(demo_cli_test.cpp palpate_core LABELS slow)
 

@@ -28,11 +28,13 @@ inline std::string read_text(const std::filesystem::path& path) {
 }
 
 /// `palpate ARGUMENTS` (quoted by the caller as a shell would need), with its
-/// output captured in files of `scratch`.
-inline CliResult run_palpate(const std::string& arguments, const std::filesystem::path& scratch) {
+/// output captured in files of `scratch`; started by `launcher` (such as
+/// `mpirun -np 2`) when one is given.
+inline CliResult run_palpate(const std::string& arguments, const std::filesystem::path& scratch,
+                             const std::string& launcher = "") {
   const std::filesystem::path out = scratch / "stdout", err = scratch / "stderr";
-  const std::string command = std::string("\"") + PALPATE_BINARY + "\" " + arguments + " > \"" + out.string() +
-                              "\" 2> \"" + err.string() + "\"";
+  const std::string command = launcher + (launcher.empty() ? "" : " ") + "\"" + PALPATE_BINARY + "\" " + arguments +
+                              " > \"" + out.string() + "\" 2> \"" + err.string() + "\"";
   const int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
 }

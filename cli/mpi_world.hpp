@@ -1,0 +1,35 @@
+#pragma once
+// The processes of an MPI job (mpirun -np N palpate sweep … --mpi), for a
+// sweep shared among machines: MPI is started on construction and finalized
+// on destruction, and only the few collective steps a sweep needs are here.
+
+namespace palpate::cli {
+
+class MpiWorld {
+ public:
+  MpiWorld();
+  ~MpiWorld();
+  MpiWorld(const MpiWorld&) = delete;
+  MpiWorld& operator=(const MpiWorld&) = delete;
+
+  [[nodiscard]] int rank() const { return rank_; }
+  [[nodiscard]] int size() const { return size_; }
+  /// Returns once every process has called it.
+  void barrier() const;
+  /// The sum of `value` over every process, on every process.
+  [[nodiscard]] long sum(long value) const;
+  /// Process 0's `value`, on every process.
+  [[nodiscard]] bool first_process_value(bool value) const;
+
+ private:
+  int rank_ = 0;
+  int size_ = 1;
+};
+
+/// Thrown by a process whose failure another process has already reported:
+/// main() exits with `exit_code` and prints nothing.
+struct ReportedByAnotherProcess {
+  int exit_code = 1;
+};
+
+}  // namespace palpate::cli
