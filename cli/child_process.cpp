@@ -5,8 +5,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 extern char** environ;
@@ -50,5 +52,18 @@ FinishedChild wait_for_child(pid_t pid) {
 }
 
 std::string own_executable() { return "/proc/self/exe"; }
+
+std::string last_output_line(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    const std::size_t end = line.find_last_not_of(" \r\t");
+    if (end != std::string::npos) last = line.substr(0, end + 1);
+  }
+  // A progress line rewritten in place ends at its last carriage return.
+  const std::size_t cr = last.find_last_of('\r');
+  if (cr != std::string::npos) last = last.substr(cr + 1);
+  return last.substr(std::min(last.size(), last.find_first_not_of(" \t")));
+}
 
 }  // namespace palpate::cli

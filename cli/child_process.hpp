@@ -34,6 +34,10 @@ struct FinishedChild {
 /// Waits for the child `pid`, or for any child when −1.
 FinishedChild wait_for_child(pid_t pid = -1);
 
+/// The last non-empty line a child wrote to its output file (a run's
+/// summary, or its error), without a progress line's carriage returns.
+[[nodiscard]] std::string last_output_line(const std::filesystem::path& file);
+
 /// This program's own executable (/proc/self/exe).
 [[nodiscard]] std::string own_executable();
 

@@ -8,10 +8,8 @@
 // sweep's list (each process up to --jobs at once), and process 0 writes the
 // report once all are done; OUT must be on a file system all of them see.
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -67,20 +65,6 @@ void score_runs(const std::vector<const sim::SweepRun*>& runs, const fs::path& o
     std::printf("\n");
     std::fflush(stdout);
   }
-}
-
-/// The last non-empty line of a file (a run's summary, or its error).
-std::string last_line(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    const std::size_t end = line.find_last_not_of(" \r\t");
-    if (end != std::string::npos) last = line.substr(0, end + 1);
-  }
-  // A progress line rewritten in place ends at its last carriage return.
-  const std::size_t cr = last.find_last_of('\r');
-  if (cr != std::string::npos) last = last.substr(cr + 1);
-  return last.substr(std::min(last.size(), last.find_first_not_of(" \t")));
 }
 
 /// Starts `palpate explore` for `run`, its output going to `log`.
@@ -161,7 +145,7 @@ void run_sweep(const SweepArguments& arguments) {
     const sim::SweepRun& run = *it->second;
     running.erase(it);
     const bool ok = child.succeeded;
-    const std::string line = last_line(log_of(run));
+    const std::string line = last_output_line(log_of(run));
     fs::remove(log_of(run), ec);
     std::printf("[%zu/%zu%s] %s: %s%s\n", ++done, pending.size(), on_process.c_str(), run.name.c_str(),
                 ok ? "" : "failed: ", line.c_str());

@@ -53,6 +53,18 @@ TEST(ReportCli, PrintsAndWritesTheTables) {
   EXPECT_NE(csv.find(",exp2-cup1,active,1,completed,100,5,0,0.5,0,0.5,0,0.5,1,6.5,,,\n"), std::string::npos) << csv;
 }
 
+// From the runs' own directory, with paths relative to it (gnuplot runs in the
+// plots' directory); nothing but errors goes to stderr.
+TEST(ReportCli, PlotsIntoADirectoryRelativeToTheWorkingDirectory) {
+  const fs::path dir = palpate::testing::fresh_dir("report_cli_relative");
+  write_run(dir / "a", "active", 10, 0, 0.0);
+  const auto result = palpate::testing::run_palpate("report a --plots plots", dir, "cd " + quoted(dir) + " &&");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err, "");
+  for (const char* file : {"contacts.svg", "max_force.svg"}) EXPECT_TRUE(fs::exists(dir / "plots" / file)) << file;
+  EXPECT_FALSE(fs::exists(dir / "plots" / ".gnuplot.log"));
+}
+
 TEST(ReportCli, RejectsARunWithoutItsRecordAndWritesNothing) {
   const fs::path dir = palpate::testing::fresh_dir("report_cli_bad");
   write_run(dir / "a", "active", 10, 1, 0.5);
