@@ -4,6 +4,7 @@
 // throwing core::InputError; main() turns it into one line and exit code 2.
 
 #include <CLI/CLI.hpp>
+#include <exception>
 
 namespace palpate::cli {
 
@@ -15,5 +16,9 @@ void add_reconstruct_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
+
+/// Prints the one error line of `e` as main() does (bad input, or an
+/// internal failure) and returns its exit code, 2 or 1.
+int print_failure(const std::exception& e);
 
 }  // namespace palpate::cli

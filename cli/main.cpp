@@ -12,6 +12,15 @@ constexpr int kExitInternal = 1;
 
 }  // namespace
 
+int palpate::cli::print_failure(const std::exception& e) {
+  if (dynamic_cast<const palpate::core::InputError*>(&e) != nullptr) {
+    std::cerr << "palpate: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  std::cerr << "palpate: internal error: " << e.what() << "\n";
+  return kExitInternal;
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"palpate: tactile exploration of unknown objects, reconstruction and evaluation"};
   app.set_version_flag("--version", PALPATE_VERSION);
@@ -38,12 +47,8 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   } catch (const palpate::cli::ReportedByAnotherProcess& e) {
     return e.exit_code;
-  } catch (const palpate::core::InputError& e) {
-    std::cerr << "palpate: error: " << e.what() << "\n";
-    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "palpate: internal error: " << e.what() << "\n";
-    return kExitInternal;
+    return palpate::cli::print_failure(e);
   }
   return 0;
 }

@@ -4,6 +4,7 @@
 #define OMPI_SKIP_MPICXX 1
 #include <mpi.h>
 
+#include <cstdlib>
 #include <stdexcept>
 
 namespace palpate::cli {
@@ -31,6 +32,11 @@ bool MpiWorld::first_process_value(bool value) const {
   int flag = value ? 1 : 0;
   MPI_Bcast(&flag, 1, MPI_INT, 0, MPI_COMM_WORLD);
   return flag != 0;
+}
+
+void MpiWorld::abort(int exit_code) const {
+  MPI_Abort(MPI_COMM_WORLD, exit_code);
+  std::_Exit(exit_code);  // MPI_Abort does not return; the compiler cannot know
 }
 
 }  // namespace palpate::cli

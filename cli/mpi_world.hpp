@@ -20,6 +20,9 @@ class MpiWorld {
   [[nodiscard]] long sum(long value) const;
   /// Process 0's `value`, on every process.
   [[nodiscard]] bool first_process_value(bool value) const;
+  /// Ends every process of the job with `exit_code`: for a failure of this
+  /// process alone, which the others would wait for at their next collective step.
+  [[noreturn]] void abort(int exit_code) const;
 
  private:
   int rank_ = 0;

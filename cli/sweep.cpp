@@ -80,6 +80,37 @@ pid_t start_explore(const sim::SweepRun& run, const fs::path& run_dir, const fs:
   return start_child(own_executable(), arguments, {.output = log, .directory = std::nullopt});
 }
 
+/// Runs `pending`, up to --jobs at once, each line of progress marked with
+/// `on_process`; returns the names of the runs that failed.
+std::vector<std::string> make_runs(const std::vector<const sim::SweepRun*>& pending, const SweepArguments& arguments,
+                                   const std::string& on_process) {
+  std::error_code ec;
+  std::map<pid_t, const sim::SweepRun*> running;
+  std::vector<std::string> failed;
+  std::size_t next = 0, done = 0;
+  const auto log_of = [&](const sim::SweepRun& run) { return arguments.out / ("." + run.name + ".log"); };
+  while (next < pending.size() || !running.empty()) {
+    while (next < pending.size() && static_cast<int>(running.size()) < arguments.jobs) {
+      const sim::SweepRun& run = *pending[next++];
+      running[start_explore(run, arguments.out / run.name, log_of(run))] = &run;
+    }
+    const FinishedChild child = wait_for_child();
+    const auto it = running.find(child.pid);
+    if (it == running.end()) continue;
+    const sim::SweepRun& run = *it->second;
+    running.erase(it);
+    const bool ok = child.succeeded;
+    const std::string line = last_output_line(log_of(run));
+    fs::remove(log_of(run), ec);
+    std::printf("[%zu/%zu%s] %s: %s%s\n", ++done, pending.size(), on_process.c_str(), run.name.c_str(),
+                ok ? "" : "failed: ", line.c_str());
+    std::fflush(stdout);
+    if (!ok) failed.push_back(run.name);
+  }
+
+  return failed;
+}
+
 /// The sweep's runs, checked as explore would, and the output directory
 /// (made by process 0). Under MPI every process checks; all stop if any
 /// fails, and the error is printed once: by process 0 if it failed, else by
@@ -129,31 +160,17 @@ void run_sweep(const SweepArguments& arguments) {
   const std::string on_process =
       mpi ? " on process " + std::to_string(rank) + " of " + std::to_string(processes) : std::string();
 
-  std::error_code ec;
-  std::map<pid_t, const sim::SweepRun*> running;
   std::vector<std::string> failed;
-  std::size_t next = 0, done = 0;
-  const auto log_of = [&](const sim::SweepRun& run) { return arguments.out / ("." + run.name + ".log"); };
-  while (next < pending.size() || !running.empty()) {
-    while (next < pending.size() && static_cast<int>(running.size()) < arguments.jobs) {
-      const sim::SweepRun& run = *pending[next++];
-      running[start_explore(run, arguments.out / run.name, log_of(run))] = &run;
-    }
-    const FinishedChild child = wait_for_child();
-    const auto it = running.find(child.pid);
-    if (it == running.end()) continue;
-    const sim::SweepRun& run = *it->second;
-    running.erase(it);
-    const bool ok = child.succeeded;
-    const std::string line = last_output_line(log_of(run));
-    fs::remove(log_of(run), ec);
-    std::printf("[%zu/%zu%s] %s: %s%s\n", ++done, pending.size(), on_process.c_str(), run.name.c_str(),
-                ok ? "" : "failed: ", line.c_str());
-    std::fflush(stdout);
-    if (!ok) failed.push_back(run.name);
+  try {
+    failed = make_runs(pending, arguments, on_process);
+    if (arguments.score) score_runs(mine, arguments.out);
+  } catch (const std::exception& e) {
+    if (!mpi) throw;
+    // This process's failure alone: the others would wait for it forever.
+    const int exit_code = print_failure(e);
+    std::cerr.flush();
+    mpi->abort(exit_code);
   }
-
-  if (arguments.score) score_runs(mine, arguments.out);
   // Every process is done once each has counted its own.
   const long total_failed = mpi ? mpi->sum(static_cast<long>(failed.size())) : static_cast<long>(failed.size());
   const long total_pending = mpi ? mpi->sum(static_cast<long>(pending.size())) : static_cast<long>(pending.size());

@@ -1,10 +1,12 @@
 // `palpate sweep --mpi` under mpirun with two processes, as on two machines
 // sharing a file system: each run is made once, by one process; the report is
 // written once and equals a one-process sweep's; a second call keeps every
-// run; a bad sweep file is one error line from the whole job, exit code 2.
+// run; a bad sweep file is one error line from the whole job, exit code 2; a
+// process that fails alone ends the job instead of leaving the others waiting.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,9 +22,10 @@ namespace fs = std::filesystem;
 using palpate::testing::quoted;
 
 /// Two processes on this machine (the variables let Open MPI run as root, as in
-/// CI; --quiet keeps mpirun's own notice of a failed process off stderr).
+/// CI; --quiet keeps mpirun's own notice of a failed process off stderr). A job
+/// that hangs is ended after 5 minutes, with exit code 124.
 std::string mpirun() {
-  return std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + PALPATE_MPIEXEC +
+  return std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout 300 ") + PALPATE_MPIEXEC +
          " --quiet --oversubscribe -n 2";
 }
 
@@ -95,6 +98,28 @@ TEST(SweepMpiCli, ABadSweepIsOneErrorLineFromTheWholeJob) {
       palpate::testing::run_palpate("sweep " + quoted(dir / "sweep.yaml") + " --out " + quoted(out) + " --mpi", dir,
                                     mpirun());
   palpate::testing::expect_rejected(result, "missing.yaml", out);
+}
+
+TEST(SweepMpiCli, AProcessThatFailsAloneEndsTheJob) {
+  const fs::path dir = palpate::testing::fresh_dir("sweep_mpi_cli_alone");
+  const std::string data = PALPATE_DATA_DIR;
+  std::ofstream(dir / "sweep.yaml") << "scenes: [" << data << "/scenes/exp2-cup1.yaml, " << data
+                                    << "/scenes/exp2-cup2.yaml]\ncontrollers: [active]\nduration_s: 3\n";
+  // The second run (process 1's) was made before, and its cloud is broken:
+  // process 1 fails while scoring it, as process 0 is still running the first.
+  const fs::path out = dir / "runs", broken = out / "exp2-cup2-active-seed1";
+  fs::create_directories(broken);
+  std::ofstream(broken / "run.json") << "{\"scene\": \"exp2-cup2.yaml\", \"controller\": \"active\", \"seed\": 1, "
+                                        "\"status\": \"completed\", \"sim_s\": 3, \"real_time_factor\": 5, "
+                                        "\"object\": {\"mesh\": \""
+                                     << data << "/objects/cup2.ply\"}}\n";
+  std::ofstream(broken / "tactile.pcd") << "not a point cloud\n";
+  const auto result = palpate::testing::run_palpate(
+      "sweep " + quoted(dir / "sweep.yaml") + " --out " + quoted(out) + " --mpi --score", dir, mpirun());
+  EXPECT_EQ(result.exit_code, 2) << result.out << result.err;
+  EXPECT_NE(result.err.find((broken / "tactile.pcd").string()), std::string::npos) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+  EXPECT_FALSE(fs::exists(out / "report.md"));
 }
 
 }  // namespace
