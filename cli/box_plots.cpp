@@ -13,9 +13,9 @@ void write_box_plots(const std::vector<evaluate::RunRecord>& runs, const std::fi
   core::write_file_atomically(dir / "box_plots.dat", [&](std::ostream& out) { out << evaluate::box_plot_data(runs); });
   core::write_file_atomically(dir / "box_plots.gp",
                               [&](std::ostream& out) { out << evaluate::box_plot_script(runs, "box_plots.dat"); });
-  // gnuplot's notices (an empty range when no run touched anything) are kept
-  // off the terminal; its last line names the problem when it fails.
-  // Absolute: gnuplot opens it after changing to `dir`.
+  // gnuplot's notices are kept off the terminal, and its last line names the
+  // problem when it fails. The log's path is absolute: gnuplot opens it after
+  // changing to `dir`.
   const std::filesystem::path log = std::filesystem::absolute(dir / ".gnuplot.log");
   const ChildOptions in_dir{.output = log, .directory = dir};
   const FinishedChild gnuplot = wait_for_child(start_child("gnuplot", {"-e", "suffix='.tmp'", "box_plots.gp"}, in_dir));

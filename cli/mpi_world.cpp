@@ -20,8 +20,6 @@ MpiWorld::MpiWorld() {
 
 MpiWorld::~MpiWorld() { MPI_Finalize(); }
 
-void MpiWorld::barrier() const { MPI_Barrier(MPI_COMM_WORLD); }
-
 long MpiWorld::sum(long value) const {
   long total = 0;
   MPI_Allreduce(&value, &total, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);

@@ -14,8 +14,6 @@ class MpiWorld {
 
   [[nodiscard]] int rank() const { return rank_; }
   [[nodiscard]] int size() const { return size_; }
-  /// Returns once every process has called it.
-  void barrier() const;
   /// The sum of `value` over every process, on every process.
   [[nodiscard]] long sum(long value) const;
   /// Process 0's `value`, on every process.
