@@ -6,7 +6,8 @@
 // sweep resumes where it stopped.
 // With --mpi, under mpirun, process r of N takes runs r, r + N, … of the
 // sweep's list (each process up to --jobs at once), and process 0 writes the
-// report once all are done; OUT must be on a file system all of them see.
+// report once all are done; the sweep, its scenes and OUT must be at the same
+// paths for all of them (a shared file system).
 
 #include <cstdio>
 #include <filesystem>
@@ -219,8 +220,8 @@ void add_sweep_command(CLI::App& app) {
                     "RUN/bump.json, and their columns in the report");
   command->add_flag("--mpi", arguments->mpi,
                     "Share the runs among the processes of an MPI job (mpirun -np N palpate sweep … --mpi): "
-                    "process r takes runs r, r + N, … (up to --jobs at once), process 0 writes the report; OUT "
-                    "must be on a file system every process sees");
+                    "process r takes runs r, r + N, … (up to --jobs at once), process 0 writes the report; the "
+                    "sweep file, its scenes and OUT must be at the same paths for every process");
   command->callback([arguments] { run_sweep(*arguments); });
 }
 
