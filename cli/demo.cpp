@@ -47,7 +47,6 @@ void run_demo(const DemoArguments& arguments) {
   evaluate.files.ground_truth = object;
   evaluate.files.cloud = run.run_dir / "tactile.pcd";
   evaluate.options.region = kDemoRegion;
-  evaluate.samples = static_cast<long long>(evaluate.options.samples);
   evaluate.out = run.run_dir / "metrics.json";
   const evaluate::MetricsReport metrics = run_evaluate(evaluate);
 

@@ -24,7 +24,6 @@ evaluate::MetricsReport run_evaluate(EvaluateArguments& arguments) {
 
 void add_evaluate_command(CLI::App& app) {
   auto arguments = std::make_shared<EvaluateArguments>();
-  arguments->samples = static_cast<long long>(arguments->options.samples);
   CLI::App* command = app.add_subcommand(
       "evaluate",
       "Coverage and accuracy of a tactile cloud, and Chamfer / Hausdorff / normal consistency / F-score of a "

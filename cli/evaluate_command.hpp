@@ -14,7 +14,8 @@ struct EvaluateArguments {
   evaluate::EvaluationFiles files;
   std::string reconstruction;
   evaluate::EvaluationOptions options;
-  long long samples = 0;
+  /// --samples as CLI11 reads it; run_evaluate copies it into options.
+  long long samples = evaluate::EvaluationOptions{}.samples;
   std::filesystem::path out;
 };
 

@@ -67,8 +67,7 @@ void run_occupancy(const ReconstructArguments& arguments) {
                                           ? arguments.occupancy / "occupancy.bt"
                                           : arguments.occupancy;
     const evaluate::PlacedGroundTruth truth = evaluate::load_placed_ground_truth(arguments.truth, map);
-    if (truth.pose && !truth.pose->T_world_object.isApprox(Eigen::Isometry3d::Identity()))
-      std::printf("%s\n", evaluate::describe_placement(*truth.pose).c_str());
+    if (const auto placement = evaluate::describe_placement(truth.pose)) std::printf("%s\n", placement->c_str());
     const evaluate::GroundTruthObject& object = truth.object;
     box = Eigen::AlignedBox3d(object.mesh.vertices.colwise().minCoeff().transpose(),
                               object.mesh.vertices.colwise().maxCoeff().transpose());

@@ -130,7 +130,7 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   }
   const bool palm_there =
       (target.translation() + surface_offset_m_ - T_world_palm.translation()).norm() < options_.tolerance_m &&
-                          rotation_error(target.linear(), T_world_palm.linear()).norm() < options_.tolerance_rad;
+      rotation_error(target.linear(), T_world_palm.linear()).norm() < options_.tolerance_rad;
   if (has_next() && ((arrived && palm_there) || t_s - segment_start_s_ > options_.timeout_s)) {
     ++index_;
     segment_start_s_ = t_s;

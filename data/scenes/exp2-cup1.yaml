@@ -7,10 +7,13 @@
 # touches (or to the depth of the third), turns slowly (0.1 rad/s: 90° in
 # 16 s) and lifts from there. Without the first stage the spread fingertips
 # touch the rim's top and the hand stops with every contact on the rim. The active
-# controller's joint-limit margins are 0.15 rad here, not 0.3: the fingers
-# reach further out to the wall (cup1: 4.42 contacts against 3.44, same
-# forces); on the spheres of Exp 1 the smaller margins let joints reach
-# their limits and jam (max force 1.5 ± 3.8 N).
+# controller's joint-limit margins are 0.15 rad here, not 0.3: when they were
+# set, the fingers reached further out to the wall (cup1: 4.42 contacts
+# against 3.44, same forces). With today's controller 0.3 gives the same
+# counts (cups 1-4: 4.50 / 4.62 / 4.52 / 4.65 against 4.49 / 4.57 / 4.51 /
+# 4.61) and entry peaks of 1.75-2.00 N against 1.36-2.67 N. On the spheres of
+# Exp 1 the smaller margins let joints reach their limits and jam (max force
+# 1.5 ± 3.8 N when measured).
 name: exp2-cup1
 robot:
   arm: ../robots/lwr.urdf

@@ -78,10 +78,8 @@ std::string BumpReport::brief() const {
     out << ", settled at t = " << std::setprecision(2) << *report.first_detected_t_s << " s";
   out << "\n" << std::setprecision(1);
   out << "false bumps: " << e.false_bumps << "\n";
-  if (report.truth && report.object_pose &&
-      !report.object_pose->T_world_object.isApprox(Eigen::Isometry3d::Identity())) {
-    out << describe_placement(*report.object_pose) << "\n";
-  }
+  if (const auto placement = describe_placement(report.object_pose); report.truth && placement)
+    out << *placement << "\n";
   if (report.truth && report.truth->center_error_m) {
     out << "truth: center error " << *report.truth->center_error_m * 1e3 << " mm, height error " << std::showpos
         << *report.truth->height_error_m * 1e3 << std::noshowpos << " mm, " << (report.truth->hit ? "hit" : "miss")

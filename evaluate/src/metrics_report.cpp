@@ -112,10 +112,7 @@ std::string MetricsReport::to_json() const {
 
 std::string MetricsReport::brief() const {
   std::ostringstream text;
-  // The usual case, an object at the world origin, prints nothing extra.
-  if (inputs.object_pose && !inputs.object_pose->T_world_object.isApprox(Eigen::Isometry3d::Identity())) {
-    text << describe_placement(*inputs.object_pose) << "\n";
-  }
+  if (const auto placement = describe_placement(inputs.object_pose)) text << *placement << "\n";
   text << "region '" << inputs.region << "' of " << inputs.object_name << ": " << inputs.region_area_m2 * 1e4
        << " cm², " << inputs.surface_samples << " samples; cloud: " << inputs.cloud_samples << " samples\n";
   text << "coverage:";

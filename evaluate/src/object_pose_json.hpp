@@ -16,8 +16,8 @@ Json object_pose_json(const std::optional<RunObjectPose>& pose) {
   const Eigen::Vector3d p = pose->T_world_object.translation();
   const Eigen::Quaterniond q(pose->T_world_object.linear());
   return Json{{"from", pose->run_json.string()},
-                                {"xyz", {p.x(), p.y(), p.z()}},
-                                {"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}}};
+              {"xyz", {p.x(), p.y(), p.z()}},
+              {"quaternion_xyzw", {q.x(), q.y(), q.z(), q.w()}}};
 }
 
 }  // namespace palpate::evaluate

@@ -47,8 +47,8 @@ TEST(RunObjectPose, ReadsTheObjectPoseBesideTheCloud) {
   const Eigen::Vector3d x_axis = pose->T_world_object.linear() * Eigen::Vector3d::UnitX();
   EXPECT_NEAR((x_axis - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-6);
   EXPECT_NEAR((pose->T_world_object.translation() - Eigen::Vector3d(0.1, -0.2, 0.05)).norm(), 0.0, 1e-15);
-  EXPECT_NE(palpate::evaluate::describe_placement(*pose).find("turned 90.0 deg"), std::string::npos)
-      << palpate::evaluate::describe_placement(*pose);
+  const std::string placement = palpate::evaluate::describe_placement(pose).value_or("");
+  EXPECT_NE(placement.find("turned 90.0 deg"), std::string::npos) << placement;
 }
 
 TEST(RunObjectPose, IsAbsentOutsideARunAndForRecordsWithoutAnObject) {

@@ -38,7 +38,9 @@ struct PlacedGroundTruth {
 [[nodiscard]] PlacedGroundTruth load_placed_ground_truth(const std::filesystem::path& ground_truth,
                                                          const std::filesystem::path& run_file);
 
-/// One line for people: where the ground truth was placed, and from which run.json.
-[[nodiscard]] std::string describe_placement(const RunObjectPose& pose);
+/// One line for people: where the ground truth was placed, and from which
+/// run.json; none without a pose or for one that leaves the object in its
+/// own frame (the usual case, which the reports do not mention).
+[[nodiscard]] std::optional<std::string> describe_placement(const std::optional<RunObjectPose>& pose);
 
 }  // namespace palpate::evaluate
