@@ -166,7 +166,14 @@ PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
   PreparedRun prepared;
   Scene& scene = prepared.scene;
   scene = scene_in;
-  if (settings.controller) scene.controller = *settings.controller;
+  if (settings.controller) {
+    // Named here: the scene file, which the factory's error would name, did not choose it.
+    const std::vector<std::string>& names = control::controller_names();
+    if (std::find(names.begin(), names.end(), *settings.controller) == names.end())
+      throw core::InputError(std::string("--controller"), "unknown controller '" + *settings.controller +
+                                                              "' (controllers: " + control::controller_name_list() + ")");
+    scene.controller = *settings.controller;
+  }
   if (settings.seed) scene.seed = *settings.seed;
   scene.T_world_object = draw_object_pose(scene.T_world_object, scene.object_placement_noise, scene.seed);
   if (settings.duration_s) {

@@ -71,6 +71,18 @@ TEST_F(ExploreCli, RejectsAnUnknownController) {
   expect_rejected(cup_scene("gentle", "", "index_link_0"), "unknown controller");
 }
 
+// The command line chose it, not the scene file: the line names the option.
+TEST_F(ExploreCli, RejectsAnUnknownControllerOnTheCommandLine) {
+  const fs::path file = dir_ / "scene.yaml";
+  std::ofstream(file) << cup_scene("active", "", "index_link_0");
+  const fs::path run = dir_ / "run";
+  const auto result = palpate::testing::run_palpate(
+      "explore " + palpate::testing::quoted(file) + " --controller gentle --out " + palpate::testing::quoted(run), dir_);
+  palpate::testing::expect_rejected(
+      result, "--controller: unknown controller 'gentle' (controllers: active, low-compliance, high-compliance)", run);
+  EXPECT_EQ(result.err.find(file.string()), std::string::npos) << result.err;
+}
+
 TEST_F(ExploreCli, RejectsParametersOutOfRange) {
   expect_rejected(cup_scene("active", "f_d: 0", "index_link_0"), "f_d");
   expect_rejected(cup_scene("low-compliance", "arm_stiffness_N_m: -5", "index_link_0"), "arm_stiffness_N_m");
