@@ -59,6 +59,7 @@ LinkColliders build_colliders(const RobotModel& model, BulletMultibody& multibod
     collider->setCollisionShape(compound.get());
     collider->setFriction(options.friction_coefficient);
     collider->setContactProcessingThreshold(options.contact_processing_threshold_m);
+    if (options.stiffness_N_m > 0.0) collider->setContactStiffnessAndDamping(options.stiffness_N_m, options.damping_N_s_m);
     if (link == 0)
       body.setBaseCollider(collider.get());
     else

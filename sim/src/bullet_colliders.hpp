@@ -24,6 +24,9 @@ struct ColliderOptions {
   double margin_m = 1e-3;
   double friction_coefficient = 1.0;
   double contact_processing_threshold_m = 1e-4;
+  /// The links' contact stiffness (N/m; 0: rigid) and damping (N·s/m).
+  double stiffness_N_m = 0.0;
+  double damping_N_s_m = 0.0;
 };
 
 /// Creates the colliders, attaches them to the multibody's links and places

@@ -183,6 +183,8 @@ PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
 
   WorldOptions& world_options = prepared.world_options;
   world_options.friction_coefficient = scene.friction_coefficient;
+  world_options.skin_stiffness_N_m = scene.skin_stiffness_N_m;
+  world_options.skin_damping_N_s_m = scene.skin_damping_N_s_m;
   prepared.robot = build_scene_robot(scene);
   const RobotModel& robot = prepared.robot;
   prepared.object = core::read_mesh(scene.object_mesh);

@@ -33,7 +33,9 @@ void read_robot(const Reader& r, const YAML::Node& robot, Scene& scene) {
 }
 
 void read_sensor(const Reader& r, const YAML::Node& sensor, Scene& scene) {
-  r.check_map(sensor, "sensor", {"tactile_links", "force_threshold_N", "position_noise_m", "normal_noise", "force_noise_N"});
+  r.check_map(sensor, "sensor",
+              {"tactile_links", "force_threshold_N", "position_noise_m", "normal_noise", "force_noise_N", "stiffness_N_m",
+               "damping_N_s_m"});
   if (const YAML::Node links = sensor["tactile_links"]) {
     if (!links.IsSequence()) r.fail(links, "key 'sensor.tactile_links': expected a list of link names");
     for (const YAML::Node& link : links) scene.tactile_links.push_back(r.text(link, "sensor.tactile_links"));
@@ -43,6 +45,8 @@ void read_sensor(const Reader& r, const YAML::Node& sensor, Scene& scene) {
   if (const YAML::Node v = sensor["position_noise_m"]) model.position_noise_m = r.non_negative(v, "sensor.position_noise_m");
   if (const YAML::Node v = sensor["normal_noise"]) model.normal_noise = r.non_negative(v, "sensor.normal_noise");
   if (const YAML::Node v = sensor["force_noise_N"]) model.force_noise_N = r.non_negative(v, "sensor.force_noise_N");
+  if (const YAML::Node v = sensor["stiffness_N_m"]) scene.skin_stiffness_N_m = r.non_negative(v, "sensor.stiffness_N_m");
+  if (const YAML::Node v = sensor["damping_N_s_m"]) scene.skin_damping_N_s_m = r.non_negative(v, "sensor.damping_N_s_m");
 }
 
 Scene read_scene(const YAML::Node& root, const Reader& r) {

@@ -91,6 +91,10 @@ void WorldOptions::validate() const {
   if (!(contact_erp > 0.0 && contact_erp <= 1.0)) bad_option("contact_erp", "must be in (0, 1]", contact_erp);
   if (!(friction_coefficient >= 0.0) || !std::isfinite(friction_coefficient))
     bad_option("friction_coefficient", "must be ≥ 0", friction_coefficient);
+  if (!(skin_stiffness_N_m >= 0.0) || !std::isfinite(skin_stiffness_N_m))
+    bad_option("skin_stiffness_N_m", "must be ≥ 0 N/m", skin_stiffness_N_m);
+  if (!(skin_damping_N_s_m >= 0.0) || !std::isfinite(skin_damping_N_s_m))
+    bad_option("skin_damping_N_s_m", "must be ≥ 0 N·s/m", skin_damping_N_s_m);
   if (!(collision_margin_m > 0.0) || !std::isfinite(collision_margin_m))
     bad_option("collision_margin_m", "must be > 0 m", collision_margin_m);
   if (!(contact_processing_threshold_m > 0.0) || !std::isfinite(contact_processing_threshold_m))
@@ -119,7 +123,8 @@ struct World::Impl {
         kernels(multibody),
         colliders(build_colliders(robot, multibody,
                                   ColliderOptions{options.collision_margin_m, options.friction_coefficient,
-                                                  options.contact_processing_threshold_m})),
+                                                  options.contact_processing_threshold_m, options.skin_stiffness_N_m,
+                                                  options.skin_damping_N_s_m})),
         q(clamped_zero_posture(robot)),
         qdot(Eigen::VectorXd::Zero(n)),
         tau_applied(Eigen::VectorXd::Zero(n)),

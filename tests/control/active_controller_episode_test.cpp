@@ -1,12 +1,11 @@
 // The active controller in a cup, end to end through sim::explore: a short
 // entry into cup1 (3 s: the fingertips start 2 cm above the rim and descend
 // at the scenes' 0.02 m/s until every non-thumb finger touches) makes
-// several contacts without jamming. The control issue asks for peaks below
-// 1.5 N; this entry peaks at 2.0 N, when a distal link lands on the rim's
-// rounded top and the descending hand presses it there for about 0.2 s
-// until it slides in (with the arm descending at 0.01 m/s a middle tip stays
-// on the rim top at 4.5 N). So the bound here is 2.5 N: a link jammed by the
-// arm gave 50–185 N.
+// several contacts without jamming, below the control issue's 1.5 N. The
+// highest force comes when a distal link, pushed toward the wall, lands on
+// the rim's rounded edge: 1.3 N with the skin's compliance, 2.0 N with rigid
+// contacts, where the link is stopped within one step (a link jammed by the
+// arm gave 50–185 N).
 
 #include <gtest/gtest.h>
 
@@ -55,7 +54,7 @@ TEST(ActiveControllerEpisode, EntersCupWithSeveralContactsWithoutJamming) {
   }
   std::printf("most contacts %d, largest force %.3f N\n", most_contacts, largest_force_N);
   EXPECT_GE(most_contacts, 3);
-  EXPECT_LT(largest_force_N, 2.5);
+  EXPECT_LT(largest_force_N, 1.5);
 }
 
 // Exp 2's held arm turns the hand 90° about the vertical and is then on the

@@ -64,6 +64,7 @@ TEST(Scene, ReadsEveryField) {
   EXPECT_EQ(scene.sensor.force_threshold_N, 0.02);
   EXPECT_EQ(scene.sensor.force_noise_N, 0.01);
   EXPECT_EQ(scene.sensor.position_noise_m, 0.0);
+  EXPECT_EQ(scene.skin_stiffness_N_m, WorldOptions{}.skin_stiffness_N_m);
   EXPECT_EQ(scene.controller, "active");
   EXPECT_EQ(scene.controller_parameters.at("lambda"), "0.04");
   ASSERT_EQ(scene.references.size(), 2u);
@@ -102,6 +103,12 @@ void expect_error(const std::string& yaml, const std::string& where, const std::
                   ::testing::AllOf(::testing::HasSubstr(kSource.string() + ":" + where), ::testing::HasSubstr(what))));
 }
 
+TEST(Scene, ReadsTheSkinsCompliance) {
+  const Scene rigid = parse_scene(edited("  force_noise_N", "  stiffness_N_m: 0\n  damping_N_s_m: 50"), kSource);
+  EXPECT_EQ(rigid.skin_stiffness_N_m, 0.0);
+  EXPECT_EQ(rigid.skin_damping_N_s_m, 50.0);
+}
+
 TEST(Scene, UnknownKeyNamesFileLineAndKey) {
   expect_error(edited("  force_noise_N", "  force_noice_N: 0.01"), "16:", "unknown key 'sensor.force_noice_N'");
   expect_error(edited("seed: 42", "sed: 42"), "24:", "unknown key 'sed'");
@@ -114,6 +121,7 @@ TEST(Scene, WrongTypeNamesFileLineAndKey) {
   expect_error(edited("  name: active", "  name: [active]"), "18:", "key 'controller.name': expected a string");
   expect_error(edited("seed: 42", "seed: -3"), "24:", "key 'seed': expected a non-negative integer");
   expect_error(edited("  force_noise_N", "  force_noise_N: -0.01"), "16:", "key 'sensor.force_noise_N': must be ≥ 0");
+  expect_error(edited("  force_noise_N", "  stiffness_N_m: -1"), "16:", "key 'sensor.stiffness_N_m': must be ≥ 0");
   expect_error(edited("duration_s", "duration_s: 0"), "23:", "key 'duration_s': must be > 0");
   expect_error(edited("  - {rpy", "  - {rpy: [0, 0, 0], until_touching: index_link_0}"), "22:",
                "key 'references[1].until_touching': expected a list of link names");

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 #include <filesystem>
 
 #include "palpate/core/input_error.hpp"
@@ -47,6 +48,69 @@ TEST(World, ImplicitDampingDecaysExactlyAndStaysStable) {
       ASSERT_NEAR(world.qdot()[0], expected, 1e-6 * expected + 1e-300) << "ratio " << ratio << " step " << k;
     }
   }
+}
+
+/// A 1 cm sphere of `mass_kg` 0.1 m from a hinge about y, swung at
+/// `speed_m_s` onto a static box 1 mm below it; the contact force of each step.
+std::vector<double> strike_forces(const WorldOptions& options, double mass_kg, double speed_m_s) {
+  const RobotModel model = parse_urdf(R"(<?xml version="1.0"?>
+<robot name="tip">
+  <link name="base"/>
+  <link name="tip">
+    <inertial><origin xyz="0.1 0 0"/><mass value=")" + std::to_string(mass_kg) + R"("/>
+      <inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial>
+    <collision><origin xyz="0.1 0 0"/><geometry><sphere radius="0.01"/></geometry></collision>
+  </link>
+  <joint name="hinge" type="revolute">
+    <parent link="base"/><child link="tip"/><origin xyz="0 0 1"/><axis xyz="0 1 0"/>
+    <limit lower="-3" upper="3" effort="100" velocity="10"/>
+  </joint>
+</robot>)",
+                                      "tip.urdf");
+  World world(model, Eigen::Isometry3d::Identity(), options);
+  Eigen::Isometry3d T_world_box = Eigen::Isometry3d::Identity();
+  T_world_box.translation() = Eigen::Vector3d(0.1, 0.0, 1.0 - 0.011 - 0.05);
+  world.add_static_box(T_world_box, Eigen::Vector3d(0.1, 0.1, 0.1));
+  world.set_state(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, speed_m_s / 0.1));
+  std::vector<double> forces_N;
+  Eigen::VectorXd per_link(model.num_links());
+  for (int k = 0; k < 100; ++k) {
+    world.step(Eigen::VectorXd::Zero(1));
+    world.contact_normal_forces(per_link);
+    forces_N.push_back(per_link[1]);
+  }
+  return forces_N;
+}
+
+TEST(World, SkinSpreadsAStrikeOverSeveralSteps) {
+  // 0.3 kg at 0.02 m/s: a finger that the arm drives into the object at its
+  // speed (Exp 2's entry). A rigid contact stops it within one step, and the
+  // step's impulse reads as a spike; the skin's spring and damper pass the
+  // same impulse over several steps, at a fraction of the peak.
+  const auto strike = [](const WorldOptions& options) {
+    struct {
+      double impulse_N_s = 0.0, peak_N = 0.0;
+      int steps = 0;
+    } strike;
+    for (const double force : strike_forces(options, 0.3, 0.02)) {
+      strike.impulse_N_s += force * options.time_step_s;
+      strike.peak_N = std::max(strike.peak_N, force);
+      strike.steps += force > 0.01;
+    }
+    return strike;
+  };
+  WorldOptions rigid_options = without_gravity();
+  rigid_options.skin_stiffness_N_m = 0.0;
+  const auto rigid = strike(rigid_options);
+  const auto skin = strike(without_gravity());
+  std::printf("rigid: %.3g N·s, peak %.2f N over %d steps; skin: %.3g N·s, peak %.2f N over %d steps\n",
+              rigid.impulse_N_s, rigid.peak_N, rigid.steps, skin.impulse_N_s, skin.peak_N, skin.steps);
+  EXPECT_GT(rigid.peak_N * 1e-3, 0.8 * rigid.impulse_N_s);
+  EXPECT_GE(skin.steps, 3);
+  EXPECT_LT(skin.peak_N, 0.5 * rigid.peak_N);
+  EXPECT_NEAR(skin.impulse_N_s, rigid.impulse_N_s, 0.1 * rigid.impulse_N_s);
+  // Both at least stop the sphere: m·v.
+  EXPECT_GT(skin.impulse_N_s, 0.3 * 0.02);
 }
 
 TEST(World, JointLimitStopsTheJoint) {
@@ -108,7 +172,12 @@ TEST(World, MeshColliderPushesOnStaticBox) {
                R"(<collision><origin xyz="0.2 0 0"/><geometry><mesh filename="cube.obj" scale="0.01 0.01 0.01"/></geometry>)");
   urdf.replace(urdf.find(R"(rpy="0 0 0.2")"), 13, R"(rpy="0 0 0")");
   const RobotModel model = parse_urdf(urdf, dir / "pendulum.urdf");
-  World world(model, Eigen::Isometry3d::Identity(), without_gravity());
+  // Frictionless: under the skin's compliance the cube creeps along the box
+  // by micrometres and static friction then carries part of the torque
+  // (0.452 N measured with μ = 1, against 0.476 N rigid or frictionless).
+  WorldOptions options = without_gravity();
+  options.friction_coefficient = 0.0;
+  World world(model, Eigen::Isometry3d::Identity(), options);
   // The hull's bottom (with its 1 mm margin) at z = 1 − 0.011; the box top 0.5 mm below.
   Eigen::Isometry3d T_world_box = Eigen::Isometry3d::Identity();
   T_world_box.translation() = Eigen::Vector3d(0.2, 0.0, 1.0 - 0.0115 - 0.05);
@@ -133,6 +202,10 @@ TEST(World, OptionsNameTheBadField) {
   options = WorldOptions{};
   options.contact_erp = 1.5;
   EXPECT_THAT([&] { options.validate(); }, ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr("contact_erp")));
+  options = WorldOptions{};
+  options.skin_damping_N_s_m = -1.0;
+  EXPECT_THAT([&] { options.validate(); },
+              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr("skin_damping_N_s_m")));
   options = WorldOptions{};
   options.collision_margin_m = -1.0;
   EXPECT_THROW(World(parse_urdf(test::pendulum_urdf(), "p.urdf"), Eigen::Isometry3d::Identity(), options),

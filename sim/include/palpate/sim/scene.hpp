@@ -26,6 +26,8 @@
 //     position_noise_m: 0.0
 //     normal_noise: 0.0
 //     force_noise_N: 0.0
+//     stiffness_N_m: 1.0e5         # the skin's compliance (WorldOptions::skin_*):
+//     damping_N_s_m: 200           #   0 stiffness makes the contacts rigid
 //   controller:                    # required
 //     name: active                 # required
 //     parameters: {f_d: 0.5}       # optional; free-form scalars, read by the controller
@@ -48,7 +50,7 @@
 // Every problem throws core::InputError "FILE:LINE: message" naming the key
 // (as a path, e.g. `robot.mount.xyz`): malformed YAML, an unknown key, a value
 // of the wrong type, a missing required key, a bad value (duration_s ≤ 0, a
-// negative noise or placement noise).
+// negative noise, placement noise or skin compliance).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -62,6 +64,7 @@
 #include "palpate/sim/object_placement.hpp"
 #include "palpate/sim/robot_model.hpp"
 #include "palpate/sim/tactile_skin.hpp"
+#include "palpate/sim/world.hpp"
 
 namespace palpate::sim {
 
@@ -102,8 +105,10 @@ struct Scene {
   std::vector<Reference> references;
   double duration_s = 0.0;
   std::uint64_t seed = 0;
-  /// WorldOptions::friction_coefficient of the run.
-  double friction_coefficient = 1.0;
+  /// WorldOptions::friction_coefficient, skin_stiffness_N_m and skin_damping_N_s_m of the run.
+  double friction_coefficient = WorldOptions{}.friction_coefficient;
+  double skin_stiffness_N_m = WorldOptions{}.skin_stiffness_N_m;
+  double skin_damping_N_s_m = WorldOptions{}.skin_damping_N_s_m;
 };
 
 /// Reads and checks a scene file (the files it names are not read here).

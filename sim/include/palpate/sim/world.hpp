@@ -32,6 +32,19 @@ struct WorldOptions {
   /// Coulomb friction coefficient of robot links and static colliders (their
   /// product applies to a contact); ≥ 0.
   double friction_coefficient = 1.0;
+  /// The compliance of the robot's surface (its tactile skin): a contact
+  /// point of a link acts as a spring of this stiffness, N/m, and a damper
+  /// of this damping, N·s/m, in parallel (Bullet turns them into the
+  /// point's error reduction and constraint mixing); both ≥ 0, and
+  /// stiffness 0 makes the contacts rigid. A rigid link that strikes the
+  /// object is stopped within one 1 ms step, and the step's impulse reads as
+  /// a force spike (exp2-cup1's entry: 2.7 N; exp1-spheres: 11.9 N); with the
+  /// skin the same impulse is spread over a few steps (1.7 N; 6.0 N). At
+  /// 0.5 N the skin yields 5 µm. A skin of 2 mm silicone (about 1 MPa) over
+  /// a square centimetre has about 5·10⁴ N/m. The damping is about critical
+  /// for a fingertip's 30 g; 100–400 N·s/m gave the same contacts and forces.
+  double skin_stiffness_N_m = 1e5;
+  double skin_damping_N_s_m = 200.0;
   /// Collision margin of boxes, cylinders and meshes, m; > 0. Bullet's 0.04 m
   /// default is wider than a phalanx. Boxes and cylinders keep their outer
   /// size; a mesh's convex hull grows by the margin.
