@@ -6,14 +6,12 @@
 # (the second reference), then descends until every non-thumb finger
 # touches (or to the depth of the third), turns slowly (0.1 rad/s: 90° in
 # 16 s) and lifts from there. Without the first stage the spread fingertips
-# touch the rim's top and the hand stops with every contact on the rim. The active
-# controller's joint-limit margins are 0.15 rad here, not 0.3: when they were
-# set, the fingers reached further out to the wall (cup1: 4.42 contacts
-# against 3.44, same forces). With today's controller 0.3 gives the same
-# counts (cups 1-4: 4.50 / 4.62 / 4.52 / 4.65 against 4.49 / 4.57 / 4.51 /
-# 4.61) and entry peaks of 1.75-2.00 N against 1.36-2.67 N. On the spheres of
-# Exp 1 the smaller margins let joints reach their limits and jam (max force
-# 1.5 ± 3.8 N when measured).
+# touch the rim's top and the hand stops with every contact on the rim. The
+# active controller's joint-limit margins are its defaults (0.3 rad); the
+# scenes once set 0.15, when that let the fingers reach further out to the
+# wall (cup1: 4.42 contacts against 3.44). With the compliant skin 0.3 gives
+# more contacts (cups 1-4: 4.52 / 4.68 / 4.53 / 4.70 against 4.51 / 4.57 /
+# 4.49 / 4.64) and lower entry peaks (1.32-1.50 N against 1.35-1.74 N).
 name: exp2-cup3
 robot:
   arm: ../robots/lwr.urdf
@@ -44,7 +42,7 @@ object:
 controller:
   name: active
   parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15,
-    limit_margin_rad: 0.15, lower_limit_margin_rad: 0.15, arm_angular_speed_rad_s: 0.1}
+    arm_angular_speed_rad_s: 0.1}
 references:
   - {xyz: [-0.012, 0, 0.30], rpy: [3.14159265, 0, 0]}
   - {xyz: [-0.012, 0, 0.21], rpy: [3.14159265, 0, 0]}

@@ -41,7 +41,7 @@ struct WorldOptions {
   /// a force spike (exp2-cup1's entry: 2.7 N; exp1-spheres: 11.9 N); with the
   /// skin the same impulse is spread over a few steps (1.7 N; 6.0 N). At
   /// 0.5 N the skin yields 5 µm. A skin of 2 mm silicone (about 1 MPa) over
-  /// a square centimetre has about 5·10⁴ N/m. The damping is about critical
+  /// a square centimetre has about 5·10⁴ N/m. The damping is twice critical
   /// for a fingertip's 30 g; 100–400 N·s/m gave the same contacts and forces.
   double skin_stiffness_N_m = 1e5;
   double skin_damping_N_s_m = 200.0;
