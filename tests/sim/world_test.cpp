@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <vector>
 #include <filesystem>
+#include <vector>
 
 #include "palpate/core/input_error.hpp"
 #include "palpate/sim/multibody_dynamics.hpp"
