@@ -30,16 +30,21 @@ controller:
 # The first frame holds the fingertips 2.5 cm above the small top sphere: from
 # 0.32 m the index tip struck it within 0.1 s at up to 7 N (30 N once the
 # placement noise moved the sphere under it).
+# The other frames hold the palm 1.5 cm lower than they first did, closer
+# to the faces (10 placements: 3.66 contacts against 2.66, coverage@5mm
+# 8.0 % against 5.3 %, max force 0.74 N against 0.62 N). With the first
+# frame lowered too: 1 cm, 3.43 contacts; 2 cm, 3.70; 3 cm jammed a finger
+# at 82 N (3 placements).
 references:
   - {xyz: [-0.06, 0, 0.345], rpy: [3.14159265, 0, 0]}
-  - {xyz: [-0.06, 0, 0.285], rpy: [3.14159265, 0, 0]}
-  - {xyz: [0.06, 0, 0.285], rpy: [3.14159265, 0, 0]}
-  - {xyz: [0.02, -0.159, 0.31], rpy: [3.74159265, 0, 0]}
-  - {xyz: [0.02, -0.159, 0.282], rpy: [3.74159265, 0, 0]}
-  - {xyz: [-0.055, 0.177, 0.29], rpy: [2.54159265, 0, 0]}
-  - {xyz: [-0.055, 0.177, 0.24], rpy: [2.54159265, 0, 0]}
-  - {xyz: [-0.157, 0.075, 0.28], rpy: [3.14159265, -0.6, 0]}
-  - {xyz: [-0.157, 0.075, 0.24], rpy: [3.14159265, -0.6, 0]}
+  - {xyz: [-0.06, 0, 0.270], rpy: [3.14159265, 0, 0]}
+  - {xyz: [0.06, 0, 0.270], rpy: [3.14159265, 0, 0]}
+  - {xyz: [0.02, -0.159, 0.295], rpy: [3.74159265, 0, 0]}
+  - {xyz: [0.02, -0.159, 0.267], rpy: [3.74159265, 0, 0]}
+  - {xyz: [-0.055, 0.177, 0.275], rpy: [2.54159265, 0, 0]}
+  - {xyz: [-0.055, 0.177, 0.225], rpy: [2.54159265, 0, 0]}
+  - {xyz: [-0.157, 0.075, 0.265], rpy: [3.14159265, -0.6, 0]}
+  - {xyz: [-0.157, 0.075, 0.225], rpy: [3.14159265, -0.6, 0]}
 duration_s: 50
 seed: 1
 friction: 0.4

@@ -38,8 +38,8 @@ struct WorldOptions {
   /// point's error reduction and constraint mixing); both ≥ 0, and
   /// stiffness 0 makes the contacts rigid. A rigid link that strikes the
   /// object is stopped within one 1 ms step, and the step's impulse reads as
-  /// a force spike (exp2-cup1's entry: 2.7 N; exp1-spheres: 11.9 N); with the
-  /// skin the same impulse is spread over a few steps (1.7 N; 6.0 N). At
+  /// a force spike (exp2-cup1's entry: 2.7 N; exp1-spheres: 20.5 N); with the
+  /// skin the same impulse is spread over a few steps (1.7 N; 10.8 N). At
   /// 0.5 N the skin yields 5 µm. A skin of 2 mm silicone (about 1 MPa) over
   /// a square centimetre has about 5·10⁴ N/m. The damping is twice critical
   /// for a fingertip's 30 g; 100–400 N·s/m gave the same contacts and forces.
