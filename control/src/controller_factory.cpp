@@ -104,10 +104,14 @@ std::string controller_name_list() {
   return text;
 }
 
+bool is_controller_name(std::string_view name) {
+  const auto& names = controller_names();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 std::unique_ptr<Controller> make_controller(std::string_view name, const Parameters& parameters,
                                             const HandArmLayout& layout, std::vector<ArmReference> references) {
-  const auto& names = controller_names();
-  if (std::find(names.begin(), names.end(), name) == names.end())
+  if (!is_controller_name(name))
     throw core::InputError(std::string(name), "unknown controller (controllers: " + controller_name_list() + ")");
   // Every controller reads the arm task's and the active controller's
   // parameters, so that one scene serves all three and a bad value is an

@@ -168,8 +168,7 @@ PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
   scene = scene_in;
   if (settings.controller) {
     // Named here: the scene file, which the factory's error would name, did not choose it.
-    const std::vector<std::string>& names = control::controller_names();
-    if (std::find(names.begin(), names.end(), *settings.controller) == names.end())
+    if (!control::is_controller_name(*settings.controller))
       throw core::InputError(std::string("--controller"), "unknown controller '" + *settings.controller +
                                                               "' (controllers: " + control::controller_name_list() + ")");
     scene.controller = *settings.controller;

@@ -23,10 +23,9 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& source) 
   for (const YAML::Node& scene : scenes) sweep.scenes.push_back(r.file(scene, "scenes"));
   if (const YAML::Node controllers = root["controllers"]) {
     if (!controllers.IsSequence()) r.fail(controllers, "key 'controllers': expected a list of controller names");
-    const std::vector<std::string>& known = control::controller_names();
     for (const YAML::Node& controller : controllers) {
       const std::string name = r.text(controller, "controllers");
-      if (std::find(known.begin(), known.end(), name) == known.end())
+      if (!control::is_controller_name(name))
         r.fail(controller, "unknown controller '" + name + "' (known: " + control::controller_name_list() + ")");
       sweep.controllers.push_back(name);
     }

@@ -50,14 +50,15 @@ TEST(World, ImplicitDampingDecaysExactlyAndStaysStable) {
   }
 }
 
-/// A 1 cm sphere of `mass_kg` 0.1 m from a hinge about y, swung at
-/// `speed_m_s` onto a static box 1 mm below it; the contact force of each step.
-std::vector<double> strike_forces(const WorldOptions& options, double mass_kg, double speed_m_s) {
+/// A 1 cm sphere of 0.3 kg, 0.1 m from a hinge about y, swung at 0.02 m/s
+/// onto a static box 1 mm below it: a finger that the arm drives into the
+/// object at its speed (Exp 2's entry). The contact force of each step.
+std::vector<double> strike_forces(const WorldOptions& options) {
   const RobotModel model = parse_urdf(R"(<?xml version="1.0"?>
 <robot name="tip">
   <link name="base"/>
   <link name="tip">
-    <inertial><origin xyz="0.1 0 0"/><mass value=")" + std::to_string(mass_kg) + R"("/>
+    <inertial><origin xyz="0.1 0 0"/><mass value="0.3"/>
       <inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial>
     <collision><origin xyz="0.1 0 0"/><geometry><sphere radius="0.01"/></geometry></collision>
   </link>
@@ -71,7 +72,7 @@ std::vector<double> strike_forces(const WorldOptions& options, double mass_kg, d
   Eigen::Isometry3d T_world_box = Eigen::Isometry3d::Identity();
   T_world_box.translation() = Eigen::Vector3d(0.1, 0.0, 1.0 - 0.011 - 0.05);
   world.add_static_box(T_world_box, Eigen::Vector3d(0.1, 0.1, 0.1));
-  world.set_state(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, speed_m_s / 0.1));
+  world.set_state(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Constant(1, 0.02 / 0.1));
   std::vector<double> forces_N;
   Eigen::VectorXd per_link(model.num_links());
   for (int k = 0; k < 100; ++k) {
@@ -83,16 +84,15 @@ std::vector<double> strike_forces(const WorldOptions& options, double mass_kg, d
 }
 
 TEST(World, SkinSpreadsAStrikeOverSeveralSteps) {
-  // 0.3 kg at 0.02 m/s: a finger that the arm drives into the object at its
-  // speed (Exp 2's entry). A rigid contact stops it within one step, and the
-  // step's impulse reads as a spike; the skin's spring and damper pass the
-  // same impulse over several steps, at a fraction of the peak.
+  // A rigid contact stops the sphere within one step, and the step's impulse
+  // reads as a spike; the skin's spring and damper pass the same impulse over
+  // several steps, at a fraction of the peak.
   const auto strike = [](const WorldOptions& options) {
     struct {
       double impulse_N_s = 0.0, peak_N = 0.0;
       int steps = 0;
     } strike;
-    for (const double force : strike_forces(options, 0.3, 0.02)) {
+    for (const double force : strike_forces(options)) {
       strike.impulse_N_s += force * options.time_step_s;
       strike.peak_N = std::max(strike.peak_N, force);
       strike.steps += force > 0.01;

@@ -37,6 +37,8 @@ namespace palpate::control {
 [[nodiscard]] const std::vector<std::string>& controller_names();
 /// The same, joined by ", ", for messages.
 [[nodiscard]] std::string controller_name_list();
+/// Whether `name` is one of them.
+[[nodiscard]] bool is_controller_name(std::string_view name);
 
 /// Throws core::InputError for an unknown name (listing the known ones), an
 /// unknown parameter, a value that is not a number, a value out of range
