@@ -46,7 +46,7 @@ find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search sample_consens
              features filters surface)
 find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)
-# Simulation (sim/): Bullet in double precision (see BULLET-NOTES) and urdfdom.
+# Simulation (sim/): Bullet in double precision and urdfdom.
 find_package(Bullet REQUIRED CONFIG CONFIGS BulletConfig-float64.cmake
              PATHS /usr/lib/x86_64-linux-gnu/cmake/bullet NO_DEFAULT_PATH)
 find_package(urdfdom REQUIRED)
@@ -54,10 +54,13 @@ find_package(urdfdom REQUIRED)
 set(PALPATE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_subdirectory(core)
+add_subdirectory(geometry)
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(reconstruct)
 add_subdirectory(evaluate)
+add_subdirectory(objects)
+add_subdirectory(experiment)
 add_subdirectory(cli)
 
 if(PALPATE_BUILD_TESTS)

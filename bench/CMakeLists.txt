@@ -11,12 +11,13 @@ palpate_bench(accuracy_bench.cpp palpate_evaluate)
 
 # Bump localization and the synthetic raster scan.
 palpate_bench(bump_bench.cpp palpate_evaluate)
+target_link_libraries(bump_bench PRIVATE palpate_objects)
 
 # Simulation: controller dynamics and one physics step (arm + hand, n = 23).
 palpate_bench(sim_dynamics_bench.cpp palpate_sim)
 
 # Simulation: one episode step (skin included) of arm + hand in a cup.
-palpate_bench(sim_step_bench.cpp palpate_sim)
+palpate_bench(sim_step_bench.cpp palpate_experiment)
 
 # Control: one tick of the active controller (n = 23, k = 0, 6, 11 contacts).
 palpate_bench(controller_bench.cpp palpate_sim)

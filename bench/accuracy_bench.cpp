@@ -33,7 +33,7 @@ BENCHMARK(BM_ComputeAccuracy)->ArgName("noise_um")->Arg(100)->Arg(1000)->Unit(be
 
 void BM_SurfaceDistanceTreeBuild(benchmark::State& state) {
   for (auto _ : state) {
-    const evaluate::SurfaceDistanceTree tree(cup());
+    const geometry::SurfaceDistanceTree tree(cup());
     benchmark::DoNotOptimize(&tree);
   }
 }

@@ -10,7 +10,7 @@
 #include <numbers>
 
 #include "palpate/evaluate/bump.hpp"
-#include "palpate/evaluate/synthetic_scan.hpp"
+#include "palpate/objects/synthetic_scan.hpp"
 
 namespace {
 
@@ -57,7 +57,7 @@ void BM_SynthesizeRasterScan(benchmark::State& state) {
   const core::TriangleMesh mesh = table_with_bump(bump_center(state));
   std::size_t samples = 0;
   for (auto _ : state) {
-    const core::TactileCloud cloud = evaluate::synthesize_raster_scan(mesh, {});
+    const core::TactileCloud cloud = objects::synthesize_raster_scan(mesh, {});
     samples = cloud.size();
     benchmark::DoNotOptimize(cloud.samples.data());
   }
@@ -75,7 +75,7 @@ void report_accuracy(benchmark::State& state, const evaluate::BumpEstimate& e) {
 }
 
 void BM_EstimateBump(benchmark::State& state) {
-  const core::TactileCloud cloud = evaluate::synthesize_raster_scan(table_with_bump(bump_center(state)), {});
+  const core::TactileCloud cloud = objects::synthesize_raster_scan(table_with_bump(bump_center(state)), {});
   evaluate::BumpEstimate estimate;
   for (auto _ : state) {
     estimate = evaluate::estimate_bump(cloud, evaluate::BumpOptions{});
@@ -89,7 +89,7 @@ BENCHMARK(BM_EstimateBump)->Arg(0)->Arg(5)->Arg(10)->Unit(benchmark::kMillisecon
 // With first_detected_t: estimate_bump on each 0.25 s prefix, walking back
 // from the end until the estimate disagrees.
 void BM_LocalizeBump(benchmark::State& state) {
-  const core::TactileCloud cloud = evaluate::synthesize_raster_scan(table_with_bump(bump_center(state)), {});
+  const core::TactileCloud cloud = objects::synthesize_raster_scan(table_with_bump(bump_center(state)), {});
   evaluate::BumpReport report;
   for (auto _ : state) {
     report = evaluate::localize_bump(cloud, evaluate::BumpOptions{});

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "palpate/control/controller_factory.hpp"
-#include "palpate/sim/exploration.hpp"
+#include "palpate/sim/hand_layout.hpp"
 #include "palpate/sim/multibody_dynamics.hpp"
 #include "sim_bench_robots.hpp"
 
@@ -39,7 +39,7 @@ void BM_ActiveControllerTick(benchmark::State& state) {
   // shape's centre with a normal toward the link.
   std::vector<core::Contact> contacts;
   for (int i = 0; i < k; ++i) {
-    const control::LinkSurface& surface = layout.tactile_surfaces[1 + i];
+    const geometry::LinkPrimitive& surface = layout.tactile_surfaces[1 + i];
     core::Contact contact;
     contact.link = surface.link;
     contact.position = dynamics.link_pose(surface.link) * surface.T_link_shape.translation();

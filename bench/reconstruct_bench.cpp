@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "palpate/evaluate/ground_truth.hpp"
+#include "palpate/core/ground_truth.hpp"
 #include "palpate/evaluate/surface_sampling.hpp"
 #include "palpate/reconstruct/occupancy.hpp"
 #include "palpate/reconstruct/surface_reconstruction.hpp"
@@ -26,7 +26,7 @@ const evaluate::SurfaceSamples& samples_on(std::int64_t object, Eigen::Index cou
   static std::map<std::pair<std::int64_t, Eigen::Index>, evaluate::SurfaceSamples> cache;
   auto& samples = cache[{object, count}];
   if (samples.size() == 0) {
-    const evaluate::GroundTruthObject truth = evaluate::load_ground_truth(
+    const core::GroundTruthObject truth = core::load_ground_truth(
         std::string(PALPATE_DATA_DIR) + "/objects/" + object_name(object) + ".yaml");
     samples = evaluate::sample_surface_uniformly(truth.mesh, count, 1);
   }
@@ -91,11 +91,11 @@ BENCHMARK(BM_Preprocess)->Unit(benchmark::kMillisecond);
 // each link is re-marked every 20 steps, so this is the mean step cost.
 void BM_OccupancyStep(benchmark::State& state) {
   constexpr int kLinks = 20;
-  std::vector<reconstruct::LinkVolume> volumes;
+  std::vector<geometry::LinkPrimitive> volumes;
   for (int link = 0; link < kLinks; ++link) {
-    reconstruct::LinkVolume volume;
+    geometry::LinkPrimitive volume;
     volume.link = link;
-    volume.size_m = Eigen::Vector3d(0.02, 0.02, 0.04);
+    volume.shape = geometry::Box{Eigen::Vector3d(0.02, 0.02, 0.04)};
     volumes.push_back(volume);
   }
   reconstruct::OccupancyRecorder recorder(volumes, "/dev/null");

@@ -45,7 +45,7 @@
 #include "palpate/core/time_series_recorder.hpp"
 #include "palpate/sim/compose.hpp"
 #include "palpate/sim/episode.hpp"
-#include "palpate/sim/run_directory.hpp"
+#include "palpate/experiment/run_directory.hpp"
 #include "palpate/sim/urdf_loader.hpp"
 #include "sim_bench_robots.hpp"
 
@@ -171,9 +171,9 @@ enum class Press {
 /// palm-side wall 2 mm (none: 20 mm; ledge: 0 mm) off the tips; for ledge,
 /// the ledge on that wall.
 struct CupScene {
-  CupScene(Press press, int cells, bool merge_coplanar_faces = true)
+  CupScene(Press press, int cells, bool geometry::merge_coplanar_faces = true)
       : robot(arm_with_hand()),
-        world(robot, Eigen::Isometry3d::Identity(), WorldOptions{.merge_coplanar_faces = merge_coplanar_faces}),
+        world(robot, Eigen::Isometry3d::Identity(), WorldOptions{.merge_coplanar_faces = geometry::merge_coplanar_faces}),
         dynamics(robot, Eigen::Isometry3d::Identity(), WorldOptions{}.gravity_m_s2),
         skin(robot, SensorModel{}, WorldOptions{}.time_step_s, 1) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());

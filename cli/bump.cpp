@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/evaluate/bump.hpp"
+#include "palpate/experiment/run_record.hpp"
 
 namespace palpate::cli {
 namespace {
@@ -23,8 +24,12 @@ struct BumpArguments {
 
 void run_bump(const BumpArguments& arguments) {
   // Everything is checked before the first byte is written.
+  // A cloud in a run directory is in world coordinates: the truth goes where the run put its object.
+  const std::optional<evaluate::RunObjectPose> pose =
+      arguments.truth.empty() ? std::nullopt : experiment::read_run_object_pose(arguments.cloud);
   const evaluate::BumpReport report = evaluate::bump_files(
-      arguments.cloud, arguments.truth.empty() ? std::nullopt : std::optional(arguments.truth), arguments.options);
+      arguments.cloud, arguments.truth.empty() ? std::nullopt : std::optional(arguments.truth), pose,
+      arguments.options);
   core::write_file_atomically(arguments.out, [&](std::ostream& out) { out << report.to_json() << '\n'; });
   std::cout << report.brief() << "wrote " << arguments.out.string() << "\n";
 }

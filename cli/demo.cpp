@@ -41,7 +41,7 @@ void run_demo(const DemoArguments& arguments) {
   explore.scene = scene;
   explore.out = arguments.out;
   explore.controller = "active";
-  const sim::ExploreResult run = run_explore(explore);
+  const experiment::ExploreResult run = run_explore(explore);
 
   EvaluateArguments evaluate;
   evaluate.files.ground_truth = object;

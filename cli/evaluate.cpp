@@ -10,12 +10,15 @@
 #include "evaluate_command.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/evaluate/evaluation.hpp"
+#include "palpate/experiment/run_record.hpp"
 
 namespace palpate::cli {
 
 evaluate::MetricsReport run_evaluate(EvaluateArguments& arguments) {
   arguments.options.samples = static_cast<Eigen::Index>(arguments.samples);
   if (!arguments.reconstruction.empty()) arguments.files.reconstruction = arguments.reconstruction;
+  // A cloud in a run directory is in world coordinates: the ground truth goes where the run put its object.
+  arguments.files.object_pose = experiment::read_run_object_pose(arguments.files.cloud);
   const evaluate::MetricsReport report = evaluate::evaluate_files(arguments.files, arguments.options);
   core::write_file_atomically(arguments.out, [&](std::ostream& out) { out << report.to_json() << '\n'; });
   std::cout << report.brief() << "wrote " << arguments.out.string() << "\n";

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "palpate/reconstruct/occupancy.hpp"
-#include "palpate/sim/exploration.hpp"
+#include "palpate/experiment/exploration.hpp"
 
 namespace palpate::cli {
 
@@ -24,6 +24,6 @@ struct ExploreArguments {
 
 /// Runs the scene into `arguments.out` with the live progress line and,
 /// unless disabled, the occupancy recorder; prints the run's summary.
-sim::ExploreResult run_explore(const ExploreArguments& arguments);
+experiment::ExploreResult run_explore(const ExploreArguments& arguments);
 
 }  // namespace palpate::cli

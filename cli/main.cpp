@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "mpi_world.hpp"
+#include "palpate/experiment/mpi_world.hpp"
 #include "palpate/core/input_error.hpp"
 
 namespace {
@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "palpate: error: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const palpate::cli::ReportedByAnotherProcess& e) {
+  } catch (const palpate::experiment::ReportedByAnotherProcess& e) {
     return e.exit_code;
   } catch (const std::exception& e) {
     return palpate::cli::print_failure(e);

@@ -12,9 +12,9 @@
 #include "commands.hpp"
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
-#include "palpate/evaluate/mesh_validity.hpp"
-#include "palpate/evaluate/object_catalog.hpp"
-#include "palpate/evaluate/synthetic_scan.hpp"
+#include "palpate/geometry/mesh_validity.hpp"
+#include "palpate/objects/object_catalog.hpp"
+#include "palpate/objects/synthetic_scan.hpp"
 
 namespace palpate::cli {
 namespace {
@@ -29,11 +29,11 @@ struct ObjectsArguments {
 // sweeping the table's top (default raster options, seeded).
 constexpr const char* kDemoObject = "table-bump";
 
-void write_demo_scan(const evaluate::GeneratedObject& table, const std::filesystem::path& dir) {
+void write_demo_scan(const objects::GeneratedObject& table, const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw core::InputError(std::string("--examples"), "cannot create directory " + dir.string() + ": " + ec.message());
-  const core::TactileCloud scan = evaluate::synthesize_raster_scan(table.truth.mesh);
+  const core::TactileCloud scan = objects::synthesize_raster_scan(table.truth.mesh);
   core::write_cloud(scan, dir / (std::string(kDemoObject) + "-scan.pcd"));
   std::cout << "wrote the demo scan (" << scan.size() << " samples) to " << dir.string() << "\n";
 }
@@ -44,11 +44,11 @@ void run_objects(const ObjectsArguments& arguments) {
   if (ec) throw core::InputError(std::string("--out"), "cannot create directory " + arguments.out.string() + ": " + ec.message());
 
   const std::vector<std::string> names =
-      arguments.only.empty() ? evaluate::object_names() : std::vector<std::string>{arguments.only};
+      arguments.only.empty() ? objects::object_names() : std::vector<std::string>{arguments.only};
   for (const std::string& name : names) {
-    const evaluate::GeneratedObject object = evaluate::generate_object(name);
-    evaluate::write_generated_object(object, arguments.out);
-    const evaluate::MeshValidity validity = evaluate::check_mesh_validity(object.truth.mesh);
+    const objects::GeneratedObject object = objects::generate_object(name);
+    objects::write_generated_object(object, arguments.out);
+    const geometry::MeshValidity validity = geometry::check_mesh_validity(object.truth.mesh);
     std::cout << std::left << std::setw(13) << name << std::right << " faces " << std::setw(6)
               << object.truth.mesh.num_faces() << "  area " << std::fixed << std::setprecision(4)
               << core::surface_area(object.truth.mesh) << " m^2  volume " << std::scientific << std::setprecision(3)
@@ -73,7 +73,7 @@ void add_objects_command(CLI::App& app) {
   command->add_option("--examples", arguments->examples, "Output directory of the demo scan of table-bump")
       ->capture_default_str();
   command->add_option("--only", arguments->only, "Generate only this object")
-      ->check(CLI::IsMember(evaluate::object_names()));
+      ->check(CLI::IsMember(objects::object_names()));
   command->callback([arguments] { run_objects(*arguments); });
 }
 

@@ -13,8 +13,8 @@
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/mesh_io.hpp"
-#include "palpate/evaluate/mesh_validity.hpp"
-#include "palpate/evaluate/run_object_pose.hpp"
+#include "palpate/geometry/mesh_validity.hpp"
+#include "palpate/experiment/placed_ground_truth.hpp"
 #include "palpate/reconstruct/occupancy.hpp"
 #include "palpate/reconstruct/surface_reconstruction.hpp"
 
@@ -45,7 +45,7 @@ void run_surface(ReconstructArguments& arguments) {
 
   const reconstruct::SurfaceReconstruction result =
       reconstruct::reconstruct_surface(cloud, arguments.options, arguments.cloud.string());
-  const evaluate::MeshValidity validity = evaluate::check_mesh_validity(result.mesh);
+  const geometry::MeshValidity validity = geometry::check_mesh_validity(result.mesh);
   core::write_mesh(result.mesh, arguments.out);
 
   const char* normals = !result.had_normals ? "none" : result.estimated_normals ? "estimated" : "from the cloud";
@@ -66,9 +66,9 @@ void run_occupancy(const ReconstructArguments& arguments) {
     const std::filesystem::path map = std::filesystem::is_directory(arguments.occupancy)
                                           ? arguments.occupancy / "occupancy.bt"
                                           : arguments.occupancy;
-    const evaluate::PlacedGroundTruth truth = evaluate::load_placed_ground_truth(arguments.truth, map);
+    const experiment::PlacedGroundTruth truth = experiment::load_placed_ground_truth(arguments.truth, map);
     if (const auto placement = evaluate::describe_placement(truth.pose)) std::printf("%s\n", placement->c_str());
-    const evaluate::GroundTruthObject& object = truth.object;
+    const core::GroundTruthObject& object = truth.object;
     box = Eigen::AlignedBox3d(object.mesh.vertices.colwise().minCoeff().transpose(),
                               object.mesh.vertices.colwise().maxCoeff().transpose());
   }

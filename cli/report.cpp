@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "box_plots.hpp"
+#include "palpate/experiment/box_plots.hpp"
 #include "commands.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
-#include "palpate/evaluate/experiment_table.hpp"
+#include "palpate/experiment/experiment_table.hpp"
 
 namespace palpate::cli {
 namespace {
@@ -25,23 +25,23 @@ struct ReportArguments {
 
 void run_report(const ReportArguments& arguments) {
   // Every run is read before anything is written.
-  std::vector<evaluate::RunRecord> runs;
+  std::vector<experiment::ReportedRun> runs;
   for (const std::filesystem::path& dir : arguments.runs) {
     if (!std::filesystem::is_directory(dir)) throw core::InputError(dir, "not a run directory");
-    runs.push_back(evaluate::read_run_record(dir));
+    runs.push_back(experiment::read_reported_run(dir));
   }
-  const std::string markdown = evaluate::report_markdown(runs);
+  const std::string markdown = experiment::report_markdown(runs);
   std::cout << markdown;
   if (!arguments.out.empty()) {
     core::write_file_atomically(arguments.out, [&](std::ostream& out) { out << markdown; });
     std::cout << "wrote " << arguments.out.string() << "\n";
   }
   if (!arguments.csv.empty()) {
-    core::write_file_atomically(arguments.csv, [&](std::ostream& out) { out << evaluate::runs_csv(runs); });
+    core::write_file_atomically(arguments.csv, [&](std::ostream& out) { out << experiment::runs_csv(runs); });
     std::cout << "wrote " << arguments.csv.string() << "\n";
   }
   if (!arguments.plots.empty()) {
-    write_box_plots(runs, arguments.plots);
+    experiment::write_box_plots(runs, arguments.plots);
     std::cout << "wrote " << (arguments.plots / "contacts.svg").string() << " and "
               << (arguments.plots / "max_force.svg").string() << "\n";
   }

@@ -11,4 +11,4 @@ add_library(palpate_control STATIC
   src/controller_factory.cpp
 )
 target_include_directories(palpate_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(palpate_control PUBLIC palpate_core Eigen3::Eigen)
+target_link_libraries(palpate_control PUBLIC palpate_core palpate_geometry Eigen3::Eigen)

@@ -3,6 +3,7 @@ add_library(palpate_core
   src/atomic_file.cpp
   src/triangle_mesh.cpp
   src/mesh_io.cpp
+  src/ground_truth.cpp
   src/tactile_cloud.cpp
   src/cloud_io_pcd.cpp
   src/cloud_io_ply.cpp
@@ -11,4 +12,4 @@ add_library(palpate_core
   src/time_series_recorder.cpp
 )
 target_include_directories(palpate_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(palpate_core PUBLIC Eigen3::Eigen PRIVATE assimp::assimp)
+target_link_libraries(palpate_core PUBLIC Eigen3::Eigen PRIVATE assimp::assimp yaml-cpp)

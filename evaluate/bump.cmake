@@ -1,4 +1,4 @@
-# Bump localization (palpate bump) and the synthetic raster scan.
+# Bump localization (palpate bump).
 target_sources(palpate_evaluate PRIVATE
   src/bump.cpp
   src/bump_report.cpp
@@ -6,5 +6,4 @@ target_sources(palpate_evaluate PRIVATE
   src/bump/supporting_plane.cpp
   src/bump/in_plane_clusters.cpp
   src/bump/cap_fit.cpp
-  src/synthetic_scan.cpp
 )

@@ -20,7 +20,7 @@ add_library(palpate_reconstruct
 )
 target_include_directories(palpate_reconstruct PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(palpate_reconstruct
-  PUBLIC palpate_core
+  PUBLIC palpate_core palpate_geometry
   PRIVATE CGAL::CGAL CGAL::Eigen3_support ${PALPATE_RECONSTRUCT_PCL_LIBRARIES} ${OCTOMAP_LIBRARIES})
 target_include_directories(palpate_reconstruct SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 target_compile_definitions(palpate_reconstruct PRIVATE ${PCL_DEFINITIONS})

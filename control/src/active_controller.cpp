@@ -66,7 +66,7 @@ ActiveController::ActiveController(const ActiveControllerOptions& options, const
   J_point_.setZero(3, n);
   moving_.assign(m, 0);
   int max_link = 0;
-  for (const LinkSurface& surface : layout.tactile_surfaces) max_link = std::max(max_link, surface.link);
+  for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) max_link = std::max(max_link, surface.link);
   in_contact_.assign(max_link + 1, 0);
 }
 
@@ -108,7 +108,7 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
   x_.setZero();
   B_.setZero();
   if (!contacts.empty()) {
-    for (const LinkSurface& surface : layout_.tactile_surfaces) {
+    for (const geometry::LinkPrimitive& surface : layout_.tactile_surfaces) {
       if (in_contact_[surface.link]) continue;
       const Eigen::Isometry3d T_world_link = dynamics.link_pose(surface.link);
       const Eigen::Vector3d centre = T_world_link * surface.T_link_shape.translation();

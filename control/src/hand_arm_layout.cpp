@@ -10,7 +10,7 @@ void HandArmLayout::check() const {
     throw std::invalid_argument("HandArmLayout: first_hand_dof must be in [0, n)");
   if (rest_posture.size() != n) throw std::invalid_argument("HandArmLayout: rest_posture must have size n");
   if (!(time_step_s > 0.0)) throw std::invalid_argument("HandArmLayout: time_step_s must be positive");
-  for (const LinkSurface& surface : tactile_surfaces)
+  for (const geometry::LinkPrimitive& surface : tactile_surfaces)
     if (surface.link < 0) throw std::invalid_argument("HandArmLayout: a tactile surface has no link");
 }
 

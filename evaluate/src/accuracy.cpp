@@ -2,12 +2,12 @@
 
 namespace palpate::evaluate {
 
-DistanceSummary compute_accuracy(const Eigen::MatrixX3d& positions, const SurfaceDistanceTree& object) {
+DistanceSummary compute_accuracy(const Eigen::MatrixX3d& positions, const geometry::SurfaceDistanceTree& object) {
   return summarize_distances(object.distances(positions));
 }
 
 DistanceSummary compute_accuracy(const Eigen::MatrixX3d& positions, const core::TriangleMesh& object) {
-  return compute_accuracy(positions, SurfaceDistanceTree(object));
+  return compute_accuracy(positions, geometry::SurfaceDistanceTree(object));
 }
 
 }  // namespace palpate::evaluate

@@ -220,7 +220,7 @@ BumpReport localize_bump(const core::TactileCloud& cloud, const BumpOptions& opt
   return report;
 }
 
-BumpTruthComparison compare_with_truth(const BumpEstimate& estimate, const BumpTruth& truth) {
+BumpTruthComparison compare_with_truth(const BumpEstimate& estimate, const core::BumpTruth& truth) {
   BumpTruthComparison comparison;
   comparison.truth = truth;
   if (!estimate.detected) return comparison;

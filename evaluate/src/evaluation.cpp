@@ -30,11 +30,11 @@ void EvaluationOptions::validate() const {
   require_positive_count(samples, "--samples");
 }
 
-MetricsReport evaluate_metrics(const GroundTruthObject& object, const core::TactileCloud& cloud,
+MetricsReport evaluate_metrics(const core::GroundTruthObject& object, const core::TactileCloud& cloud,
                                const core::TriangleMesh* reconstruction, const EvaluationOptions& options) {
   options.validate();
   check_cloud(cloud, "cloud");
-  const core::TriangleMesh& region = region_mesh(object, options.region);
+  const core::TriangleMesh& region = core::region_mesh(object, options.region);
   const double region_area_m2 = core::surface_area(region);
   if (!(region_area_m2 > 0.0)) throw InputError(object.source, "region '" + options.region + "' has no area");
   const double object_area_m2 = core::surface_area(object.mesh);
@@ -74,9 +74,10 @@ MetricsReport evaluate_metrics(const GroundTruthObject& object, const core::Tact
 
 MetricsReport evaluate_files(const EvaluationFiles& files, const EvaluationOptions& options) {
   options.validate();
-  const PlacedGroundTruth truth = load_placed_ground_truth(files.ground_truth, files.cloud);
+  core::GroundTruthObject truth = core::load_ground_truth(files.ground_truth);
+  if (files.object_pose) truth = core::placed(std::move(truth), files.object_pose->T_world_object);
   // An unknown region fails before the slow loads.
-  static_cast<void>(region_mesh(truth.object, options.region));
+  static_cast<void>(core::region_mesh(truth, options.region));
   const core::TactileCloud cloud = core::read_cloud(files.cloud);
   check_cloud(cloud, files.cloud.string());
   std::optional<core::TriangleMesh> reconstruction;
@@ -86,9 +87,9 @@ MetricsReport evaluate_files(const EvaluationFiles& files, const EvaluationOptio
   }
 
   MetricsReport report =
-      evaluate_metrics(truth.object, cloud, reconstruction ? &*reconstruction : nullptr, options);
+      evaluate_metrics(truth, cloud, reconstruction ? &*reconstruction : nullptr, options);
   report.inputs.cloud_file = files.cloud;
-  report.inputs.object_pose = truth.pose;
+  report.inputs.object_pose = files.object_pose;
   if (files.reconstruction) report.inputs.reconstruction_file = *files.reconstruction;
   return report;
 }

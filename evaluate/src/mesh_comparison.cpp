@@ -6,7 +6,7 @@
 #include <string>
 
 #include "palpate/core/input_error.hpp"
-#include "palpate/evaluate/surface_distance.hpp"
+#include "palpate/geometry/surface_distance.hpp"
 #include "option_checks.hpp"
 
 namespace palpate::evaluate {
@@ -20,7 +20,7 @@ struct OneDirection {
 };
 
 OneDirection measure(const SurfaceSamples& samples, const core::TriangleMesh& target) {
-  const ClosestSurfacePoints closest = SurfaceDistanceTree(target).closest(samples.points);
+  const geometry::ClosestSurfacePoints closest = geometry::SurfaceDistanceTree(target).closest(samples.points);
   const Eigen::MatrixX3d target_normals = core::face_normals(target);
   OneDirection direction;
   direction.distances_m = closest.distances;

@@ -19,27 +19,6 @@
 namespace palpate::reconstruct {
 namespace {
 
-/// Half extents of the shape's own bounding box, m.
-Eigen::Vector3d half_extents(const LinkVolume& volume) {
-  switch (volume.kind) {
-    case LinkVolume::Kind::box: return volume.size_m / 2.0;
-    case LinkVolume::Kind::cylinder: return {volume.radius_m, volume.radius_m, volume.length_m / 2.0};
-    case LinkVolume::Kind::sphere: return Eigen::Vector3d::Constant(volume.radius_m);
-  }
-  return Eigen::Vector3d::Zero();
-}
-
-bool contains(const LinkVolume& volume, const Eigen::Vector3d& p_shape) {
-  switch (volume.kind) {
-    case LinkVolume::Kind::box: return (p_shape.cwiseAbs().array() <= (volume.size_m / 2.0).array()).all();
-    case LinkVolume::Kind::cylinder:
-      return p_shape.head<2>().squaredNorm() <= volume.radius_m * volume.radius_m &&
-             std::abs(p_shape.z()) <= volume.length_m / 2.0;
-    case LinkVolume::Kind::sphere: return p_shape.squaredNorm() <= volume.radius_m * volume.radius_m;
-  }
-  return false;
-}
-
 /// The steps k ∈ [0, last] for which p + k·step lies in the box
 /// |x| ≤ half + slack, as [first, last]; first > last when there are none.
 std::pair<int, int> steps_inside(const Eigen::Vector3d& p, const Eigen::Vector3d& step, const Eigen::Vector3d& half,
@@ -62,16 +41,16 @@ std::pair<int, int> steps_inside(const Eigen::Vector3d& p, const Eigen::Vector3d
   return {static_cast<int>(std::ceil(k_low)), static_cast<int>(std::floor(k_high))};
 }
 
-void check_volume(const LinkVolume& volume) {
-  if (volume.link < 0) throw std::invalid_argument("LinkVolume: negative link index");
-  const Eigen::Vector3d half = half_extents(volume);
+void check_volume(const geometry::LinkPrimitive& volume) {
+  if (volume.link < 0) throw std::invalid_argument("LinkPrimitive: negative link index");
+  const Eigen::Vector3d half = geometry::half_extents(volume.shape);
   if (!(half.minCoeff() > 0.0) || !half.allFinite()) {
-    throw std::invalid_argument("LinkVolume of link " + std::to_string(volume.link) + ": size must be > 0");
+    throw std::invalid_argument("LinkPrimitive of link " + std::to_string(volume.link) + ": size must be > 0");
   }
 }
 
 struct TrackedVolume {
-  LinkVolume volume;
+  geometry::LinkPrimitive volume;
   /// Largest distance of a point of the shape from its origin, m.
   double reach_m = 0.0;
   bool marked = false;
@@ -100,10 +79,10 @@ struct OccupancyRecorder::Map {
   /// skipping those that were inside at `T_world_shape_before` (the previous
   /// marking, if any): they were marked then, and contacts since only made
   /// some of them occupied, which marking must not undo anyway.
-  void mark_free(const LinkVolume& volume, const Eigen::Isometry3d& T_world_shape,
+  void mark_free(const geometry::LinkPrimitive& volume, const Eigen::Isometry3d& T_world_shape,
                  const std::optional<Eigen::Isometry3d>& T_world_shape_before) {
     ++markings;
-    const Eigen::Vector3d half_world = T_world_shape.linear().cwiseAbs() * half_extents(volume);
+    const Eigen::Vector3d half_world = T_world_shape.linear().cwiseAbs() * geometry::half_extents(volume.shape);
     const Eigen::Vector3d centre = T_world_shape.translation();
     octomap::OcTreeKey low;
     octomap::OcTreeKey high;
@@ -124,7 +103,7 @@ struct OccupancyRecorder::Map {
         T_world_shape_before ? T_world_shape_before->inverse() : Eigen::Isometry3d::Identity();
     const Eigen::Matrix3d steps_before = T_before_world.linear() * resolution;
     const Eigen::Vector3d p_first_before = T_before_world * p_first_world;
-    const Eigen::Vector3d half = half_extents(volume);
+    const Eigen::Vector3d half = geometry::half_extents(volume.shape);
     octomap::OcTreeKey key;
     for (key[0] = low[0]; key[0] <= high[0]; ++key[0]) {
       const int i = key[0] - low[0];
@@ -138,7 +117,7 @@ struct OccupancyRecorder::Map {
         constexpr double kSlack = 1e-9;
         const auto [k_first, k_last] = steps_inside(p_row, steps.col(2), half, high[2] - low[2], kSlack);
         const auto [skip_first, skip_last] =
-            T_world_shape_before && volume.kind == LinkVolume::Kind::box
+            T_world_shape_before && std::holds_alternative<geometry::Box>(volume.shape)
                 ? steps_inside(p_row_before, steps_before.col(2), half, high[2] - low[2], -kSlack)
                 : std::pair{1, 0};
         for (int k = k_first; k <= k_last; ++k) {
@@ -147,8 +126,8 @@ struct OccupancyRecorder::Map {
             continue;
           }
           key[2] = static_cast<octomap::key_type>(low[2] + k);
-          if (!contains(volume, p_row + k * steps.col(2))) continue;
-          if (T_world_shape_before && contains(volume, p_row_before + k * steps_before.col(2))) continue;
+          if (!geometry::contains(volume.shape, p_row + k * steps.col(2))) continue;
+          if (T_world_shape_before && geometry::contains(volume.shape, p_row_before + k * steps_before.col(2))) continue;
           const octomap::OcTreeNode* node = tree.search(key);
           if (node != nullptr && (tree.isNodeOccupied(node) || node->getLogOdds() <= free_log_odds)) continue;
           tree.setNodeValue(key, free_log_odds, /*lazy_eval=*/true);
@@ -165,14 +144,14 @@ void OccupancyOptions::validate() const {
   }
 }
 
-OccupancyRecorder::OccupancyRecorder(std::vector<LinkVolume> volumes, std::filesystem::path out_path,
+OccupancyRecorder::OccupancyRecorder(std::vector<geometry::LinkPrimitive> volumes, std::filesystem::path out_path,
                                      OccupancyOptions options) {
   options.validate();
   map_ = std::make_unique<Map>(options, std::move(out_path));
-  for (LinkVolume& volume : volumes) {
+  for (geometry::LinkPrimitive& volume : volumes) {
     check_volume(volume);
     TrackedVolume tracked;
-    tracked.reach_m = half_extents(volume).norm();
+    tracked.reach_m = geometry::half_extents(volume.shape).norm();
     tracked.volume = std::move(volume);
     map_->volumes.push_back(std::move(tracked));
   }

@@ -9,21 +9,21 @@
 namespace palpate::sim {
 namespace {
 
-std::unique_ptr<btCollisionShape> primitive(const Geometry& geometry, double margin_m) {
+std::unique_ptr<btCollisionShape> primitive(const Geometry& link_geometry, double margin_m) {
   struct Visitor {
     double margin_m;
-    std::unique_ptr<btCollisionShape> operator()(const BoxGeometry& box) const {
+    std::unique_ptr<btCollisionShape> operator()(const geometry::Box& box) const {
       // Boxes and cylinders keep their outer size when the margin changes.
       auto shape = std::make_unique<btBoxShape>(to_bullet(Eigen::Vector3d(0.5 * box.size_m)));
       shape->setMargin(margin_m);
       return shape;
     }
-    std::unique_ptr<btCollisionShape> operator()(const CylinderGeometry& cylinder) const {
+    std::unique_ptr<btCollisionShape> operator()(const geometry::Cylinder& cylinder) const {
       auto shape = std::make_unique<btCylinderShapeZ>(btVector3(cylinder.radius_m, cylinder.radius_m, 0.5 * cylinder.length_m));
       shape->setMargin(margin_m);
       return shape;
     }
-    std::unique_ptr<btCollisionShape> operator()(const SphereGeometry& sphere) const {
+    std::unique_ptr<btCollisionShape> operator()(const geometry::Sphere& sphere) const {
       // A sphere's margin is its radius.
       return std::make_unique<btSphereShape>(sphere.radius_m);
     }
@@ -37,7 +37,7 @@ std::unique_ptr<btCollisionShape> primitive(const Geometry& geometry, double mar
       return shape;
     }
   };
-  return std::visit(Visitor{margin_m}, geometry);
+  return std::visit(Visitor{margin_m}, link_geometry);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/mesh_io.hpp"
-#include "text_file.hpp"
+#include "palpate/core/text_file.hpp"
 
 namespace palpate::sim {
 namespace {
@@ -169,34 +169,34 @@ class UrdfConverter {
     const std::string where = "link '" + link_name + "': collision ";
     CollisionShape shape;
     shape.T_link_shape = to_eigen(collision.origin);
-    const urdf::Geometry& geometry = *collision.geometry;
+    const urdf::Geometry& urdf_geometry = *collision.geometry;
     auto require_positive = [&](double value, const char* what) {
       if (!(value > 0.0) || !std::isfinite(value)) fail(where + what + " must be positive, got " + number(value));
     };
-    switch (geometry.type) {
+    switch (urdf_geometry.type) {
       case urdf::Geometry::BOX: {
-        const auto& box = static_cast<const urdf::Box&>(geometry);
+        const auto& box = static_cast<const urdf::Box&>(urdf_geometry);
         require_positive(box.dim.x, "box size x");
         require_positive(box.dim.y, "box size y");
         require_positive(box.dim.z, "box size z");
-        shape.geometry = BoxGeometry{to_eigen(box.dim)};
+        shape.geometry = geometry::Box{to_eigen(box.dim)};
         break;
       }
       case urdf::Geometry::CYLINDER: {
-        const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+        const auto& cylinder = static_cast<const urdf::Cylinder&>(urdf_geometry);
         require_positive(cylinder.radius, "cylinder radius");
         require_positive(cylinder.length, "cylinder length");
-        shape.geometry = CylinderGeometry{cylinder.radius, cylinder.length};
+        shape.geometry = geometry::Cylinder{cylinder.radius, cylinder.length};
         break;
       }
       case urdf::Geometry::SPHERE: {
-        const auto& sphere = static_cast<const urdf::Sphere&>(geometry);
+        const auto& sphere = static_cast<const urdf::Sphere&>(urdf_geometry);
         require_positive(sphere.radius, "sphere radius");
-        shape.geometry = SphereGeometry{sphere.radius};
+        shape.geometry = geometry::Sphere{sphere.radius};
         break;
       }
       case urdf::Geometry::MESH: {
-        const auto& mesh = static_cast<const urdf::Mesh&>(geometry);
+        const auto& mesh = static_cast<const urdf::Mesh&>(urdf_geometry);
         require_positive(mesh.scale.x, "mesh scale x");
         require_positive(mesh.scale.y, "mesh scale y");
         require_positive(mesh.scale.z, "mesh scale z");
@@ -291,7 +291,7 @@ RobotModel parse_urdf(const std::string& urdf_xml, const std::filesystem::path& 
 }
 
 RobotModel load_urdf(const std::filesystem::path& file) {
-  return parse_urdf(read_text_file(file, "cannot open the URDF file"), file);
+  return parse_urdf(core::read_text_file(file, "cannot open the URDF file"), file);
 }
 
 }  // namespace palpate::sim

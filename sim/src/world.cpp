@@ -27,7 +27,7 @@
 #include "bullet_multibody.hpp"
 #include "multibody_kernels.hpp"
 #include "palpate/core/input_error.hpp"
-#include "palpate/sim/coplanar_merge.hpp"
+#include "palpate/geometry/coplanar_merge.hpp"
 #include "size_checks.hpp"
 
 namespace palpate::sim {
@@ -266,7 +266,7 @@ int World::add_static_mesh(const core::TriangleMesh& mesh, const Eigen::Isometry
   if (const std::string defect = core::find_mesh_defect(mesh); !defect.empty())
     throw std::invalid_argument("static mesh: " + defect);
   Impl& s = *impl_;
-  const core::TriangleMesh merged = s.options.merge_coplanar_faces ? merge_coplanar_faces(mesh) : core::TriangleMesh{};
+  const core::TriangleMesh merged = s.options.merge_coplanar_faces ? geometry::merge_coplanar_faces(mesh) : core::TriangleMesh{};
   const core::TriangleMesh& collision = s.options.merge_coplanar_faces ? merged : mesh;
   // 32-bit indices, 4-component vertices: Bullet then stores btVector3, i.e.
   // doubles (its 3-component storage is float).

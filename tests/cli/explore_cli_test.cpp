@@ -11,7 +11,7 @@
 #include <fstream>
 #include <string>
 
-#include "palpate/sim/object_placement.hpp"
+#include "palpate/experiment/object_placement.hpp"
 #include "support/arm_hand_scene.hpp"
 #include "support/cli_run.hpp"
 #include "support/scratch_dir.hpp"
@@ -135,8 +135,8 @@ TEST_F(ExploreCli, RunJsonRecordsThePlacementDrawnForItsSeed) {
   };
   const Eigen::Isometry3d scene_pose(Eigen::Translation3d(0.01, 0, 0));
   const Eigen::Isometry3d first = placed(1), second = placed(2);
-  EXPECT_TRUE(first.isApprox(palpate::sim::draw_object_pose(scene_pose, {0.004, 0.05}, 1), 1e-12));
-  EXPECT_TRUE(second.isApprox(palpate::sim::draw_object_pose(scene_pose, {0.004, 0.05}, 2), 1e-12));
+  EXPECT_TRUE(first.isApprox(palpate::experiment::draw_object_pose(scene_pose, {0.004, 0.05}, 1), 1e-12));
+  EXPECT_TRUE(second.isApprox(palpate::experiment::draw_object_pose(scene_pose, {0.004, 0.05}, 2), 1e-12));
   EXPECT_FALSE(first.isApprox(scene_pose, 1e-6));
   EXPECT_FALSE(first.isApprox(second, 1e-6));
 }

@@ -12,7 +12,7 @@
 #include "../support/cli_run.hpp"
 #include "../support/scratch_dir.hpp"
 #include "palpate/core/cloud_io.hpp"
-#include "palpate/evaluate/ground_truth.hpp"
+#include "palpate/core/ground_truth.hpp"
 #include "palpate/evaluate/surface_sampling.hpp"
 #include "palpate/reconstruct/occupancy.hpp"
 #include "reconstruct/reconstruct_test_clouds.hpp"
@@ -111,9 +111,9 @@ TEST_F(ReconstructCli, BadInputsExitTwoWithOneLineAndNoOutput) {
 
 TEST_F(ReconstructCli, OccupancyVolumesOfARun) {
   // A 20 mm cube swept 0.1 m along x past one contact.
-  reconstruct::LinkVolume cube;
+  geometry::LinkPrimitive cube;
   cube.link = 0;
-  cube.size_m = Eigen::Vector3d::Constant(0.02);
+  cube.shape = geometry::Box{Eigen::Vector3d::Constant(0.02)};
   reconstruct::OccupancyRecorder recorder({cube}, dir_ / "occupancy.bt");
   std::vector<Eigen::Isometry3d> T_world_link(1, Eigen::Isometry3d::Identity());
   core::Contact contact;

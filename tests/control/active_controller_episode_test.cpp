@@ -1,4 +1,4 @@
-// The active controller in a cup, end to end through sim::explore: a short
+// The active controller in a cup, end to end through experiment::explore: a short
 // entry into cup1 (3 s: the fingertips start 2 cm above the rim and descend
 // at the scenes' 0.02 m/s until every non-thumb finger touches) makes
 // several contacts without jamming, below the control issue's 1.5 N. The
@@ -13,8 +13,8 @@
 #include <cstdio>
 
 #include "palpate/core/time_series_recorder.hpp"
-#include "palpate/sim/exploration.hpp"
-#include "palpate/sim/scene.hpp"
+#include "palpate/experiment/exploration.hpp"
+#include "palpate/experiment/scene.hpp"
 #include "support/arm_hand_scene.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -42,8 +42,8 @@ std::string cup_scene() {
 
 TEST(ActiveControllerEpisode, EntersCupWithSeveralContactsWithoutJamming) {
   const std::filesystem::path dir = palpate::testing::fresh_dir("active_cup");
-  const sim::Scene scene = sim::parse_scene(cup_scene(), dir / "cup.yaml");
-  const sim::ExploreResult result = sim::explore(scene, dir / "run", {});
+  const experiment::Scene scene = experiment::parse_scene(cup_scene(), dir / "cup.yaml");
+  const experiment::ExploreResult result = experiment::explore(scene, dir / "run", {});
   ASSERT_EQ(result.info.status, "completed") << result.info.error;
 
   int most_contacts = 0;
@@ -75,8 +75,8 @@ TEST(ActiveControllerEpisode, HeldArmTurnsThePalmOntoItsReference) {
       "  - {xyz: [0, -0.012, 0.25], rpy: [3.14159265, 0, 1.5707963]}\n"
       "  - {xyz: [0, -0.012, 0.30], rpy: [3.14159265, 0, 1.5707963]}\n"
       "duration_s: 10\n";
-  const sim::Scene scene = sim::parse_scene(yaml, dir / "turn.yaml");
-  const sim::ExploreResult result = sim::explore(scene, dir / "run", {});
+  const experiment::Scene scene = experiment::parse_scene(yaml, dir / "turn.yaml");
+  const experiment::ExploreResult result = experiment::explore(scene, dir / "run", {});
   ASSERT_EQ(result.info.status, "completed") << result.info.error;
 
   double lift_starts_s = -1.0;

@@ -5,8 +5,8 @@
 
 
 #include "palpate/core/time_series_recorder.hpp"
-#include "palpate/sim/exploration.hpp"
-#include "palpate/sim/scene.hpp"
+#include "palpate/experiment/exploration.hpp"
+#include "palpate/experiment/scene.hpp"
 #include "support/arm_hand_scene.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -39,8 +39,8 @@ std::string plane_scene() {
 
 TEST(ActiveControllerPlane, FingertipHoldsTheDesiredForceWhileSliding) {
   const std::filesystem::path dir = palpate::testing::fresh_dir("active_plane");
-  const sim::Scene scene = sim::parse_scene(plane_scene(), dir / "plane.yaml");
-  const sim::ExploreResult result = sim::explore(scene, dir / "run", {});
+  const experiment::Scene scene = experiment::parse_scene(plane_scene(), dir / "plane.yaml");
+  const experiment::ExploreResult result = experiment::explore(scene, dir / "run", {});
   ASSERT_EQ(result.info.status, "completed") << result.info.error;
 
   int sliding_steps = 0, in_contact = 0;

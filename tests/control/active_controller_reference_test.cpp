@@ -18,7 +18,7 @@
 #include "palpate/control/active_controller.hpp"
 #include "palpate/control/approach_velocity.hpp"
 #include "palpate/control/contact_null_space.hpp"
-#include "palpate/sim/exploration.hpp"
+#include "palpate/sim/hand_layout.hpp"
 #include "palpate/sim/multibody_dynamics.hpp"
 #include "sim_test_robots.hpp"
 
@@ -60,7 +60,7 @@ Eigen::VectorXd reference_torque(const control::ActiveControllerOptions& options
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, n);
   arm_task.compute(dynamics, contacts, t_s, x, B);
   if (!contacts.empty()) {
-    for (const control::LinkSurface& surface : layout.tactile_surfaces) {
+    for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) {
       if (std::find(touched.begin(), touched.end(), surface.link) != touched.end()) continue;
       const Eigen::Isometry3d T_world_link = dynamics.link_pose(surface.link);
       const Eigen::Vector3d centre = T_world_link * surface.T_link_shape.translation();
@@ -143,7 +143,7 @@ TEST(ActiveControllerReference, TorquesMatchTheDirectComputation) {
       std::shuffle(order.begin(), order.end(), rng);
       std::vector<core::Contact> contacts(trial);
       for (int i = 0; i < trial; ++i) {
-        const control::LinkSurface& surface = layout.tactile_surfaces[order[i]];
+        const geometry::LinkPrimitive& surface = layout.tactile_surfaces[order[i]];
         contacts[i].link = surface.link;
         contacts[i].position = dynamics.link_pose(surface.link) *
                                (surface.T_link_shape.translation() + 0.005 * Eigen::Vector3d::Random());

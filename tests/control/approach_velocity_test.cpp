@@ -53,11 +53,10 @@ TEST(ApproachVelocity, ChoosesTheClosestContact) {
 }
 
 TEST(DesiredContactPoint, PicksTheFacingFaceTowardTheDistalEnd) {
-  control::LinkSurface box;
+  geometry::LinkPrimitive box;
   box.link = 1;
-  box.kind = control::LinkSurface::Kind::box;
   box.T_link_shape.translation() = Eigen::Vector3d(0, 0, 0.02);
-  box.half_extents_m = Eigen::Vector3d(0.01, 0.014, 0.02);
+  box.shape = geometry::Box{Eigen::Vector3d(0.02, 0.028, 0.04)};
   Eigen::Isometry3d T_world_link = Eigen::Isometry3d::Identity();
   T_world_link.translation() = Eigen::Vector3d(1, 0, 0);
   // Facing −x: the −x face, 70 % of the way to the distal (+z) end.
@@ -67,9 +66,8 @@ TEST(DesiredContactPoint, PicksTheFacingFaceTowardTheDistalEnd) {
   const Eigen::Vector3d end = control::desired_contact_point(box, T_world_link, Eigen::Vector3d(0, 0, 1), 0.7);
   EXPECT_LT((end - Eigen::Vector3d(1, 0, 0.04)).norm(), 1e-15);
 
-  control::LinkSurface sphere;
-  sphere.kind = control::LinkSurface::Kind::sphere;
-  sphere.half_extents_m = Eigen::Vector3d::Constant(0.012);
+  geometry::LinkPrimitive sphere;
+  sphere.shape = geometry::Sphere{0.012};
   const Eigen::Vector3d s = control::desired_contact_point(sphere, T_world_link, Eigen::Vector3d(0, 3, 4), 0.7);
   EXPECT_LT((s - Eigen::Vector3d(1, 0.012 * 0.6, 0.012 * 0.8)).norm(), 1e-15);
 }

@@ -12,7 +12,7 @@
 #include <cmath>
 #include <vector>
 
-#include "palpate/sim/exploration.hpp"
+#include "palpate/sim/hand_layout.hpp"
 #include "palpate/sim/multibody_dynamics.hpp"
 #include "sim_test_robots.hpp"
 

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "palpate/core/input_error.hpp"
-#include "palpate/sim/exploration.hpp"
+#include "palpate/sim/hand_layout.hpp"
 #include "sim_test_robots.hpp"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "palpate/control/controller_factory.hpp"
-#include "palpate/sim/exploration.hpp"
+#include "palpate/sim/hand_layout.hpp"
 #include "palpate/sim/multibody_dynamics.hpp"
 #include "sim_test_robots.hpp"
 

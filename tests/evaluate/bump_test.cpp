@@ -258,7 +258,7 @@ TEST(Bump, ComparisonWithTruth) {
   e.detected = true;
   e.center = Eigen::Vector3d(0.1 + 0.4 * kRadius, 0.0, 0.0);
   e.height_m = 0.009;
-  BumpTruth truth;
+  core::BumpTruth truth;
   truth.center = Eigen::Vector3d(0.1, 0.0, 0.0);
   truth.radius_m = kRadius;
   truth.height_m = kHeight;
@@ -279,7 +279,7 @@ TEST(Bump, ComparisonWithTruth) {
 
 TEST(Bump, JsonCarriesTheEstimate) {
   BumpReport report = localize_bump(table_cloud({.table_points = 5000}), BumpOptions{});
-  BumpTruth truth;
+  core::BumpTruth truth;
   truth.center = kTrueCenter;
   truth.radius_m = kRadius;
   truth.height_m = kHeight;

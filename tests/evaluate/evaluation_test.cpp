@@ -18,7 +18,7 @@ using ::testing::HasSubstr;
 /// A 0.1 m square table whose region "left" is its half x ≤ 0.05, touched
 /// densely on exactly that half.
 struct TableCase {
-  GroundTruthObject object;
+  core::GroundTruthObject object;
   core::TactileCloud cloud;
 
   TableCase() {

@@ -25,11 +25,10 @@ struct Sweep {
   static constexpr int kSteps = 1000;
   static constexpr double kLength_m = 0.1;
 
-  static LinkVolume cube() {
-    LinkVolume volume;
+  static geometry::LinkPrimitive cube() {
+    geometry::LinkPrimitive volume;
     volume.link = 1;
-    volume.kind = LinkVolume::Kind::box;
-    volume.size_m = Eigen::Vector3d::Constant(0.02);
+    volume.shape = geometry::Box{Eigen::Vector3d::Constant(0.02)};
     return volume;
   }
 
@@ -132,11 +131,9 @@ TEST_F(OccupancySweep, FinishWritesAMapThatReadsBackTheSame) {
 }
 
 TEST(OccupancyRecorder, RotationInPlaceIsMotion) {
-  LinkVolume rod;
+  geometry::LinkPrimitive rod;
   rod.link = 0;
-  rod.kind = LinkVolume::Kind::cylinder;
-  rod.radius_m = 0.002;
-  rod.length_m = 0.1;
+  rod.shape = geometry::Cylinder{.radius_m = 0.002, .length_m = 0.1};
   const fs::path dir = testing::fresh_dir("occupancy_rotation");
   OccupancyRecorder recorder({rod}, dir / "occupancy.bt");
   std::vector<Eigen::Isometry3d> T_world_link(1, Eigen::Isometry3d::Identity());
@@ -157,9 +154,9 @@ TEST(OccupancyRecorder, RotationInPlaceIsMotion) {
 }
 
 TEST(OccupancyRecorder, RejectsBadVolumesAndOptions) {
-  LinkVolume flat;
+  geometry::LinkPrimitive flat;
   flat.link = 0;
-  flat.size_m = Eigen::Vector3d(0.01, 0.01, 0.0);
+  flat.shape = geometry::Box{Eigen::Vector3d(0.01, 0.01, 0.0)};
   EXPECT_THROW(OccupancyRecorder({flat}, "occupancy.bt"), std::invalid_argument);
   OccupancyOptions options;
   options.resolution_m = 0.0;

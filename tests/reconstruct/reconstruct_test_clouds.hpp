@@ -7,14 +7,14 @@
 #include <string>
 
 #include "palpate/core/tactile_cloud.hpp"
-#include "palpate/evaluate/ground_truth.hpp"
+#include "palpate/core/ground_truth.hpp"
 #include "palpate/evaluate/mesh_comparison.hpp"
 #include "palpate/evaluate/surface_sampling.hpp"
 
 namespace palpate::testing {
 
-inline evaluate::GroundTruthObject load_object(const std::string& name) {
-  return evaluate::load_ground_truth(std::string(PALPATE_DATA_DIR) + "/objects/" + name + ".yaml");
+inline core::GroundTruthObject load_object(const std::string& name) {
+  return core::load_ground_truth(std::string(PALPATE_DATA_DIR) + "/objects/" + name + ".yaml");
 }
 
 /// One sample per row of `samples`, with its face's outward normal when `with_normals`.
@@ -40,9 +40,9 @@ inline core::TactileCloud dense_cloud(const core::TriangleMesh& mesh, Eigen::Ind
 /// What touch gives inside cup1: a band 20 mm high half-way up the inner
 /// wall, four times denser on the side x < 0 than on the other.
 inline core::TactileCloud cup_band_cloud() {
-  const evaluate::GroundTruthObject cup = load_object("cup1");
+  const core::GroundTruthObject cup = load_object("cup1");
   const evaluate::SurfaceSamples samples =
-      evaluate::sample_surface_uniformly(evaluate::region_mesh(cup, "inside"), 40000, 11);
+      evaluate::sample_surface_uniformly(core::region_mesh(cup, "inside"), 40000, 11);
   std::mt19937_64 random(5);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   core::TactileCloud cloud;

@@ -11,7 +11,7 @@
 
 #include "palpate/core/input_error.hpp"
 #include "palpate/reconstruct/surface_reconstruction.hpp"
-#include "palpate/evaluate/sphere_union.hpp"
+#include "palpate/objects/sphere_union.hpp"
 #include "reconstruct_test_clouds.hpp"
 
 namespace palpate::reconstruct {
@@ -185,7 +185,7 @@ TEST(Preprocessing, VoxelGridMergesRepeatedContacts) {
 /// is the smallest of the spheres' (exact outside, a bound inside).
 double distance_to_spheres(const Eigen::Vector3d& p) {
   double distance = std::numeric_limits<double>::infinity();
-  for (const evaluate::Sphere& sphere : evaluate::SphereUnionParams{}.spheres) {
+  for (const evaluate::Sphere& sphere : objects::SphereUnionParams{}.spheres) {
     distance = std::min(distance, (p - sphere.center_m).norm() - sphere.radius_m);
   }
   return std::abs(distance);
@@ -209,7 +209,7 @@ TEST(Preprocessing, MovingLeastSquaresPullsNoisySamplesToTheSurfaceKeepingNormal
   const OrientedPoints points = preprocess(cloud, options, /*need_normals=*/true, "noisy");
   ASSERT_GT(points.size(), 19000);
   ASSERT_TRUE(points.has_normals());
-  const std::vector<evaluate::Sphere> spheres = evaluate::SphereUnionParams{}.spheres;
+  const std::vector<evaluate::Sphere> spheres = objects::SphereUnionParams{}.spheres;
   double smoothed_mean_m = 0.0;
   Eigen::Index outward = 0;
   for (Eigen::Index i = 0; i < points.size(); ++i) {

@@ -9,7 +9,7 @@
 #include <cstdio>
 
 #include "palpate/core/input_error.hpp"
-#include "palpate/evaluate/mesh_validity.hpp"
+#include "palpate/geometry/mesh_validity.hpp"
 #include "reconstruct_test_clouds.hpp"
 
 namespace palpate::reconstruct {
@@ -41,7 +41,7 @@ TEST_P(DenseSamples, PoissonIsWithinFiveMillimetres) {
   std::printf("%s poisson: %lld faces, F@5mm %.4f\n", GetParam(), static_cast<long long>(result.mesh.num_faces()), f);
   EXPECT_GE(f, 0.95);
   // The implicit function's level set is closed and its winding follows the normals.
-  const evaluate::MeshValidity validity = evaluate::check_mesh_validity(result.mesh);
+  const geometry::MeshValidity validity = geometry::check_mesh_validity(result.mesh);
   EXPECT_TRUE(validity.closed);
   EXPECT_GT(validity.volume_m3, 0.0);
 }
@@ -52,7 +52,7 @@ TEST_P(DenseSamples, AlphaWrapIsWatertightAndWithinFiveMillimetres) {
   std::printf("%s alpha-wrap: %lld faces, F@5mm %.4f\n", GetParam(), static_cast<long long>(result.mesh.num_faces()),
               f);
   EXPECT_GE(f, 0.95);
-  const evaluate::MeshValidity validity = evaluate::check_mesh_validity(result.mesh);
+  const geometry::MeshValidity validity = geometry::check_mesh_validity(result.mesh);
   EXPECT_TRUE(validity.watertight()) << validity.first_failure();
   EXPECT_TRUE(validity.oriented_manifold);
   EXPECT_EQ(validity.connected_components, 1U);

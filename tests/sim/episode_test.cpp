@@ -14,7 +14,7 @@
 #include "palpate/core/tactile_cloud_recorder.hpp"
 #include "palpate/core/time_series_recorder.hpp"
 #include "palpate/sim/episode.hpp"
-#include "palpate/sim/run_directory.hpp"
+#include "palpate/experiment/run_directory.hpp"
 #include "sim_test_scenes.hpp"
 
 namespace palpate::sim {

@@ -1,5 +1,5 @@
 #pragma once
-// Scene YAML for the tests that run sim::explore or `palpate explore`: the
+// Scene YAML for the tests that run experiment::explore or `palpate explore`: the
 // shipped LWR-like arm with the Allegro-like hand on its flange.
 
 #include <string>

@@ -19,7 +19,7 @@ struct HandArmLayout {
   /// The link whose frame the arm task moves (the palm); −1 for none.
   int palm_link = -1;
   /// One per tactile link the controller may bring into contact.
-  std::vector<LinkSurface> tactile_surfaces;
+  std::vector<geometry::LinkPrimitive> tactile_surfaces;
   /// q the posture terms pull toward, size n (the scene's initial posture).
   Eigen::VectorXd rest_posture;
   /// The control period, s: velocity feedback is integrated implicitly over it.

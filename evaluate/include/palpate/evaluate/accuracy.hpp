@@ -7,13 +7,13 @@
 
 #include "palpate/core/triangle_mesh.hpp"
 #include "palpate/evaluate/distance_summary.hpp"
-#include "palpate/evaluate/surface_distance.hpp"
+#include "palpate/geometry/surface_distance.hpp"
 
 namespace palpate::evaluate {
 
 /// Summary of the exact point-to-triangle distances from each row of
 /// `positions` (N×3, metres, the object's frame, N ≥ 1) to `object`'s surface.
-[[nodiscard]] DistanceSummary compute_accuracy(const Eigen::MatrixX3d& positions, const SurfaceDistanceTree& object);
+[[nodiscard]] DistanceSummary compute_accuracy(const Eigen::MatrixX3d& positions, const geometry::SurfaceDistanceTree& object);
 
 /// Same, building the tree over `object` first.
 [[nodiscard]] DistanceSummary compute_accuracy(const Eigen::MatrixX3d& positions, const core::TriangleMesh& object);

@@ -30,7 +30,7 @@
 #include <string>
 
 #include "palpate/core/tactile_cloud.hpp"
-#include "palpate/evaluate/ground_truth.hpp"
+#include "palpate/core/ground_truth.hpp"
 #include "palpate/evaluate/run_object_pose.hpp"
 
 namespace palpate::evaluate {
@@ -103,7 +103,7 @@ struct BumpEstimate {
 
 /// The estimate against the object's ground truth.
 struct BumpTruthComparison {
-  BumpTruth truth;
+  core::BumpTruth truth;
   /// |estimated center − true center|, m; absent when not detected.
   std::optional<double> center_error_m;
   /// Signed: estimated height − true height, m (negative = underestimate);
@@ -149,16 +149,16 @@ struct BumpReport {
                                        const std::string& source = "tactile cloud");
 
 /// Compares `estimate` with `truth`.
-[[nodiscard]] BumpTruthComparison compare_with_truth(const BumpEstimate& estimate, const BumpTruth& truth);
+[[nodiscard]] BumpTruthComparison compare_with_truth(const BumpEstimate& estimate, const core::BumpTruth& truth);
 
 /// What palpate bump does with its files: localize_bump on the cloud file
 /// and, given the object's metadata YAML, compare_with_truth against its bump
-/// block, placed where the run put the object when the cloud sits in a run
-/// directory (read_run_object_pose). Everything is checked before the slow
+/// block, placed at `object_pose` (where the run put the object) when given.
+/// Everything is checked before the slow
 /// work: throws core::InputError naming the file (an object without a bump
 /// block, a malformed run.json, the cloud's problems) or the option.
 [[nodiscard]] BumpReport bump_files(const std::filesystem::path& cloud_file,
                                     const std::optional<std::filesystem::path>& truth_file,
-                                    const BumpOptions& options);
+                                    const std::optional<RunObjectPose>& object_pose, const BumpOptions& options);
 
 }  // namespace palpate::evaluate

@@ -10,8 +10,9 @@
 
 #include "palpate/core/tactile_cloud.hpp"
 #include "palpate/core/triangle_mesh.hpp"
-#include "palpate/evaluate/ground_truth.hpp"
+#include "palpate/core/ground_truth.hpp"
 #include "palpate/evaluate/metrics_report.hpp"
+#include "palpate/evaluate/run_object_pose.hpp"
 
 namespace palpate::evaluate {
 
@@ -38,7 +39,7 @@ struct EvaluationOptions {
 /// Everything in the object's frame, metres. The report's file fields are left
 /// for the caller. Throws core::InputError for bad options, an unknown region,
 /// a region without area, or an empty or non-finite cloud.
-[[nodiscard]] MetricsReport evaluate_metrics(const GroundTruthObject& object, const core::TactileCloud& cloud,
+[[nodiscard]] MetricsReport evaluate_metrics(const core::GroundTruthObject& object, const core::TactileCloud& cloud,
                                              const core::TriangleMesh* reconstruction,
                                              const EvaluationOptions& options);
 
@@ -49,12 +50,14 @@ struct EvaluationFiles {
   std::filesystem::path cloud;
   /// Reconstructed mesh to compare, if any.
   std::optional<std::filesystem::path> reconstruction;
+  /// Where the run put the object, when the cloud is a run's: the ground
+  /// truth is placed there first (the run's cloud is in world coordinates).
+  std::optional<RunObjectPose> object_pose;
 };
 
-/// Loads and checks every input, then evaluate_metrics. A cloud in a run
-/// directory is in world coordinates: the ground truth is first placed where
-/// the run's run.json says the object was (read_run_object_pose), and the
-/// reconstruction is taken to be in the cloud's frame. Throws core::InputError
+/// Loads and checks every input, then evaluate_metrics, with the ground truth
+/// placed at files.object_pose when given; the reconstruction is taken to be
+/// in the cloud's frame. Throws core::InputError
 /// naming the file or option and the problem; nothing is written.
 [[nodiscard]] MetricsReport evaluate_files(const EvaluationFiles& files, const EvaluationOptions& options);
 

@@ -11,25 +11,9 @@
 #include <vector>
 
 #include "palpate/core/step_recorder.hpp"
+#include "palpate/geometry/primitive_shape.hpp"
 
 namespace palpate::reconstruct {
-
-/// One collision shape of a link, as the occupancy recorder needs it (the CLI
-/// converts sim's collision geometry into these; reconstruct does not know sim).
-struct LinkVolume {
-  enum class Kind { box, cylinder, sphere };
-  /// Index into StepRecord::T_world_link.
-  int link = -1;
-  /// Pose of the shape in the link frame.
-  Eigen::Isometry3d T_link_shape = Eigen::Isometry3d::Identity();
-  Kind kind = Kind::box;
-  /// Box: full edge lengths along the shape's x y z, centred on its origin, m.
-  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
-  /// Cylinder (axis z, centred) and sphere (centred): radius, m.
-  double radius_m = 0.0;
-  /// Cylinder: full length along z, m.
-  double length_m = 0.0;
-};
 
 struct OccupancyOptions {
   /// Edge of the finest voxels, m; > 0.
@@ -71,7 +55,7 @@ class OccupancyRecorder final : public core::StepRecorder {
  public:
   /// Throws core::InputError for bad options and std::invalid_argument for a
   /// volume with a negative link index or a non-positive size.
-  OccupancyRecorder(std::vector<LinkVolume> volumes, std::filesystem::path out_path, OccupancyOptions options = {});
+  OccupancyRecorder(std::vector<geometry::LinkPrimitive> volumes, std::filesystem::path out_path, OccupancyOptions options = {});
   ~OccupancyRecorder() override;
   OccupancyRecorder(const OccupancyRecorder&) = delete;
   OccupancyRecorder& operator=(const OccupancyRecorder&) = delete;

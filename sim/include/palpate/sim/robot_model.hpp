@@ -19,28 +19,18 @@
 #include <vector>
 
 #include "palpate/core/triangle_mesh.hpp"
+#include "palpate/geometry/primitive_shape.hpp"
 
 namespace palpate::sim {
 
-/// A box centred on its frame; full edge lengths along x, y, z, metres.
-struct BoxGeometry {
-  Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
-};
-/// A solid cylinder centred on its frame, axis along z.
-struct CylinderGeometry {
-  double radius_m = 0.0;
-  double length_m = 0.0;
-};
-struct SphereGeometry {
-  double radius_m = 0.0;
-};
 /// A mesh read with core::read_mesh; vertices already scaled, in the shape
 /// frame. A moving link collides with its convex hull.
 struct MeshGeometry {
   core::TriangleMesh mesh;
   std::filesystem::path file;
 };
-using Geometry = std::variant<BoxGeometry, CylinderGeometry, SphereGeometry, MeshGeometry>;
+/// A URDF <geometry>: one of the primitives, or a mesh.
+using Geometry = std::variant<geometry::Box, geometry::Cylinder, geometry::Sphere, MeshGeometry>;
 
 struct CollisionShape {
   /// The shape's frame in its link's frame.
@@ -111,5 +101,13 @@ struct RobotModel {
   /// The joint moving q[dof].
   [[nodiscard]] const JointInfo& dof_joint(int dof) const { return joints[dof_joints[dof]]; }
 };
+
+/// Whether `link` is `root` or hangs from it (model link indices).
+[[nodiscard]] bool in_subtree(const RobotModel& robot, int link, int root);
+
+/// The primitive collision shapes of `link`, in the order the URDF gives
+/// them; mesh shapes are left out (neither the controller nor the occupancy
+/// recorder models them).
+[[nodiscard]] std::vector<geometry::LinkPrimitive> link_primitives(const RobotModel& robot, int link);
 
 }  // namespace palpate::sim

@@ -1,0 +1,132 @@
+#pragma once
+// A scene file (YAML) describes one run: robot, initial posture, object,
+// tactile skin, controller, reference frames, duration and seed.
+//
+// Schema (units SI, angles rad; file names relative to the scene file's folder):
+//
+//   name: cup1-active              # optional; default: the file's stem
+//   robot:                         # required
+//     hand: ../robots/allegro.urdf # required
+//     arm: ../robots/lwr.urdf      # optional; without it the hand's root is the base
+//     mount_link: lwr_link_7       # required with arm: the arm link the hand is fixed to
+//     mount: {xyz: [0, 0, 0], rpy: [0, 0, 0]}   # optional; the hand root in the mount link
+//     base: {xyz: [0, 0, 0], rpy: [0, 0, 0]}    # optional; the robot's root in the world
+//   initial_posture:               # optional; joint name → q (rad); others start at 0
+//     lwr_a2: 0.6                  #   clamped into their limits
+//   object:                        # required
+//     mesh: ../objects/cup1.ply    # required; any format core::read_mesh reads
+//     pose: {xyz: [0.5, 0, 0]}     # optional; the mesh frame in the world
+//     placement_noise: {xy_m: 0.005, yaw_rad: 0.035}
+//                                  # optional; default 0: each run places the object
+//                                  #   off `pose` by a draw seeded by `seed`
+//                                  #   (sim::draw_object_pose), for repeated trials
+//   sensor:                        # optional; the defaults of sim::SensorModel
+//     tactile_links: [index_tip, middle_tip]  # optional; default: the URDFs' tactile flags
+//     force_threshold_N: 0.01
+//     position_noise_m: 0.0
+//     normal_noise: 0.0
+//     force_noise_N: 0.0
+//     stiffness_N_m: 1.0e5         # the skin's compliance (WorldOptions::skin_*):
+//     damping_N_s_m: 200           #   0 stiffness makes the contacts rigid
+//   controller:                    # required
+//     name: active                 # required
+//     parameters: {f_d: 0.5}       # optional; free-form scalars, read by the controller
+//   references:                    # optional; reference frames tracked in sequence
+//     - {xyz: [0.5, 0.1, 0.3], rpy: [3.14159, 0, 0]}
+//     - {xyz: [0.5, 0.1, 0.2], until_touching: [index_link_0, middle_link_0]}
+//                                  # optional; the reference ends early once a tactile
+//                                  #   link below each named link touches; later
+//                                  #   references shift by the distance not travelled
+//   duration_s: 35.0               # required; > 0
+//   seed: 1                        # optional; default 0; seeds the sensor noise and
+//                                  #   the object's placement noise
+//   friction: 0.4                  # optional; default 1; Coulomb coefficient of every
+//                                  #   body (a contact's is the product of its two)
+//
+// A pose is a map with optional `xyz` (3 numbers, m, default 0) and `rpy`
+// (3 numbers, rad, default 0: roll about x, then pitch about y, then yaw
+// about z, fixed axes, as in URDF).
+//
+// Every problem throws core::InputError "FILE:LINE: message" naming the key
+// (as a path, e.g. `robot.mount.xyz`): malformed YAML, an unknown key, a value
+// of the wrong type, a missing required key, a bad value (duration_s ≤ 0, a
+// negative noise, placement noise or skin compliance).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "palpate/experiment/object_placement.hpp"
+#include "palpate/sim/robot_model.hpp"
+#include "palpate/sim/tactile_skin.hpp"
+#include "palpate/sim/world.hpp"
+
+namespace palpate::experiment {
+
+struct Scene {
+  /// The file it was read from (or the source name given to parse_scene).
+  std::filesystem::path file;
+  std::string name;
+
+  /// URDF files, resolved against the scene's folder; arm_urdf empty for a hand alone.
+  std::filesystem::path hand_urdf;
+  std::filesystem::path arm_urdf;
+  std::string mount_link;
+  Eigen::Isometry3d T_mount_hand = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
+  /// Joint name → initial position, rad.
+  std::map<std::string, double> initial_posture_rad;
+
+  std::filesystem::path object_mesh;
+  /// As written; a run places the object at draw_object_pose(T_world_object,
+  /// object_placement_noise, seed).
+  Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();
+  PlacementNoise object_placement_noise;
+
+  /// Empty: the URDFs' tactile flags.
+  std::vector<std::string> tactile_links;
+  sim::SensorModel sensor;
+
+  std::string controller;
+  /// Free-form scalar parameters of the controller, as written.
+  std::map<std::string, std::string> controller_parameters;
+
+  /// The palm's reference frames, each with the links of its
+  /// `until_touching` (empty: none).
+  struct Reference {
+    Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
+    std::vector<std::string> until_touching;
+  };
+  std::vector<Reference> references;
+  double duration_s = 0.0;
+  std::uint64_t seed = 0;
+  /// WorldOptions::friction_coefficient, skin_stiffness_N_m and skin_damping_N_s_m of the run.
+  double friction_coefficient = sim::WorldOptions{}.friction_coefficient;
+  double skin_stiffness_N_m = sim::WorldOptions{}.skin_stiffness_N_m;
+  double skin_damping_N_s_m = sim::WorldOptions{}.skin_damping_N_s_m;
+};
+
+/// Reads and checks a scene file (the files it names are not read here).
+[[nodiscard]] Scene load_scene(const std::filesystem::path& file);
+
+/// Parses scene YAML; `source` names it in messages and its folder is where
+/// relative file names resolve.
+[[nodiscard]] Scene parse_scene(const std::string& yaml, const std::filesystem::path& source);
+
+/// The scene's robot: the hand alone, or the hand mounted on the arm, with
+/// tactile flags set from scene.tactile_links when given. Throws
+/// core::InputError (naming the scene file) for an unknown tactile link, and
+/// what load_urdf and compose_robot throw.
+[[nodiscard]] sim::RobotModel build_scene_robot(const Scene& scene);
+
+/// q, size robot.num_dofs(): scene.initial_posture_rad by joint name, 0 for
+/// the others, each clamped into its limits. Throws core::InputError for a
+/// name that is not a revolute joint of `robot`.
+[[nodiscard]] Eigen::VectorXd initial_posture(const Scene& scene, const sim::RobotModel& robot);
+
+}  // namespace palpate::experiment

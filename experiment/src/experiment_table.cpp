@@ -1,0 +1,320 @@
+#include "palpate/experiment/experiment_table.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "json_file.hpp"
+#include "palpate/core/input_error.hpp"
+
+namespace palpate::experiment {
+namespace {
+
+std::string fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
+  return buffer;
+}
+
+std::string mean_std(const core::MeanStd& value) { return fixed(value.mean, 2) + " ± " + fixed(value.std, 2); }
+
+std::string exact(double value) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof(buffer), value).ptr;
+  return std::string(buffer, end);
+}
+
+/// A CSV field: quoted when it holds a comma, a quote or a line break.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+double quantile(const std::vector<double>& sorted, double p) {
+  const double position = p * static_cast<double>(sorted.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (position - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
+/// Gnuplot's quoted string: a backslash or quote escaped.
+std::string gnuplot_string(const std::string& text) {
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+/// metrics.json's coverage at 5 mm and bump.json's comparison, when the run has them.
+void read_scores(const std::filesystem::path& dir, ReportedRun& record) {
+  const std::filesystem::path metrics_file = dir / "metrics.json";
+  if (std::filesystem::exists(metrics_file)) {
+    const nlohmann::json metrics = read_json_file(metrics_file);
+    const auto coverage = metrics.find("coverage");
+    if (coverage == metrics.end() || !coverage->is_object() || !coverage->contains("0.005") ||
+        !(*coverage)["0.005"].is_number())
+      throw core::InputError(metrics_file, "no number at coverage.0.005 (is it palpate evaluate's metrics.json?)");
+    record.coverage_5mm = (*coverage)["0.005"].get<double>();
+    const auto region = metrics.find("region");
+    if (region != metrics.end() && region->is_object() && region->contains("name") && (*region)["name"].is_string())
+      record.coverage_region = (*region)["name"].get<std::string>();
+  }
+  const std::filesystem::path bump_file = dir / "bump.json";
+  if (std::filesystem::exists(bump_file)) {
+    const nlohmann::json bump = read_json_file(bump_file);
+    const auto hit = bump.find("hit");
+    if (hit != bump.end()) {
+      if (!hit->is_boolean()) throw core::InputError(bump_file, "key 'hit' has the wrong type");
+      record.bump_hit = hit->get<bool>();
+      const auto error = bump.find("center_error");
+      if (error != bump.end() && error->is_number()) record.bump_center_error_m = error->get<double>();
+    }
+  }
+}
+
+}  // namespace
+
+BoxSummary box_summary(std::vector<double> values) {
+  if (values.empty()) return {};
+  std::sort(values.begin(), values.end());
+  BoxSummary box{0.0, quantile(values, 0.25), quantile(values, 0.5), quantile(values, 0.75), 0.0};
+  const double reach = 1.5 * (box.q3 - box.q1);
+  box.whisker_low = *std::lower_bound(values.begin(), values.end(), box.q1 - reach);
+  box.whisker_high = *(std::upper_bound(values.begin(), values.end(), box.q3 + reach) - 1);
+  return box;
+}
+
+ReportedRun read_reported_run(const std::filesystem::path& dir) {
+  ReportedRun record;
+  record.dir = dir;
+  record.record = read_run_record(dir / "run.json");
+  record.scene = std::filesystem::path(record.record.scene).stem().string();
+  const std::vector<core::TimeSeriesRow> rows = core::read_time_series_csv(dir / "timeseries.csv");
+  record.statistics = core::contact_statistics(rows);
+  std::vector<double> contacts, max_force;
+  for (const core::TimeSeriesRow& row : rows) {
+    if (row.n_contacts < 1) continue;
+    contacts.push_back(row.n_contacts);
+    max_force.push_back(row.max_force_N);
+  }
+  if (!max_force.empty()) record.peak_force_N = *std::max_element(max_force.begin(), max_force.end());
+  read_scores(dir, record);
+  record.contacts_box = box_summary(std::move(contacts));
+  record.max_force_box = box_summary(std::move(max_force));
+  return record;
+}
+
+core::MeanStd pooled(const core::MeanStd& a, long long n_a, const core::MeanStd& b, long long n_b) {
+  const long long n = n_a + n_b;
+  if (n == 0) return {};
+  const double wa = static_cast<double>(n_a) / static_cast<double>(n), wb = 1.0 - wa;
+  const double mean = wa * a.mean + wb * b.mean;
+  const double variance = wa * (a.std * a.std + (a.mean - mean) * (a.mean - mean)) +
+                          wb * (b.std * b.std + (b.mean - mean) * (b.mean - mean));
+  return {mean, std::sqrt(std::max(0.0, variance))};
+}
+
+namespace {
+
+/// Pools `runs` by (scene of the pool, controller); `scene_of` gives a run's
+/// pool scene (empty to pool across scenes).
+template <class SceneOf>
+std::vector<ControllerPool> pool_runs(std::span<const ReportedRun> runs, SceneOf scene_of) {
+  std::vector<ControllerPool> pools;
+  for (const ReportedRun& run : runs) {
+    const std::string scene = scene_of(run);
+    auto pool = std::find_if(pools.begin(), pools.end(), [&](const ControllerPool& p) {
+      return p.scene == scene && p.controller == run.record.controller;
+    });
+    if (pool == pools.end()) {
+      ControllerPool fresh;
+      fresh.scene = scene;
+      fresh.controller = run.record.controller;
+      pools.push_back(fresh);
+      pool = pools.end() - 1;
+    }
+    core::ContactStatistics& total = pool->statistics;
+    const core::ContactStatistics& add = run.statistics;
+    total.contacts = pooled(total.contacts, total.steps_in_contact, add.contacts, add.steps_in_contact);
+    total.max_force_N = pooled(total.max_force_N, total.steps_in_contact, add.max_force_N, add.steps_in_contact);
+    total.mean_force_N = pooled(total.mean_force_N, total.steps_in_contact, add.mean_force_N, add.steps_in_contact);
+    total.steps_in_contact += add.steps_in_contact;
+    pool->peak_force_N = std::max(pool->peak_force_N, run.peak_force_N);
+    if (run.coverage_5mm) {
+      pool->coverage_5mm = pooled(pool->coverage_5mm, pool->scored, {*run.coverage_5mm, 0.0}, 1);
+      ++pool->scored;
+    }
+    if (run.bump_hit) {
+      ++pool->bumps;
+      pool->bump_hits += *run.bump_hit ? 1 : 0;
+      if (run.bump_center_error_m) {
+        pool->bump_center_error_m =
+            pooled(pool->bump_center_error_m, pool->bumps_detected, {*run.bump_center_error_m, 0.0}, 1);
+        ++pool->bumps_detected;
+      }
+    }
+    ++pool->runs;
+  }
+  return pools;
+}
+
+}  // namespace
+
+std::vector<ControllerPool> pool_by_controller(std::span<const ReportedRun> runs) {
+  return pool_runs(runs, [](const ReportedRun&) { return std::string(); });
+}
+
+std::vector<ControllerPool> pool_by_scene_and_controller(std::span<const ReportedRun> runs) {
+  return pool_runs(runs, [](const ReportedRun& run) { return run.scene; });
+}
+
+std::string runs_markdown(std::span<const ReportedRun> runs) {
+  const bool coverage = std::any_of(runs.begin(), runs.end(), [](const ReportedRun& r) { return r.coverage_5mm.has_value(); });
+  const bool bump = std::any_of(runs.begin(), runs.end(), [](const ReportedRun& r) { return r.bump_hit.has_value(); });
+  std::ostringstream out;
+  out << "| scene | controller | seed | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) "
+         "| real-time factor | status |"
+      << (coverage ? " coverage@5mm |" : "") << (bump ? " bump center error |" : "") << "\n|---|---|---|---|---|---|---|---|---|---|"
+      << (coverage ? "---|" : "") << (bump ? "---|" : "") << "\n";
+  for (const ReportedRun& run : runs) {
+    const core::ContactStatistics& s = run.statistics;
+    out << "| " << run.scene << " | " << run.record.controller << " | " << run.record.seed << " | " << s.steps_in_contact << " | "
+        << mean_std(s.contacts) << " | " << mean_std(s.max_force_N) << " | " << mean_std(s.mean_force_N) << " | "
+        << fixed(run.peak_force_N, 2) << " | " << fixed(run.record.real_time_factor, 2) << " | " << run.record.status << " |";
+    if (coverage)
+      out << ' ' << (run.coverage_5mm ? fixed(100.0 * *run.coverage_5mm, 1) + " % of " + run.coverage_region : "") << " |";
+    if (bump) {
+      out << ' ';
+      if (run.bump_hit) {
+        out << (run.bump_center_error_m ? fixed(1e3 * *run.bump_center_error_m, 1) + " mm, " : "not detected, ")
+            << (*run.bump_hit ? "hit" : "miss");
+      }
+      out << " |";
+    }
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string controllers_markdown(std::span<const ControllerPool> pools) {
+  std::ostringstream out;
+  out << "| |";
+  for (const ControllerPool& pool : pools) out << ' ' << pool.controller << " |";
+  out << "\n|---|";
+  for (std::size_t i = 0; i < pools.size(); ++i) out << "---|";
+  const auto row = [&](const char* name, auto value) {
+    out << "\n| " << name << " |";
+    for (const ControllerPool& pool : pools) out << ' ' << value(pool) << " |";
+  };
+  row("Nb. contacts", [](const ControllerPool& p) { return mean_std(p.statistics.contacts); });
+  row("Max force (N)", [](const ControllerPool& p) { return mean_std(p.statistics.max_force_N); });
+  row("Average force (N)", [](const ControllerPool& p) { return mean_std(p.statistics.mean_force_N); });
+  row("runs / steps in contact", [](const ControllerPool& p) {
+    return std::to_string(p.runs) + " / " + std::to_string(p.statistics.steps_in_contact);
+  });
+  out << '\n';
+  return out.str();
+}
+
+std::string scenes_markdown(std::span<const ControllerPool> pools) {
+  const bool coverage = std::any_of(pools.begin(), pools.end(), [](const ControllerPool& p) { return p.scored > 0; });
+  const bool bump = std::any_of(pools.begin(), pools.end(), [](const ControllerPool& p) { return p.bumps > 0; });
+  std::ostringstream out;
+  out << "| scene | controller | runs | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) |"
+      << (coverage ? " coverage@5mm (%) |" : "") << (bump ? " bump: hits, center error (mm) |" : "")
+      << "\n|---|---|---|---|---|---|---|---|" << (coverage ? "---|" : "") << (bump ? "---|" : "") << "\n";
+  for (const ControllerPool& pool : pools) {
+    const core::ContactStatistics& s = pool.statistics;
+    out << "| " << pool.scene << " | " << pool.controller << " | " << pool.runs << " | " << s.steps_in_contact
+        << " | " << mean_std(s.contacts) << " | " << mean_std(s.max_force_N) << " | " << mean_std(s.mean_force_N)
+        << " | " << fixed(pool.peak_force_N, 2) << " |";
+    if (coverage)
+      out << ' ' << (pool.scored > 0 ? mean_std({100.0 * pool.coverage_5mm.mean, 100.0 * pool.coverage_5mm.std}) : "")
+          << " |";
+    if (bump) {
+      out << ' ';
+      if (pool.bumps > 0) {
+        out << pool.bump_hits << '/' << pool.bumps;
+        if (pool.bumps_detected > 0)
+          out << ", " << mean_std({1e3 * pool.bump_center_error_m.mean, 1e3 * pool.bump_center_error_m.std});
+      }
+      out << " |";
+    }
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string report_markdown(std::span<const ReportedRun> runs) {
+  std::string text = "Per controller (mean ± std over the steps with a contact, all runs pooled):\n\n" +
+                     controllers_markdown(pool_by_controller(runs));
+  const std::vector<ControllerPool> scenes = pool_by_scene_and_controller(runs);
+  if (std::any_of(scenes.begin(), scenes.end(), [](const ControllerPool& p) { return p.runs > 1; })) {
+    text += "\nPer scene and controller (its seeds pooled; peak: the highest max force of any step):\n\n" +
+            scenes_markdown(scenes);
+  }
+  return text + "\nPer run:\n\n" + runs_markdown(runs);
+}
+
+std::string runs_csv(std::span<const ReportedRun> runs) {
+  std::ostringstream out;
+  out << "dir,scene,controller,seed,status,steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,"
+         "mean_force_mean,mean_force_std,peak_force,sim_s,real_time_factor,coverage_5mm,bump_hit,bump_center_error\n";
+  for (const ReportedRun& run : runs) {
+    const core::ContactStatistics& s = run.statistics;
+    out << csv_field(run.dir.string()) << ',' << csv_field(run.scene) << ',' << csv_field(run.record.controller) << ','
+        << run.record.seed << ',' << csv_field(run.record.status) << ',' << s.steps_in_contact << ',' << exact(s.contacts.mean)
+        << ',' << exact(s.contacts.std) << ',' << exact(s.max_force_N.mean) << ',' << exact(s.max_force_N.std) << ','
+        << exact(s.mean_force_N.mean) << ',' << exact(s.mean_force_N.std) << ',' << exact(run.peak_force_N) << ','
+        << exact(run.record.sim_s) << ',' << exact(run.record.real_time_factor) << ','
+        << (run.coverage_5mm ? exact(*run.coverage_5mm) : "") << ','
+        << (run.bump_hit ? (*run.bump_hit ? "1" : "0") : "") << ','
+        << (run.bump_center_error_m ? exact(*run.bump_center_error_m) : "") << '\n';
+  }
+  return out.str();
+}
+
+std::string box_plot_data(std::span<const ReportedRun> runs) {
+  std::vector<std::string> controllers;
+  std::ostringstream out;
+  out << "# x label controller_index | contacts: whisker_low q1 median q3 whisker_high | max force (N): the same\n";
+  int x = 0;
+  for (const ReportedRun& run : runs) {
+    auto known = std::find(controllers.begin(), controllers.end(), run.record.controller);
+    if (known == controllers.end()) known = controllers.insert(controllers.end(), run.record.controller);
+    out << ++x << ' ' << gnuplot_string(run.scene + " " + run.record.controller) << ' ' << (known - controllers.begin() + 1);
+    for (const BoxSummary* box : {&run.contacts_box, &run.max_force_box})
+      out << ' ' << exact(box->whisker_low) << ' ' << exact(box->q1) << ' ' << exact(box->median) << ' '
+          << exact(box->q3) << ' ' << exact(box->whisker_high);
+    out << '\n';
+  }
+  return out.str();
+}
+
+std::string box_plot_script(std::span<const ReportedRun> runs, const std::string& data_file) {
+  std::ostringstream out;
+  out << "# Written by palpate report; run: gnuplot box_plots.gp (in this folder)\n"
+      << "set terminal svg size " << 200 + 60 * runs.size() << ",480 dynamic font 'sans,11'\n"
+      << "set style fill solid 0.35 border -1\nset boxwidth 0.6\nset xtics rotate by -35 noenhanced\n"
+      << "set key off\nset grid ytics\nset bmargin 9\nset rmargin 12\nset xrange [0.3:" << runs.size() + 0.7 << "]\n"
+      << "if (!exists(\"suffix\")) suffix = ''\n";
+  const auto plot = [&](const char* output, const char* title, const char* ylabel, int first) {
+    // candlesticks: x:box_min:whisker_min:whisker_max:box_max, then the colour.
+    out << "set output '" << output << "'.suffix\nset title '" << title << "'\nset ylabel '" << ylabel << "'\n"
+        << "plot " << gnuplot_string(data_file) << " using 1:" << first + 1 << ':' << first << ':' << first + 4
+        << ':' << first + 3 << ":3:xtic(2) with candlesticks lc variable whiskerbars, '' using 1:" << first + 2
+        << ':' << first + 2 << ':' << first + 2 << ':' << first + 2 << " with candlesticks lt -1 lw 2\n";
+  };
+  plot("contacts.svg", "Number of simultaneous contacts (steps with a contact)", "contacts", 4);
+  plot("max_force.svg", "Maximum contact force (steps with a contact)", "max force (N)", 9);
+  return out.str();
+}
+
+}  // namespace palpate::experiment

@@ -1,0 +1,171 @@
+#include "palpate/experiment/exploration.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "palpate/control/arm_task.hpp"
+#include "palpate/control/controller_factory.hpp"
+#include "palpate/core/input_error.hpp"
+#include "palpate/core/mesh_io.hpp"
+#include "palpate/core/tactile_cloud_recorder.hpp"
+#include "palpate/core/time_series_recorder.hpp"
+#include "palpate/experiment/progress_line.hpp"
+#include "palpate/sim/arm_ik.hpp"
+#include "palpate/sim/episode.hpp"
+#include "palpate/sim/hand_layout.hpp"
+#include "palpate/sim/multibody_dynamics.hpp"
+#include "palpate/sim/tactile_skin.hpp"
+#include "palpate/sim/world.hpp"
+
+namespace palpate::experiment {
+namespace {
+
+/// Farther than this from the first reference frame, the arm's start pose
+/// does not reach it (m, rad).
+constexpr double kReachPositionTolerance_m = 1e-3;
+constexpr double kReachOrientationTolerance_rad = 1e-2;
+
+/// The scene's reference frames for the arm task, each `until_touching` link
+/// name resolved to the tactile links at or below it.
+std::vector<control::ArmReference> arm_references(const Scene& scene, const sim::RobotModel& robot,
+                                                  const control::HandArmLayout& layout) {
+  std::vector<control::ArmReference> references;
+  for (std::size_t i = 0; i < scene.references.size(); ++i) {
+    control::ArmReference& reference = references.emplace_back();
+    reference.T_world_palm = scene.references[i].T_world_palm;
+    for (const std::string& name : scene.references[i].until_touching) {
+      const std::string key = "references[" + std::to_string(i) + "].until_touching";
+      const std::optional<int> root = robot.find_link(name);
+      if (!root) throw core::InputError(scene.file, key + ": no link '" + name + "' in the robot");
+      std::vector<int>& group = reference.until_touching.emplace_back();
+      for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces)
+        if (sim::in_subtree(robot, surface.link, *root)) group.push_back(surface.link);
+      if (group.empty()) throw core::InputError(scene.file, key + ": no tactile link at or below '" + name + "'");
+    }
+  }
+  return references;
+}
+
+/// Everything a run needs, read and checked before anything is written.
+struct PreparedRun {
+  Scene scene;
+  sim::WorldOptions world_options;
+  sim::RobotModel robot;
+  core::TriangleMesh object;
+  Eigen::VectorXd q0;
+  std::unique_ptr<control::Controller> controller;
+};
+
+PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
+  settings.occupancy_options.validate();
+  PreparedRun prepared;
+  Scene& scene = prepared.scene;
+  scene = scene_in;
+  if (settings.controller) {
+    // Named here: the scene file, which the factory's error would name, did not choose it.
+    if (!control::is_controller_name(*settings.controller))
+      throw core::InputError(std::string("--controller"), "unknown controller '" + *settings.controller +
+                                                              "' (controllers: " + control::controller_name_list() + ")");
+    scene.controller = *settings.controller;
+  }
+  if (settings.seed) scene.seed = *settings.seed;
+  scene.T_world_object = draw_object_pose(scene.T_world_object, scene.object_placement_noise, scene.seed);
+  if (settings.duration_s) {
+    if (!(*settings.duration_s > 0.0)) throw core::InputError(std::string("--duration"), "must be > 0 s");
+    scene.duration_s = *settings.duration_s;
+  }
+
+  sim::WorldOptions& world_options = prepared.world_options;
+  world_options.friction_coefficient = scene.friction_coefficient;
+  world_options.skin_stiffness_N_m = scene.skin_stiffness_N_m;
+  world_options.skin_damping_N_s_m = scene.skin_damping_N_s_m;
+  prepared.robot = build_scene_robot(scene);
+  const sim::RobotModel& robot = prepared.robot;
+  prepared.object = core::read_mesh(scene.object_mesh);
+  Eigen::VectorXd& q0 = prepared.q0;
+  q0 = initial_posture(scene, robot);
+  control::HandArmLayout layout = sim::hand_arm_layout(robot, q0, world_options.time_step_s);
+  if (layout.first_hand_dof > 0 && !scene.references.empty()) {
+    double position_error_m = 0.0, orientation_error_rad = 0.0;
+    q0 = sim::solve_arm_ik(robot, scene.T_world_base, layout.palm_link, scene.references.front().T_world_palm, q0,
+                      layout.first_hand_dof, &position_error_m, &orientation_error_rad);
+    if (position_error_m > kReachPositionTolerance_m || orientation_error_rad > kReachOrientationTolerance_rad) {
+      std::ostringstream text;
+      text << "references: the arm cannot reach the first reference frame (" << position_error_m * 1e3
+           << " mm, " << orientation_error_rad << " rad away)";
+      throw core::InputError(scene.file, text.str());
+    }
+    layout.rest_posture = q0;
+  }
+  std::vector<control::ArmReference> references = arm_references(scene, robot, layout);
+  try {
+    prepared.controller = control::make_controller(scene.controller, scene.controller_parameters, layout, std::move(references));
+  } catch (const core::InputError& error) {
+    throw core::InputError(scene.file, std::string("controller: ") + error.what());
+  }
+  return prepared;
+}
+
+}  // namespace
+
+void check_explore(const Scene& scene, const ExploreSettings& settings) { static_cast<void>(prepare(scene, settings)); }
+
+ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_dir, const ExploreSettings& settings) {
+  PreparedRun prepared = prepare(scene_in, settings);
+  const Scene& scene = prepared.scene;
+  const sim::RobotModel& robot = prepared.robot;
+  const sim::WorldOptions& world_options = prepared.world_options;
+  const Eigen::VectorXd& q0 = prepared.q0;
+
+  sim::World world(robot, scene.T_world_base, world_options);
+  world.add_static_mesh(prepared.object, scene.T_world_object);
+  world.set_state(q0, Eigen::VectorXd::Zero(robot.num_dofs()));
+  sim::MultibodyDynamics dynamics(robot, scene.T_world_base, world_options.gravity_m_s2);
+  sim::TactileSkin skin(robot, scene.sensor, world_options.time_step_s, scene.seed);
+
+  RunDirectory run(out_dir);
+  core::TactileCloudRecorder cloud({run.file("tactile.pcd"), run.file("tactile.ply")});
+  core::TimeSeriesRecorder series(run.file("timeseries.csv"));
+  sim::Episode episode(robot, world, dynamics, skin, *prepared.controller);
+  episode.add_recorder(cloud);
+  episode.add_recorder(series);
+  std::optional<reconstruct::OccupancyRecorder> occupancy;
+  if (settings.occupancy) {
+    occupancy.emplace(sim::hand_primitives(robot), run.file("occupancy.bt"), settings.occupancy_options);
+    episode.add_recorder(*occupancy);
+  }
+  std::optional<ProgressLine> progress;
+  if (settings.progress_line) {
+    progress.emplace(scene.duration_s);
+    episode.add_recorder(*progress);
+  }
+  std::vector<std::unique_ptr<core::StepRecorder>> extra;
+  for (const RecorderFactory& make : settings.recorders) {
+    extra.push_back(make(run, robot));
+    episode.add_recorder(*extra.back());
+  }
+
+  RunRecord info;
+  // Absolute, so that the record is read the same from any directory.
+  info.scene = std::filesystem::absolute(scene.file).lexically_normal().string();
+  info.controller = scene.controller;
+  info.seed = scene.seed;
+  info.object_mesh = std::filesystem::absolute(scene.object_mesh).lexically_normal().string();
+  info.T_world_object = scene.T_world_object;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    episode.run(sim::EpisodeOptions{.duration_s = scene.duration_s});
+  } catch (const sim::SimulationDiverged& diverged) {
+    info.status = "diverged";
+    info.error = diverged.what();
+  }
+  info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  info.sim_s = world.time_s();
+  info.summary = core::contact_statistics(series.rows());
+  run.commit(info);
+  return {run.final_path(), info};
+}
+
+}  // namespace palpate::experiment

@@ -1,0 +1,30 @@
+#include "palpate/experiment/progress_line.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace palpate::experiment {
+
+ProgressLine::ProgressLine(double duration_s)
+    : duration_s_(duration_s), terminal_(isatty(STDERR_FILENO) == 1), start_(Clock::now()), last_(start_) {}
+
+void ProgressLine::record(const core::StepRecord& step) {
+  const Clock::time_point now = Clock::now();
+  if (now - last_ < (terminal_ ? std::chrono::milliseconds(200) : std::chrono::seconds(5))) return;
+  last_ = now;
+  print(step.t_s, static_cast<int>(step.contacts.size()), now);
+}
+
+void ProgressLine::finish() {
+  if (terminal_) std::fputs("\n", stderr);
+}
+
+void ProgressLine::print(double t_s, int contacts, Clock::time_point now) const {
+  const double wall_s = std::chrono::duration<double>(now - start_).count();
+  std::fprintf(stderr, "%s%7.2f / %.2f s  contacts %2d  real-time factor %.2f%s", terminal_ ? "\r" : "", t_s,
+               duration_s_, contacts, wall_s > 0 ? t_s / wall_s : 0.0, terminal_ ? "" : "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace palpate::experiment

@@ -1,0 +1,156 @@
+#include "palpate/experiment/scene.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+
+#include "palpate/core/input_error.hpp"
+#include "palpate/sim/compose.hpp"
+#include "palpate/sim/urdf_loader.hpp"
+#include "palpate/core/text_file.hpp"
+#include "yaml_reader.hpp"
+
+namespace palpate::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+using yaml::join;
+using yaml::Reader;
+
+void read_robot(const Reader& r, const YAML::Node& robot, Scene& scene) {
+  r.check_map(robot, "robot", {"hand", "arm", "mount_link", "mount", "base"});
+  scene.hand_urdf = r.file(r.required(robot, "robot", "hand"), "robot.hand");
+  if (const YAML::Node arm = robot["arm"]) {
+    scene.arm_urdf = r.file(arm, "robot.arm");
+    scene.mount_link = r.text(r.required(robot, "robot", "mount_link"), "robot.mount_link");
+  } else if (const YAML::Node mount_link = robot["mount_link"]) {
+    r.fail(mount_link, "key 'robot.mount_link' needs 'robot.arm'");
+  }
+  if (const YAML::Node mount = robot["mount"]) scene.T_mount_hand = r.pose(mount, "robot.mount");
+  if (const YAML::Node base = robot["base"]) scene.T_world_base = r.pose(base, "robot.base");
+}
+
+void read_sensor(const Reader& r, const YAML::Node& sensor, Scene& scene) {
+  r.check_map(sensor, "sensor",
+              {"tactile_links", "force_threshold_N", "position_noise_m", "normal_noise", "force_noise_N", "stiffness_N_m",
+               "damping_N_s_m"});
+  if (const YAML::Node links = sensor["tactile_links"]) {
+    if (!links.IsSequence()) r.fail(links, "key 'sensor.tactile_links': expected a list of link names");
+    for (const YAML::Node& link : links) scene.tactile_links.push_back(r.text(link, "sensor.tactile_links"));
+  }
+  sim::SensorModel& model = scene.sensor;
+  if (const YAML::Node v = sensor["force_threshold_N"]) model.force_threshold_N = r.non_negative(v, "sensor.force_threshold_N");
+  if (const YAML::Node v = sensor["position_noise_m"]) model.position_noise_m = r.non_negative(v, "sensor.position_noise_m");
+  if (const YAML::Node v = sensor["normal_noise"]) model.normal_noise = r.non_negative(v, "sensor.normal_noise");
+  if (const YAML::Node v = sensor["force_noise_N"]) model.force_noise_N = r.non_negative(v, "sensor.force_noise_N");
+  if (const YAML::Node v = sensor["stiffness_N_m"]) scene.skin_stiffness_N_m = r.non_negative(v, "sensor.stiffness_N_m");
+  if (const YAML::Node v = sensor["damping_N_s_m"]) scene.skin_damping_N_s_m = r.non_negative(v, "sensor.damping_N_s_m");
+}
+
+Scene read_scene(const YAML::Node& root, const Reader& r) {
+  Scene scene;
+  scene.file = r.source();
+  scene.name = r.source().stem().string();
+  r.check_map(root, "", {"name", "robot", "initial_posture", "object", "sensor", "controller", "references",
+                         "duration_s", "seed", "friction"});
+  if (const YAML::Node name = root["name"]) scene.name = r.text(name, "name");
+  read_robot(r, r.required(root, "", "robot"), scene);
+  if (const YAML::Node posture = root["initial_posture"]) {
+    if (!posture.IsMap()) r.fail(posture, "key 'initial_posture': expected a map of joint name to angle");
+    for (auto it = posture.begin(); it != posture.end(); ++it) {
+      const std::string joint = it->first.Scalar();
+      scene.initial_posture_rad[joint] = r.number(it->second, "initial_posture." + joint);
+    }
+  }
+  const YAML::Node object = r.required(root, "", "object");
+  r.check_map(object, "object", {"mesh", "pose", "placement_noise"});
+  scene.object_mesh = r.file(r.required(object, "object", "mesh"), "object.mesh");
+  if (const YAML::Node pose = object["pose"]) scene.T_world_object = r.pose(pose, "object.pose");
+  if (const YAML::Node noise = object["placement_noise"]) {
+    r.check_map(noise, "object.placement_noise", {"xy_m", "yaw_rad"});
+    PlacementNoise& placement = scene.object_placement_noise;
+    if (const YAML::Node v = noise["xy_m"]) placement.xy_m = r.non_negative(v, "object.placement_noise.xy_m");
+    if (const YAML::Node v = noise["yaw_rad"]) placement.yaw_rad = r.non_negative(v, "object.placement_noise.yaw_rad");
+  }
+  if (const YAML::Node sensor = root["sensor"]) read_sensor(r, sensor, scene);
+  const YAML::Node controller = r.required(root, "", "controller");
+  r.check_map(controller, "controller", {"name", "parameters"});
+  scene.controller = r.text(r.required(controller, "controller", "name"), "controller.name");
+  if (const YAML::Node parameters = controller["parameters"]) {
+    if (!parameters.IsMap()) r.fail(parameters, "key 'controller.parameters': expected a map");
+    for (auto it = parameters.begin(); it != parameters.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      scene.controller_parameters[key] = r.text(it->second, "controller.parameters." + key);
+    }
+  }
+  if (const YAML::Node references = root["references"]) {
+    if (!references.IsSequence()) r.fail(references, "key 'references': expected a list of poses");
+    for (std::size_t i = 0; i < references.size(); ++i) {
+      const std::string path = "references[" + std::to_string(i) + "]";
+      Scene::Reference& reference = scene.references.emplace_back();
+      reference.T_world_palm = r.pose(references[i], path, {"xyz", "rpy", "until_touching"});
+      std::vector<std::string>& links = reference.until_touching;
+      if (const YAML::Node touching = references[i]["until_touching"]) {
+        if (!touching.IsSequence() || touching.size() == 0)
+          r.fail(touching, "key '" + path + ".until_touching': expected a list of link names");
+        for (const YAML::Node& link : touching) links.push_back(r.text(link, path + ".until_touching"));
+      }
+    }
+  }
+  const YAML::Node duration = r.required(root, "", "duration_s");
+  scene.duration_s = r.number(duration, "duration_s");
+  if (scene.duration_s <= 0.0) r.fail(duration, "key 'duration_s': must be > 0, got " + duration.Scalar());
+  if (const YAML::Node seed = root["seed"]) scene.seed = r.count(seed, "seed");
+  if (const YAML::Node friction = root["friction"]) {
+    scene.friction_coefficient = r.number(friction, "friction");
+    if (!(scene.friction_coefficient >= 0.0)) r.fail(friction, "key 'friction': must be >= 0, got " + friction.Scalar());
+  }
+  return scene;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& yaml, const std::filesystem::path& source) {
+  const Reader reader(source);
+  const YAML::Node root = yaml::parse(yaml, source);
+  if (!root || root.IsNull()) throw core::InputError(source, "empty scene");
+  return read_scene(root, reader);
+}
+
+Scene load_scene(const std::filesystem::path& file) {
+  return parse_scene(core::read_text_file(file, "cannot open scene file"), file);
+}
+
+sim::RobotModel build_scene_robot(const Scene& scene) {
+  sim::RobotModel hand = sim::load_urdf(scene.hand_urdf);
+  sim::RobotModel robot = scene.arm_urdf.empty()
+                         ? std::move(hand)
+                         : sim::compose_robot(sim::load_urdf(scene.arm_urdf), scene.mount_link, hand, scene.T_mount_hand);
+  if (!scene.tactile_links.empty()) {
+    for (sim::LinkInfo& link : robot.links) link.tactile = false;
+    for (const std::string& name : scene.tactile_links) {
+      const std::optional<int> link = robot.find_link(name);
+      if (!link) throw core::InputError(scene.file, "sensor.tactile_links: '" + name + "' is not a link of " + robot.source);
+      robot.links[*link].tactile = true;
+    }
+  }
+  return robot;
+}
+
+Eigen::VectorXd initial_posture(const Scene& scene, const sim::RobotModel& robot) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());
+  for (const auto& [name, value] : scene.initial_posture_rad) {
+    int dof = -1;
+    for (int d = 0; d < robot.num_dofs(); ++d)
+      if (robot.dof_joint(d).name == name) dof = d;
+    if (dof < 0) throw core::InputError(scene.file, "initial_posture: '" + name + "' is not a revolute joint of " + robot.source);
+    q[dof] = value;
+  }
+  for (int d = 0; d < robot.num_dofs(); ++d)
+    q[d] = std::clamp(q[d], robot.dof_joint(d).lower_rad, robot.dof_joint(d).upper_rad);
+  return q;
+}
+
+}  // namespace palpate::experiment

@@ -1,0 +1,75 @@
+#include <stdexcept>
+
+#include "palpate/objects/object_catalog.hpp"
+
+namespace palpate::objects {
+
+std::vector<std::string> object_names() {
+  return {"table-bump", "spheres", "cup1", "cup2", "cup3", "cup4", "vacuum-robot", "mailbox"};
+}
+
+TableBumpParams table_bump_params() { return {}; }
+
+SphereUnionParams spheres_params() { return {}; }
+
+// Cup sizes, from the Allegro-like hand entering fingers first along the
+// axis, slightly bent (0.25 rad at each flexion joint; data/scenes/exp2-*):
+// its index and ring tips then reach 79 mm from the axis (the palm 12 mm off
+// it, toward the fingers' backs), the middle tip 52 mm, and the row of
+// fingers is 134 mm wide. Inner diameters of 150–158 mm at the rim let the
+// row enter past the rounded rim and are narrower than the tips' rest span,
+// so that the compliant baselines touch the walls too (the seed's baselines
+// made 2–3 contacts).
+CupParams cup_params(int number) {
+  CupParams cup;
+  switch (number) {
+    case 1:
+      cup.shape = CupShape::cylinder;
+      cup.rim_inner_diameter_m = 0.150;
+      cup.depth_m = 0.110;
+      break;
+    case 2:
+      cup.shape = CupShape::tapered;
+      // 0.160 m gave an inside region that assimp 5.2's PLY reader rejects
+      // (an assertion in its triangulation step); 0.158 m reads back.
+      cup.rim_inner_diameter_m = 0.158;
+      cup.bottom_inner_diameter_m = 0.120;
+      cup.depth_m = 0.110;
+      break;
+    case 3:
+      cup.shape = CupShape::bowl;
+      cup.rim_inner_diameter_m = 0.150;
+      cup.foot_diameter_m = 0.080;
+      cup.depth_m = 0.110;
+      break;
+    case 4:
+      cup.shape = CupShape::waisted;
+      cup.rim_inner_diameter_m = 0.155;
+      cup.waist_inner_diameter_m = 0.135;
+      cup.depth_m = 0.115;
+      break;
+    default:
+      throw std::invalid_argument("cup_params: cup number " + std::to_string(number) + " is not 1, 2, 3 or 4");
+  }
+  return cup;
+}
+
+VacuumRobotParams vacuum_robot_params() { return {}; }
+
+MailboxParams mailbox_params() { return {}; }
+
+GeneratedObject generate_object(const std::string& name) {
+  if (name == "table-bump") return build_table_bump(table_bump_params());
+  if (name == "spheres") return build_sphere_union(spheres_params());
+  for (int number = 1; number <= 4; ++number) {
+    const std::string cup = "cup" + std::to_string(number);
+    if (name == cup) return build_cup(cup_params(number), cup);
+  }
+  if (name == "vacuum-robot") return build_vacuum_robot(vacuum_robot_params());
+  if (name == "mailbox") return build_mailbox(mailbox_params());
+  std::string known;
+  for (const std::string& n : object_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("generate_object: unknown object '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace palpate::objects

@@ -1,0 +1,10 @@
+# Scenes, sweeps, object placement, the run record, scoring a run, the tables.
+palpate_test(scene_test.cpp palpate_experiment)
+palpate_test(object_placement_test.cpp palpate_experiment)
+palpate_test(sweep_test.cpp palpate_experiment)
+palpate_test(run_object_pose_test.cpp palpate_experiment)
+target_include_directories(run_object_pose_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+palpate_test(run_scoring_test.cpp palpate_experiment)
+target_include_directories(run_scoring_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+palpate_test(experiment_table_test.cpp palpate_experiment)
+target_include_directories(experiment_table_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

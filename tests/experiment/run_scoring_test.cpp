@@ -1,0 +1,92 @@
+// A run directory scored against the ground truth beside its object's mesh:
+// the table's scan, moved with the table, is scored on the table's `top` and
+// its bump found where the run put it; palpate report's record then carries
+// both scores. A run without ground truth, or without contacts, is left alone.
+
+#include "palpate/experiment/run_scoring.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "palpate/core/cloud_io.hpp"
+#include "palpate/core/time_series_recorder.hpp"
+#include "palpate/experiment/experiment_table.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace palpate::evaluate {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kData = PALPATE_DATA_DIR;
+
+/// A run directory of `mesh` with `cloud` and a two-step time series; the
+/// object at (0.05, 0.02) turned 0.3 rad.
+fs::path make_run(const std::string& name, const fs::path& mesh, core::TactileCloud cloud) {
+  const fs::path dir = palpate::testing::fresh_dir("run_scoring_" + name);
+  const Eigen::Isometry3d T = Eigen::Translation3d(0.05, 0.02, 0.0) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  for (core::TactileSample& sample : cloud.samples) {
+    sample.position = T * sample.position;
+    sample.normal = T.linear() * sample.normal;
+  }
+  core::write_cloud(cloud, dir / "tactile.pcd");
+  const std::vector<core::TimeSeriesRow> rows{{0.0, 1, 0.5, 0.5, 0}, {0.001, 2, 0.6, 0.5, 0}};
+  core::write_time_series_csv(rows, dir / "timeseries.csv");
+  const Eigen::Quaterniond q(T.linear());
+  std::ofstream run(dir / "run.json");
+  run.precision(17);
+  run << "{\"scene\": \"/x/exp1-table.yaml\", \"controller\": \"active\", \"seed\": 4, \"status\": \"completed\", "
+         "\"sim_s\": 0.002, \"real_time_factor\": 5.0, \"object\": {\"mesh\": \""
+      << mesh.string() << "\", \"pose\": {\"xyz\": [0.05, 0.02, 0.0], \"quaternion_xyzw\": [" << q.x() << ", " << q.y()
+      << ", " << q.z() << ", " << q.w() << "]}}}\n";
+  return dir;
+}
+
+TEST(RunScoring, ScoresTheTableOnItsTopAndFindsItsBump) {
+  const core::TactileCloud scan = core::read_cloud(kData / "examples/table-bump-scan.pcd");
+  const fs::path dir = make_run("table", kData / "objects/table-bump.ply", scan);
+  const std::optional<RunScores> scores = score_run(dir);
+  ASSERT_TRUE(scores);
+  EXPECT_EQ(scores->ground_truth, kData / "objects/table-bump.yaml");
+  EXPECT_EQ(scores->region, "top");
+  EXPECT_LT(scores->metrics.accuracy.mean_m, 1e-4);  // placed where the run put the table
+  ASSERT_TRUE(scores->bump && scores->bump->truth);
+  EXPECT_TRUE(scores->bump->truth->hit);
+  EXPECT_TRUE(fs::exists(dir / "metrics.json"));
+  EXPECT_TRUE(fs::exists(dir / "bump.json"));
+
+  const RunRecord record = read_run_record(dir);
+  ASSERT_TRUE(record.coverage_5mm);
+  EXPECT_NEAR(*record.coverage_5mm, scores->metrics.coverage.at(0.005), 1e-12);
+  EXPECT_EQ(record.coverage_region, "top");
+  ASSERT_TRUE(record.bump_hit && record.bump_center_error_m);
+  EXPECT_TRUE(*record.bump_hit);
+  EXPECT_NEAR(*record.bump_center_error_m, *scores->bump->truth->center_error_m, 1e-12);
+  const std::string per_run = runs_markdown(std::vector<RunRecord>{record});
+  EXPECT_NE(per_run.find(" % of top |"), std::string::npos) << per_run;
+  EXPECT_NE(per_run.find(" mm, hit |"), std::string::npos) << per_run;
+}
+
+TEST(RunScoring, LeavesARunWithoutGroundTruthOrContactsAlone) {
+  const core::TactileCloud scan = core::read_cloud(kData / "examples/table-bump-scan.pcd");
+  const fs::path elsewhere = palpate::testing::fresh_dir("run_scoring_mesh") / "table.ply";
+  fs::copy_file(kData / "objects/table-bump.ply", elsewhere);
+  const fs::path no_truth = make_run("no_truth", elsewhere, scan);
+  std::string why;
+  EXPECT_FALSE(score_run(no_truth, &why));
+  EXPECT_NE(why.find("no ground-truth YAML beside"), std::string::npos) << why;
+  EXPECT_FALSE(fs::exists(no_truth / "metrics.json"));
+
+  const fs::path empty = make_run("empty", kData / "objects/table-bump.ply", core::TactileCloud{});
+  EXPECT_FALSE(score_run(empty, &why));
+  EXPECT_EQ(why, "no contact was sensed");
+  EXPECT_FALSE(fs::exists(empty / "metrics.json"));
+  EXPECT_FALSE(read_run_record(empty).coverage_5mm);
+}
+
+}  // namespace
+}  // namespace palpate::evaluate

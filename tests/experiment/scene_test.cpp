@@ -1,0 +1,159 @@
+// Scene files: a full scene reads into its fields; unknown keys, wrong types
+// and missing keys are errors naming the file, the line and the key.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "palpate/core/input_error.hpp"
+#include "palpate/experiment/scene.hpp"
+
+namespace palpate::sim {
+namespace {
+
+const std::filesystem::path kSource = std::filesystem::path(PALPATE_DATA_DIR) / "test-scene.yaml";
+
+constexpr const char* kScene = R"(name: cup-test
+robot:
+  arm: robots/lwr.urdf
+  mount_link: lwr_link_7
+  hand: robots/allegro.urdf
+  mount: {xyz: [0, 0, 0.01], rpy: [0, 0, 1.5707963267948966]}
+initial_posture:
+  lwr_a2: 0.6
+  thumb_joint_0: 0.0
+object:
+  mesh: objects/cup1.ply
+  pose: {xyz: [0.5, 0, 0]}
+sensor:
+  tactile_links: [index_tip, thumb_tip]
+  force_threshold_N: 0.02
+  force_noise_N: 0.01
+controller:
+  name: active
+  parameters: {f_d: 0.5, lambda: 0.04}
+references:
+  - {xyz: [0.5, 0.1, 0.3]}
+  - {rpy: [3.141592653589793, 0, 0], until_touching: [index_link_0, ring_link_0]}
+duration_s: 12.5
+seed: 42
+)";
+
+/// kScene with the line starting with `old_line` replaced by `new_line` (or removed when empty).
+std::string edited(const std::string& old_line, const std::string& new_line) {
+  std::string text = kScene;
+  const auto at = text.find(old_line);
+  EXPECT_NE(at, std::string::npos) << old_line;
+  const auto end = text.find('\n', at);
+  text.replace(at, end - at + (new_line.empty() ? 1 : 0), new_line);
+  return text;
+}
+
+TEST(Scene, ReadsEveryField) {
+  const Scene scene = parse_scene(kScene, kSource);
+  EXPECT_EQ(scene.name, "cup-test");
+  EXPECT_EQ(scene.hand_urdf, kSource.parent_path() / "robots/allegro.urdf");
+  EXPECT_EQ(scene.mount_link, "lwr_link_7");
+  EXPECT_TRUE(scene.T_mount_hand.translation().isApprox(Eigen::Vector3d(0, 0, 0.01)));
+  EXPECT_TRUE(scene.T_mount_hand.linear().col(0).isApprox(Eigen::Vector3d(0, 1, 0), 1e-12));
+  EXPECT_EQ(scene.initial_posture_rad.at("lwr_a2"), 0.6);
+  EXPECT_EQ(scene.object_mesh.filename(), "cup1.ply");
+  EXPECT_EQ(scene.T_world_object.translation().x(), 0.5);
+  EXPECT_EQ(scene.tactile_links, (std::vector<std::string>{"index_tip", "thumb_tip"}));
+  EXPECT_EQ(scene.sensor.force_threshold_N, 0.02);
+  EXPECT_EQ(scene.sensor.force_noise_N, 0.01);
+  EXPECT_EQ(scene.sensor.position_noise_m, 0.0);
+  EXPECT_EQ(scene.skin_stiffness_N_m, WorldOptions{}.skin_stiffness_N_m);
+  EXPECT_EQ(scene.controller, "active");
+  EXPECT_EQ(scene.controller_parameters.at("lambda"), "0.04");
+  ASSERT_EQ(scene.references.size(), 2u);
+  EXPECT_TRUE(scene.references[1].T_world_palm.linear().col(1).isApprox(Eigen::Vector3d(0, -1, 0), 1e-12));
+  EXPECT_TRUE(scene.references[0].until_touching.empty());
+  EXPECT_EQ(scene.references[1].until_touching, (std::vector<std::string>{"index_link_0", "ring_link_0"}));
+  EXPECT_EQ(scene.duration_s, 12.5);
+  EXPECT_EQ(scene.seed, 42u);
+}
+
+TEST(Scene, BuildsTheRobotWithItsTactileLinksAndPosture) {
+  const Scene scene = parse_scene(kScene, kSource);
+  const RobotModel robot = build_scene_robot(scene);
+  EXPECT_EQ(robot.num_dofs(), 23);
+  int tactile = 0;
+  for (const LinkInfo& link : robot.links) tactile += link.tactile;
+  EXPECT_EQ(tactile, 2);
+  EXPECT_TRUE(robot.links[*robot.find_link("thumb_tip")].tactile);
+  const Eigen::VectorXd q = initial_posture(scene, robot);
+  EXPECT_EQ(q[1], 0.6);
+  EXPECT_EQ(q[7 + 12], robot.dof_joint(7 + 12).lower_rad);  // 0 clamped into the thumb's range
+
+  Scene wrong = scene;
+  wrong.tactile_links = {"index_tip", "sixth_finger"};
+  EXPECT_THAT([&] { (void)build_scene_robot(wrong); },
+              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr("sixth_finger")));
+  wrong = scene;
+  wrong.initial_posture_rad["elbow"] = 1.0;
+  EXPECT_THAT([&] { (void)initial_posture(wrong, robot); },
+              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr("elbow")));
+}
+
+void expect_error(const std::string& yaml, const std::string& where, const std::string& what) {
+  EXPECT_THAT([&] { (void)parse_scene(yaml, kSource); },
+              ::testing::ThrowsMessage<core::InputError>(
+                  ::testing::AllOf(::testing::HasSubstr(kSource.string() + ":" + where), ::testing::HasSubstr(what))));
+}
+
+TEST(Scene, ReadsTheSkinsCompliance) {
+  const Scene rigid = parse_scene(edited("  force_noise_N", "  stiffness_N_m: 0\n  damping_N_s_m: 50"), kSource);
+  EXPECT_EQ(rigid.skin_stiffness_N_m, 0.0);
+  EXPECT_EQ(rigid.skin_damping_N_s_m, 50.0);
+}
+
+TEST(Scene, UnknownKeyNamesFileLineAndKey) {
+  expect_error(edited("  force_noise_N", "  force_noice_N: 0.01"), "16:", "unknown key 'sensor.force_noice_N'");
+  expect_error(edited("seed: 42", "sed: 42"), "24:", "unknown key 'sed'");
+  expect_error(edited("  pose: {xyz", "  pose: {xyz: [0.5, 0, 0], rot: [0, 0, 0]}"), "12:", "unknown key 'object.pose.rot'");
+}
+
+TEST(Scene, WrongTypeNamesFileLineAndKey) {
+  expect_error(edited("duration_s", "duration_s: long"), "23:", "key 'duration_s': expected a number, got 'long'");
+  expect_error(edited("  pose: {xyz", "  pose: {xyz: [0.5, 0]}"), "12:", "key 'object.pose.xyz': expected a list of 3 numbers");
+  expect_error(edited("  name: active", "  name: [active]"), "18:", "key 'controller.name': expected a string");
+  expect_error(edited("seed: 42", "seed: -3"), "24:", "key 'seed': expected a non-negative integer");
+  expect_error(edited("  force_noise_N", "  force_noise_N: -0.01"), "16:", "key 'sensor.force_noise_N': must be ≥ 0");
+  expect_error(edited("  force_noise_N", "  stiffness_N_m: -1"), "16:", "key 'sensor.stiffness_N_m': must be ≥ 0");
+  expect_error(edited("duration_s", "duration_s: 0"), "23:", "key 'duration_s': must be > 0");
+  expect_error(edited("  - {rpy", "  - {rpy: [0, 0, 0], until_touching: index_link_0}"), "22:",
+               "key 'references[1].until_touching': expected a list of link names");
+  expect_error(edited("  - {rpy", "  - {rpy: [0, 0, 0], until: [index_link_0]}"), "22:",
+               "unknown key 'references[1].until'");
+}
+
+TEST(Scene, MissingKeyNamesFileLineAndKey) {
+  expect_error(edited("duration_s", ""), "1:", "missing key 'duration_s'");
+  expect_error(edited("  mesh: objects", ""), "11:", "missing key 'object.mesh'");  // the map's first line
+  expect_error(edited("  mount_link: lwr_link_7", ""), "3:", "missing key 'robot.mount_link'");
+}
+
+TEST(Scene, ReadsAndChecksThePlacementNoise) {
+  const Scene plain = parse_scene(kScene, kSource);
+  EXPECT_EQ(plain.object_placement_noise.xy_m, 0.0);
+  EXPECT_EQ(plain.object_placement_noise.yaw_rad, 0.0);
+  const Scene noisy =
+      parse_scene(edited("  pose: {xyz", "  pose: {xyz: [0.5, 0, 0]}\n  placement_noise: {xy_m: 0.005, yaw_rad: 0.03}"),
+                  kSource);
+  EXPECT_EQ(noisy.object_placement_noise.xy_m, 0.005);
+  EXPECT_EQ(noisy.object_placement_noise.yaw_rad, 0.03);
+  expect_error(edited("  pose: {xyz", "  pose: {xyz: [0.5, 0, 0]}\n  placement_noise: {xy_m: -0.005}"), "13:",
+               "key 'object.placement_noise.xy_m': must be ≥ 0");
+  expect_error(edited("  pose: {xyz", "  pose: {xyz: [0.5, 0, 0]}\n  placement_noise: {z_m: 0.005}"), "13:",
+               "unknown key 'object.placement_noise.z_m'");
+}
+
+TEST(Scene, MalformedYamlNamesTheLine) {
+  expect_error(edited("  force_noise_N", "  force_noise_N: [0.01"), "", "test-scene.yaml:");
+  EXPECT_THROW((void)load_scene(kSource.parent_path() / "no-such-scene.yaml"), core::InputError);
+}
+
+}  // namespace
+}  // namespace palpate::sim

@@ -1,0 +1,5 @@
+# Mesh algorithms: validity checks, booleans, the coplanar merge, surface distance.
+palpate_test(mesh_validity_test.cpp palpate_geometry)
+palpate_test(mesh_boolean_test.cpp palpate_geometry)
+palpate_test(coplanar_merge_test.cpp palpate_geometry)
+palpate_test(surface_distance_test.cpp palpate_geometry)

@@ -1,0 +1,58 @@
+#include "palpate/geometry/surface_distance.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "metric_test_meshes.hpp"
+
+namespace palpate::evaluate {
+namespace {
+
+TEST(geometry::SurfaceDistanceTree, DistanceToASquareIsAnalytic) {
+  // The unit square [0,1]² at z = 0: above it the distance is |z|, beyond an
+  // edge it is the distance to that edge, beyond a corner to that corner.
+  const geometry::SurfaceDistanceTree tree(testing::plane_grid(1.0, 1.0, 8));
+  Eigen::MatrixX3d points(4, 3);
+  points << 0.3, 0.7, 0.25,   // above the inside
+      0.5, 0.5, -0.1,         // below
+      1.3, 0.5, 0.4,          // beyond the edge x = 1
+      -0.3, -0.4, 0.0;        // beyond the corner (0, 0)
+  const Eigen::VectorXd distances = tree.distances(points);
+  EXPECT_NEAR(distances[0], 0.25, 1e-15);
+  EXPECT_NEAR(distances[1], 0.1, 1e-15);
+  EXPECT_NEAR(distances[2], 0.5, 1e-15);
+  EXPECT_NEAR(distances[3], 0.5, 1e-15);
+}
+
+TEST(geometry::SurfaceDistanceTree, ClosestFaceHoldsTheFoot) {
+  const core::TriangleMesh plane = testing::plane_grid(1.0, 1.0, 4);
+  const geometry::ClosestSurfacePoints closest =
+      geometry::SurfaceDistanceTree(plane).closest((Eigen::MatrixX3d(1, 3) << 0.1, 0.05, 0.2).finished());
+  // (0.1, 0.05) lies in cell (0, 0), in its lower-right triangle (face 0: a, a+1, a+n+1).
+  EXPECT_EQ(closest.faces[0], 0);
+  EXPECT_NEAR(closest.distances[0], 0.2, 1e-15);
+}
+
+TEST(geometry::SurfaceDistanceTree, RandomOrderQueriesMatchSortedOnes) {
+  // Each query starts from the previous answer; the answer must not depend on order.
+  const core::TriangleMesh sphere = testing::icosphere(1.0, 3);
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::MatrixX3d points(500, 3);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) points.row(i) << normal(rng), normal(rng), normal(rng);
+  const geometry::SurfaceDistanceTree tree(sphere);
+  const Eigen::VectorXd all = tree.distances(points);
+  for (Eigen::Index i = 0; i < points.rows(); i += 37) {
+    EXPECT_EQ(tree.distances(points.row(i))[0], all[i]);
+  }
+}
+
+TEST(geometry::SurfaceDistanceTree, RejectsAMeshWithoutArea) {
+  core::TriangleMesh flat = testing::plane_grid(1.0, 1.0, 1);
+  flat.vertices.col(1).setZero();
+  EXPECT_THROW(geometry::SurfaceDistanceTree{flat}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace palpate::evaluate
