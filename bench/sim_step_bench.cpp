@@ -45,7 +45,7 @@
 #include "palpate/core/time_series_recorder.hpp"
 #include "palpate/sim/compose.hpp"
 #include "palpate/sim/episode.hpp"
-#include "palpate/experiment/run_directory.hpp"
+#include "palpate/experiment/run_record.hpp"
 #include "palpate/sim/urdf_loader.hpp"
 #include "sim_bench_robots.hpp"
 
@@ -171,9 +171,9 @@ enum class Press {
 /// palm-side wall 2 mm (none: 20 mm; ledge: 0 mm) off the tips; for ledge,
 /// the ledge on that wall.
 struct CupScene {
-  CupScene(Press press, int cells, bool geometry::merge_coplanar_faces = true)
+  CupScene(Press press, int cells, bool merge_coplanar_faces = true)
       : robot(arm_with_hand()),
-        world(robot, Eigen::Isometry3d::Identity(), WorldOptions{.merge_coplanar_faces = geometry::merge_coplanar_faces}),
+        world(robot, Eigen::Isometry3d::Identity(), WorldOptions{.merge_coplanar_faces = merge_coplanar_faces}),
         dynamics(robot, Eigen::Isometry3d::Identity(), WorldOptions{}.gravity_m_s2),
         skin(robot, SensorModel{}, WorldOptions{}.time_step_s, 1) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());
@@ -264,7 +264,7 @@ void BM_Episode60sPeakMemory(benchmark::State& state) {
     state.counters["steps"] = static_cast<double>(steps);
     state.counters["samples"] = static_cast<double>(cloud.cloud().samples.size());
   }
-  state.counters["peak_rss_mb"] = peak_rss_mb();
+  state.counters["peak_rss_mb"] = experiment::peak_rss_mb();
 }
 
 BENCHMARK(BM_EpisodeStepInCupNoContact)->Args({16, 1})->Args({48, 1})->Args({48, 0})->Unit(benchmark::kMicrosecond);

@@ -8,6 +8,8 @@ function(palpate_test source library)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${library} GTest::gtest_main GTest::gmock)
+  # Shared helpers: #include "support/…".
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE PALPATE_DATA_DIR="${PALPATE_DATA_DIR}"
                                              PALPATE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   if(NOT ARG_LABELS)

@@ -20,7 +20,7 @@ palpate_cli_test(reconstruct_cli_test.cpp palpate_reconstruct LABELS slow)
 target_link_libraries(reconstruct_cli_test PRIVATE palpate_evaluate)
 
 # palpate explore's bad input.
-palpate_cli_test(explore_cli_test.cpp palpate_sim)
+palpate_cli_test(explore_cli_test.cpp palpate_experiment)
 
 # palpate report.
 palpate_cli_test(report_cli_test.cpp palpate_core)

@@ -7,3 +7,4 @@ target_link_libraries(cloud_io_pcl_test PRIVATE ${PCL_IO_LIBRARIES} ${PCL_COMMON
 target_include_directories(cloud_io_pcl_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 palpate_test(step_recorders_test.cpp palpate_core)
 palpate_test(ground_truth_test.cpp palpate_core)
+target_include_directories(ground_truth_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)

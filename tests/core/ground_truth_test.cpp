@@ -7,11 +7,11 @@
 #include <fstream>
 #include <random>
 
-#include "metric_test_meshes.hpp"
+#include "support/test_meshes.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/mesh_io.hpp"
 
-namespace palpate::evaluate {
+namespace palpate::core {
 namespace {
 
 namespace fs = std::filesystem;
@@ -170,4 +170,4 @@ TEST_F(GroundTruthFiles, WriteThenLoadRoundTrips) {
 }
 
 }  // namespace
-}  // namespace palpate::evaluate
+}  // namespace palpate::core

@@ -6,7 +6,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "metric_test_meshes.hpp"
+#include "support/test_meshes.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/evaluate/surface_sampling.hpp"
 

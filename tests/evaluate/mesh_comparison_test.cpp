@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "metric_test_meshes.hpp"
+#include "support/test_meshes.hpp"
 #include "palpate/core/input_error.hpp"
 
 namespace palpate::evaluate {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "metric_test_meshes.hpp"
+#include "support/test_meshes.hpp"
 
 namespace palpate::evaluate {
 namespace {

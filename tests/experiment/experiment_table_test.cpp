@@ -18,7 +18,7 @@
 #include "palpate/core/input_error.hpp"
 #include "support/scratch_dir.hpp"
 
-namespace palpate::evaluate {
+namespace palpate::experiment {
 namespace {
 
 namespace fs = std::filesystem;
@@ -38,15 +38,18 @@ std::vector<core::TimeSeriesRow> random_rows(std::mt19937& rng, int steps, int m
 void write_run(const fs::path& dir, const std::string& controller, const std::vector<core::TimeSeriesRow>& rows) {
   fs::create_directories(dir);
   core::write_time_series_csv(rows, dir / "timeseries.csv");
-  std::ofstream(dir / "run.json") << "{\"scene\": \"data/scenes/exp2-cup" << dir.filename().string().back()
-                                  << ".yaml\", \"controller\": \"" << controller
-                                  << "\", \"seed\": 3, \"status\": \"completed\", \"sim_s\": 2.5, "
-                                     "\"real_time_factor\": 7.25, \"summary\": {}}\n";
+  RunRecord record;
+  record.scene = std::string("data/scenes/exp2-cup") + dir.filename().string().back() + ".yaml";
+  record.controller = controller;
+  record.seed = 3;
+  record.sim_s = 2.5;
+  record.wall_s = 2.5 / 7.25;
+  write_run_record(dir / "run.json", record);
 }
 
-std::vector<RunRecord> read_runs(const fs::path& dir, std::initializer_list<const char*> names) {
-  std::vector<RunRecord> runs;
-  for (const char* name : names) runs.push_back(read_run_record(dir / name));
+std::vector<ReportedRun> read_runs(const fs::path& dir, std::initializer_list<const char*> names) {
+  std::vector<ReportedRun> runs;
+  for (const char* name : names) runs.push_back(read_reported_run(dir / name));
   return runs;
 }
 
@@ -57,12 +60,12 @@ TEST(ExperimentTable, PoolsAControllersRunsOverTheUnionOfTheirSteps) {
   write_run(dir / "active-1", "active", a1);
   write_run(dir / "low-1", "low-compliance", b1);
   write_run(dir / "active-2", "active", a2);
-  const std::vector<RunRecord> runs = read_runs(dir, {"active-1", "low-1", "active-2"});
+  const std::vector<ReportedRun> runs = read_runs(dir, {"active-1", "low-1", "active-2"});
   EXPECT_EQ(runs[0].scene, "exp2-cup1");
   EXPECT_EQ(runs[2].scene, "exp2-cup2");
-  EXPECT_EQ(runs[1].controller, "low-compliance");
-  EXPECT_EQ(runs[0].seed, 3u);
-  EXPECT_DOUBLE_EQ(runs[0].real_time_factor, 7.25);
+  EXPECT_EQ(runs[1].record.controller, "low-compliance");
+  EXPECT_EQ(runs[0].record.seed, 3u);
+  EXPECT_NEAR(runs[0].record.real_time_factor, 7.25, 1e-12);
 
   const std::vector<ControllerPool> pools = pool_by_controller(runs);
   ASSERT_EQ(pools.size(), 2u);
@@ -104,7 +107,7 @@ TEST(ExperimentTable, PoolsEachScenesSeedsApartAndKeepsTheirPeakForce) {
   write_run(dir / "seed1-1", "active", s1);
   write_run(dir / "cup-2", "active", other);
   write_run(dir / "seed2-1", "active", s2);
-  const std::vector<RunRecord> runs = read_runs(dir, {"seed1-1", "cup-2", "seed2-1"});
+  const std::vector<ReportedRun> runs = read_runs(dir, {"seed1-1", "cup-2", "seed2-1"});
   const auto peak = [](const std::vector<core::TimeSeriesRow>& rows) {
     double value = 0.0;
     for (const core::TimeSeriesRow& row : rows)
@@ -132,7 +135,7 @@ TEST(ExperimentTable, PoolsEachScenesSeedsApartAndKeepsTheirPeakForce) {
   EXPECT_NE(report.find("| exp2-cup1 | active | 2 | " + std::to_string(pools[0].statistics.steps_in_contact) + " |"),
             std::string::npos)
       << report;
-  const std::vector<RunRecord> single(runs.begin(), runs.begin() + 2);
+  const std::vector<ReportedRun> single(runs.begin(), runs.begin() + 2);
   EXPECT_EQ(report_markdown(single).find("Per scene and controller"), std::string::npos);
 }
 
@@ -166,7 +169,7 @@ TEST(ExperimentTable, ARunDirectoryWithoutItsRecordIsNamed) {
   const fs::path dir = palpate::testing::fresh_dir("experiment_table_bad");
   fs::create_directories(dir / "empty");
   try {
-    static_cast<void>(read_run_record(dir / "empty"));
+    static_cast<void>(read_reported_run(dir / "empty"));
     FAIL() << "accepted a directory without run.json";
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find((dir / "empty" / "run.json").string()), std::string::npos) << e.what();
@@ -174,15 +177,15 @@ TEST(ExperimentTable, ARunDirectoryWithoutItsRecordIsNamed) {
   fs::create_directories(dir / "no-controller");
   std::ofstream(dir / "no-controller" / "run.json") << "{\"scene\": \"x.yaml\", \"seed\": 1}";
   try {
-    static_cast<void>(read_run_record(dir / "no-controller"));
+    static_cast<void>(read_reported_run(dir / "no-controller"));
     FAIL() << "accepted a run.json without controller";
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no key 'controller'"), std::string::npos) << e.what();
   }
   fs::create_directories(dir / "broken");
   std::ofstream(dir / "broken" / "run.json") << "{\"scene\": ";
-  EXPECT_THROW(static_cast<void>(read_run_record(dir / "broken")), core::InputError);
+  EXPECT_THROW(static_cast<void>(read_reported_run(dir / "broken")), core::InputError);
 }
 
 }  // namespace
-}  // namespace palpate::evaluate
+}  // namespace palpate::experiment

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-namespace palpate::sim {
+namespace palpate::experiment {
 namespace {
 
 const Eigen::Isometry3d kScenePose =
@@ -52,4 +52,4 @@ TEST(ObjectPlacement, ShiftsInTheGroundPlaneAndTurnsAboutTheVerticalWithTheGiven
 }
 
 }  // namespace
-}  // namespace palpate::sim
+}  // namespace palpate::experiment

@@ -4,6 +4,7 @@
 // both scores. A run without ground truth, or without contacts, is left alone.
 
 #include "palpate/experiment/run_scoring.hpp"
+#include "palpate/experiment/run_record.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +19,7 @@
 #include "palpate/experiment/experiment_table.hpp"
 #include "support/scratch_dir.hpp"
 
-namespace palpate::evaluate {
+namespace palpate::experiment {
 namespace {
 
 namespace fs = std::filesystem;
@@ -36,13 +37,15 @@ fs::path make_run(const std::string& name, const fs::path& mesh, core::TactileCl
   core::write_cloud(cloud, dir / "tactile.pcd");
   const std::vector<core::TimeSeriesRow> rows{{0.0, 1, 0.5, 0.5, 0}, {0.001, 2, 0.6, 0.5, 0}};
   core::write_time_series_csv(rows, dir / "timeseries.csv");
-  const Eigen::Quaterniond q(T.linear());
-  std::ofstream run(dir / "run.json");
-  run.precision(17);
-  run << "{\"scene\": \"/x/exp1-table.yaml\", \"controller\": \"active\", \"seed\": 4, \"status\": \"completed\", "
-         "\"sim_s\": 0.002, \"real_time_factor\": 5.0, \"object\": {\"mesh\": \""
-      << mesh.string() << "\", \"pose\": {\"xyz\": [0.05, 0.02, 0.0], \"quaternion_xyzw\": [" << q.x() << ", " << q.y()
-      << ", " << q.z() << ", " << q.w() << "]}}}\n";
+  RunRecord record;
+  record.scene = "/x/exp1-table.yaml";
+  record.controller = "active";
+  record.seed = 4;
+  record.sim_s = 0.002;
+  record.wall_s = 0.0004;
+  record.object_mesh = mesh.string();
+  record.T_world_object = T;
+  write_run_record(dir / "run.json", record);
   return dir;
 }
 
@@ -59,14 +62,14 @@ TEST(RunScoring, ScoresTheTableOnItsTopAndFindsItsBump) {
   EXPECT_TRUE(fs::exists(dir / "metrics.json"));
   EXPECT_TRUE(fs::exists(dir / "bump.json"));
 
-  const RunRecord record = read_run_record(dir);
+  const ReportedRun record = read_reported_run(dir);
   ASSERT_TRUE(record.coverage_5mm);
   EXPECT_NEAR(*record.coverage_5mm, scores->metrics.coverage.at(0.005), 1e-12);
   EXPECT_EQ(record.coverage_region, "top");
   ASSERT_TRUE(record.bump_hit && record.bump_center_error_m);
   EXPECT_TRUE(*record.bump_hit);
   EXPECT_NEAR(*record.bump_center_error_m, *scores->bump->truth->center_error_m, 1e-12);
-  const std::string per_run = runs_markdown(std::vector<RunRecord>{record});
+  const std::string per_run = runs_markdown(std::vector<ReportedRun>{record});
   EXPECT_NE(per_run.find(" % of top |"), std::string::npos) << per_run;
   EXPECT_NE(per_run.find(" mm, hit |"), std::string::npos) << per_run;
 }
@@ -85,8 +88,8 @@ TEST(RunScoring, LeavesARunWithoutGroundTruthOrContactsAlone) {
   EXPECT_FALSE(score_run(empty, &why));
   EXPECT_EQ(why, "no contact was sensed");
   EXPECT_FALSE(fs::exists(empty / "metrics.json"));
-  EXPECT_FALSE(read_run_record(empty).coverage_5mm);
+  EXPECT_FALSE(read_reported_run(empty).coverage_5mm);
 }
 
 }  // namespace
-}  // namespace palpate::evaluate
+}  // namespace palpate::experiment

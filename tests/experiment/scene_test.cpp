@@ -9,7 +9,7 @@
 #include "palpate/core/input_error.hpp"
 #include "palpate/experiment/scene.hpp"
 
-namespace palpate::sim {
+namespace palpate::experiment {
 namespace {
 
 const std::filesystem::path kSource = std::filesystem::path(PALPATE_DATA_DIR) / "test-scene.yaml";
@@ -64,7 +64,7 @@ TEST(Scene, ReadsEveryField) {
   EXPECT_EQ(scene.sensor.force_threshold_N, 0.02);
   EXPECT_EQ(scene.sensor.force_noise_N, 0.01);
   EXPECT_EQ(scene.sensor.position_noise_m, 0.0);
-  EXPECT_EQ(scene.skin_stiffness_N_m, WorldOptions{}.skin_stiffness_N_m);
+  EXPECT_EQ(scene.skin_stiffness_N_m, sim::WorldOptions{}.skin_stiffness_N_m);
   EXPECT_EQ(scene.controller, "active");
   EXPECT_EQ(scene.controller_parameters.at("lambda"), "0.04");
   ASSERT_EQ(scene.references.size(), 2u);
@@ -77,10 +77,10 @@ TEST(Scene, ReadsEveryField) {
 
 TEST(Scene, BuildsTheRobotWithItsTactileLinksAndPosture) {
   const Scene scene = parse_scene(kScene, kSource);
-  const RobotModel robot = build_scene_robot(scene);
+  const sim::RobotModel robot = build_scene_robot(scene);
   EXPECT_EQ(robot.num_dofs(), 23);
   int tactile = 0;
-  for (const LinkInfo& link : robot.links) tactile += link.tactile;
+  for (const sim::LinkInfo& link : robot.links) tactile += link.tactile;
   EXPECT_EQ(tactile, 2);
   EXPECT_TRUE(robot.links[*robot.find_link("thumb_tip")].tactile);
   const Eigen::VectorXd q = initial_posture(scene, robot);
@@ -156,4 +156,4 @@ TEST(Scene, MalformedYamlNamesTheLine) {
 }
 
 }  // namespace
-}  // namespace palpate::sim
+}  // namespace palpate::experiment

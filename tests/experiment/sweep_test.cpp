@@ -11,7 +11,7 @@
 
 #include "palpate/core/input_error.hpp"
 
-namespace palpate::sim {
+namespace palpate::experiment {
 namespace {
 
 namespace fs = std::filesystem;
@@ -77,4 +77,4 @@ TEST(Sweep, BadSweepsNameTheFileLineAndKey) {
 }
 
 }  // namespace
-}  // namespace palpate::sim
+}  // namespace palpate::experiment

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "palpate/core/mesh_io.hpp"
-#include "sim_test_scenes.hpp"
+#include "support/test_meshes.hpp"
 
-namespace palpate::sim {
+namespace palpate::geometry {
 namespace {
 
 Eigen::Vector3d corner(const core::TriangleMesh& mesh, Eigen::Index f, int c) {
@@ -143,7 +143,7 @@ TEST(CoplanarMerge, OpenBoxOfSeparateGridsBecomesTwoTrianglesPerSide) {
   // An open cube of side 0.1 m, inside facing, each side its own 12×12 grid
   // (seams with duplicate vertices, as a generator writes them).
   // Quarter turns as exact signed permutations, so that the seams match to the bit.
-  const core::TriangleMesh side = transformed(test::flat_square(0.1, 12), Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.05)));
+  const core::TriangleMesh side = transformed(testing::flat_square(0.1, 12), Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.05)));
   Eigen::Isometry3d quarter_x = Eigen::Isometry3d::Identity(), quarter_z = Eigen::Isometry3d::Identity();
   quarter_x.linear() << 1, 0, 0, 0, 0, -1, 0, 1, 0;
   quarter_z.linear() << 0, -1, 0, 1, 0, 0, 0, 0, 1;
@@ -159,7 +159,7 @@ TEST(CoplanarMerge, OpenBoxOfSeparateGridsBecomesTwoTrianglesPerSide) {
 
 TEST(CoplanarMerge, NonConvexFlatOutlineIsClippedInsideIt) {
   // An L: the square without its +x +y quarter.
-  const core::TriangleMesh square = test::flat_square(0.08, 8);
+  const core::TriangleMesh square = testing::flat_square(0.08, 8);
   const core::TriangleMesh l_shape = filtered(square, [](const Eigen::Vector3d& c) { return c.x() < 0 || c.y() < 0; });
   const core::TriangleMesh merged = geometry::merge_coplanar_faces(l_shape);
   EXPECT_EQ(merged.num_faces(), 4);  // six corners
@@ -167,7 +167,7 @@ TEST(CoplanarMerge, NonConvexFlatOutlineIsClippedInsideIt) {
 }
 
 TEST(CoplanarMerge, FlatRingWithAHoleKeepsItsFaces) {
-  const core::TriangleMesh square = test::flat_square(0.08, 8);
+  const core::TriangleMesh square = testing::flat_square(0.08, 8);
   const core::TriangleMesh ring =
       filtered(square, [](const Eigen::Vector3d& c) { return std::max(std::abs(c.x()), std::abs(c.y())) > 0.02; });
   const core::TriangleMesh merged = geometry::merge_coplanar_faces(ring);
@@ -176,7 +176,7 @@ TEST(CoplanarMerge, FlatRingWithAHoleKeepsItsFaces) {
 }
 
 TEST(CoplanarMerge, CurvedSurfaceComesBackUnchanged) {
-  core::TriangleMesh bowl = test::flat_square(0.08, 10);
+  core::TriangleMesh bowl = testing::flat_square(0.08, 10);
   for (Eigen::Index v = 0; v < bowl.num_vertices(); ++v)
     bowl.vertices(v, 2) = 5.0 * (bowl.vertices(v, 0) * bowl.vertices(v, 0) + bowl.vertices(v, 1) * bowl.vertices(v, 1));
   const core::TriangleMesh merged = geometry::merge_coplanar_faces(bowl);
@@ -188,7 +188,7 @@ TEST(CoplanarMerge, CurvedSurfaceComesBackUnchanged) {
 TEST(CoplanarMerge, FlatStripNextToACurvedOneKeepsTheSharedVertices) {
   // A flat half and a bent half sharing one row of vertices: the flat half
   // may not drop them, or the bent half's corners would sit inside its edges.
-  core::TriangleMesh mesh = test::flat_square(0.08, 8);
+  core::TriangleMesh mesh = testing::flat_square(0.08, 8);
   for (Eigen::Index v = 0; v < mesh.num_vertices(); ++v)
     if (mesh.vertices(v, 0) > 0) mesh.vertices(v, 2) = 10.0 * mesh.vertices(v, 0) * mesh.vertices(v, 0) + 1e-4 * (v % 3);
   const core::TriangleMesh merged = geometry::merge_coplanar_faces(mesh);
@@ -236,4 +236,4 @@ TEST(CoplanarMerge, FacettedCupKeepsItsSurface) {
 }
 
 }  // namespace
-}  // namespace palpate::sim
+}  // namespace palpate::geometry

@@ -6,7 +6,7 @@
 
 #include "palpate/geometry/mesh_validity.hpp"
 
-namespace palpate::evaluate {
+namespace palpate::geometry {
 namespace {
 
 /// Axis-aligned box [lo, hi] as 12 outward triangles.
@@ -90,4 +90,4 @@ TEST(MeshBoolean, RejectsInputsThatAreNotSolids) {
 }
 
 }  // namespace
-}  // namespace palpate::evaluate
+}  // namespace palpate::geometry

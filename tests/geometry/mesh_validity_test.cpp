@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-namespace palpate::evaluate {
+namespace palpate::geometry {
 namespace {
 
 /// The tetrahedron (0,0,0), (1,0,0), (0,1,0), (0,0,1) shifted by `offset`,
@@ -23,7 +23,7 @@ core::TriangleMesh both(core::TriangleMesh a, const core::TriangleMesh& b) {
   return a;
 }
 
-TEST(geometry::MeshValidity, TetrahedronIsWatertightWithItsVolume) {
+TEST(MeshValidity, TetrahedronIsWatertightWithItsVolume) {
   const geometry::MeshValidity validity = geometry::check_mesh_validity(tetrahedron());
   EXPECT_TRUE(validity.watertight()) << validity.first_failure();
   EXPECT_NEAR(validity.volume_m3, 1.0 / 6.0, 1e-15);
@@ -31,7 +31,7 @@ TEST(geometry::MeshValidity, TetrahedronIsWatertightWithItsVolume) {
   EXPECT_EQ(validity.first_failure(), "");
 }
 
-TEST(geometry::MeshValidity, InwardWindingIsNotOutwardOriented) {
+TEST(MeshValidity, InwardWindingIsNotOutwardOriented) {
   core::TriangleMesh mesh = tetrahedron();
   mesh.faces.col(1).swap(mesh.faces.col(2));
   const geometry::MeshValidity validity = geometry::check_mesh_validity(mesh);
@@ -42,7 +42,7 @@ TEST(geometry::MeshValidity, InwardWindingIsNotOutwardOriented) {
   EXPECT_EQ(validity.first_failure(), "normals point inward");
 }
 
-TEST(geometry::MeshValidity, MissingFaceIsNotClosed) {
+TEST(MeshValidity, MissingFaceIsNotClosed) {
   core::TriangleMesh mesh = tetrahedron();
   mesh.faces.conservativeResize(3, 3);
   const geometry::MeshValidity validity = geometry::check_mesh_validity(mesh);
@@ -51,13 +51,13 @@ TEST(geometry::MeshValidity, MissingFaceIsNotClosed) {
   EXPECT_FALSE(validity.watertight());
 }
 
-TEST(geometry::MeshValidity, OneFlippedFaceIsNotAnOrientedManifold) {
+TEST(MeshValidity, OneFlippedFaceIsNotAnOrientedManifold) {
   core::TriangleMesh mesh = tetrahedron();
   std::swap(mesh.faces(3, 1), mesh.faces(3, 2));
   EXPECT_FALSE(geometry::check_mesh_validity(mesh).oriented_manifold);
 }
 
-TEST(geometry::MeshValidity, TetrahedraSharingOnlyAVertexArePinched) {
+TEST(MeshValidity, TetrahedraSharingOnlyAVertexArePinched) {
   // The second tetrahedron is the first reflected through the origin (winding
   // reversed to stay outward), sharing vertex 0 and nothing else.
   core::TriangleMesh mesh = tetrahedron();
@@ -73,7 +73,7 @@ TEST(geometry::MeshValidity, TetrahedraSharingOnlyAVertexArePinched) {
   EXPECT_FALSE(geometry::check_mesh_validity(mesh).oriented_manifold);
 }
 
-TEST(geometry::MeshValidity, OverlappingSoupSelfIntersects) {
+TEST(MeshValidity, OverlappingSoupSelfIntersects) {
   const geometry::MeshValidity validity = geometry::check_mesh_validity(both(tetrahedron(), tetrahedron({0.2, 0.2, 0.2})));
   EXPECT_TRUE(validity.oriented_manifold);
   EXPECT_TRUE(validity.closed);
@@ -82,24 +82,24 @@ TEST(geometry::MeshValidity, OverlappingSoupSelfIntersects) {
   EXPECT_FALSE(validity.watertight());
 }
 
-TEST(geometry::MeshValidity, DisjointSolidsAreWatertightWithTwoComponents) {
+TEST(MeshValidity, DisjointSolidsAreWatertightWithTwoComponents) {
   const geometry::MeshValidity validity = geometry::check_mesh_validity(both(tetrahedron(), tetrahedron({3, 0, 0})));
   EXPECT_TRUE(validity.watertight()) << validity.first_failure();
   EXPECT_EQ(validity.connected_components, 2u);
   EXPECT_NEAR(validity.volume_m3, 2.0 / 6.0, 1e-15);
 }
 
-TEST(geometry::MeshValidity, ZeroAreaFaceCountsAsAnIntersection) {
+TEST(MeshValidity, ZeroAreaFaceCountsAsAnIntersection) {
   core::TriangleMesh mesh = tetrahedron();
   mesh.vertices.row(3) << 0.5, 0.5, 0.0;  // the apex drops into the base plane, onto the hypotenuse
   EXPECT_FALSE(geometry::check_mesh_validity(mesh).self_intersection_free);
 }
 
-TEST(geometry::MeshValidity, EmptyMeshIsNothing) {
+TEST(MeshValidity, EmptyMeshIsNothing) {
   const geometry::MeshValidity validity = geometry::check_mesh_validity(core::TriangleMesh{});
   EXPECT_FALSE(validity.oriented_manifold);
   EXPECT_FALSE(validity.watertight());
 }
 
 }  // namespace
-}  // namespace palpate::evaluate
+}  // namespace palpate::geometry

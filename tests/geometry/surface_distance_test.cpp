@@ -4,12 +4,12 @@
 
 #include <random>
 
-#include "metric_test_meshes.hpp"
+#include "support/test_meshes.hpp"
 
-namespace palpate::evaluate {
+namespace palpate::geometry {
 namespace {
 
-TEST(geometry::SurfaceDistanceTree, DistanceToASquareIsAnalytic) {
+TEST(SurfaceDistanceTree, DistanceToASquareIsAnalytic) {
   // The unit square [0,1]² at z = 0: above it the distance is |z|, beyond an
   // edge it is the distance to that edge, beyond a corner to that corner.
   const geometry::SurfaceDistanceTree tree(testing::plane_grid(1.0, 1.0, 8));
@@ -25,7 +25,7 @@ TEST(geometry::SurfaceDistanceTree, DistanceToASquareIsAnalytic) {
   EXPECT_NEAR(distances[3], 0.5, 1e-15);
 }
 
-TEST(geometry::SurfaceDistanceTree, ClosestFaceHoldsTheFoot) {
+TEST(SurfaceDistanceTree, ClosestFaceHoldsTheFoot) {
   const core::TriangleMesh plane = testing::plane_grid(1.0, 1.0, 4);
   const geometry::ClosestSurfacePoints closest =
       geometry::SurfaceDistanceTree(plane).closest((Eigen::MatrixX3d(1, 3) << 0.1, 0.05, 0.2).finished());
@@ -34,7 +34,7 @@ TEST(geometry::SurfaceDistanceTree, ClosestFaceHoldsTheFoot) {
   EXPECT_NEAR(closest.distances[0], 0.2, 1e-15);
 }
 
-TEST(geometry::SurfaceDistanceTree, RandomOrderQueriesMatchSortedOnes) {
+TEST(SurfaceDistanceTree, RandomOrderQueriesMatchSortedOnes) {
   // Each query starts from the previous answer; the answer must not depend on order.
   const core::TriangleMesh sphere = testing::icosphere(1.0, 3);
   std::mt19937_64 rng(9);
@@ -48,11 +48,11 @@ TEST(geometry::SurfaceDistanceTree, RandomOrderQueriesMatchSortedOnes) {
   }
 }
 
-TEST(geometry::SurfaceDistanceTree, RejectsAMeshWithoutArea) {
+TEST(SurfaceDistanceTree, RejectsAMeshWithoutArea) {
   core::TriangleMesh flat = testing::plane_grid(1.0, 1.0, 1);
   flat.vertices.col(1).setZero();
   EXPECT_THROW(geometry::SurfaceDistanceTree{flat}, std::invalid_argument);
 }
 
 }  // namespace
-}  // namespace palpate::evaluate
+}  // namespace palpate::geometry

@@ -11,7 +11,7 @@
 #include "palpate/geometry/mesh_validity.hpp"
 #include "palpate/objects/object_catalog.hpp"
 
-namespace palpate::evaluate {
+namespace palpate::objects {
 namespace {
 
 namespace fs = std::filesystem;
@@ -80,4 +80,4 @@ TEST(ObjectCatalog, UnknownNamesAreRejectedWithTheKnownOnes) {
 }
 
 }  // namespace
-}  // namespace palpate::evaluate
+}  // namespace palpate::objects

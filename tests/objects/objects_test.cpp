@@ -14,7 +14,7 @@
 #include "palpate/geometry/mesh_validity.hpp"
 #include "palpate/objects/object_catalog.hpp"
 
-namespace palpate::evaluate {
+namespace palpate::objects {
 namespace {
 
 namespace fs = std::filesystem;
@@ -353,4 +353,4 @@ TEST(CommittedObjects, MailboxHasItsBodyRoofAndFlag) {
 }
 
 }  // namespace
-}  // namespace palpate::evaluate
+}  // namespace palpate::objects

@@ -8,7 +8,7 @@
 
 #include "palpate/geometry/mesh_validity.hpp"
 
-namespace palpate::evaluate {
+namespace palpate::objects {
 namespace {
 
 /// Closed cylinder of radius r and height h: bottom (tag 0), side (1), top (2).
@@ -105,4 +105,4 @@ TEST(SurfaceOfRevolution, ValidateNamesTheBadPoint) {
 }
 
 }  // namespace
-}  // namespace palpate::evaluate
+}  // namespace palpate::objects

@@ -10,7 +10,7 @@
 #include "palpate/core/input_error.hpp"
 #include "palpate/evaluate/bump.hpp"
 
-namespace palpate::evaluate {
+namespace palpate::objects {
 namespace {
 
 // A square at height z_m, two triangles facing +z.
@@ -152,7 +152,7 @@ TEST(SyntheticScan, ScanOfABumpReproducesIt) {
   EXPECT_LE(max_z, kHeight + 1e-9);
   EXPECT_GT(max_z, kHeight - 0.0002);
 
-  const BumpEstimate e = estimate_bump(cloud, BumpOptions{});
+  const evaluate::BumpEstimate e = evaluate::estimate_bump(cloud, evaluate::BumpOptions{});
   ASSERT_TRUE(e.detected);
   EXPECT_LT((e.center - Eigen::Vector3d(kCenter.x(), kCenter.y(), 0.0)).norm(), 0.001);
   EXPECT_NEAR(e.height_m, kHeight, 0.0005);
@@ -202,4 +202,4 @@ TEST(SyntheticScan, BadInputNamesTheOptionOrMesh) {
 }
 
 }  // namespace
-}  // namespace palpate::evaluate
+}  // namespace palpate::objects

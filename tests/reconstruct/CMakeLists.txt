@@ -2,7 +2,7 @@
 # for their ground truth and the metrics) and occupancy.
 # Dense clouds of 20,000 points through CGAL: seconds each, too slow under the sanitizers.
 palpate_test(surface_reconstruction_test.cpp palpate_reconstruct LABELS slow)
-target_link_libraries(surface_reconstruction_test PRIVATE palpate_evaluate)
+target_link_libraries(surface_reconstruction_test PRIVATE palpate_evaluate palpate_objects)
 palpate_test(occupancy_test.cpp palpate_reconstruct)
 palpate_test(sparse_cloud_test.cpp palpate_reconstruct)
-target_link_libraries(sparse_cloud_test PRIVATE palpate_evaluate)
+target_link_libraries(sparse_cloud_test PRIVATE palpate_evaluate palpate_objects)

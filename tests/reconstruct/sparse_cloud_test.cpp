@@ -185,7 +185,7 @@ TEST(Preprocessing, VoxelGridMergesRepeatedContacts) {
 /// is the smallest of the spheres' (exact outside, a bound inside).
 double distance_to_spheres(const Eigen::Vector3d& p) {
   double distance = std::numeric_limits<double>::infinity();
-  for (const evaluate::Sphere& sphere : objects::SphereUnionParams{}.spheres) {
+  for (const objects::Sphere& sphere : objects::SphereUnionParams{}.spheres) {
     distance = std::min(distance, (p - sphere.center_m).norm() - sphere.radius_m);
   }
   return std::abs(distance);
@@ -209,15 +209,15 @@ TEST(Preprocessing, MovingLeastSquaresPullsNoisySamplesToTheSurfaceKeepingNormal
   const OrientedPoints points = preprocess(cloud, options, /*need_normals=*/true, "noisy");
   ASSERT_GT(points.size(), 19000);
   ASSERT_TRUE(points.has_normals());
-  const std::vector<evaluate::Sphere> spheres = objects::SphereUnionParams{}.spheres;
+  const std::vector<objects::Sphere> spheres = objects::SphereUnionParams{}.spheres;
   double smoothed_mean_m = 0.0;
   Eigen::Index outward = 0;
   for (Eigen::Index i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d p = points.points.row(i).transpose();
     smoothed_mean_m += distance_to_spheres(p) / static_cast<double>(points.size());
     // Out of the union: away from the centre of the sphere whose surface is nearest.
-    const evaluate::Sphere* nearest = nullptr;
-    for (const evaluate::Sphere& sphere : spheres) {
+    const objects::Sphere* nearest = nullptr;
+    for (const objects::Sphere& sphere : spheres) {
       if (nearest == nullptr || std::abs((p - sphere.center_m).norm() - sphere.radius_m) <
                                     std::abs((p - nearest->center_m).norm() - nearest->radius_m)) {
         nearest = &sphere;

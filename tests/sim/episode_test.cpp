@@ -67,13 +67,13 @@ std::string run_press_episode(const fs::path& dir, std::uint64_t seed, double du
   TactileSkin skin(scene.hand, sensor, options.time_step_s, seed);
   FailingController controller(scene.tip, nan_after_s);
 
-  RunDirectory run(dir);
+  experiment::RunDirectory run(dir);
   core::TactileCloudRecorder cloud({run.file("tactile.pcd"), run.file("tactile.ply")});
   core::TimeSeriesRecorder series(run.file("timeseries.csv"));
   Episode episode(scene.hand, world, dynamics, skin, controller);
   episode.add_recorder(cloud);
   episode.add_recorder(series);
-  RunInfo info;
+  experiment::RunRecord info;
   info.scene = "pressed fingertip (test)";
   info.controller = "press";
   info.seed = seed;
@@ -179,7 +179,7 @@ TEST(Episode, RunawayJointStopsTheRunAndRecordersStillFinish) {
 TEST(RunDirectory, NothingUnderTheFinalNameUntilCommit) {
   const fs::path dir = scratch_dir();
   {
-    RunDirectory run(dir / "run");
+    experiment::RunDirectory run(dir / "run");
     std::ofstream(run.file("tactile.pcd")) << "partial";
     EXPECT_TRUE(fs::exists(run.temporary_path()));
     EXPECT_FALSE(fs::exists(dir / "run"));
@@ -187,13 +187,13 @@ TEST(RunDirectory, NothingUnderTheFinalNameUntilCommit) {
   }
   EXPECT_TRUE(fs::is_empty(dir));
   {
-    RunDirectory run(dir / "run");
-    run.commit(RunInfo{});
+    experiment::RunDirectory run(dir / "run");
+    run.commit(experiment::RunRecord{});
   }
   EXPECT_TRUE(fs::exists(dir / "run" / "run.json"));
-  EXPECT_THAT([&] { RunDirectory again(dir / "run"); },
+  EXPECT_THAT([&] { experiment::RunDirectory again(dir / "run"); },
               ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr("already exists")));
-  EXPECT_THROW(RunDirectory(dir / "missing" / "run"), core::InputError);
+  EXPECT_THROW(experiment::RunDirectory(dir / "missing" / "run"), core::InputError);
 }
 
 TEST(Episode, OptionsNameTheBadField) {

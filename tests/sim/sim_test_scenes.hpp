@@ -9,31 +9,14 @@
 
 #include "palpate/control/controller.hpp"
 #include "palpate/core/triangle_mesh.hpp"
+#include "support/test_meshes.hpp"
 #include "palpate/sim/multibody_dynamics.hpp"
 #include "palpate/sim/world.hpp"
 #include "sim_test_robots.hpp"
 
 namespace palpate::sim::test {
 
-/// A flat square of side `side_m` in the z = 0 plane of its frame, centred on
-/// the origin, cut into cells × cells squares of two triangles each; normal +z.
-inline core::TriangleMesh flat_square(double side_m, int cells) {
-  core::TriangleMesh mesh;
-  const int per_row = cells + 1;
-  mesh.vertices.resize(per_row * per_row, 3);
-  for (int i = 0; i < per_row; ++i)
-    for (int j = 0; j < per_row; ++j)
-      mesh.vertices.row(i * per_row + j) << side_m * (double(i) / cells - 0.5), side_m * (double(j) / cells - 0.5), 0.0;
-  mesh.faces.resize(2 * cells * cells, 3);
-  int f = 0;
-  for (int i = 0; i < cells; ++i)
-    for (int j = 0; j < cells; ++j) {
-      const int a = i * per_row + j, b = (i + 1) * per_row + j, c = (i + 1) * per_row + j + 1, d = i * per_row + j + 1;
-      mesh.faces.row(f++) << a, b, c;  // counter-clockwise seen from +z
-      mesh.faces.row(f++) << a, c, d;
-    }
-  return mesh;
-}
+using testing::flat_square;
 
 constexpr double kTipRadius_m = 0.012;
 
