@@ -27,3 +27,8 @@ add_subdirectory(sim)
 add_subdirectory(control)
 add_subdirectory(experiment)
 add_subdirectory(cli)
+
+# The module dependency rules of docs/ARCHITECTURE.md, on the sources.
+add_test(NAME Architecture.DependencyRules
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture_check.cmake)
+set_tests_properties(Architecture.DependencyRules PROPERTIES LABELS fast)

@@ -1,4 +1,4 @@
-# Exp 1 (seed §4.4.1): the shape made of five spheres. The torque-controlled
+# Exp 1 (the thesis, §4.4.1): the shape made of five spheres. The torque-controlled
 # arm tracks reference frames around it: a stroke over the top palm down,
 # then approaches tilted by 0.6 rad from the -y, +y and -x sides, so the
 # hand changes orientation to reach different faces. The thumb is unused.

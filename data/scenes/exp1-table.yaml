@@ -1,4 +1,4 @@
-# Exp 1 (seed §4.4.1): the hand, palm down with its fingers slightly bent,
+# Exp 1 (the thesis, §4.4.1): the hand, palm down with its fingers slightly bent,
 # strokes the top of the table with the bump, two lines 85 mm apart, while
 # the torque-controlled arm tracks the references by impedance in the null
 # space of the contacts. The thumb is unused (not tactile). 35 s.

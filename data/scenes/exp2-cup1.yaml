@@ -1,4 +1,4 @@
-# Exp 2 (seed §4.4.1): the hand enters cup1 vertically along its axis, turns
+# Exp 2 (the thesis, §4.4.1): the hand enters cup1 vertically along its axis, turns
 # about the axis, and leaves. The arm is position-controlled (a stiff palm
 # impedance along the references); choose the hand's controller with
 # `palpate explore --controller active|low-compliance|high-compliance`.

@@ -1,4 +1,4 @@
-# Exp 3 (seed §4.4.1): the mailbox (sharp edges, a flag), explored with Hand 1 (flexion limits released) by the active controller:
+# Exp 3 (the thesis, §4.4.1): the mailbox (sharp edges, a flag), explored with Hand 1 (flexion limits released) by the active controller:
 # palm down, fingers slightly bent, the torque-controlled arm strokes the
 # roof along its ridge, the row of fingers along it, on two lines. 35 s.
 name: exp3-mailbox-hand1

@@ -1,4 +1,4 @@
-# Exp 3 (seed §4.4.1): the vacuum-cleaning robot (concave dust-holder pocket), explored with Hand 1 (flexion limits released) by the active controller:
+# Exp 3 (the thesis, §4.4.1): the vacuum-cleaning robot (concave dust-holder pocket), explored with Hand 1 (flexion limits released) by the active controller:
 # palm down, fingers slightly bent, the torque-controlled arm strokes the
 # object's top along two lines. 35 s.
 name: exp3-vacuum-hand1

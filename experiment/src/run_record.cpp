@@ -148,6 +148,10 @@ RunRecord read_run_record(const std::filesystem::path& file) {
 std::optional<evaluate::RunObjectPose> read_run_object_pose(const std::filesystem::path& run_file) {
   const std::filesystem::path file = run_file.parent_path() / "run.json";
   if (!std::filesystem::exists(file)) return std::nullopt;
+  // A file of that name that records no object (not a run's record, or one
+  // from before the object block) leaves the ground truth where it is.
+  const nlohmann::json root = read_json_file(file);
+  if (!root.is_object() || !root.contains("object")) return std::nullopt;
   const RunRecord record = read_run_record(file);
   if (record.object_mesh.empty()) return std::nullopt;
   return evaluate::RunObjectPose{file, record.T_world_object};

@@ -18,7 +18,7 @@ SphereUnionParams spheres_params() { return {}; }
 // it, toward the fingers' backs), the middle tip 52 mm, and the row of
 // fingers is 134 mm wide. Inner diameters of 150–158 mm at the rim let the
 // row enter past the rounded rim and are narrower than the tips' rest span,
-// so that the compliant baselines touch the walls too (the seed's baselines
+// so that the compliant baselines touch the walls too (the thesis' baselines
 // made 2–3 contacts).
 CupParams cup_params(int number) {
   CupParams cup;

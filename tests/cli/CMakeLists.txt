@@ -23,19 +23,19 @@ target_link_libraries(reconstruct_cli_test PRIVATE palpate_evaluate)
 palpate_cli_test(explore_cli_test.cpp palpate_experiment)
 
 # palpate report.
-palpate_cli_test(report_cli_test.cpp palpate_core)
+palpate_cli_test(report_cli_test.cpp palpate_experiment)
 
 # palpate sweep (runs palpate explore as child processes).
 palpate_cli_test(sweep_cli_test.cpp palpate_core)
 
 # palpate sweep --mpi under mpirun, two processes (slow: Open MPI's own
 # allocations are leaks to LeakSanitizer).
-palpate_cli_test(sweep_mpi_cli_test.cpp palpate_core LABELS slow)
+palpate_cli_test(sweep_mpi_cli_test.cpp palpate_experiment LABELS slow)
 target_compile_definitions(sweep_mpi_cli_test PRIVATE PALPATE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 
 # palpate demo: the default scene's whole 30 s run and its score.
 palpate_cli_test(demo_cli_test.cpp palpate_core LABELS slow)
 
 # evaluate, bump and reconstruct --occupancy on a run whose object was moved.
-palpate_cli_test(placed_object_cli_test.cpp palpate_core)
+palpate_cli_test(placed_object_cli_test.cpp palpate_experiment)
 palpate_cli_test(placed_object_run_cli_test.cpp palpate_core LABELS slow)

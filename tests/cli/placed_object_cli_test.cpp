@@ -9,11 +9,13 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "palpate/core/cloud_io.hpp"
+#include "palpate/experiment/run_record.hpp"
 #include "support/cli_run.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -40,12 +42,12 @@ class PlacedObjectCli : public ::testing::Test {
     fs::create_directories(dir_ / "run");
     palpate::core::write_cloud(scan, dir_ / "run" / "tactile.pcd");
     palpate::core::write_cloud(scan, dir_ / "loose.pcd");
-    const Eigen::Quaterniond q(T_.linear());
-    std::ofstream run_json(dir_ / "run" / "run.json");
-    run_json.precision(17);
-    run_json << "{\"scene\": \"table.yaml\", \"object\": {\"mesh\": \"table-bump.ply\", \"pose\": {\"xyz\": [0.1, -0.05, "
-           "0.0], \"quaternion_xyzw\": ["
-        << q.x() << ", " << q.y() << ", " << q.z() << ", " << q.w() << "]}}}\n";
+    palpate::experiment::RunRecord record;
+    record.scene = "table.yaml";
+    record.controller = "active";
+    record.object_mesh = "table-bump.ply";
+    record.T_world_object = T_;
+    palpate::experiment::write_run_record(dir_ / "run" / "run.json", record);
   }
 
   nlohmann::json evaluate(const fs::path& cloud, const std::string& name) {
@@ -100,8 +102,14 @@ TEST_F(PlacedObjectCli, BumpScoresAgainstThePlacedTruth) {
 }
 
 TEST_F(PlacedObjectCli, RejectsAMalformedRunPoseAndWritesNothing) {
-  std::ofstream(dir_ / "run" / "run.json") << "{\"object\": {\"pose\": {\"xyz\": [0.1, \"a\", 0], "
-                                              "\"quaternion_xyzw\": [0, 0, 0, 1]}}}\n";
+  // The writer's record with a word where the pose's y was.
+  std::ifstream in(dir_ / "run" / "run.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t xyz = text.find("\"xyz\": [");
+  ASSERT_NE(xyz, std::string::npos);
+  const std::size_t y = text.find(',', xyz) + 1, y_end = text.find(',', y);
+  text.replace(y, y_end - y, " \"a\"");
+  std::ofstream(dir_ / "run" / "run.json") << text;
   const fs::path out = dir_ / "metrics.json";
   const auto result = palpate::testing::run_palpate("evaluate --gt " + quoted(kData / "objects/table-bump.yaml") +
                                                         " --cloud " + quoted(dir_ / "run" / "tactile.pcd") +

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "palpate/core/time_series_recorder.hpp"
+#include "palpate/experiment/run_record.hpp"
 #include "support/cli_run.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -25,9 +26,13 @@ void write_run(const fs::path& dir, const std::string& controller, int steps, in
   std::vector<palpate::core::TimeSeriesRow> rows;
   for (int i = 0; i < steps; ++i) rows.push_back({1e-3 * i, contacts, force_N, force_N, 1});
   palpate::core::write_time_series_csv(rows, dir / "timeseries.csv");
-  std::ofstream(dir / "run.json") << "{\"scene\": \"scenes/exp2-cup1.yaml\", \"controller\": \"" << controller
-                                  << "\", \"seed\": 1, \"status\": \"completed\", \"sim_s\": 1.0, "
-                                     "\"real_time_factor\": 6.5}\n";
+  palpate::experiment::RunRecord record;
+  record.scene = "scenes/exp2-cup1.yaml";
+  record.controller = controller;
+  record.seed = 1;
+  record.sim_s = 1.0;
+  record.wall_s = 1.0 / 6.5;
+  palpate::experiment::write_run_record(dir / "run.json", record);
 }
 
 TEST(ReportCli, PrintsAndWritesTheTables) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "palpate/experiment/run_record.hpp"
 #include "support/cli_run.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -109,10 +110,13 @@ TEST(SweepMpiCli, AProcessThatFailsAloneEndsTheJob) {
   // process 1 fails while scoring it, as process 0 is still running the first.
   const fs::path out = dir / "runs", broken = out / "exp2-cup2-active-seed1";
   fs::create_directories(broken);
-  std::ofstream(broken / "run.json") << "{\"scene\": \"exp2-cup2.yaml\", \"controller\": \"active\", \"seed\": 1, "
-                                        "\"status\": \"completed\", \"sim_s\": 3, \"real_time_factor\": 5, "
-                                        "\"object\": {\"mesh\": \""
-                                     << data << "/objects/cup2.ply\"}}\n";
+  palpate::experiment::RunRecord record;
+  record.scene = data + "/scenes/exp2-cup2.yaml";
+  record.controller = "active";
+  record.seed = 1;
+  record.sim_s = 3.0;
+  record.object_mesh = data + "/objects/cup2.ply";
+  palpate::experiment::write_run_record(broken / "run.json", record);
   std::ofstream(broken / "tactile.pcd") << "not a point cloud\n";
   const auto result = palpate::testing::run_palpate(
       "sweep " + quoted(dir / "sweep.yaml") + " --out " + quoted(out) + " --mpi --score", dir, mpirun());

@@ -1,4 +1,4 @@
-// The compliant baselines apply exactly the gains of the seed's Table 4.2,
+// The compliant baselines apply exactly the gains of the thesis' Table 4.2,
 // with the damping evaluated at the end-of-step velocity.
 
 #include "palpate/control/joint_pd_controller.hpp"

@@ -92,7 +92,7 @@ TEST_P(CommittedObject, LoadsAsAWatertightSolidInOnePieceOnTheGround) {
   EXPECT_EQ(object.mesh.vertices.col(2).minCoeff(), 0.0);
 }
 
-/// The regions the seed's experiments score, besides `all`.
+/// The regions the thesis' experiments score, besides `all`.
 std::set<std::string> expected_regions(const std::string& name) {
   if (name == "table-bump") return {"top"};
   if (name.rfind("cup", 0) == 0) return {"inside"};

@@ -1,9 +1,9 @@
 #pragma once
-// The seed's contact-maximizing controller (DESIGN, Control):
+// The thesis' contact-maximizing controller (docs/ARCHITECTURE.md, "Control"):
 //   τ = g(q) + τ_c + N_Cᵀ (τ_a + τ_t + τ_p)
 // - τ_c = Σᵢ Jᵢᵀ (−nᵢ) f_d: open-loop Jacobian-transpose force f_d at every contact;
 // - τ_a = Σⱼ Jⱼᵀ K_v (v_j − Jⱼ q̇): every free tactile link's desired contact
-//   point servoed to the approach velocity of seed eq. 4.4.1 (while at least
+//   point servoed to the approach velocity of the thesis' eq. 4.4.1 (while at least
 //   one contact exists; before the first one the posture term holds the hand);
 // - τ_t: the arm task (palm impedance along the references), τ_p: weak joint
 //   posture terms toward the rest posture, with joint-limit avoidance;
@@ -11,7 +11,7 @@
 //   (and, as an option, the tangential rows), so that what explores cannot
 //   change the contact forces.
 // The velocity feedback of τ_a and τ_p is integrated implicitly over the
-// control period (BULLET-NOTES: explicit damping on the light phalanges is at
+// control period (explicit damping on the light phalanges is at
 // the stability limit at 1 kHz, and so is the arm task's on the wrist's
 // last joint): with x₀ − B q̇ the torques τ_a + τ_t + τ_p split into their
 // velocity-free part and their damping matrix B, the projected torque y

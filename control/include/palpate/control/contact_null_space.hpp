@@ -1,5 +1,5 @@
 #pragma once
-// The dynamically consistent null space of a set of contact rows (DESIGN,
+// The dynamically consistent null space of a set of contact rows (docs/ARCHITECTURE.md,
 // Control): with the stacked rows J_C (k × m) and the mass matrix M (m × m),
 //   N_Cᵀ = I − J_Cᵀ Λ J_C M⁻¹,   Λ = (J_C M⁻¹ J_Cᵀ + ε I)⁺,
 // so that a torque projected by N_Cᵀ gives no acceleration along the rows:

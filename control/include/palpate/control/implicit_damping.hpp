@@ -6,7 +6,7 @@
 // (P = I, or the null-space projector N_Cᵀ when τ is to be projected; τ then
 // stays in P's range). Explicit damping is unstable once dt·B/M nears 2,
 // which the Allegro's phalanges and the arm's last joint reach at 1 kHz with
-// gains of 0.01–1 N·m·s/rad (BULLET-NOTES).
+// gains of 0.01–1 N·m·s/rad.
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>

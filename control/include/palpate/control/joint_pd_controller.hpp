@@ -1,5 +1,5 @@
 #pragma once
-// The compliant baselines of the seed's Exp 2 (Table 4.2): joint PD on every
+// The compliant baselines of the thesis' Exp 2 (Table 4.2): joint PD on every
 // hand joint toward the rest posture,
 //   τ_hand = g_hand + P (q_rest − q) − D q̇⁺,
 // with the same arm task (and gravity compensation) as the active run. The

@@ -1,5 +1,5 @@
 #pragma once
-// Bump localization on a supporting surface (seed Exp 1: find the small bump
+// Bump localization on a supporting surface (the thesis' Exp 1: find the small bump
 // on the flat table from the tactile cloud alone).
 //
 // Method, in stages:

@@ -53,8 +53,8 @@ void write_run_record(const std::filesystem::path& file, const RunRecord& record
 
 /// The object pose of the run.json beside `run_file` (a file of a run
 /// directory: tactile.pcd, occupancy.bt, ...); absent when there is no
-/// run.json there or it names no object (no object.mesh). Throws what
-/// read_run_record throws.
+/// run.json there, or it has no object block or names no mesh. Throws what
+/// read_run_record throws for a record with an object block.
 [[nodiscard]] std::optional<evaluate::RunObjectPose> read_run_object_pose(const std::filesystem::path& run_file);
 
 /// This process's peak resident set size so far, MB (getrusage).
