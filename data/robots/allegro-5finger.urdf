@@ -3,7 +3,7 @@
      The little finger is the same 4-joint module as the others, continuing the row on the ring side
      at y = -0.087 m (the 43.5 mm finger pitch) rolled 10° outward (the ring is rolled 5°). The palm
      box is widened to y in [-0.100, 0.0565] and its mass scaled with its width.
-     Written for palpate from the public parameters in ROBOT-FACTS (Allegro Hand v4, right):
+     Written for palpate from the robots' public kinematic and dynamic parameters (Allegro Hand v4, right):
      link lengths, finger-base poses, joint limits and link masses of the Wonik/SimLab
      descriptions; effort 0.7 N·m and velocity 7 rad/s on every joint; damping 0.015 N·m·s/rad
      as in Drake; no joint friction (the published 10 N·m values are unphysical next to a

@@ -3,7 +3,7 @@
      bend forward and backward. Every flexion joint (fingers' joints 1-3, thumb joints 2-3) gets the
      symmetric range ±max(|lower|, upper) of the original (±1.61 … ±1.719 rad); abduction and the
      thumb's rotation joints keep their limits.
-     Written for palpate from the public parameters in ROBOT-FACTS (Allegro Hand v4, right):
+     Written for palpate from the robots' public kinematic and dynamic parameters (Allegro Hand v4, right):
      link lengths, finger-base poses, joint limits and link masses of the Wonik/SimLab
      descriptions; effort 0.7 N·m and velocity 7 rad/s on every joint; damping 0.015 N·m·s/rad
      as in Drake; no joint friction (the published 10 N·m values are unphysical next to a

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- palpate robot model: Allegro-like right hand, 16 DOF (index, middle, ring, thumb; 4 joints each).
-     Written for palpate from the public parameters in ROBOT-FACTS (Allegro Hand v4, right):
+     Written for palpate from the robots' public kinematic and dynamic parameters (Allegro Hand v4, right):
      link lengths, finger-base poses, joint limits and link masses of the Wonik/SimLab
      descriptions; effort 0.7 N·m and velocity 7 rad/s on every joint; damping 0.015 N·m·s/rad
      as in Drake; no joint friction (the published 10 N·m values are unphysical next to a

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- palpate robot model: KUKA LWR 4+-like 7-DOF arm, fixed base, no tactile skin.
-     Written for palpate from the public parameters in ROBOT-FACTS:
+     Written for palpate from the robots' public kinematic and dynamic parameters:
      kinematics, limits, efforts and velocities of the CentroEPiaggio description (A2 axis at
      0.3105 m, A3 at 0.7105, A5 at 1.1005, flange at 1.1785 above the base at q = 0; all joint
      frames aligned, axes z, -y, z, +y, z, -y, z); masses, centres of mass and most inertias from the

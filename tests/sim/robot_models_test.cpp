@@ -40,7 +40,7 @@ TEST(RobotModels, HandIsTactileArmIsNot) {
 }
 
 TEST(RobotModels, Masses) {
-  // ROBOT-FACTS: 0.955 kg from the Allegro link masses; LWR links 1–7 12.42 kg (+ 1.21 kg base).
+  // The public specifications: 0.955 kg from the Allegro link masses; LWR links 1–7 12.42 kg (+ 1.21 kg base).
   EXPECT_NEAR(total_mass(load_urdf(robot_file("allegro.urdf"))), 0.955, 0.001);
   EXPECT_NEAR(total_mass(load_urdf(robot_file("lwr.urdf"))), 13.63, 0.01);
   // A fourth finger (0.1388 kg) and a wider palm.
@@ -94,7 +94,7 @@ TEST(RobotModels, HandLandmarksFromPublishedKinematics) {
   MultibodyDynamics hand(load_urdf(robot_file("allegro.urdf")), Eigen::Isometry3d::Identity(), Eigen::Vector3d::Zero());
   Eigen::VectorXd q = Eigen::VectorXd::Zero(16);
   hand.set_state(q, q);
-  // ROBOT-FACTS 1.3: fingertip-sphere centres with straight fingers, palm frame.
+  // The Allegro's published fingertip-sphere centres with straight fingers, palm frame.
   EXPECT_LT((position_in_palm(hand, "index_tip") - Eigen::Vector3d(0, 0.0553, 0.1334)).norm(), 2e-4);
   EXPECT_LT((position_in_palm(hand, "middle_tip") - Eigen::Vector3d(0, 0, 0.1362)).norm(), 1e-9);
   EXPECT_LT((position_in_palm(hand, "ring_tip") - Eigen::Vector3d(0, -0.0553, 0.1334)).norm(), 2e-4);
