@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "option_table.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/evaluate/bump.hpp"
 #include "palpate/experiment/run_record.hpp"
@@ -43,38 +44,35 @@ void add_bump_command(CLI::App& app) {
       "bump",
       "Locate the bump on the supporting plane of a tactile cloud (RANSAC plane, raised clusters, fitted cap) and "
       "when it was found; writes bump.json (metres, seconds)");
+  OptionTable table(command);
   command->add_option("CLOUD", arguments->cloud, "Tactile cloud (.pcd or .ply)")->required();
   command->add_option("--truth", arguments->truth,
                       "Object metadata YAML with a bump: block, to report center_error, height_error and hit");
   command->add_option("--out", arguments->out, "Output bump.json")->required();
-  command->add_option("--plane-threshold", o.plane_distance_threshold_m, "RANSAC inlier distance to the plane, m")
+  table.add("--plane-threshold", o.plane_distance_threshold_m, "BumpOptions::plane_distance_threshold_m", "RANSAC inlier distance to the plane, m")
       ->capture_default_str();
-  command->add_option("--ransac-iterations", o.ransac_max_iterations, "Maximum RANSAC hypotheses")
+  table.add("--ransac-iterations", o.ransac_max_iterations, "BumpOptions::ransac_max_iterations", "Maximum RANSAC hypotheses")
       ->capture_default_str();
-  command->add_option("--min-rise", o.min_rise_m, "Height above the plane from which a sample is raised, m")
+  table.add("--min-rise", o.min_rise_m, "BumpOptions::min_rise_m", "Height above the plane from which a sample is raised, m")
       ->capture_default_str();
-  command
-      ->add_option("--cluster-tolerance", o.cluster_tolerance_m,
+  table.add("--cluster-tolerance", o.cluster_tolerance_m, "BumpOptions::cluster_tolerance_m",
                    "Raised samples this close in the plane form one cluster, m")
       ->capture_default_str();
-  command->add_option("--min-cluster-size", o.min_cluster_size, "Fewest raised samples that make a bump")
+  table.add("--min-cluster-size", o.min_cluster_size, "BumpOptions::min_cluster_size", "Fewest raised samples that make a bump")
       ->capture_default_str();
-  command->add_option("--max-footprint", o.max_footprint_m, "Widest raised cluster that is a bump, m")
+  table.add("--max-footprint", o.max_footprint_m, "BumpOptions::max_footprint_m", "Widest raised cluster that is a bump, m")
       ->capture_default_str();
-  command
-      ->add_option("--fit-margin", o.fit_margin_m, "Unraised samples this far around the cluster enter the cap fit, m")
+  table.add("--fit-margin", o.fit_margin_m, "BumpOptions::fit_margin_m", "Unraised samples this far around the cluster enter the cap fit, m")
       ->capture_default_str();
-  command->add_option("--time-step", o.time_step_s, "Time grid of the prefixes for first_detected_t, s")
+  table.add("--time-step", o.time_step_s, "BumpOptions::time_step_s", "Time grid of the prefixes for first_detected_t, s")
       ->capture_default_str();
-  command
-      ->add_option("--settle-center", o.settle_center_tolerance_m,
+  table.add("--settle-center", o.settle_center_tolerance_m, "BumpOptions::settle_center_tolerance_m",
                    "first_detected_t: center within this of the final center, m")
       ->capture_default_str();
-  command
-      ->add_option("--settle-height", o.settle_height_tolerance_m,
+  table.add("--settle-height", o.settle_height_tolerance_m, "BumpOptions::settle_height_tolerance_m",
                    "first_detected_t: height within this of the final height, m")
       ->capture_default_str();
-  command->callback([arguments] { run_bump(*arguments); });
+  table.on_run([arguments] { run_bump(*arguments); });
 }
 
 }  // namespace palpate::cli

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "option_table.hpp"
 #include "evaluate_command.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/evaluate/evaluation.hpp"
@@ -31,26 +32,30 @@ void add_evaluate_command(CLI::App& app) {
       "evaluate",
       "Coverage and accuracy of a tactile cloud, and Chamfer / Hausdorff / normal consistency / F-score of a "
       "reconstructed mesh, against a ground-truth object; writes metrics.json (distances in metres)");
+  OptionTable table(command);
   command->add_option("--gt", arguments->files.ground_truth, "Ground truth: object metadata YAML or a bare mesh")
       ->required();
   command->add_option("--cloud", arguments->files.cloud, "Tactile cloud (.pcd or .ply)")->required();
-  command->add_option("--region", arguments->options.region,
+  table.add("--region", arguments->options.region, "EvaluationOptions::region",
                       "Region of the object for coverage and mesh comparison (accuracy always uses the whole "
                       "object)")
       ->capture_default_str();
   command->add_option("--mesh", arguments->reconstruction, "Reconstructed mesh to compare with the region");
-  command->add_option("--delta", arguments->options.delta_m,
+  table.add("--delta", arguments->options.delta_m, "EvaluationOptions::delta_m",
                       "δ of coverage_over_time, m (coverage is also reported at 0.002, 0.005, 0.010)")
       ->capture_default_str();
-  command->add_option("--tau", arguments->options.tau_m,
+  table.add("--tau", arguments->options.tau_m, "EvaluationOptions::tau_m",
                       "Extra τ for the F-score, m (also reported at 0.001, 0.002, 0.005, 0.010, 0.020)")
       ->capture_default_str();
-  command->add_option("--samples", arguments->samples,
+  table.add("--samples", arguments->samples, "EvaluationOptions::samples",
                       "Uniform area samples on the region and on the reconstruction")
       ->capture_default_str();
   command->add_option("--seed", arguments->options.seed, "Seed of the surface samples")->capture_default_str();
   command->add_option("--out", arguments->out, "Output metrics.json")->required();
-  command->callback([arguments] { (void)run_evaluate(*arguments); });
+  table.also("--delta", "CoverageOptions::curve_delta_m");
+  table.also("--tau", "MeshComparisonOptions::taus_m");
+  table.also("--samples", "MeshComparisonOptions::reconstruction_samples");
+  table.on_run([arguments] { (void)run_evaluate(*arguments); });
 }
 
 }  // namespace palpate::cli

@@ -9,6 +9,7 @@
 
 #include "commands.hpp"
 #include "explore_command.hpp"
+#include "option_table.hpp"
 #include "palpate/control/controller_factory.hpp"
 #include "palpate/experiment/exploration.hpp"
 #include "palpate/experiment/scene.hpp"
@@ -43,18 +44,19 @@ void add_explore_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "explore", "Run a scene: the hand explores the object under a controller; writes the run directory "
                  "(tactile.pcd, tactile.ply, timeseries.csv, occupancy.bt, run.json)");
+  OptionTable table(command);
   command->add_option("SCENE", arguments->scene, "Scene file (YAML), e.g. data/scenes/exp2-cup4.yaml")->required();
   std::string names;
   for (const std::string& name : control::controller_names()) names += (names.empty() ? "" : "|") + name;
-  command->add_option("--controller", arguments->controller, "Controller instead of the scene's: " + names);
+  table.add("--controller", arguments->controller, "ExploreSettings::controller", "Controller instead of the scene's: " + names);
   command->add_option("--seed", arguments->seed, "Seed of the sensor noise instead of the scene's");
-  command->add_option("--duration", arguments->duration_s, "Simulated duration instead of the scene's, s");
+  table.add("--duration", arguments->duration_s, "ExploreSettings::duration_s", "Simulated duration instead of the scene's, s");
   command->add_option("--out", arguments->out, "Run directory to create (must not exist)")->required();
   command->add_flag("!--no-occupancy", arguments->occupancy, "Do not record the OctoMap occupancy (occupancy.bt)");
-  command->add_option("--occupancy-resolution", arguments->occupancy_options.resolution_m,
-                      "Voxel edge of occupancy.bt, m")
+  table.add("--occupancy-resolution", arguments->occupancy_options.resolution_m, "OccupancyOptions::resolution_m",
+            "Voxel edge of occupancy.bt, m")
       ->capture_default_str();
-  command->callback([arguments] { (void)run_explore(*arguments); });
+  table.on_run([arguments] { (void)run_explore(*arguments); });
 }
 
 }  // namespace palpate::cli

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "option_table.hpp"
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/mesh_io.hpp"
@@ -109,6 +110,7 @@ void add_reconstruct_command(CLI::App& app) {
       "reconstruct",
       "Surface mesh from a tactile cloud (poisson, alpha-wrap, afsr, gp3), written by extension (.ply .obj .stl); "
       "or, with --occupancy, the occupied / free / unknown volumes of a run's occupancy.bt");
+  OptionTable table(command);
   CLI::Option* cloud = command->add_option("CLOUD", arguments->cloud, "Tactile cloud (.pcd or .ply)");
   command->add_option("--method", arguments->method, "poisson, alpha-wrap, afsr or gp3");
   command->add_option("--out", arguments->out, "Output mesh (.ply, .obj or .stl)");
@@ -120,60 +122,70 @@ void add_reconstruct_command(CLI::App& app) {
   occupancy->excludes(cloud);
 
   // Preprocessing.
-  command->add_option("--voxel", o.preprocess.voxel_size_m, "Voxel grid edge, m (0: off)")->capture_default_str();
-  command->add_option("--outlier-neighbours", o.preprocess.outlier_neighbours,
+  table.add("--voxel", o.preprocess.voxel_size_m, "PreprocessOptions::voxel_size_m", "Voxel grid edge, m (0: off)")->capture_default_str();
+  table.add("--outlier-neighbours", o.preprocess.outlier_neighbours, "PreprocessOptions::outlier_neighbours",
                       "Neighbours of statistical outlier removal (0: off)")
       ->capture_default_str();
-  command->add_option("--outlier-std", o.preprocess.outlier_std_ratio,
+  table.add("--outlier-std", o.preprocess.outlier_std_ratio, "PreprocessOptions::outlier_std_ratio",
                       "Outlier: mean neighbour distance above the cloud's mean by this many standard deviations")
       ->capture_default_str();
-  command->add_option("--mls-radius", o.preprocess.mls_radius_m, "Moving least squares smoothing radius, m (0: off)")
+  table.add("--mls-radius", o.preprocess.mls_radius_m, "PreprocessOptions::mls_radius_m", "Moving least squares smoothing radius, m (0: off)")
       ->capture_default_str();
   command->add_flag("--no-estimate-normals", arguments->no_estimate_normals,
                     "Reject clouds without normals for poisson and gp3 instead of estimating them");
-  command->add_option("--normal-neighbours", o.preprocess.normal_neighbours,
+  table.add("--normal-neighbours", o.preprocess.normal_neighbours, "PreprocessOptions::normal_neighbours",
                       "Neighbours of normal estimation and orientation")
       ->capture_default_str();
   // Poisson.
-  command->add_option("--poisson-spacing-neighbours", o.poisson.spacing_neighbours,
+  table.add("--poisson-spacing-neighbours", o.poisson.spacing_neighbours, "PoissonOptions::spacing_neighbours",
                       "Poisson: neighbours of the average spacing s")
       ->capture_default_str();
-  command->add_option("--poisson-angle", o.poisson.min_triangle_angle_deg, "Poisson: minimum triangle angle, degrees")
+  table.add("--poisson-angle", o.poisson.min_triangle_angle_deg, "PoissonOptions::min_triangle_angle_deg", "Poisson: minimum triangle angle, degrees")
       ->capture_default_str();
-  command->add_option("--poisson-radius", o.poisson.max_triangle_radius_spacings,
+  table.add("--poisson-radius", o.poisson.max_triangle_radius_spacings, "PoissonOptions::max_triangle_radius_spacings",
                       "Poisson: maximum triangle size, in units of s")
       ->capture_default_str();
-  command->add_option("--poisson-distance", o.poisson.max_surface_distance_spacings,
+  table.add("--poisson-distance", o.poisson.max_surface_distance_spacings, "PoissonOptions::max_surface_distance_spacings",
                       "Poisson: maximum distance of triangles to the implicit surface, in units of s")
       ->capture_default_str();
-  command->add_option("--poisson-min-thickness", o.poisson.min_thickness_ratio,
+  table.add("--poisson-min-thickness", o.poisson.min_thickness_ratio, "PoissonOptions::min_thickness_ratio",
                       "Poisson: reject clouds flatter than this (smallest / largest principal spread)")
       ->capture_default_str();
   // Alpha wrapping.
-  command->add_option("--relative-alpha", o.alpha_wrap.relative_alpha, "alpha-wrap: alpha = bbox diagonal / this")
+  table.add("--relative-alpha", o.alpha_wrap.relative_alpha, "AlphaWrapOptions::relative_alpha", "alpha-wrap: alpha = bbox diagonal / this")
       ->capture_default_str();
-  command->add_option("--relative-offset", o.alpha_wrap.relative_offset,
+  table.add("--relative-offset", o.alpha_wrap.relative_offset, "AlphaWrapOptions::relative_offset",
                       "alpha-wrap: offset = bbox diagonal / this")
       ->capture_default_str();
-  command->add_option("--alpha", o.alpha_wrap.alpha_m, "alpha-wrap: absolute alpha, m (0: relative)")
+  table.add("--alpha", o.alpha_wrap.alpha_m, "AlphaWrapOptions::alpha_m", "alpha-wrap: absolute alpha, m (0: relative)")
       ->capture_default_str();
-  command->add_option("--offset", o.alpha_wrap.offset_m, "alpha-wrap: absolute offset, m (0: relative)")
+  table.add("--offset", o.alpha_wrap.offset_m, "AlphaWrapOptions::offset_m", "alpha-wrap: absolute offset, m (0: relative)")
       ->capture_default_str();
   // Advancing front.
-  command->add_option("--afsr-radius-ratio", o.advancing_front.radius_ratio_bound,
+  table.add("--afsr-radius-ratio", o.advancing_front.radius_ratio_bound, "AdvancingFrontOptions::radius_ratio_bound",
                       "afsr: radius ratio bound of candidate triangles")
       ->capture_default_str();
-  command->add_option("--afsr-beta", o.advancing_front.beta_rad, "afsr: sharpest dihedral angle, radians")
+  table.add("--afsr-beta", o.advancing_front.beta_rad, "AdvancingFrontOptions::beta_rad", "afsr: sharpest dihedral angle, radians")
       ->capture_default_str();
   // Greedy projection.
-  command->add_option("--gp3-radius", o.greedy_projection.search_radius_m,
+  table.add("--gp3-radius", o.greedy_projection.search_radius_m, "GreedyProjectionOptions::search_radius_m",
                       "gp3: neighbourhood radius, m (0: 4 x average spacing)")
       ->capture_default_str();
-  command->add_option("--gp3-mu", o.greedy_projection.mu, "gp3: longest edge / nearest-neighbour distance")
+  table.add("--gp3-mu", o.greedy_projection.mu, "GreedyProjectionOptions::mu", "gp3: longest edge / nearest-neighbour distance")
       ->capture_default_str();
-  command->add_option("--gp3-neighbours", o.greedy_projection.max_neighbours, "gp3: neighbours searched per point")
+  table.add("--gp3-neighbours", o.greedy_projection.max_neighbours, "GreedyProjectionOptions::max_neighbours", "gp3: neighbours searched per point")
       ->capture_default_str();
-  command->callback([arguments] { run_reconstruct(*arguments); });
+  table.add("--gp3-surface-angle", o.greedy_projection.max_surface_angle_rad,
+            "GreedyProjectionOptions::max_surface_angle_rad",
+            "gp3: largest angle between neighbouring normals joined by a triangle, radians")
+      ->capture_default_str();
+  table.add("--gp3-min-angle", o.greedy_projection.min_triangle_angle_rad,
+            "GreedyProjectionOptions::min_triangle_angle_rad", "gp3: smallest triangle angle, radians")
+      ->capture_default_str();
+  table.add("--gp3-max-angle", o.greedy_projection.max_triangle_angle_rad,
+            "GreedyProjectionOptions::max_triangle_angle_rad", "gp3: largest triangle angle, radians")
+      ->capture_default_str();
+  table.on_run([arguments] { run_reconstruct(*arguments); });
 }
 
 }  // namespace palpate::cli

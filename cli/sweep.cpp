@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "option_table.hpp"
 #include "palpate/experiment/child_process.hpp"
 #include "palpate/experiment/sweep_scheduler.hpp"
 
@@ -16,12 +17,11 @@ void add_sweep_command(CLI::App& app) {
       "Run every scene × controller × seed of a sweep file (data/sweeps/) into OUT/<scene>-<controller>-seed<N>, "
       "keeping runs already there, then write OUT/report.md, OUT/runs.csv and OUT/plots/ (palpate report's tables "
       "and box plots)");
+  OptionTable table(command);
   command->add_option("SWEEP", arguments->sweep, "Sweep file (YAML: scenes, controllers, seeds, duration_s)")
       ->required();
   command->add_option("--out", arguments->out, "Output directory of the runs and the report")->required();
-  command->add_option("--jobs", arguments->jobs, "Runs at once, each a process")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  table.add("--jobs", arguments->jobs, "SweepOptions::jobs", "Runs at once, each a process")->capture_default_str();
   command->add_flag("--score", arguments->score,
                     "Also score each run (palpate evaluate, and palpate bump for an object with a bump) against "
                     "the ground-truth YAML beside its object's mesh, on its first region: RUN/metrics.json, "
@@ -30,7 +30,7 @@ void add_sweep_command(CLI::App& app) {
                     "Share the runs among the processes of an MPI job (mpirun -np N palpate sweep … --mpi): "
                     "process r takes runs r, r + N, … (up to --jobs at once), process 0 writes the report; the "
                     "sweep file, its scenes and OUT must be at the same paths for every process");
-  command->callback([arguments] {
+  table.on_run([arguments] {
     arguments->explore_program = experiment::own_executable();
     arguments->report_failure = print_failure;
     experiment::run_sweep(*arguments);

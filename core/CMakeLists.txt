@@ -1,5 +1,6 @@
 add_library(palpate_core
   src/input_error.cpp
+  src/option_check.cpp
   src/atomic_file.cpp
   src/triangle_mesh.cpp
   src/mesh_io.cpp

@@ -6,14 +6,10 @@
 #include <utility>
 
 #include "palpate/control/approach_velocity.hpp"
-#include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 
 namespace palpate::control {
 namespace {
-
-void require(bool condition, const std::string& parameter, const std::string& what) {
-  if (!condition) throw core::InputError(parameter, what);
-}
 
 /// Two unit vectors completing the unit n to an orthonormal basis.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> tangents(const Eigen::Vector3d& n) {
@@ -24,17 +20,17 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> tangents(const Eigen::Vector3d& n) {
 }  // namespace
 
 void ActiveControllerOptions::validate() const {
-  require(contact_force_N > 0.0, "f_d", "must be > 0 N");
-  require(approach_speed_m_s > 0.0, "approach_speed_m_s", "must be > 0");
-  require(approach_gain_N_s_m > 0.0, "approach_gain_N_s_m", "must be > 0");
-  require(distal_fraction >= 0.0 && distal_fraction <= 1.0, "distal_fraction", "must be in [0, 1]");
-  require(posture_stiffness_N_m_rad >= 0.0, "posture_stiffness_N_m_rad", "must be >= 0");
-  require(posture_damping_N_m_s_rad >= 0.0, "posture_damping_N_m_s_rad", "must be >= 0");
-  require(free_posture_stiffness_N_m_rad >= 0.0, "free_posture_stiffness_N_m_rad", "must be >= 0");
-  require(limit_margin_rad >= 0.0, "limit_margin_rad", "must be >= 0");
-  require(lower_limit_margin_rad >= 0.0, "lower_limit_margin_rad", "must be >= 0");
-  require(limit_stiffness_N_m_rad >= 0.0, "limit_stiffness_N_m_rad", "must be >= 0");
-  require(damping >= 0.0, "damping", "must be >= 0");
+  core::require_positive(contact_force_N, "ActiveControllerOptions::contact_force_N");
+  core::require_positive(approach_speed_m_s, "ActiveControllerOptions::approach_speed_m_s");
+  core::require_positive(approach_gain_N_s_m, "ActiveControllerOptions::approach_gain_N_s_m");
+  core::require_in_range(distal_fraction, 0.0, 1.0, "ActiveControllerOptions::distal_fraction");
+  core::require_non_negative(posture_stiffness_N_m_rad, "ActiveControllerOptions::posture_stiffness_N_m_rad");
+  core::require_non_negative(posture_damping_N_m_s_rad, "ActiveControllerOptions::posture_damping_N_m_s_rad");
+  core::require_non_negative(free_posture_stiffness_N_m_rad, "ActiveControllerOptions::free_posture_stiffness_N_m_rad");
+  core::require_non_negative(limit_margin_rad, "ActiveControllerOptions::limit_margin_rad");
+  core::require_non_negative(lower_limit_margin_rad, "ActiveControllerOptions::lower_limit_margin_rad");
+  core::require_non_negative(limit_stiffness_N_m_rad, "ActiveControllerOptions::limit_stiffness_N_m_rad");
+  core::require_non_negative(damping, "ActiveControllerOptions::damping");
 }
 
 ActiveController::ActiveController(const ActiveControllerOptions& options, const HandArmLayout& layout,

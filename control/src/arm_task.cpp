@@ -6,20 +6,13 @@
 #include <stdexcept>
 #include <utility>
 
-#include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 
 namespace palpate::control {
 namespace {
 
 // Regularizes J Jᵀ of the palm rows near the arm's singularities (m², rad²).
 constexpr double kPostureProjectionDamping = 1e-9;
-
-void require_positive(double value, const std::string& name) {
-  if (!(value > 0.0)) throw core::InputError(name, "must be > 0");
-}
-void require_non_negative(double value, const std::string& name) {
-  if (!(value >= 0.0)) throw core::InputError(name, "must be >= 0");
-}
 
 }  // namespace
 
@@ -29,20 +22,20 @@ Eigen::Vector3d rotation_error(const Eigen::Matrix3d& R_to, const Eigen::Matrix3
 }
 
 void ArmTaskOptions::validate() const {
-  require_positive(stiffness_N_m, "arm_stiffness_N_m");
-  require_positive(damping_N_s_m, "arm_damping_N_s_m");
-  require_positive(rotational_stiffness_N_m_rad, "arm_rotational_stiffness_N_m_rad");
-  require_positive(rotational_damping_N_m_s_rad, "arm_rotational_damping_N_m_s_rad");
-  require_positive(speed_m_s, "arm_speed_m_s");
-  require_positive(angular_speed_rad_s, "arm_angular_speed_rad_s");
-  require_positive(tolerance_m, "reference_tolerance_m");
-  require_positive(tolerance_rad, "reference_tolerance_rad");
-  require_positive(timeout_s, "reference_timeout_s");
-  require_non_negative(posture_stiffness_N_m_rad, "arm_posture_stiffness_N_m_rad");
-  require_non_negative(posture_damping_N_m_s_rad, "arm_posture_damping_N_m_s_rad");
-  require_non_negative(force_limit_N, "arm_force_limit_N");
-  require_positive(force_admittance_m_s_N, "arm_force_admittance_m_s_N");
-  require_positive(force_relax_time_s, "arm_force_relax_time_s");
+  core::require_positive(stiffness_N_m, "ArmTaskOptions::stiffness_N_m");
+  core::require_positive(damping_N_s_m, "ArmTaskOptions::damping_N_s_m");
+  core::require_positive(rotational_stiffness_N_m_rad, "ArmTaskOptions::rotational_stiffness_N_m_rad");
+  core::require_positive(rotational_damping_N_m_s_rad, "ArmTaskOptions::rotational_damping_N_m_s_rad");
+  core::require_positive(speed_m_s, "ArmTaskOptions::speed_m_s");
+  core::require_positive(angular_speed_rad_s, "ArmTaskOptions::angular_speed_rad_s");
+  core::require_positive(tolerance_m, "ArmTaskOptions::tolerance_m");
+  core::require_positive(tolerance_rad, "ArmTaskOptions::tolerance_rad");
+  core::require_positive(timeout_s, "ArmTaskOptions::timeout_s");
+  core::require_non_negative(posture_stiffness_N_m_rad, "ArmTaskOptions::posture_stiffness_N_m_rad");
+  core::require_non_negative(posture_damping_N_m_s_rad, "ArmTaskOptions::posture_damping_N_m_s_rad");
+  core::require_non_negative(force_limit_N, "ArmTaskOptions::force_limit_N");
+  core::require_positive(force_admittance_m_s_N, "ArmTaskOptions::force_admittance_m_s_N");
+  core::require_positive(force_relax_time_s, "ArmTaskOptions::force_relax_time_s");
 }
 
 void angular_jacobian(const Dynamics& dynamics, int link, Eigen::Ref<Eigen::Matrix3Xd> J_w,

@@ -9,6 +9,7 @@
 #include "palpate/control/arm_task.hpp"
 #include "palpate/control/joint_pd_controller.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 
 namespace palpate::control {
 namespace {
@@ -19,75 +20,90 @@ double parse_number(const std::string& key, const std::string& text) {
   double value = 0.0;
   const char* end = text.data() + text.size();
   const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (error != std::errc{} || stop != end)
-    throw core::InputError(key, "'" + text + "' is not a number");
+  if (error != std::errc{} || stop != end) throw core::OptionError(key, "'" + text + "' is not a number");
   return value;
 }
 
 /// Reads the parameters a controller knows into its options, and keeps the
-/// names it was asked for: the known parameters.
+/// names it was asked for (the known parameters) and the options field each sets.
 class ParameterReader {
  public:
   explicit ParameterReader(const Parameters& parameters) : parameters_(parameters) {}
-  void number(const std::string& key, double& field) {
+  void number(const std::string& key, const char* field_name, double& field) {
     known_.insert(key);
+    names_.add(field_name, key);
     if (const auto it = parameters_.find(key); it != parameters_.end()) field = parse_number(key, it->second);
   }
   void flag(const std::string& key, bool& field) {
     known_.insert(key);
     if (const auto it = parameters_.find(key); it != parameters_.end()) {
       const double value = parse_number(key, it->second);
-      if (value != 0.0 && value != 1.0) throw core::InputError(key, "must be 0 or 1");
+      if (value != 0.0 && value != 1.0) throw core::OptionError(key, "must be 0 or 1");
       field = value == 1.0;
     }
   }
-  /// Throws core::InputError for the first parameter no read asked for.
+  /// Throws core::OptionError for the first parameter no read asked for.
   void reject_unknown() const {
     for (const auto& [key, value] : parameters_)
-      if (!known_.contains(key)) throw core::InputError(key, "unknown controller parameter");
+      if (!known_.contains(key)) throw core::OptionError(key, "unknown controller parameter");
+  }
+  /// Runs options.validate(), its errors naming the parameter.
+  template <class Options>
+  void validate(const Options& options) const {
+    names_.translate([&] { options.validate(); });
   }
 
  private:
   const Parameters& parameters_;
   std::set<std::string> known_;
+  core::OptionNames names_;
 };
 
 ArmTaskOptions read_arm_task(ParameterReader& read) {
   ArmTaskOptions options;
-  read.number("arm_stiffness_N_m", options.stiffness_N_m);
-  read.number("arm_damping_N_s_m", options.damping_N_s_m);
-  read.number("arm_rotational_stiffness_N_m_rad", options.rotational_stiffness_N_m_rad);
-  read.number("arm_rotational_damping_N_m_s_rad", options.rotational_damping_N_m_s_rad);
-  read.number("arm_speed_m_s", options.speed_m_s);
-  read.number("arm_angular_speed_rad_s", options.angular_speed_rad_s);
-  read.number("reference_tolerance_m", options.tolerance_m);
-  read.number("reference_tolerance_rad", options.tolerance_rad);
-  read.number("reference_timeout_s", options.timeout_s);
-  read.number("arm_posture_stiffness_N_m_rad", options.posture_stiffness_N_m_rad);
-  read.number("arm_posture_damping_N_m_s_rad", options.posture_damping_N_m_s_rad);
-  read.number("arm_force_limit_N", options.force_limit_N);
-  read.number("arm_force_admittance_m_s_N", options.force_admittance_m_s_N);
-  read.number("arm_force_relax_time_s", options.force_relax_time_s);
-  options.validate();
+  read.number("arm_stiffness_N_m", "ArmTaskOptions::stiffness_N_m", options.stiffness_N_m);
+  read.number("arm_damping_N_s_m", "ArmTaskOptions::damping_N_s_m", options.damping_N_s_m);
+  read.number("arm_rotational_stiffness_N_m_rad", "ArmTaskOptions::rotational_stiffness_N_m_rad",
+              options.rotational_stiffness_N_m_rad);
+  read.number("arm_rotational_damping_N_m_s_rad", "ArmTaskOptions::rotational_damping_N_m_s_rad",
+              options.rotational_damping_N_m_s_rad);
+  read.number("arm_speed_m_s", "ArmTaskOptions::speed_m_s", options.speed_m_s);
+  read.number("arm_angular_speed_rad_s", "ArmTaskOptions::angular_speed_rad_s", options.angular_speed_rad_s);
+  read.number("reference_tolerance_m", "ArmTaskOptions::tolerance_m", options.tolerance_m);
+  read.number("reference_tolerance_rad", "ArmTaskOptions::tolerance_rad", options.tolerance_rad);
+  read.number("reference_timeout_s", "ArmTaskOptions::timeout_s", options.timeout_s);
+  read.number("arm_posture_stiffness_N_m_rad", "ArmTaskOptions::posture_stiffness_N_m_rad",
+              options.posture_stiffness_N_m_rad);
+  read.number("arm_posture_damping_N_m_s_rad", "ArmTaskOptions::posture_damping_N_m_s_rad",
+              options.posture_damping_N_m_s_rad);
+  read.number("arm_force_limit_N", "ArmTaskOptions::force_limit_N", options.force_limit_N);
+  read.number("arm_force_admittance_m_s_N", "ArmTaskOptions::force_admittance_m_s_N", options.force_admittance_m_s_N);
+  read.number("arm_force_relax_time_s", "ArmTaskOptions::force_relax_time_s", options.force_relax_time_s);
+  read.validate(options);
   return options;
 }
 
 ActiveControllerOptions read_active(ParameterReader& read) {
   ActiveControllerOptions options;
-  read.number("f_d", options.contact_force_N);
-  read.number("approach_speed_m_s", options.approach_speed_m_s);
-  read.number("approach_gain_N_s_m", options.approach_gain_N_s_m);
-  read.number("distal_fraction", options.distal_fraction);
-  read.number("posture_stiffness_N_m_rad", options.posture_stiffness_N_m_rad);
-  read.number("posture_damping_N_m_s_rad", options.posture_damping_N_m_s_rad);
-  read.number("free_posture_stiffness_N_m_rad", options.free_posture_stiffness_N_m_rad);
-  read.number("limit_margin_rad", options.limit_margin_rad);
-  read.number("lower_limit_margin_rad", options.lower_limit_margin_rad);
-  read.number("limit_stiffness_N_m_rad", options.limit_stiffness_N_m_rad);
+  read.number("f_d", "ActiveControllerOptions::contact_force_N", options.contact_force_N);
+  read.number("approach_speed_m_s", "ActiveControllerOptions::approach_speed_m_s", options.approach_speed_m_s);
+  read.number("approach_gain_N_s_m", "ActiveControllerOptions::approach_gain_N_s_m", options.approach_gain_N_s_m);
+  read.number("distal_fraction", "ActiveControllerOptions::distal_fraction", options.distal_fraction);
+  read.number("posture_stiffness_N_m_rad", "ActiveControllerOptions::posture_stiffness_N_m_rad",
+              options.posture_stiffness_N_m_rad);
+  read.number("posture_damping_N_m_s_rad", "ActiveControllerOptions::posture_damping_N_m_s_rad",
+              options.posture_damping_N_m_s_rad);
+  read.number("free_posture_stiffness_N_m_rad", "ActiveControllerOptions::free_posture_stiffness_N_m_rad",
+              options.free_posture_stiffness_N_m_rad);
+  read.number("limit_margin_rad", "ActiveControllerOptions::limit_margin_rad", options.limit_margin_rad);
+  read.number("lower_limit_margin_rad", "ActiveControllerOptions::lower_limit_margin_rad",
+              options.lower_limit_margin_rad);
+  read.number("limit_stiffness_N_m_rad", "ActiveControllerOptions::limit_stiffness_N_m_rad",
+              options.limit_stiffness_N_m_rad);
   read.flag("tangential_rows", options.tangential_rows);
-  read.number("damping", options.damping);
+  read.number("damping", "ActiveControllerOptions::damping", options.damping);
   read.flag("arm_held", options.arm_held);
-  options.validate();
+  read.validate(options);
   return options;
 }
 

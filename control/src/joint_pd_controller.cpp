@@ -3,13 +3,13 @@
 #include <stdexcept>
 #include <utility>
 
-#include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 
 namespace palpate::control {
 
 void JointPdOptions::validate() const {
-  if (!(p_gain >= 0.0)) throw core::InputError(std::string("p_gain"), "must be >= 0");
-  if (!(d_gain >= 0.0)) throw core::InputError(std::string("d_gain"), "must be >= 0");
+  core::require_non_negative(p_gain, "JointPdOptions::p_gain");
+  core::require_non_negative(d_gain, "JointPdOptions::d_gain");
 }
 
 JointPdController::JointPdController(const JointPdOptions& options, const HandArmLayout& layout, ArmTask arm_task)

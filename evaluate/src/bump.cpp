@@ -9,6 +9,7 @@
 #include "bump/cap_fit.hpp"
 #include "bump/in_plane_clusters.hpp"
 #include "bump/supporting_plane.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/input_error.hpp"
 
 namespace palpate::evaluate {
@@ -24,18 +25,6 @@ constexpr double kObservedRisePercentile = 0.95;
 // and no smaller than a fingertip can resolve.
 constexpr double kInitialRadiusPerRaisedExtent = 1.5;
 constexpr double kMinInitialRadius_m = 0.001;
-
-std::string number(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
-void require_positive(double value, const std::string& flag) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    throw core::InputError(flag, "must be a positive finite number, got " + number(value));
-  }
-}
 
 // How one raised cluster looks in the plane.
 struct ClusterShape {
@@ -166,24 +155,16 @@ bool agrees(const BumpEstimate& prefix, const BumpEstimate& final_estimate, cons
 }  // namespace
 
 void BumpOptions::validate() const {
-  require_positive(plane_distance_threshold_m, "--plane-threshold");
-  if (ransac_max_iterations < 1) {
-    throw core::InputError(std::string("--ransac-iterations"),
-                           "must be at least 1, got " + std::to_string(ransac_max_iterations));
-  }
-  require_positive(min_rise_m, "--min-rise");
-  require_positive(cluster_tolerance_m, "--cluster-tolerance");
-  if (min_cluster_size < 1) {
-    throw core::InputError(std::string("--min-cluster-size"),
-                           "must be at least 1, got " + std::to_string(min_cluster_size));
-  }
-  require_positive(max_footprint_m, "--max-footprint");
-  if (!(fit_margin_m >= 0.0) || !std::isfinite(fit_margin_m)) {
-    throw core::InputError(std::string("--fit-margin"), "must be a finite number >= 0, got " + number(fit_margin_m));
-  }
-  require_positive(time_step_s, "--time-step");
-  require_positive(settle_center_tolerance_m, "--settle-center");
-  require_positive(settle_height_tolerance_m, "--settle-height");
+  core::require_positive(plane_distance_threshold_m, "BumpOptions::plane_distance_threshold_m");
+  core::require_at_least(ransac_max_iterations, 1, "BumpOptions::ransac_max_iterations");
+  core::require_positive(min_rise_m, "BumpOptions::min_rise_m");
+  core::require_positive(cluster_tolerance_m, "BumpOptions::cluster_tolerance_m");
+  core::require_at_least(min_cluster_size, 1, "BumpOptions::min_cluster_size");
+  core::require_positive(max_footprint_m, "BumpOptions::max_footprint_m");
+  core::require_non_negative(fit_margin_m, "BumpOptions::fit_margin_m");
+  core::require_positive(time_step_s, "BumpOptions::time_step_s");
+  core::require_positive(settle_center_tolerance_m, "BumpOptions::settle_center_tolerance_m");
+  core::require_positive(settle_height_tolerance_m, "BumpOptions::settle_height_tolerance_m");
 }
 
 BumpEstimate estimate_bump(const core::TactileCloud& cloud, const BumpOptions& options, const std::string& source) {

@@ -5,10 +5,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/evaluate/earliest_time_index.hpp"
 #include "palpate/evaluate/point_index.hpp"
-#include "option_checks.hpp"
 
 namespace palpate::evaluate {
 namespace {
@@ -30,9 +30,9 @@ double fraction(Eigen::Index count, Eigen::Index total) {
 }  // namespace
 
 void CoverageOptions::validate() const {
-  if (deltas_m.empty()) throw core::InputError(std::string("coverage deltas"), "at least one δ is needed");
-  for (const double delta : deltas_m) require_positive_distance(delta, "coverage delta");
-  require_positive_distance(curve_delta_m, "--delta");
+  core::require(!deltas_m.empty(), "CoverageOptions::deltas_m", "at least one δ is needed");
+  for (const double delta : deltas_m) core::require_positive(delta, "CoverageOptions::deltas_m");
+  core::require_positive(curve_delta_m, "CoverageOptions::curve_delta_m");
 }
 
 double CoverageResult::at(double delta_m) const {

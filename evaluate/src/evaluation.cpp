@@ -3,13 +3,13 @@
 #include <cmath>
 #include <optional>
 
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/mesh_io.hpp"
 #include "palpate/evaluate/accuracy.hpp"
 #include "palpate/evaluate/run_object_pose.hpp"
 #include "palpate/evaluate/surface_sampling.hpp"
-#include "option_checks.hpp"
 
 namespace palpate::evaluate {
 namespace {
@@ -24,10 +24,10 @@ void check_cloud(const core::TactileCloud& cloud, const std::string& source) {
 }  // namespace
 
 void EvaluationOptions::validate() const {
-  if (region.empty()) throw InputError(std::string("--region"), "must name a region (\"all\" for the whole mesh)");
-  require_positive_distance(delta_m, "--delta");
-  require_positive_distance(tau_m, "--tau");
-  require_positive_count(samples, "--samples");
+  core::require(!region.empty(), "EvaluationOptions::region", "must name a region (\"all\" for the whole mesh)");
+  core::require_positive(delta_m, "EvaluationOptions::delta_m");
+  core::require_positive(tau_m, "EvaluationOptions::tau_m");
+  core::require_at_least(samples, 1, "EvaluationOptions::samples");
 }
 
 MetricsReport evaluate_metrics(const core::GroundTruthObject& object, const core::TactileCloud& cloud,

@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/geometry/surface_distance.hpp"
-#include "option_checks.hpp"
 
 namespace palpate::evaluate {
 namespace {
@@ -38,9 +38,9 @@ double fraction_within(const Eigen::VectorXd& distances_m, double tau_m) {
 }  // namespace
 
 void MeshComparisonOptions::validate() const {
-  if (taus_m.empty()) throw core::InputError(std::string("--tau"), "at least one τ is needed");
-  for (const double tau : taus_m) require_positive_distance(tau, "--tau");
-  require_positive_count(reconstruction_samples, "--samples");
+  core::require(!taus_m.empty(), "MeshComparisonOptions::taus_m", "at least one τ is needed");
+  for (const double tau : taus_m) core::require_positive(tau, "MeshComparisonOptions::taus_m");
+  core::require_at_least(reconstruction_samples, 1, "MeshComparisonOptions::reconstruction_samples");
 }
 
 MeshComparison compare_meshes(const core::TriangleMesh& reconstruction, const core::TriangleMesh& truth,

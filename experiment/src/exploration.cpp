@@ -8,6 +8,7 @@
 #include "palpate/control/arm_task.hpp"
 #include "palpate/control/controller_factory.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/mesh_io.hpp"
 #include "palpate/core/tactile_cloud_recorder.hpp"
 #include "palpate/core/time_series_recorder.hpp"
@@ -58,29 +59,47 @@ struct PreparedRun {
   std::unique_ptr<control::Controller> controller;
 };
 
+/// The scene with the settings' overrides; an error about an overridden
+/// value names the ExploreSettings field, not the scene's key.
+Scene override_scene(const Scene& scene_in, const ExploreSettings& settings) {
+  Scene scene = scene_in;
+  if (settings.controller) {
+    // Named here: the scene file, which the factory's error would name, did not choose it.
+    core::require(control::is_controller_name(*settings.controller), "ExploreSettings::controller",
+                  "unknown controller '" + *settings.controller + "' (controllers: " + control::controller_name_list() +
+                      ")");
+    scene.controller = *settings.controller;
+  }
+  if (settings.seed) scene.seed = *settings.seed;
+  if (settings.duration_s) {
+    scene.duration_s = *settings.duration_s;
+    scene.written.add("EpisodeOptions::duration_s", "ExploreSettings::duration_s");
+  }
+  validate_scene_settings(scene);
+  return scene;
+}
+
+/// The scene's controller; an error about a parameter names its key and line.
+std::unique_ptr<control::Controller> make_scene_controller(const Scene& scene, const control::HandArmLayout& layout,
+                                                           std::vector<control::ArmReference> references) {
+  try {
+    return control::make_controller(scene.controller, scene.controller_parameters, layout, std::move(references));
+  } catch (const core::OptionError& error) {
+    scene.written.rethrow(core::OptionError("controller.parameters." + error.name(), error.problem()));
+  } catch (const core::InputError& error) {
+    throw core::InputError(scene.file, std::string("controller: ") + error.what());
+  }
+}
+
 PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
   settings.occupancy_options.validate();
   PreparedRun prepared;
   Scene& scene = prepared.scene;
-  scene = scene_in;
-  if (settings.controller) {
-    // Named here: the scene file, which the factory's error would name, did not choose it.
-    if (!control::is_controller_name(*settings.controller))
-      throw core::InputError(std::string("--controller"), "unknown controller '" + *settings.controller +
-                                                              "' (controllers: " + control::controller_name_list() + ")");
-    scene.controller = *settings.controller;
-  }
-  if (settings.seed) scene.seed = *settings.seed;
+  scene = override_scene(scene_in, settings);
   scene.T_world_object = draw_object_pose(scene.T_world_object, scene.object_placement_noise, scene.seed);
-  if (settings.duration_s) {
-    if (!(*settings.duration_s > 0.0)) throw core::InputError(std::string("--duration"), "must be > 0 s");
-    scene.duration_s = *settings.duration_s;
-  }
 
   sim::WorldOptions& world_options = prepared.world_options;
-  world_options.friction_coefficient = scene.friction_coefficient;
-  world_options.skin_stiffness_N_m = scene.skin_stiffness_N_m;
-  world_options.skin_damping_N_s_m = scene.skin_damping_N_s_m;
+  world_options = scene_world_options(scene);
   prepared.robot = build_scene_robot(scene);
   const sim::RobotModel& robot = prepared.robot;
   prepared.object = core::read_mesh(scene.object_mesh);
@@ -100,11 +119,7 @@ PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
     layout.rest_posture = q0;
   }
   std::vector<control::ArmReference> references = arm_references(scene, robot, layout);
-  try {
-    prepared.controller = control::make_controller(scene.controller, scene.controller_parameters, layout, std::move(references));
-  } catch (const core::InputError& error) {
-    throw core::InputError(scene.file, std::string("controller: ") + error.what());
-  }
+  prepared.controller = make_scene_controller(scene, layout, std::move(references));
   return prepared;
 }
 

@@ -2,7 +2,14 @@
 
 #include <random>
 
+#include "palpate/core/option_check.hpp"
+
 namespace palpate::experiment {
+
+void PlacementNoise::validate() const {
+  core::require_non_negative(xy_m, "PlacementNoise::xy_m");
+  core::require_non_negative(yaw_rad, "PlacementNoise::yaw_rad");
+}
 
 Eigen::Isometry3d draw_object_pose(const Eigen::Isometry3d& T_world_object, const PlacementNoise& noise,
                                    std::uint64_t seed) {

@@ -7,6 +7,8 @@
 #include <initializer_list>
 
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
+#include "palpate/sim/episode.hpp"
 #include "palpate/sim/compose.hpp"
 #include "palpate/sim/urdf_loader.hpp"
 #include "palpate/core/text_file.hpp"
@@ -18,6 +20,14 @@ namespace {
 namespace fs = std::filesystem;
 using yaml::join;
 using yaml::Reader;
+
+/// Reads the number at `node` into `value`, noting that scene key `key` sets
+/// options field `field`, so that validate() errors name the key and its line.
+void read_setting(const Reader& r, const YAML::Node& node, const std::string& key, const char* field, double& value,
+                  Scene& scene) {
+  value = r.number(node, key);
+  scene.written.add(field, key, r.source(), r.line(node));
+}
 
 void read_robot(const Reader& r, const YAML::Node& robot, Scene& scene) {
   r.check_map(robot, "robot", {"hand", "arm", "mount_link", "mount", "base"});
@@ -41,12 +51,15 @@ void read_sensor(const Reader& r, const YAML::Node& sensor, Scene& scene) {
     for (const YAML::Node& link : links) scene.tactile_links.push_back(r.text(link, "sensor.tactile_links"));
   }
   sim::SensorModel& model = scene.sensor;
-  if (const YAML::Node v = sensor["force_threshold_N"]) model.force_threshold_N = r.non_negative(v, "sensor.force_threshold_N");
-  if (const YAML::Node v = sensor["position_noise_m"]) model.position_noise_m = r.non_negative(v, "sensor.position_noise_m");
-  if (const YAML::Node v = sensor["normal_noise"]) model.normal_noise = r.non_negative(v, "sensor.normal_noise");
-  if (const YAML::Node v = sensor["force_noise_N"]) model.force_noise_N = r.non_negative(v, "sensor.force_noise_N");
-  if (const YAML::Node v = sensor["stiffness_N_m"]) scene.skin_stiffness_N_m = r.non_negative(v, "sensor.stiffness_N_m");
-  if (const YAML::Node v = sensor["damping_N_s_m"]) scene.skin_damping_N_s_m = r.non_negative(v, "sensor.damping_N_s_m");
+  const auto setting = [&](const char* key, const char* field, double& value) {
+    if (const YAML::Node v = sensor[key]) read_setting(r, v, std::string("sensor.") + key, field, value, scene);
+  };
+  setting("force_threshold_N", "SensorModel::force_threshold_N", model.force_threshold_N);
+  setting("position_noise_m", "SensorModel::position_noise_m", model.position_noise_m);
+  setting("normal_noise", "SensorModel::normal_noise", model.normal_noise);
+  setting("force_noise_N", "SensorModel::force_noise_N", model.force_noise_N);
+  setting("stiffness_N_m", "WorldOptions::skin_stiffness_N_m", scene.skin_stiffness_N_m);
+  setting("damping_N_s_m", "WorldOptions::skin_damping_N_s_m", scene.skin_damping_N_s_m);
 }
 
 Scene read_scene(const YAML::Node& root, const Reader& r) {
@@ -71,8 +84,10 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
   if (const YAML::Node noise = object["placement_noise"]) {
     r.check_map(noise, "object.placement_noise", {"xy_m", "yaw_rad"});
     PlacementNoise& placement = scene.object_placement_noise;
-    if (const YAML::Node v = noise["xy_m"]) placement.xy_m = r.non_negative(v, "object.placement_noise.xy_m");
-    if (const YAML::Node v = noise["yaw_rad"]) placement.yaw_rad = r.non_negative(v, "object.placement_noise.yaw_rad");
+    if (const YAML::Node v = noise["xy_m"])
+      read_setting(r, v, "object.placement_noise.xy_m", "PlacementNoise::xy_m", placement.xy_m, scene);
+    if (const YAML::Node v = noise["yaw_rad"])
+      read_setting(r, v, "object.placement_noise.yaw_rad", "PlacementNoise::yaw_rad", placement.yaw_rad, scene);
   }
   if (const YAML::Node sensor = root["sensor"]) read_sensor(r, sensor, scene);
   const YAML::Node controller = r.required(root, "", "controller");
@@ -83,6 +98,7 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
     for (auto it = parameters.begin(); it != parameters.end(); ++it) {
       const std::string key = it->first.Scalar();
       scene.controller_parameters[key] = r.text(it->second, "controller.parameters." + key);
+      scene.written.add("controller.parameters." + key, "controller.parameters." + key, r.source(), r.line(it->first));
     }
   }
   if (const YAML::Node references = root["references"]) {
@@ -99,18 +115,32 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
       }
     }
   }
-  const YAML::Node duration = r.required(root, "", "duration_s");
-  scene.duration_s = r.number(duration, "duration_s");
-  if (scene.duration_s <= 0.0) r.fail(duration, "key 'duration_s': must be > 0, got " + duration.Scalar());
+  read_setting(r, r.required(root, "", "duration_s"), "duration_s", "EpisodeOptions::duration_s", scene.duration_s, scene);
   if (const YAML::Node seed = root["seed"]) scene.seed = r.count(seed, "seed");
-  if (const YAML::Node friction = root["friction"]) {
-    scene.friction_coefficient = r.number(friction, "friction");
-    if (!(scene.friction_coefficient >= 0.0)) r.fail(friction, "key 'friction': must be >= 0, got " + friction.Scalar());
-  }
+  if (const YAML::Node friction = root["friction"])
+    read_setting(r, friction, "friction", "WorldOptions::friction_coefficient", scene.friction_coefficient, scene);
+  validate_scene_settings(scene);
   return scene;
 }
 
 }  // namespace
+
+sim::WorldOptions scene_world_options(const Scene& scene) {
+  sim::WorldOptions options;
+  options.friction_coefficient = scene.friction_coefficient;
+  options.skin_stiffness_N_m = scene.skin_stiffness_N_m;
+  options.skin_damping_N_s_m = scene.skin_damping_N_s_m;
+  return options;
+}
+
+void validate_scene_settings(const Scene& scene) {
+  scene.written.translate([&] {
+    scene.sensor.validate();
+    scene.object_placement_noise.validate();
+    scene_world_options(scene).validate();
+    sim::EpisodeOptions{.duration_s = scene.duration_s}.validate();
+  });
+}
 
 Scene parse_scene(const std::string& yaml, const std::filesystem::path& source) {
   const Reader reader(source);

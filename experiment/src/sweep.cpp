@@ -4,8 +4,10 @@
 
 #include "palpate/control/controller_factory.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/experiment/exploration.hpp"
 #include "palpate/experiment/scene.hpp"
+#include "palpate/sim/episode.hpp"
 #include "palpate/core/text_file.hpp"
 #include "yaml_reader.hpp"
 
@@ -36,7 +38,9 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& source) 
   }
   if (const YAML::Node duration = root["duration_s"]) {
     sweep.duration_s = r.number(duration, "duration_s");
-    if (!(*sweep.duration_s > 0.0)) r.fail(duration, "key 'duration_s': must be > 0, got " + duration.Scalar());
+    core::OptionNames written;
+    written.add("EpisodeOptions::duration_s", "duration_s", source, r.line(duration));
+    written.translate([&] { sim::EpisodeOptions{.duration_s = *sweep.duration_s}.validate(); });
   }
   return sweep;
 }

@@ -12,6 +12,7 @@
 
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/experiment/box_plots.hpp"
 #include "palpate/experiment/child_process.hpp"
 #include "palpate/experiment/experiment_table.hpp"
@@ -124,6 +125,7 @@ std::vector<SweepRun> prepare_sweep(const SweepOptions& arguments, const MpiWorl
 }  // namespace
 
 void run_sweep(const SweepOptions& arguments) {
+  core::require_at_least(arguments.jobs, 1, "SweepOptions::jobs");
   std::optional<MpiWorld> mpi;
   if (arguments.mpi) mpi.emplace();
   const int rank = mpi ? mpi->rank() : 0, processes = mpi ? mpi->size() : 1;

@@ -63,12 +63,6 @@ class Reader {
     return value;
   }
 
-  [[nodiscard]] double non_negative(const YAML::Node& node, const std::string& path) const {
-    const double value = number(node, path);
-    if (value < 0.0) fail(node, "key '" + path + "': must be ≥ 0, got " + node.Scalar());
-    return value;
-  }
-
   [[nodiscard]] std::uint64_t count(const YAML::Node& node, const std::string& path) const {
     std::uint64_t value = 0;
     if (!node.IsScalar() || node.Scalar().starts_with('-') || !YAML::convert<std::uint64_t>::decode(node, value))
@@ -103,6 +97,11 @@ class Reader {
   }
 
   [[nodiscard]] const fs::path& source() const { return source_; }
+  /// The node's 1-based line, 0 when unknown.
+  [[nodiscard]] static int line(const YAML::Node& node) {
+    const YAML::Mark mark = node.Mark();
+    return mark.is_null() ? 0 : mark.line + 1;
+  }
 
  private:
   fs::path source_;

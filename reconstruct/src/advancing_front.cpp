@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cgal_conversions.hpp"
-#include "option_checks.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/input_error.hpp"
 #include "spans_volume.hpp"
 
@@ -32,10 +32,9 @@ void orient_along_normals(core::TriangleMesh& mesh, const Eigen::MatrixX3d& vert
 }  // namespace
 
 void AdvancingFrontOptions::validate() const {
-  require_in_range(radius_ratio_bound, 1.0, 1e9, "--afsr-radius-ratio");
-  if (!(beta_rad > 0.0 && beta_rad < std::numbers::pi / 2.0)) {
-    throw core::InputError(std::string("--afsr-beta"), "must be in (0, pi/2) radians, got " + format_number(beta_rad));
-  }
+  core::require_in_range(radius_ratio_bound, 1.0, 1e9, "AdvancingFrontOptions::radius_ratio_bound");
+  core::require(beta_rad > 0.0 && beta_rad < std::numbers::pi / 2.0, "AdvancingFrontOptions::beta_rad",
+                "must be in (0, pi/2) radians, got " + core::format_number(beta_rad));
 }
 
 core::TriangleMesh reconstruct_advancing_front(const OrientedPoints& points, const AdvancingFrontOptions& options) {

@@ -5,16 +5,16 @@
 #include <CGAL/alpha_wrap_3.h>
 
 #include "cgal_conversions.hpp"
-#include "option_checks.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/input_error.hpp"
 
 namespace palpate::reconstruct {
 
 void AlphaWrapOptions::validate() const {
-  require_positive(relative_alpha, "--relative-alpha");
-  require_positive(relative_offset, "--relative-offset");
-  require_non_negative(alpha_m, "--alpha");
-  require_non_negative(offset_m, "--offset");
+  core::require_positive(relative_alpha, "AlphaWrapOptions::relative_alpha");
+  core::require_positive(relative_offset, "AlphaWrapOptions::relative_offset");
+  core::require_non_negative(alpha_m, "AlphaWrapOptions::alpha_m");
+  core::require_non_negative(offset_m, "AlphaWrapOptions::offset_m");
 }
 
 core::TriangleMesh reconstruct_alpha_wrap(const OrientedPoints& points, const AlphaWrapOptions& options) {

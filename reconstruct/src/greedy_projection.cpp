@@ -9,7 +9,7 @@
 #include <numbers>
 #include <vector>
 
-#include "option_checks.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/input_error.hpp"
 
 namespace palpate::reconstruct {
@@ -21,13 +21,13 @@ constexpr double kRadiusSpacings = 4.0;
 }  // namespace
 
 void GreedyProjectionOptions::validate() const {
-  require_non_negative(search_radius_m, "--gp3-radius");
-  if (!(mu > 1.0 && std::isfinite(mu))) throw core::InputError(std::string("--gp3-mu"), "must be > 1, got " + format_number(mu));
-  if (max_neighbours < 3) throw core::InputError(std::string("--gp3-neighbours"), "must be >= 3");
+  core::require_non_negative(search_radius_m, "GreedyProjectionOptions::search_radius_m");
+  core::require(mu > 1.0 && std::isfinite(mu), "GreedyProjectionOptions::mu", "must be > 1, got " + core::format_number(mu));
+  core::require_at_least(max_neighbours, 3, "GreedyProjectionOptions::max_neighbours");
   constexpr double pi = std::numbers::pi;
-  require_in_range(max_surface_angle_rad, 1e-9, pi - 1e-9, "--gp3-surface-angle");
-  require_in_range(min_triangle_angle_rad, 1e-9, pi / 3.0, "--gp3-min-angle");
-  require_in_range(max_triangle_angle_rad, pi / 3.0, pi - 1e-9, "--gp3-max-angle");
+  core::require_in_range(max_surface_angle_rad, 1e-9, pi - 1e-9, "GreedyProjectionOptions::max_surface_angle_rad");
+  core::require_in_range(min_triangle_angle_rad, 1e-9, pi / 3.0, "GreedyProjectionOptions::min_triangle_angle_rad");
+  core::require_in_range(max_triangle_angle_rad, pi / 3.0, pi - 1e-9, "GreedyProjectionOptions::max_triangle_angle_rad");
 }
 
 core::TriangleMesh reconstruct_greedy_projection(const OrientedPoints& points,
@@ -80,7 +80,7 @@ core::TriangleMesh reconstruct_greedy_projection(const OrientedPoints& points,
   all.faces.conservativeResize(f, 3);
   if (f == 0) {
     throw core::InputError(points.source, "gp3 found no triangle through the " + std::to_string(points.size()) +
-                                              " points (search radius " + format_number(radius_m) + " m)");
+                                              " points (search radius " + core::format_number(radius_m) + " m)");
   }
   return core::submesh(all, Eigen::VectorXi::LinSpaced(f, 0, static_cast<int>(f) - 1));
 }

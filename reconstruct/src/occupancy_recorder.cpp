@@ -11,7 +11,7 @@
 #include <utility>
 
 #include "octree_volumes.hpp"
-#include "option_checks.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/reconstruct/occupancy.hpp"
@@ -138,10 +138,9 @@ struct OccupancyRecorder::Map {
 };
 
 void OccupancyOptions::validate() const {
-  require_positive(resolution_m, "--resolution");
-  if (!(remark_voxels > 0.0 && remark_voxels <= 1.0)) {
-    throw core::InputError(std::string("--remark-voxels"), "must be in (0, 1], got " + format_number(remark_voxels));
-  }
+  core::require_positive(resolution_m, "OccupancyOptions::resolution_m");
+  core::require(remark_voxels > 0.0 && remark_voxels <= 1.0, "OccupancyOptions::remark_voxels",
+                "must be in (0, 1], got " + core::format_number(remark_voxels));
 }
 
 OccupancyRecorder::OccupancyRecorder(std::vector<geometry::LinkPrimitive> volumes, std::filesystem::path out_path,

@@ -10,18 +10,18 @@
 #include <vector>
 
 #include "cgal_conversions.hpp"
-#include "option_checks.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/input_error.hpp"
 #include "spans_volume.hpp"
 
 namespace palpate::reconstruct {
 
 void PoissonOptions::validate() const {
-  if (spacing_neighbours < 1) throw core::InputError(std::string("--poisson-spacing-neighbours"), "must be >= 1");
-  require_in_range(min_triangle_angle_deg, 1e-9, 30.0, "--poisson-angle");
-  require_positive(max_triangle_radius_spacings, "--poisson-radius");
-  require_positive(max_surface_distance_spacings, "--poisson-distance");
-  require_in_range(min_thickness_ratio, 0.0, 1.0, "--poisson-min-thickness");
+  core::require_at_least(spacing_neighbours, 1, "PoissonOptions::spacing_neighbours");
+  core::require_in_range(min_triangle_angle_deg, 1e-9, 30.0, "PoissonOptions::min_triangle_angle_deg");
+  core::require_positive(max_triangle_radius_spacings, "PoissonOptions::max_triangle_radius_spacings");
+  core::require_positive(max_surface_distance_spacings, "PoissonOptions::max_surface_distance_spacings");
+  core::require_in_range(min_thickness_ratio, 0.0, 1.0, "PoissonOptions::min_thickness_ratio");
 }
 
 Eigen::Index poisson_minimum_points(const PoissonOptions& options) {

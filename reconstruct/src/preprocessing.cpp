@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "option_checks.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/input_error.hpp"
 
 namespace palpate::reconstruct {
@@ -134,11 +134,11 @@ bool every_normal_nonzero(const core::TactileCloud& cloud) {
 }  // namespace
 
 void PreprocessOptions::validate() const {
-  require_non_negative(voxel_size_m, "--voxel");
-  if (outlier_neighbours < 0) throw core::InputError(std::string("--outlier-neighbours"), "must be >= 0 (0: off)");
-  require_positive(outlier_std_ratio, "--outlier-std");
-  require_non_negative(mls_radius_m, "--mls-radius");
-  if (normal_neighbours < 3) throw core::InputError(std::string("--normal-neighbours"), "must be >= 3");
+  core::require_non_negative(voxel_size_m, "PreprocessOptions::voxel_size_m");
+  core::require_at_least(outlier_neighbours, 0, "PreprocessOptions::outlier_neighbours");
+  core::require_positive(outlier_std_ratio, "PreprocessOptions::outlier_std_ratio");
+  core::require_non_negative(mls_radius_m, "PreprocessOptions::mls_radius_m");
+  core::require_at_least(normal_neighbours, 3, "PreprocessOptions::normal_neighbours");
 }
 
 OrientedPoints preprocess(const core::TactileCloud& cloud, const PreprocessOptions& options, bool need_normals,

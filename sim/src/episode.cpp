@@ -3,21 +3,13 @@
 #include <cmath>
 #include <sstream>
 
-#include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 
 namespace palpate::sim {
 
 void EpisodeOptions::validate() const {
-  if (!(duration_s > 0.0) || !std::isfinite(duration_s)) {
-    std::ostringstream text;
-    text << "must be > 0 s, got " << duration_s;
-    throw core::InputError(std::string("duration_s"), text.str());
-  }
-  if (!(max_joint_speed_rad_s > 0.0)) {
-    std::ostringstream text;
-    text << "must be > 0 rad/s, got " << max_joint_speed_rad_s;
-    throw core::InputError(std::string("max_joint_speed_rad_s"), text.str());
-  }
+  core::require_positive(duration_s, "EpisodeOptions::duration_s");
+  core::require_positive(max_joint_speed_rad_s, "EpisodeOptions::max_joint_speed_rad_s");
 }
 
 Episode::Episode(const RobotModel& model, World& world, MultibodyDynamics& dynamics, TactileSkin& skin,

@@ -2,28 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
-#include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 
 namespace palpate::sim {
-namespace {
-
-void require_non_negative(const char* field, double value) {
-  if (value >= 0.0 && std::isfinite(value)) return;
-  std::ostringstream text;
-  text << "must be ≥ 0, got " << value;
-  throw core::InputError(std::string(field), text.str());
-}
-
-}  // namespace
-
 void SensorModel::validate() const {
-  require_non_negative("force_threshold_N", force_threshold_N);
-  require_non_negative("position_noise_m", position_noise_m);
-  require_non_negative("normal_noise", normal_noise);
-  require_non_negative("force_noise_N", force_noise_N);
+  core::require_non_negative(force_threshold_N, "SensorModel::force_threshold_N");
+  core::require_non_negative(position_noise_m, "SensorModel::position_noise_m");
+  core::require_non_negative(normal_noise, "SensorModel::normal_noise");
+  core::require_non_negative(force_noise_N, "SensorModel::force_noise_N");
 }
 
 TactileSkin::TactileSkin(const RobotModel& model, const SensorModel& sensor, double time_step_s, std::uint64_t seed)

@@ -27,17 +27,13 @@
 #include "bullet_multibody.hpp"
 #include "multibody_kernels.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/geometry/coplanar_merge.hpp"
 #include "size_checks.hpp"
 
 namespace palpate::sim {
 namespace {
 
-[[noreturn]] void bad_option(const char* field, const std::string& requirement, double value) {
-  std::ostringstream text;
-  text << requirement << ", got " << value;
-  throw core::InputError(std::string(field), text.str());
-}
 
 /// gContactAddedCallback for static meshes flagged CF_CUSTOM_MATERIAL_CALLBACK.
 /// Static objects are added after the robot's colliders, so their broadphase
@@ -85,24 +81,18 @@ class ManifoldDispatcher : public btCollisionDispatcher {
 }  // namespace
 
 void WorldOptions::validate() const {
-  if (!(time_step_s > 0.0) || !std::isfinite(time_step_s)) bad_option("time_step_s", "must be > 0 s", time_step_s);
-  if (!gravity_m_s2.allFinite()) throw core::InputError(std::string("gravity_m_s2"), "must be finite");
-  if (solver_iterations <= 0) bad_option("solver_iterations", "must be > 0", solver_iterations);
-  if (!(contact_erp > 0.0 && contact_erp <= 1.0)) bad_option("contact_erp", "must be in (0, 1]", contact_erp);
-  if (!(friction_coefficient >= 0.0) || !std::isfinite(friction_coefficient))
-    bad_option("friction_coefficient", "must be ≥ 0", friction_coefficient);
-  if (!(skin_stiffness_N_m >= 0.0) || !std::isfinite(skin_stiffness_N_m))
-    bad_option("skin_stiffness_N_m", "must be ≥ 0 N/m", skin_stiffness_N_m);
-  if (!(skin_damping_N_s_m >= 0.0) || !std::isfinite(skin_damping_N_s_m))
-    bad_option("skin_damping_N_s_m", "must be ≥ 0 N·s/m", skin_damping_N_s_m);
-  if (!(collision_margin_m > 0.0) || !std::isfinite(collision_margin_m))
-    bad_option("collision_margin_m", "must be > 0 m", collision_margin_m);
-  if (!(contact_processing_threshold_m > 0.0) || !std::isfinite(contact_processing_threshold_m))
-    bad_option("contact_processing_threshold_m", "must be > 0 m", contact_processing_threshold_m);
-  if (!(contact_breaking_threshold_m > 0.0) || !std::isfinite(contact_breaking_threshold_m))
-    bad_option("contact_breaking_threshold_m", "must be > 0 m", contact_breaking_threshold_m);
-  if (!(sphere_contact_breaking_threshold_m > 0.0) || !std::isfinite(sphere_contact_breaking_threshold_m))
-    bad_option("sphere_contact_breaking_threshold_m", "must be > 0 m", sphere_contact_breaking_threshold_m);
+  core::require_positive(time_step_s, "WorldOptions::time_step_s");
+  core::require(gravity_m_s2.allFinite(), "WorldOptions::gravity_m_s2", "must be finite");
+  core::require_at_least(solver_iterations, 1, "WorldOptions::solver_iterations");
+  core::require(contact_erp > 0.0 && contact_erp <= 1.0, "WorldOptions::contact_erp",
+                "must be in (0, 1], got " + core::format_number(contact_erp));
+  core::require_non_negative(friction_coefficient, "WorldOptions::friction_coefficient");
+  core::require_non_negative(skin_stiffness_N_m, "WorldOptions::skin_stiffness_N_m");
+  core::require_non_negative(skin_damping_N_s_m, "WorldOptions::skin_damping_N_s_m");
+  core::require_positive(collision_margin_m, "WorldOptions::collision_margin_m");
+  core::require_positive(contact_processing_threshold_m, "WorldOptions::contact_processing_threshold_m");
+  core::require_positive(contact_breaking_threshold_m, "WorldOptions::contact_breaking_threshold_m");
+  core::require_positive(sphere_contact_breaking_threshold_m, "WorldOptions::sphere_contact_breaking_threshold_m");
 }
 
 struct World::Impl {

@@ -39,3 +39,6 @@ palpate_cli_test(demo_cli_test.cpp palpate_core LABELS slow)
 # evaluate, bump and reconstruct --occupancy on a run whose object was moved.
 palpate_cli_test(placed_object_cli_test.cpp palpate_experiment)
 palpate_cli_test(placed_object_run_cli_test.cpp palpate_core LABELS slow)
+
+# Every option error of every command names the flag the user wrote.
+palpate_cli_test(option_names_cli_test.cpp palpate_core)

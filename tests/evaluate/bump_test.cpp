@@ -332,22 +332,22 @@ TEST(Bump, BadInputNamesTheFileOrOption) {
     mutate(options);
     return error_of(fine, options);
   };
-  EXPECT_NE(option_error([](BumpOptions& o) { o.plane_distance_threshold_m = 0.0; }).find("--plane-threshold"),
+  EXPECT_NE(option_error([](BumpOptions& o) { o.plane_distance_threshold_m = 0.0; }).find("BumpOptions::plane_distance_threshold_m: must be"),
             std::string::npos);
-  EXPECT_NE(option_error([](BumpOptions& o) { o.ransac_max_iterations = 0; }).find("--ransac-iterations"),
+  EXPECT_NE(option_error([](BumpOptions& o) { o.ransac_max_iterations = 0; }).find("BumpOptions::ransac_max_iterations: must be"),
             std::string::npos);
-  EXPECT_NE(option_error([](BumpOptions& o) { o.min_rise_m = -0.002; }).find("--min-rise"), std::string::npos);
-  EXPECT_NE(option_error([](BumpOptions& o) { o.cluster_tolerance_m = std::nan(""); }).find("--cluster-tolerance"),
+  EXPECT_NE(option_error([](BumpOptions& o) { o.min_rise_m = -0.002; }).find("BumpOptions::min_rise_m: must be"), std::string::npos);
+  EXPECT_NE(option_error([](BumpOptions& o) { o.cluster_tolerance_m = std::nan(""); }).find("BumpOptions::cluster_tolerance_m: must be"),
             std::string::npos);
-  EXPECT_NE(option_error([](BumpOptions& o) { o.min_cluster_size = 0; }).find("--min-cluster-size"), std::string::npos);
-  EXPECT_NE(option_error([](BumpOptions& o) { o.max_footprint_m = 0.0; }).find("--max-footprint"), std::string::npos);
-  EXPECT_NE(option_error([](BumpOptions& o) { o.fit_margin_m = -1.0; }).find("--fit-margin"), std::string::npos);
-  EXPECT_NE(option_error([](BumpOptions& o) { o.time_step_s = 0.0; }).find("--time-step"), std::string::npos);
-  EXPECT_NE(option_error([](BumpOptions& o) { o.settle_center_tolerance_m = -1.0; }).find("--settle-center"),
+  EXPECT_NE(option_error([](BumpOptions& o) { o.min_cluster_size = 0; }).find("BumpOptions::min_cluster_size: must be"), std::string::npos);
+  EXPECT_NE(option_error([](BumpOptions& o) { o.max_footprint_m = 0.0; }).find("BumpOptions::max_footprint_m: must be"), std::string::npos);
+  EXPECT_NE(option_error([](BumpOptions& o) { o.fit_margin_m = -1.0; }).find("BumpOptions::fit_margin_m: must be"), std::string::npos);
+  EXPECT_NE(option_error([](BumpOptions& o) { o.time_step_s = 0.0; }).find("BumpOptions::time_step_s: must be"), std::string::npos);
+  EXPECT_NE(option_error([](BumpOptions& o) { o.settle_center_tolerance_m = -1.0; }).find("BumpOptions::settle_center_tolerance_m: must be"),
             std::string::npos);
   EXPECT_NE(option_error([](BumpOptions& o) {
               o.settle_height_tolerance_m = std::numeric_limits<double>::infinity();
-            }).find("--settle-height"),
+            }).find("BumpOptions::settle_height_tolerance_m: must be"),
             std::string::npos);
 }
 

@@ -106,13 +106,13 @@ TEST(Evaluation, BadInputIsAnInputErrorNamingIt) {
 
   EvaluationOptions options = small_options("all");
   options.delta_m = 0.0;
-  EXPECT_THAT(message(table.cloud, options), HasSubstr("--delta"));
+  EXPECT_THAT(message(table.cloud, options), HasSubstr("EvaluationOptions::delta_m: must be > 0"));
   options = small_options("all");
   options.tau_m = -0.001;
-  EXPECT_THAT(message(table.cloud, options), HasSubstr("--tau"));
+  EXPECT_THAT(message(table.cloud, options), HasSubstr("EvaluationOptions::tau_m: must be > 0"));
   options = small_options("all");
   options.samples = 0;
-  EXPECT_THAT(message(table.cloud, options), HasSubstr("--samples"));
+  EXPECT_THAT(message(table.cloud, options), HasSubstr("EvaluationOptions::samples: must be >= 1"));
 }
 
 TEST(Evaluation, MissingFilesAreNamed) {

@@ -120,8 +120,8 @@ TEST(Scene, WrongTypeNamesFileLineAndKey) {
   expect_error(edited("  pose: {xyz", "  pose: {xyz: [0.5, 0]}"), "12:", "key 'object.pose.xyz': expected a list of 3 numbers");
   expect_error(edited("  name: active", "  name: [active]"), "18:", "key 'controller.name': expected a string");
   expect_error(edited("seed: 42", "seed: -3"), "24:", "key 'seed': expected a non-negative integer");
-  expect_error(edited("  force_noise_N", "  force_noise_N: -0.01"), "16:", "key 'sensor.force_noise_N': must be ≥ 0");
-  expect_error(edited("  force_noise_N", "  stiffness_N_m: -1"), "16:", "key 'sensor.stiffness_N_m': must be ≥ 0");
+  expect_error(edited("  force_noise_N", "  force_noise_N: -0.01"), "16:", "key 'sensor.force_noise_N': must be >= 0, got -");
+  expect_error(edited("  force_noise_N", "  stiffness_N_m: -1"), "16:", "key 'sensor.stiffness_N_m': must be >= 0, got -");
   expect_error(edited("duration_s", "duration_s: 0"), "23:", "key 'duration_s': must be > 0");
   expect_error(edited("  - {rpy", "  - {rpy: [0, 0, 0], until_touching: index_link_0}"), "22:",
                "key 'references[1].until_touching': expected a list of link names");
@@ -145,7 +145,7 @@ TEST(Scene, ReadsAndChecksThePlacementNoise) {
   EXPECT_EQ(noisy.object_placement_noise.xy_m, 0.005);
   EXPECT_EQ(noisy.object_placement_noise.yaw_rad, 0.03);
   expect_error(edited("  pose: {xyz", "  pose: {xyz: [0.5, 0, 0]}\n  placement_noise: {xy_m: -0.005}"), "13:",
-               "key 'object.placement_noise.xy_m': must be ≥ 0");
+               "key 'object.placement_noise.xy_m': must be >= 0, got -");
   expect_error(edited("  pose: {xyz", "  pose: {xyz: [0.5, 0, 0]}\n  placement_noise: {z_m: 0.005}"), "13:",
                "unknown key 'object.placement_noise.z_m'");
 }

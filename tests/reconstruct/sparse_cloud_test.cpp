@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/reconstruct/surface_reconstruction.hpp"
 #include "palpate/objects/sphere_union.hpp"
 #include "reconstruct_test_clouds.hpp"
@@ -151,14 +152,15 @@ TEST(DegenerateClouds, PoissonWithoutNormalsNeedsEstimation) {
   EXPECT_TRUE(mesh_or_input_error(cloud, SurfaceMethod::alpha_wrap, no_estimation, message)) << message;
 }
 
-TEST(PreprocessOptions, RejectBadFieldsByOption) {
+TEST(PreprocessOptions, RejectBadFieldsByName) {
   PreprocessOptions options;
   options.voxel_size_m = -1.0;
   try {
     options.validate();
     FAIL();
-  } catch (const core::InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("--voxel: ", 0), 0U) << e.what();
+  } catch (const core::OptionError& e) {
+    EXPECT_EQ(e.name(), "PreprocessOptions::voxel_size_m");
+    EXPECT_EQ(std::string(e.what()), "PreprocessOptions::voxel_size_m: must be >= 0, got -1");
   }
   AlphaWrapOptions wrap;
   wrap.relative_alpha = 0.0;

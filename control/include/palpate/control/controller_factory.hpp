@@ -40,9 +40,9 @@ namespace palpate::control {
 /// Whether `name` is one of them.
 [[nodiscard]] bool is_controller_name(std::string_view name);
 
-/// Throws core::InputError for an unknown name (listing the known ones), an
-/// unknown parameter, a value that is not a number, a value out of range
-/// (naming the parameter), or an arm without reference frames.
+/// Throws core::InputError for an unknown name (listing the known ones) or an
+/// arm without reference frames, and core::OptionError naming the parameter
+/// for an unknown parameter, a value that is not a number or one out of range.
 [[nodiscard]] std::unique_ptr<Controller> make_controller(std::string_view name,
                                                           const std::map<std::string, std::string>& parameters,
                                                           const HandArmLayout& layout,

@@ -35,7 +35,7 @@
 
 namespace palpate::evaluate {
 
-/// Each field's `palpate bump` flag is given in brackets; validate() names it.
+/// Each field's `palpate bump` flag is given in brackets.
 struct BumpOptions {
   /// [--plane-threshold] RANSAC inlier band: samples within this distance of
   /// the plane support it, m.
@@ -71,7 +71,7 @@ struct BumpOptions {
   /// (m; a tenth of a 10 mm bump).
   double settle_height_tolerance_m = 0.001;
 
-  /// Throws core::InputError naming the flag of the first bad field (e.g. "--min-rise").
+  /// Throws core::OptionError naming the first bad field.
   void validate() const;
 };
 

@@ -15,6 +15,9 @@ struct PlacementNoise {
   double xy_m = 0.0;
   /// Of the turn about the world z axis through the object's origin, rad (≥ 0).
   double yaw_rad = 0.0;
+
+  /// Throws core::OptionError naming the first field that is not finite and ≥ 0.
+  void validate() const;
 };
 
 /// T_world_object shifted by (dx, dy, 0) and turned by dψ about world z at

@@ -61,6 +61,7 @@
 #include <string>
 #include <vector>
 
+#include "palpate/core/option_check.hpp"
 #include "palpate/experiment/object_placement.hpp"
 #include "palpate/sim/robot_model.hpp"
 #include "palpate/sim/tactile_skin.hpp"
@@ -109,7 +110,18 @@ struct Scene {
   double friction_coefficient = sim::WorldOptions{}.friction_coefficient;
   double skin_stiffness_N_m = sim::WorldOptions{}.skin_stiffness_N_m;
   double skin_damping_N_s_m = sim::WorldOptions{}.skin_damping_N_s_m;
+
+  /// Options field → the key (and line) of the scene file that set it; the
+  /// controller's parameters are entered as "controller.parameters.NAME".
+  core::OptionNames written;
 };
+
+/// The world options a run of the scene uses (its friction and skin).
+[[nodiscard]] sim::WorldOptions scene_world_options(const Scene& scene);
+
+/// Validates the scene's sensor model, placement noise, world options and
+/// duration; an error names the scene key and line that set the bad value.
+void validate_scene_settings(const Scene& scene);
 
 /// Reads and checks a scene file (the files it names are not read here).
 [[nodiscard]] Scene load_scene(const std::filesystem::path& file);
