@@ -8,6 +8,7 @@ add_library(palpate_geometry
   src/planar_triangulation.cpp
   src/coplanar_merge.cpp
   src/surface_distance.cpp
+  src/ray_cast.cpp
 )
 target_include_directories(palpate_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(palpate_geometry PUBLIC palpate_core Eigen3::Eigen PRIVATE CGAL::CGAL)

@@ -13,4 +13,4 @@ add_library(palpate_objects
   src/synthetic_scan.cpp
 )
 target_include_directories(palpate_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(palpate_objects PUBLIC palpate_core palpate_geometry PRIVATE CGAL::CGAL)
+target_link_libraries(palpate_objects PUBLIC palpate_core palpate_geometry)

@@ -68,14 +68,21 @@ ActiveController::ActiveController(const ActiveControllerOptions& options, const
 
 void ActiveController::compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,
                                Eigen::Ref<Eigen::VectorXd> tau_N_m) {
-  const int n = layout_.n, b = block_start_, m = block_size_;
-  if (dynamics.n() != n || tau_N_m.size() != n) throw std::invalid_argument("ActiveController: n mismatch");
-  const Eigen::VectorXd& q = dynamics.q();
-  const Eigen::VectorXd& qdot = dynamics.qdot();
+  if (dynamics.n() != layout_.n || tau_N_m.size() != layout_.n)
+    throw std::invalid_argument("ActiveController: n mismatch");
   dynamics.gravity_torques(g_);
   dynamics.mass_matrix(M_);
+  const int rows = constrain_contacts(dynamics, contacts);
+  arm_task_.compute(dynamics, contacts, t_s, tau_task_, B_arm_);
+  x_.setZero();
+  B_.setZero();
+  approach_free_links(dynamics, contacts);
+  hold_posture(dynamics, contacts.empty());
+  project_and_integrate(dynamics, rows, tau_N_m);
+}
 
-  // Contacts: the Jacobian-transpose force and the rows to project out.
+int ActiveController::constrain_contacts(const Dynamics& dynamics, std::span<const core::Contact> contacts) {
+  const int b = block_start_, m = block_size_;
   std::fill(in_contact_.begin(), in_contact_.end(), 0);
   tau_c_.setZero();
   int rows = 0;
@@ -97,47 +104,46 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
   // I − J_rowsᵀ V with both zero outside the projection's columns.
   J_rows_.topLeftCorner(rows, b).setZero();
   V_.block(0, b, rows, m) = null_space_.lambda_J_M_inv();
+  return rows;
+}
 
-  arm_task_.compute(dynamics, contacts, t_s, tau_task_, B_arm_);
-
-  // Free tactile links approach (eq. 4.4.1), once there is a surface to approach.
-  x_.setZero();
-  B_.setZero();
-  if (!contacts.empty()) {
-    for (const geometry::LinkPrimitive& surface : layout_.tactile_surfaces) {
-      if (in_contact_[surface.link]) continue;
-      const Eigen::Isometry3d T_world_link = dynamics.link_pose(surface.link);
-      const Eigen::Vector3d centre = T_world_link * surface.T_link_shape.translation();
-      const Eigen::Vector3d toward = approach_velocity(contacts[*closest_contact(contacts, centre)], centre, 1.0);
-      const Eigen::Vector3d p_desired =
-          desired_contact_point(surface, T_world_link, toward, options_.distal_fraction);
-      const Eigen::Vector3d v_desired = approach_velocity(contacts[*closest_contact(contacts, p_desired)], p_desired,
-                                                          options_.approach_speed_m_s);
-      dynamics.point_jacobian(surface.link, p_desired, J_point_);
-      const auto J_block = J_point_.middleCols(b, m);
-      // Jᵀ J couples only the joints that move the link (the arm's and its
-      // finger's, 11 of 23; none when only joints outside the projection
-      // move it): the m × m product cost more than the rest of the loop.
-      int num_moving = 0;
-      for (int j = 0; j < m; ++j)
-        if (!J_block.col(j).isZero(0.0)) moving_[num_moving++] = j;
-      for (int u = 0; u < num_moving; ++u) {
-        const int j = moving_[u];
-        x_[j] += options_.approach_gain_N_s_m * J_block.col(j).dot(v_desired);
-        for (int w = 0; w < num_moving; ++w) {
-          const int i = moving_[w];
-          B_(i, j) += options_.approach_gain_N_s_m * J_block.col(i).dot(J_block.col(j));
-        }
+void ActiveController::approach_free_links(const Dynamics& dynamics, std::span<const core::Contact> contacts) {
+  // Only once there is a surface to approach.
+  if (contacts.empty()) return;
+  const int b = block_start_, m = block_size_;
+  for (const geometry::LinkPrimitive& surface : layout_.tactile_surfaces) {
+    if (in_contact_[surface.link]) continue;
+    const Eigen::Isometry3d T_world_link = dynamics.link_pose(surface.link);
+    const Eigen::Vector3d centre = T_world_link * surface.T_link_shape.translation();
+    const Eigen::Vector3d toward = approach_velocity(contacts[*closest_contact(contacts, centre)], centre, 1.0);
+    const Eigen::Vector3d p_desired = desired_contact_point(surface, T_world_link, toward, options_.distal_fraction);
+    const Eigen::Vector3d v_desired = approach_velocity(contacts[*closest_contact(contacts, p_desired)], p_desired,
+                                                        options_.approach_speed_m_s);
+    dynamics.point_jacobian(surface.link, p_desired, J_point_);
+    const auto J_block = J_point_.middleCols(b, m);
+    // Jᵀ J couples only the joints that move the link (the arm's and its
+    // finger's, 11 of 23; none when only joints outside the projection
+    // move it): the m × m product cost more than the rest of the loop.
+    int num_moving = 0;
+    for (int j = 0; j < m; ++j)
+      if (!J_block.col(j).isZero(0.0)) moving_[num_moving++] = j;
+    for (int u = 0; u < num_moving; ++u) {
+      const int j = moving_[u];
+      x_[j] += options_.approach_gain_N_s_m * J_block.col(j).dot(v_desired);
+      for (int w = 0; w < num_moving; ++w) {
+        const int i = moving_[w];
+        B_(i, j) += options_.approach_gain_N_s_m * J_block.col(i).dot(J_block.col(j));
       }
     }
   }
+}
 
-  // Hand posture and joint-limit avoidance, both projected. (Outside the
-  // projection, the avoidance bent the contact forces: cup1 mean 0.51 -> 0.99 N.)
+void ActiveController::hold_posture(const Dynamics& dynamics, bool free) {
+  const Eigen::VectorXd& q = dynamics.q();
   const double posture_stiffness =
-      contacts.empty() ? options_.free_posture_stiffness_N_m_rad : options_.posture_stiffness_N_m_rad;
-  for (int d = layout_.first_hand_dof; d < n; ++d) {
-    const int i = d - b;
+      free ? options_.free_posture_stiffness_N_m_rad : options_.posture_stiffness_N_m_rad;
+  for (int d = layout_.first_hand_dof; d < layout_.n; ++d) {
+    const int i = d - block_start_;
     x_[i] += posture_stiffness * (layout_.rest_posture[d] - q[d]);
     const double above_lower = q[d] - dynamics.q_lower()[d], below_upper = dynamics.q_upper()[d] - q[d];
     if (above_lower < options_.lower_limit_margin_rad)
@@ -146,6 +152,10 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
       x_[i] -= options_.limit_stiffness_N_m_rad * (options_.limit_margin_rad - below_upper);
     B_(i, i) += options_.posture_damping_N_m_s_rad;
   }
+}
+
+void ActiveController::project_and_integrate(const Dynamics& dynamics, int rows, Eigen::Ref<Eigen::VectorXd> tau_N_m) {
+  const int b = block_start_, m = block_size_;
   // Over all n joints: P = N_Cᵀ on the projected block (with the arm held,
   // the identity on the arm's joints), the damping of the arm task and of
   // the block, and y = (I + dt P B M⁻¹)⁻¹ P (x − B q̇), which lies in P's range.
@@ -153,7 +163,7 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
   B_full_.block(b, b, m, m) += B_;
   x_full_ = tau_task_;
   x_full_.segment(b, m) += x_;
-  x_full_.noalias() -= B_full_ * qdot;
+  x_full_.noalias() -= B_full_ * dynamics.qdot();
   r_ = x_full_;
   null_space_.project(x_full_.segment(b, m), r_.segment(b, m));
   implicit_.solve_projected(M_, B_full_, J_rows_.topRows(rows), V_.topRows(rows), r_, layout_.time_step_s, y_);

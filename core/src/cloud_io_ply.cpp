@@ -3,9 +3,12 @@
 // elements after them (faces of a mesh) are not read at all.
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "cloud_fields.hpp"
@@ -102,18 +105,53 @@ class PlyBodyReader {
   const std::filesystem::path& path_;
 };
 
-}  // namespace
+struct PlyHeader {
+  PlyFormat format = PlyFormat::ascii;
+  std::vector<PlyElement> elements;
+};
 
-TactileCloud read_ply_cloud(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open");
+PlyFormat parse_format(const std::string& name, const std::filesystem::path& path, int line) {
+  if (name == "ascii") return PlyFormat::ascii;
+  if (name == "binary_little_endian") return PlyFormat::binary_little_endian;
+  if (name == "binary_big_endian") return PlyFormat::binary_big_endian;
+  throw InputError(path, line, "unknown PLY format '" + name + "'");
+}
+
+PlyElement parse_element(const std::vector<std::string>& words, const std::filesystem::path& path, int line) {
+  try {
+    const long long count = std::stoll(words[2]);
+    if (count < 0) throw std::invalid_argument(words[2]);
+    return PlyElement{words[1], static_cast<std::size_t>(count), {}};
+  } catch (const std::exception&) {
+    throw InputError(path, line, "PLY element count '" + words[2] + "' is not a non-negative integer");
+  }
+}
+
+/// A property line; only the vertex element's properties name sample fields.
+PlyProperty parse_property(const std::vector<std::string>& words, const std::string& text, bool of_vertex,
+                           const std::filesystem::path& path, int line) {
+  PlyProperty property;
+  if (words.size() == 5 && words[1] == "list") {
+    property.is_list = true;
+    property.list_count_type = require_scalar(words[2], path, line);
+    property.type = require_scalar(words[3], path, line);
+    property.name = words[4];
+  } else if (words.size() == 3) {
+    property.type = require_scalar(words[1], path, line);
+    property.name = words[2];
+    if (of_vertex) property.target = detail::sample_field_named(property.name);
+  } else {
+    throw InputError(path, line, "malformed PLY property line '" + text + "'");
+  }
+  return property;
+}
+
+/// The header after the magic line, up to and including end_header.
+PlyHeader read_header(std::istream& in, const std::filesystem::path& path) {
   std::string line;
   int line_number = 1;
-  if (!std::getline(in, line) || (line != "ply" && line != "ply\r")) throw InputError(path, "not a PLY file (no 'ply' magic)");
-
   std::optional<PlyFormat> format;
-  std::vector<PlyElement> elements;
-  bool header_done = false;
+  PlyHeader header;
   while (std::getline(in, line)) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -121,63 +159,51 @@ TactileCloud read_ply_cloud(const std::filesystem::path& path) {
     if (words.empty()) continue;
     const std::string& key = words[0];
     if (key == "end_header") {
-      header_done = true;
-      break;
-    } else if (key == "comment" || key == "obj_info") {
-      continue;
-    } else if (key == "format" && words.size() == 3) {
-      if (words[1] == "ascii") format = PlyFormat::ascii;
-      else if (words[1] == "binary_little_endian") format = PlyFormat::binary_little_endian;
-      else if (words[1] == "binary_big_endian") format = PlyFormat::binary_big_endian;
-      else throw InputError(path, line_number, "unknown PLY format '" + words[1] + "'");
+      if (!format) throw InputError(path, "PLY header has no format line");
+      header.format = *format;
+      return header;
+    }
+    if (key == "comment" || key == "obj_info") continue;
+    if (key == "format" && words.size() == 3) {
+      format = parse_format(words[1], path, line_number);
     } else if (key == "element" && words.size() == 3) {
-      try {
-        const long long count = std::stoll(words[2]);
-        if (count < 0) throw std::invalid_argument(words[2]);
-        elements.push_back(PlyElement{words[1], static_cast<std::size_t>(count), {}});
-      } catch (const std::exception&) {
-        throw InputError(path, line_number, "PLY element count '" + words[2] + "' is not a non-negative integer");
-      }
-    } else if (key == "property" && !elements.empty()) {
-      PlyProperty property;
-      if (words.size() == 5 && words[1] == "list") {
-        property.is_list = true;
-        property.list_count_type = require_scalar(words[2], path, line_number);
-        property.type = require_scalar(words[3], path, line_number);
-        property.name = words[4];
-      } else if (words.size() == 3) {
-        property.type = require_scalar(words[1], path, line_number);
-        property.name = words[2];
-        if (elements.back().name == "vertex") property.target = detail::sample_field_named(property.name);
-      } else {
-        throw InputError(path, line_number, "malformed PLY property line '" + line + "'");
-      }
-      elements.back().properties.push_back(property);
+      header.elements.push_back(parse_element(words, path, line_number));
+    } else if (key == "property" && !header.elements.empty()) {
+      PlyElement& element = header.elements.back();
+      element.properties.push_back(parse_property(words, line, element.name == "vertex", path, line_number));
     } else {
       throw InputError(path, line_number, "unexpected PLY header line '" + line + "'");
     }
   }
-  if (!header_done) throw InputError(path, "PLY header has no end_header");
-  if (!format) throw InputError(path, "PLY header has no format line");
+  throw InputError(path, "PLY header has no end_header");
+}
 
-  const auto vertex = std::find_if(elements.begin(), elements.end(), [](const PlyElement& e) { return e.name == "vertex"; });
-  if (vertex == elements.end()) throw InputError(path, "PLY file has no vertex element");
-  detail::PresentFields present;
-  for (const PlyProperty& property : vertex->properties) {
-    if (property.target) present.mark(*property.target);
+/// Refuses a vertex count the rest of the file cannot hold, before the samples
+/// are allocated: a binary vertex takes the sum of its scalar sizes (at least),
+/// an ascii value at least one byte.
+void check_vertex_count(const PlyHeader& header, const PlyElement& vertex, std::istream& in,
+                        const std::filesystem::path& path) {
+  const std::streampos body_start = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streampos end = in.tellg();
+  in.seekg(body_start);
+  if (body_start < 0 || end < 0) return;
+  const auto remaining = static_cast<std::uintmax_t>(end - body_start);
+  std::uintmax_t bytes_per_vertex = 0;
+  for (const PlyProperty& property : vertex.properties) {
+    const bool ascii = header.format == PlyFormat::ascii;
+    bytes_per_vertex += ascii ? 1 : static_cast<std::uintmax_t>(property.is_list ? property.list_count_type.size
+                                                                                 : property.type.size);
   }
-  TactileCloud cloud;
-  present.apply_to(cloud, path.string());
+  if (bytes_per_vertex > 0 && vertex.count > remaining / bytes_per_vertex)
+    throw InputError(path, "PLY header declares " + std::to_string(vertex.count) + " vertices, more than the " +
+                               std::to_string(remaining) + " bytes after it can hold");
+}
 
-  PlyBodyReader body(in, *format, path);
-  for (auto element = elements.begin(); element != vertex; ++element) {
-    for (std::size_t i = 0; i < element->count; ++i) {
-      for (const PlyProperty& property : element->properties) body.skip_property(property);
-    }
-  }
-  cloud.samples.resize(vertex->count);
+void read_vertices(PlyBodyReader& body, const PlyElement& vertex, TactileCloud& cloud) {
+  cloud.samples.resize(vertex.count);
   for (TactileSample& sample : cloud.samples) {
-    for (const PlyProperty& property : vertex->properties) {
+    for (const PlyProperty& property : vertex.properties) {
       if (property.target && !property.is_list) {
         detail::set_sample_field(sample, *property.target, body.read(property.type));
       } else {
@@ -185,6 +211,35 @@ TactileCloud read_ply_cloud(const std::filesystem::path& path) {
       }
     }
   }
+}
+
+}  // namespace
+
+TactileCloud read_ply_cloud(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot open");
+  std::string magic;
+  if (!std::getline(in, magic) || (magic != "ply" && magic != "ply\r"))
+    throw InputError(path, "not a PLY file (no 'ply' magic)");
+  const PlyHeader header = read_header(in, path);
+  const auto vertex = std::find_if(header.elements.begin(), header.elements.end(),
+                                   [](const PlyElement& e) { return e.name == "vertex"; });
+  if (vertex == header.elements.end()) throw InputError(path, "PLY file has no vertex element");
+  detail::PresentFields present;
+  for (const PlyProperty& property : vertex->properties) {
+    if (property.target) present.mark(*property.target);
+  }
+  TactileCloud cloud;
+  present.apply_to(cloud, path.string());
+
+  PlyBodyReader body(in, header.format, path);
+  for (auto element = header.elements.begin(); element != vertex; ++element) {
+    for (std::size_t i = 0; i < element->count; ++i) {
+      for (const PlyProperty& property : element->properties) body.skip_property(property);
+    }
+  }
+  check_vertex_count(header, *vertex, in, path);
+  read_vertices(body, *vertex, cloud);
   return cloud;
 }
 

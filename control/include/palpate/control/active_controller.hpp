@@ -89,6 +89,18 @@ class ActiveController final : public Controller {
   [[nodiscard]] const ArmTask& arm_task() const { return arm_task_; }
 
  private:
+  // The stages of compute(), in order.
+  /// The contact rows J_C (and the null space they leave) and the contact
+  /// forces' Jᵀ f_d; returns the number of rows.
+  int constrain_contacts(const Dynamics& dynamics, std::span<const core::Contact> contacts);
+  /// Each free tactile link's approach toward the surface (eq. 4.4.1) into x_ and B_.
+  void approach_free_links(const Dynamics& dynamics, std::span<const core::Contact> contacts);
+  /// The hand's posture and joint-limit avoidance into x_ and B_ (`free`: no contact yet).
+  void hold_posture(const Dynamics& dynamics, bool free);
+  /// The task torques projected into the contacts' null space and integrated
+  /// implicitly with their damping, plus gravity and the contact forces.
+  void project_and_integrate(const Dynamics& dynamics, int rows, Eigen::Ref<Eigen::VectorXd> tau_N_m);
+
   ActiveControllerOptions options_;
   HandArmLayout layout_;
   ArmTask arm_task_;

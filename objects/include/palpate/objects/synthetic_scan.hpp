@@ -39,7 +39,7 @@ struct RasterScanOptions {
   double position_noise_m = 0.0;
   std::uint64_t seed = 1;
 
-  /// Throws core::InputError naming the first bad field (e.g. "speed_m_per_s").
+  /// Throws core::OptionError naming the first bad field (e.g. "RasterScanOptions::speed_m_per_s").
   void validate() const;
 };
 
