@@ -15,6 +15,7 @@
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/mesh_io.hpp"
 #include "support/cli_run.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -52,10 +53,7 @@ TactileCloud table_cloud() {
 class BumpCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("palpate_bump_cli_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    dir_ = palpate::testing::fresh_test_dir();
     palpate::core::write_cloud(table_cloud(), dir_ / "tactile.pcd");
 
     palpate::core::TriangleMesh square;

@@ -12,6 +12,7 @@
 #include "../support/cli_run.hpp"
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/mesh_io.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace palpate {
 namespace {
@@ -58,8 +59,7 @@ core::TactileCloud half_square_cloud() {
 class EvaluateCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("palpate_evaluate_cli_" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
+    dir_ = palpate::testing::fresh_test_dir();
     core::write_mesh(square(), dir_ / "square.ply");
     core::write_mesh(square(0.001), dir_ / "reconstruction.ply");
     core::write_cloud(half_square_cloud(), dir_ / "cloud.pcd");

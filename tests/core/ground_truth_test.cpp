@@ -10,6 +10,7 @@
 #include "support/test_meshes.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/mesh_io.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace palpate::core {
 namespace {
@@ -22,8 +23,7 @@ using ::testing::HasSubstr;
 class GroundTruthFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("palpate_ground_truth_" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
+    dir_ = testing::fresh_test_dir();
     object_mesh_ = testing::plane_grid(0.2, 0.2, 4);
     Eigen::VectorXi half(16);
     for (int f = 0; f < 16; ++f) half[f] = f;

@@ -15,6 +15,7 @@
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/tactile_cloud_recorder.hpp"
 #include "palpate/core/time_series_recorder.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace palpate::core {
 namespace {
@@ -76,10 +77,8 @@ TEST(StepRecorders, BeginSizesTheBuffersForTheRunSoThatRecordingDoesNotReallocat
 }
 
 TEST(TimeSeriesRecorder, WritesTheCsvAtFinish) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "palpate_step_recorders_test";
-  fs::create_directories(dir);
+  const fs::path dir = palpate::testing::fresh_test_dir();
   const fs::path csv = dir / "timeseries.csv";
-  fs::remove(csv);
   TimeSeriesRecorder series(csv);
   const std::vector<Contact> one = {contact(2, 0.5)};
   series.record(StepRecord{0.001, one, {}, -1});
@@ -92,8 +91,7 @@ TEST(TimeSeriesRecorder, WritesTheCsvAtFinish) {
 }
 
 TEST(TimeSeriesCsv, ReadsBackWhatWasWrittenExactly) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "palpate_time_series_csv";
-  fs::create_directories(dir);
+  const fs::path dir = palpate::testing::fresh_test_dir();
   const std::vector<TimeSeriesRow> rows = {{0.001, 0, 0.0, 0.0, 0}, {0.002, 3, 0.7123456789012345, 0.1 + 0.2, 2},
                                            {1e-3 * 3, 1, 1e-12, 1e-12, -1}};
   write_time_series_csv(rows, dir / "timeseries.csv");
@@ -109,8 +107,7 @@ TEST(TimeSeriesCsv, ReadsBackWhatWasWrittenExactly) {
 }
 
 TEST(TimeSeriesCsv, MalformedFilesAreRejectedNamingFileAndLine) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "palpate_time_series_csv_bad";
-  fs::create_directories(dir);
+  const fs::path dir = palpate::testing::fresh_test_dir();
   const std::string header = "t,n_contacts,max_force,mean_force,reference_index\n";
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"t,n,max\n0,0,0\n", ":1: expected the header"},
@@ -135,8 +132,7 @@ TEST(TimeSeriesCsv, MalformedFilesAreRejectedNamingFileAndLine) {
 }
 
 TEST(TactileCloudRecorder, KeepsEveryContactWithItsTimeAndWritesReadableClouds) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "palpate_step_recorders_test";
-  fs::create_directories(dir);
+  const fs::path dir = palpate::testing::fresh_test_dir();
   TactileCloudRecorder recorder({dir / "cloud.pcd", dir / "cloud.ply"});
   const std::vector<Contact> two = {contact(1, 0.2), contact(4, 0.6)};
   recorder.record(StepRecord{0.5, two, {}, 0});

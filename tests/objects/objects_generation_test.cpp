@@ -10,6 +10,7 @@
 
 #include "palpate/geometry/mesh_validity.hpp"
 #include "palpate/objects/object_catalog.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace palpate::objects {
 namespace {
@@ -24,8 +25,7 @@ std::string file_bytes(const fs::path& path) {
 class GeneratedObjectTest : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("palpate_objects_" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
+    dir_ = testing::fresh_test_dir();
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path dir_;

@@ -42,7 +42,9 @@ bool mesh_or_input_error(const core::TactileCloud& cloud, SurfaceMethod method, 
   }
 }
 
-TEST(SparseCupBand, EveryMethodGivesAMeshOrAnInputError) {
+TEST(SparseCupBand, EveryMethodGivesAMesh) {
+  // A band of touches over a curved wall spans a volume and has its thousands
+  // of points: every method meshes it, with or without the skin's normals.
   const core::TactileCloud band = testing::cup_band_cloud();
   ASSERT_GT(band.size(), 1000U);
   ASSERT_LT(band.size(), 10000U);
@@ -51,13 +53,8 @@ TEST(SparseCupBand, EveryMethodGivesAMeshOrAnInputError) {
     cloud.has_normals = with_normals;
     for (const SurfaceMethod method : kMethods) {
       std::string message;
-      const bool meshed = mesh_or_input_error(cloud, method, {}, message);
-      std::printf("cup band (%s normals), %s: %s\n", with_normals ? "with" : "without",
-                  std::string(method_name(method)).c_str(), message.c_str());
-      // Alpha wrapping always closes a wrap around the points.
-      if (method == SurfaceMethod::alpha_wrap) {
-        EXPECT_TRUE(meshed) << message;
-      }
+      EXPECT_TRUE(mesh_or_input_error(cloud, method, {}, message))
+          << method_name(method) << (with_normals ? " with" : " without") << " normals: " << message;
     }
   }
 }
@@ -118,11 +115,42 @@ TEST(DegenerateClouds, FewCoincidentOrPlanarPointsGiveAMeshOrAnInputError) {
   for (int i = 0; i < 20; ++i) coincident.samples.push_back(coincident.samples.front());
   const core::TactileCloud planar = grid_cloud(20, true);
   const core::TactileCloud rough = grid_cloud(20, false);
-  for (const core::TactileCloud* cloud : std::vector<const core::TactileCloud*>{&three, &coincident, &planar, &rough}) {
+
+  /// What each method must do: a mesh (empty text), or an error containing the text.
+  struct Expected {
+    const core::TactileCloud* cloud;
+    const char* name;
+    const char* poisson;
+    const char* alpha_wrap;
+    const char* advancing_front;
+    const char* greedy_projection;
+  };
+  const Expected cases[] = {
+      // Three points: alpha wrapping still wraps them; the others need more.
+      {&three, "three", "needs at least 7 points", "", "needs at least 4 points", "needs at least 7 points"},
+      // One point 21 times: nothing to mesh, and each method says why.
+      {&coincident, "coincident", "span a volume", "coincide", "span a volume", "coincide"},
+      // A flat patch: a surface for wrapping and greedy projection, no volume
+      // for Poisson's implicit function nor for the advancing front's Delaunay.
+      {&planar, "planar", "span a volume", "", "span a volume", ""},
+      // The same patch 4 mm thick: every method meshes it.
+      {&rough, "rough", "", "", "", ""},
+  };
+  for (const Expected& expected : cases) {
     for (const SurfaceMethod method : kMethods) {
+      const char* wanted = method == SurfaceMethod::poisson            ? expected.poisson
+                           : method == SurfaceMethod::alpha_wrap       ? expected.alpha_wrap
+                           : method == SurfaceMethod::advancing_front ? expected.advancing_front
+                                                                       : expected.greedy_projection;
       std::string message;
-      mesh_or_input_error(*cloud, method, keep_all, message);
-      std::printf("%zu points, %s: %s\n", cloud->size(), std::string(method_name(method)).c_str(), message.c_str());
+      const bool meshed = mesh_or_input_error(*expected.cloud, method, keep_all, message);
+      const std::string label = std::string(expected.name) + ", " + std::string(method_name(method));
+      if (*wanted == '\0') {
+        EXPECT_TRUE(meshed) << label << ": " << message;
+      } else {
+        EXPECT_FALSE(meshed) << label << ": " << message;
+        EXPECT_NE(message.find(wanted), std::string::npos) << label << ": " << message;
+      }
     }
   }
 }

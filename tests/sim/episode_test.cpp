@@ -1,34 +1,26 @@
-// The episode loop and the run directory: determinism, divergence that stops
-// the run cleanly, and all-or-nothing output.
+// The episode loop: determinism, and divergence that stops the run cleanly
+// with every recorder finished.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <fstream>
 #include <limits>
 #include <sstream>
 
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/option_check.hpp"
 #include "palpate/core/tactile_cloud_recorder.hpp"
 #include "palpate/core/time_series_recorder.hpp"
 #include "palpate/sim/episode.hpp"
-#include "palpate/experiment/run_directory.hpp"
 #include "sim_test_scenes.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace palpate::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(::testing::TempDir()) / "palpate_episode_test" / info->name();
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string file_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -67,32 +59,22 @@ std::string run_press_episode(const fs::path& dir, std::uint64_t seed, double du
   TactileSkin skin(scene.hand, sensor, options.time_step_s, seed);
   FailingController controller(scene.tip, nan_after_s);
 
-  experiment::RunDirectory run(dir);
-  core::TactileCloudRecorder cloud({run.file("tactile.pcd"), run.file("tactile.ply")});
-  core::TimeSeriesRecorder series(run.file("timeseries.csv"));
+  fs::create_directories(dir);
+  core::TactileCloudRecorder cloud({dir / "tactile.pcd", dir / "tactile.ply"});
+  core::TimeSeriesRecorder series(dir / "timeseries.csv");
   Episode episode(scene.hand, world, dynamics, skin, controller);
   episode.add_recorder(cloud);
   episode.add_recorder(series);
-  experiment::RunRecord info;
-  info.scene = "pressed fingertip (test)";
-  info.controller = "press";
-  info.seed = seed;
-  const auto start = std::chrono::steady_clock::now();
   try {
     episode.run(EpisodeOptions{.duration_s = duration_s});
   } catch (const SimulationDiverged& diverged) {
-    info.status = "diverged";
-    info.error = diverged.what();
+    return diverged.what();
   }
-  info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  info.sim_s = world.time_s();
-  info.summary = core::contact_statistics(series.rows());
-  run.commit(info);
-  return info.error;
+  return "";
 }
 
 TEST(Episode, SameSeedWritesByteIdenticalFilesAndAnotherSeedDiffers) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = testing::fresh_test_dir();
   ASSERT_EQ(run_press_episode(dir / "a", 11, 0.3), "");
   ASSERT_EQ(run_press_episode(dir / "b", 11, 0.3), "");
   ASSERT_EQ(run_press_episode(dir / "c", 12, 0.3), "");
@@ -108,19 +90,14 @@ TEST(Episode, SameSeedWritesByteIdenticalFilesAndAnotherSeedDiffers) {
   const std::string csv = file_bytes(dir / "a" / "timeseries.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,n_contacts,max_force,mean_force,reference_index");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 301);  // header + 300 steps
-  const std::string json = file_bytes(dir / "a" / "run.json");
-  for (const char* key : {"\"scene\"", "\"controller\"", "\"seed\": 11", "\"palpate_version\"", "\"wall_s\"",
-                          "\"sim_s\"", "\"real_time_factor\"", "\"peak_rss_mb\"", "\"summary\"", "\"max_force\"",
-                          "\"status\": \"completed\""})
-    EXPECT_NE(json.find(key), std::string::npos) << key;
-  // Nothing left beside the run directories.
+  // Nothing left beside the three runs' directories.
   int entries = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir)) ++entries;
   EXPECT_EQ(entries, 3);
 }
 
 TEST(Episode, NanTorqueStopsTheRunNamingTimeAndJointAndKeepsWhatWasRecorded) {
-  const fs::path dir = scratch_dir() / "run";
+  const fs::path dir = testing::fresh_test_dir() / "run";
   const std::string error = run_press_episode(dir, 3, 1.0, 0.15);
   EXPECT_THAT(error, ::testing::HasSubstr("t = 0.15"));
   EXPECT_THAT(error, ::testing::HasSubstr("index_joint_2"));
@@ -131,7 +108,6 @@ TEST(Episode, NanTorqueStopsTheRunNamingTimeAndJointAndKeepsWhatWasRecorded) {
   EXPECT_LT(cloud.samples.back().t_s, 0.15);
   const std::string csv = file_bytes(dir / "timeseries.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 151);  // header + the steps at t = 0 … 0.149 s
-  EXPECT_NE(file_bytes(dir / "run.json").find("\"status\": \"diverged\""), std::string::npos);
 }
 
 /// Returns τ = 1e4 N·m on every joint: with the effort limits lifted, the joint runs away.
@@ -176,31 +152,11 @@ TEST(Episode, RunawayJointStopsTheRunAndRecordersStillFinish) {
   EXPECT_EQ(counter.finished, 1);
 }
 
-TEST(RunDirectory, NothingUnderTheFinalNameUntilCommit) {
-  const fs::path dir = scratch_dir();
-  {
-    experiment::RunDirectory run(dir / "run");
-    std::ofstream(run.file("tactile.pcd")) << "partial";
-    EXPECT_TRUE(fs::exists(run.temporary_path()));
-    EXPECT_FALSE(fs::exists(dir / "run"));
-    // Destroyed without commit (as when the run throws): nothing remains.
-  }
-  EXPECT_TRUE(fs::is_empty(dir));
-  {
-    experiment::RunDirectory run(dir / "run");
-    run.commit(experiment::RunRecord{});
-  }
-  EXPECT_TRUE(fs::exists(dir / "run" / "run.json"));
-  EXPECT_THAT([&] { experiment::RunDirectory again(dir / "run"); },
-              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr("already exists")));
-  EXPECT_THROW(experiment::RunDirectory(dir / "missing" / "run"), core::InputError);
-}
-
 TEST(Episode, OptionsNameTheBadField) {
   EXPECT_THAT([] { EpisodeOptions{.duration_s = 0.0}.validate(); },
-              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr("duration_s")));
+              ::testing::ThrowsMessage<core::OptionError>(::testing::HasSubstr("EpisodeOptions::duration_s")));
   EXPECT_THAT([] { EpisodeOptions{.max_joint_speed_rad_s = -1.0}.validate(); },
-              ::testing::ThrowsMessage<core::InputError>(::testing::HasSubstr("max_joint_speed_rad_s")));
+              ::testing::ThrowsMessage<core::OptionError>(::testing::HasSubstr("EpisodeOptions::max_joint_speed_rad_s")));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "palpate/core/input_error.hpp"
 #include "palpate/sim/urdf_loader.hpp"
 #include "sim_test_robots.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace palpate::sim {
 namespace {
@@ -15,10 +16,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-std::filesystem::path test_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return std::filesystem::path(::testing::TempDir()) / "palpate_urdf_loader_test" / info->name();
-}
+std::filesystem::path test_dir() { return palpate::testing::fresh_test_dir(); }
 
 /// The message of the InputError that loading `urdf` from a file throws.
 std::string load_error(const std::string& urdf, std::filesystem::path* file = nullptr) {

@@ -12,6 +12,7 @@
 #include "palpate/sim/multibody_dynamics.hpp"
 #include "palpate/sim/world.hpp"
 #include "sim_test_robots.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace palpate::sim {
 namespace {
@@ -161,8 +162,7 @@ TEST(World, MeshColliderPushesOnStaticBox) {
   // A link colliding through the convex hull of a 2 cm cube mesh, 0.2 m from
   // the hinge, pressed by a hinge torque onto a static box: the normal force
   // balances the torque, F ≈ τ / 0.2 m (the lever spans 0.19–0.21 m).
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "palpate_world_test" / info->name();
+  const std::filesystem::path dir = palpate::testing::fresh_test_dir();
   test::write_file(dir, "cube.obj",
                    "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\nv -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
                    "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\n"

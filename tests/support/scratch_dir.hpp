@@ -2,6 +2,7 @@
 // An empty directory of the test's own under the system temp directory,
 // named after the test and the process so parallel ctest runs stay apart.
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -14,6 +15,12 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+/// fresh_dir named after the running test ("Suite.Name").
+inline std::filesystem::path fresh_test_dir() {
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return fresh_dir(std::string(info->test_suite_name()) + "." + info->name());
 }
 
 }  // namespace palpate::testing
