@@ -22,19 +22,12 @@ controller:
   name: active
   # Surface following (the thesis adapts the tracked frame from the contacts):
   # a contact above 1 N backs the palm's target away along its normal at
-  # 0.3 m/s per newton of excess. Without it the strokes jammed on the bump
-  # or the spheres' slopes in some placements (10 seeds each, table / spheres:
-  # peak 9.1 / 23.6 N, pooled max force 0.53 ± 0.27 / 0.68 ± 0.80 N; with it
-  # 5.1 / 11.9 N and 0.51 ± 0.12 / 0.62 ± 0.18 N).
+  # 0.3 m/s per newton of excess; without it the strokes jam on the bump or
+  # the spheres' slopes in some placements (docs/NOTES.md, "Scenes").
   parameters: {arm_force_limit_N: 1.0, arm_force_admittance_m_s_N: 0.3, arm_speed_m_s: 0.03, arm_angular_speed_rad_s: 0.3, reference_timeout_s: 7}
-# The first frame holds the fingertips 2.5 cm above the small top sphere: from
-# 0.32 m the index tip struck it within 0.1 s at up to 7 N (30 N once the
-# placement noise moved the sphere under it).
-# The other frames hold the palm 1.5 cm lower than they first did, closer
-# to the faces (10 placements: 3.66 contacts against 2.66, coverage@5mm
-# 8.0 % against 5.3 %, max force 0.74 N against 0.62 N). With the first
-# frame lowered too: 1 cm, 3.43 contacts; 2 cm, 3.70; 3 cm jammed a finger
-# at 82 N (3 placements).
+# The first frame holds the fingertips 2.5 cm above the small top sphere, so
+# that the index tip does not strike it on the way in; the other frames hold
+# the palm close to the faces (docs/NOTES.md, "Scenes").
 references:
   - {xyz: [-0.06, 0, 0.345], rpy: [3.14159265, 0, 0]}
   - {xyz: [-0.06, 0, 0.270], rpy: [3.14159265, 0, 0]}

@@ -4,10 +4,8 @@
 # space of the contacts. The thumb is unused (not tactile). 35 s.
 # The strokes hold the palm 0.105 m above the top (z 0.155), low enough for
 # each finger's distal link to lie on the table beside its tip: the thesis
-# has two links per finger on average. From 0.128 m (z 0.178) only the tips
-# touched (10 placements: 3.02 contacts against 5.38, coverage@5mm of the
-# top 15 % against 26 %); from 0.100 to 0.110 m, 4.8–5.4 contacts and the
-# bump found in all 10; from 0.09 m it was missed in 3 of 10.
+# has two links per finger on average (higher, only the tips touch; lower,
+# the bump is missed: docs/NOTES.md, "Scenes").
 name: exp1-table
 robot:
   arm: ../robots/lwr.urdf
@@ -28,10 +26,8 @@ controller:
   name: active
   # Surface following (the thesis adapts the tracked frame from the contacts):
   # a contact above 1 N backs the palm's target away along its normal at
-  # 0.3 m/s per newton of excess. Without it the strokes jammed on the bump
-  # or the spheres' slopes in some placements (10 seeds each, table / spheres:
-  # peak 9.1 / 23.6 N, pooled max force 0.53 ± 0.27 / 0.68 ± 0.80 N; with it
-  # 5.1 / 11.9 N and 0.51 ± 0.12 / 0.62 ± 0.18 N).
+  # 0.3 m/s per newton of excess; without it the strokes jam on the bump or
+  # the spheres' slopes in some placements (docs/NOTES.md, "Scenes").
   parameters: {arm_force_limit_N: 1.0, arm_force_admittance_m_s_N: 0.3, arm_speed_m_s: 0.02, reference_timeout_s: 15}
 references:
   - {xyz: [-0.12, -0.045, 0.20], rpy: [3.14159265, 0, 0]}

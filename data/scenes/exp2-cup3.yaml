@@ -7,11 +7,8 @@
 # touches (or to the depth of the third), turns slowly (0.1 rad/s: 90° in
 # 16 s) and lifts from there. Without the first stage the spread fingertips
 # touch the rim's top and the hand stops with every contact on the rim. The
-# active controller's joint-limit margins are its defaults (0.3 rad); the
-# scenes once set 0.15, when that let the fingers reach further out to the
-# wall (cup1: 4.42 contacts against 3.44). With the compliant skin 0.3 gives
-# more contacts (cups 1-4: 4.52 / 4.68 / 4.53 / 4.70 against 4.51 / 4.57 /
-# 4.49 / 4.64) and lower entry peaks (1.32-1.50 N against 1.35-1.74 N).
+# active controller's joint-limit margins are its defaults (docs/NOTES.md,
+# "Scenes").
 name: exp2-cup3
 robot:
   arm: ../robots/lwr.urdf
@@ -51,7 +48,6 @@ references:
   - {xyz: [0, -0.012, 0.30], rpy: [3.14159265, 0, 1.5707963]}
 duration_s: 30
 seed: 1
-# Smooth cup and skin: a contact's friction coefficient is 0.4 × 0.4 = 0.16
-# (at 0.49, tips stuck to the wall and the other links could not follow:
-# 3.5 contacts on cup1 instead of 4.7).
+# Smooth cup and skin (a contact's coefficient is 0.4 × 0.4): with more
+# friction, tips stick to the wall and the other links cannot follow.
 friction: 0.4

@@ -41,14 +41,13 @@ struct ActiveControllerOptions {
   double contact_force_N = 0.5;
   /// λ of eq. 4.4.1, m/s; > 0.
   double approach_speed_m_s = 0.06;
-  /// K_v, N·s/m; > 0. K_v·λ is the push a free link feels (0.9 N): on cup1,
-  /// 0.4 N left 3.0 contacts, 0.9 N gave 4.2 (4.7 with the weak posture below).
+  /// K_v, N·s/m; > 0. K_v·λ is the push a free link feels (0.9 N): too weak
+  /// a push leaves links short of the wall (docs/NOTES.md).
   double approach_gain_N_s_m = 15.0;
   /// Where along a face the desired contact point sits, 0 (centre) … 1 (distal end).
   double distal_fraction = 0.7;
-  /// The hand's posture term, N·m/rad and N·m·s/rad; ≥ 0. Weak: 0.05
-  /// N·m/rad pulled curled fingers back against the approach (3.0 contacts
-  /// on cup1 against 4.6 at 0.005).
+  /// The hand's posture term, N·m/rad and N·m·s/rad; ≥ 0. Weak, so that it
+  /// does not pull curled fingers back against the approach.
   double posture_stiffness_N_m_rad = 0.005;
   double posture_damping_N_m_s_rad = 0.005;
   /// The posture stiffness while nothing is touched (N·m/rad, ≥ 0): the hand
@@ -57,9 +56,8 @@ struct ActiveControllerOptions {
   double free_posture_stiffness_N_m_rad = 0.05;
   /// Joint-limit avoidance: within this margin of a limit (rad, ≥ 0) a
   /// spring of this stiffness (N·m/rad, ≥ 0) pushes the joint back. A joint
-  /// on its limit takes load the null space cannot see: on cup1, a margin of
-  /// 0.1 rad and 0.2 N·m/rad left mean forces of 1.0 N (max 2.1 N); 0.3 rad
-  /// and 1 N·m/rad gave 0.55 N (max 0.70 N).
+  /// on its limit takes load the null space cannot see, which shows as
+  /// contact forces above f_d (docs/NOTES.md).
   double limit_margin_rad = 0.3;
   double limit_stiffness_N_m_rad = 1.0;
   /// The margin at lower limits, rad (≥ 0): for the flexion joints, the
@@ -73,7 +71,7 @@ struct ActiveControllerOptions {
   /// The arm is held by its task (position control) and left out of the projection.
   bool arm_held = false;
 
-  /// Throws core::InputError naming the bad field.
+  /// Throws core::OptionError naming the bad field.
   void validate() const;
 };
 

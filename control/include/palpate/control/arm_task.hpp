@@ -53,8 +53,8 @@ struct ArmTaskOptions {
   double force_admittance_m_s_N = 0.02;
   double force_relax_time_s = 2.0;
 
-  /// Throws core::InputError naming the bad field by its scene parameter
-  /// (controller_factory.hpp: arm_stiffness_N_m, …).
+  /// Throws core::OptionError naming the bad field ("ArmTaskOptions::stiffness_N_m";
+  /// make_controller renames it to the scene's parameter).
   void validate() const;
 };
 

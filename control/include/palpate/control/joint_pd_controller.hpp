@@ -28,7 +28,7 @@ struct JointPdOptions {
   /// Table 4.2: high compliance P = 0.005, D = 0.01.
   [[nodiscard]] static JointPdOptions high_compliance() { return {0.005, 0.01}; }
 
-  /// Throws core::InputError naming the bad field.
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

@@ -17,7 +17,7 @@ struct CoverageOptions {
   /// `by_delta` when it is not one of `deltas_m`.
   double curve_delta_m = 0.005;
 
-  /// Throws core::InputError naming the bad field (as its CLI option, --delta).
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

@@ -30,7 +30,7 @@ struct EvaluationOptions {
   /// Seed of the surface samples (std::mt19937_64).
   std::uint64_t seed = 0;
 
-  /// Throws core::InputError naming the bad option (--region, --delta, --tau, --samples).
+  /// Throws core::OptionError naming the bad field ("EvaluationOptions::delta_m").
   void validate() const;
 };
 

@@ -22,7 +22,7 @@ struct MeshComparisonOptions {
   /// Seed of the reconstruction's samples (std::mt19937_64).
   std::uint64_t seed = 1;
 
-  /// Throws core::InputError naming the bad field (as its CLI option).
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

@@ -51,8 +51,11 @@ struct ExploreResult {
 };
 
 /// Runs `scene` into the new directory out_dir (which must not exist).
-/// Throws core::InputError (naming the scene file) for bad input, before
-/// anything is written. A diverged run is committed with status "diverged".
+/// Throws core::InputError (naming the scene file, and the key and line of a
+/// bad setting) for bad input, before anything is written; a bad value of
+/// `settings` is a core::OptionError naming its field
+/// ("ExploreSettings::duration_s", "OccupancyOptions::resolution_m"). A
+/// diverged run is committed with status "diverged".
 ExploreResult explore(const Scene& scene, const std::filesystem::path& out_dir, const ExploreSettings& settings);
 
 /// Everything explore() reads and checks before it writes (robot, object,

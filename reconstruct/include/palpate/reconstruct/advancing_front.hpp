@@ -17,7 +17,7 @@ struct AdvancingFrontOptions {
   /// in (0, π/2) (CGAL's default 0.52, about 30°).
   double beta_rad = 0.52;
 
-  /// Throws core::InputError naming the bad field (as its CLI option).
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

@@ -28,7 +28,7 @@ struct AlphaWrapOptions {
   /// Absolute offset, m; 0 (default) uses relative_offset.
   double offset_m = 0.0;
 
-  /// Throws core::InputError naming the bad field (as its CLI option).
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

@@ -23,7 +23,7 @@ struct GreedyProjectionOptions {
   double min_triangle_angle_rad = 0.17453292519943295;
   double max_triangle_angle_rad = 2.0943951023931953;
 
-  /// Throws core::InputError naming the bad field (as its CLI option).
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

@@ -23,7 +23,7 @@ struct OccupancyOptions {
   /// gaps between markings below the voxel size while skipping most 1 ms steps.
   double remark_voxels = 0.5;
 
-  /// Throws core::InputError naming the bad field (as its CLI option).
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

@@ -27,7 +27,7 @@ struct PoissonOptions {
   /// ratio 0.005, ran out of 5 minutes and 4 GB); a band around a cup is 0.2–0.3.
   double min_thickness_ratio = 0.02;
 
-  /// Throws core::InputError naming the bad field (as its CLI option).
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

@@ -33,7 +33,7 @@ struct PreprocessOptions {
   /// Neighbours of normal estimation and orientation; ≥ 3.
   int normal_neighbours = 16;
 
-  /// Throws core::InputError naming the bad field (as its CLI option).
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

@@ -33,7 +33,7 @@ struct SurfaceReconstructionOptions {
   AdvancingFrontOptions advancing_front;
   GreedyProjectionOptions greedy_projection;
 
-  /// Throws core::InputError naming the bad field (as its CLI option).
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

@@ -33,7 +33,7 @@ struct EpisodeOptions {
   /// fastest joints are rated about 6 rad/s.
   double max_joint_speed_rad_s = 50.0;
 
-  /// Throws core::InputError naming the bad field.
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

@@ -34,7 +34,7 @@ struct SensorModel {
   /// noisy force is clamped at 0.
   double force_noise_N = 0.0;
 
-  /// Throws core::InputError naming the bad field.
+  /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
 

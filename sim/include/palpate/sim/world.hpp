@@ -37,12 +37,10 @@ struct WorldOptions {
   /// of this damping, N·s/m, in parallel (Bullet turns them into the
   /// point's error reduction and constraint mixing); both ≥ 0, and
   /// stiffness 0 makes the contacts rigid. A rigid link that strikes the
-  /// object is stopped within one 1 ms step, and the step's impulse reads as
-  /// a force spike (exp2-cup1's entry: 2.7 N; exp1-spheres: 20.5 N); with the
-  /// skin the same impulse is spread over a few steps (1.7 N; 10.8 N). At
-  /// 0.5 N the skin yields 5 µm. A skin of 2 mm silicone (about 1 MPa) over
-  /// a square centimetre has about 5·10⁴ N/m. The damping is twice critical
-  /// for a fingertip's 30 g; 100–400 N·s/m gave the same contacts and forces.
+  /// object is stopped within one step, and that step's impulse reads as a
+  /// force spike; the skin spreads it over a few steps. The defaults are a
+  /// thin silicone skin, damped twice critically for a fingertip
+  /// (docs/NOTES.md, "The world").
   double skin_stiffness_N_m = 1e5;
   double skin_damping_N_s_m = 200.0;
   /// Collision margin of boxes, cylinders and meshes, m; > 0. Bullet's 0.04 m
@@ -50,32 +48,22 @@ struct WorldOptions {
   /// size; a mesh's convex hull grows by the margin.
   double collision_margin_m = 1e-3;
   /// Contact points farther apart than this are not processed, m; > 0
-  /// (Bullet's default of infinity made steps 2.5–3× slower; 0 chattered).
+  /// (Bullet's default of infinity costs steps, 0 chatters).
   double contact_processing_threshold_m = 1e-4;
   /// A cached contact point of a box or cylinder is dropped once its two
   /// sides separate or slide apart by more than this, m; > 0; it is also how
   /// far apart new points are found. Bullet's default (2 % of a shape's
-  /// extent, about 0.6 mm on a phalanx) kept stale points while a link slid
-  /// over a curved mesh, until they were dropped all at once: the link lost
-  /// its force for a step, then hit back (exp2-cup4: 96 one-step dropouts and
-  /// 217 steps above 1 N; with these defaults, 9 and 27). At 20 µm the cups
-  /// did a little better, but links sliding over the convex spheres object
-  /// spent twice as many steps above 1 N.
+  /// extent) keeps stale points while a link slides over a curved mesh, until
+  /// they are dropped all at once and the link hits back.
   double contact_breaking_threshold_m = 5e-5;
   /// The same for spheres (the fingertips), m; > 0. A sphere's one point is
   /// found anew each step, so staleness matters less than finding the surface
-  /// ahead: at 20 µm, tips sliding on exp1-table lost contact for a step 6×
-  /// as often as with Bullet's default (2 % of the tip's extent, about
-  /// 0.4 mm): 1070 steps against 173; at 0.2 mm, 375. Bullet's default in
-  /// turn left exp2-cup4 87 steps above 1 N, 0.2 mm 25 (boxes at 20 µm).
+  /// ahead: too small a threshold loses the contact for a step as a tip slides.
   double sphere_contact_breaking_threshold_m = 2e-4;
   /// Bullet's internal-edge utility on static meshes: contact normals at the
   /// edges shared by two triangles are corrected toward the mesh's surface
   /// normal, so that sliding across triangulated surfaces gives no force
-  /// spikes. Measured on flat grids (sphere tip, box pad): with the meshes'
-  /// zero margin, Bullet already gave face normals there, and on and off
-  /// gave identical forces; it stays on for curved meshes. Off only to
-  /// measure what it does.
+  /// spikes. Off only to measure what it does.
   bool internal_edge_correction = true;
   /// Static meshes collide as merge_coplanar_faces(mesh) (coplanar_merge.hpp):
   /// the same surface in fewer triangles where it is flat, since the
@@ -83,7 +71,7 @@ struct WorldOptions {
   /// collide with the triangles as given.
   bool merge_coplanar_faces = true;
 
-  /// Throws core::InputError naming the bad field.
+  /// Throws core::OptionError naming the bad field.
   void validate() const;
 };
 
