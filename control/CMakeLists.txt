@@ -3,6 +3,7 @@ add_library(palpate_control STATIC
   src/contact_null_space.cpp
   src/link_surface.cpp
   src/approach_velocity.cpp
+  src/force_guard.cpp
   src/arm_task.cpp
   src/implicit_damping.cpp
   src/hand_arm_layout.cpp

@@ -33,9 +33,7 @@ void ArmTaskOptions::validate() const {
   core::require_positive(timeout_s, "ArmTaskOptions::timeout_s");
   core::require_non_negative(posture_stiffness_N_m_rad, "ArmTaskOptions::posture_stiffness_N_m_rad");
   core::require_non_negative(posture_damping_N_m_s_rad, "ArmTaskOptions::posture_damping_N_m_s_rad");
-  core::require_non_negative(force_limit_N, "ArmTaskOptions::force_limit_N");
-  core::require_positive(force_admittance_m_s_N, "ArmTaskOptions::force_admittance_m_s_N");
-  core::require_positive(force_relax_time_s, "ArmTaskOptions::force_relax_time_s");
+  guard.validate();
 }
 
 void angular_jacobian(const Dynamics& dynamics, int link, Eigen::Ref<Eigen::Matrix3Xd> J_w,
@@ -60,6 +58,7 @@ ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> refere
       palm_link_(palm_link),
       num_arm_dofs_(num_arm_dofs),
       rest_posture_(rest_posture),
+      guard_(options.guard),
       J_v_(3, rest_posture.size()),
       J_w_(3, rest_posture.size()),
       J_scratch_(3, rest_posture.size()),
@@ -83,6 +82,14 @@ bool ArmTask::touching(std::span<const core::Contact> contacts) const {
   });
 }
 
+void ArmTask::move_on(const Eigen::Vector3d& not_made, double t_s) {
+  if (index_ + 1 >= static_cast<int>(references_.size())) return;
+  for (std::size_t later = index_ + 1; later < references_.size(); ++later)
+    references_[later].T_world_palm.translation() -= not_made;
+  ++index_;
+  segment_start_s_ = t_s;
+}
+
 void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const core::Contact> contacts, double t_s) {
   if (!started_) {
     started_ = true;
@@ -91,19 +98,29 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   }
   const double dt = std::max(0.0, t_s - last_t_s_);
   last_t_s_ = t_s;
+  const Eigen::Vector3d approach_m_s = v_commanded_;
   v_commanded_.setZero();
   w_commanded_.setZero();
-  follow_surface(contacts, dt);
+  switch (guard_.update(contacts, t_s, dt, approach_m_s)) {
+    case ForceGuard::Action::retreat: {
+      const Eigen::Vector3d step = guard_.retreat_step(dt);
+      T_world_commanded_.translation() += step;
+      if (dt > 0.0) v_commanded_ = step / dt;
+      return;
+    }
+    case ForceGuard::Action::retreat_done:
+      // The later references stay where the scene put them: shifted as a
+      // touch shifts them, every later stroke of Exp 1 would miss the object.
+      if (!references_.empty()) move_on(Eigen::Vector3d::Zero(), t_s);
+      break;
+    case ForceGuard::Action::track:
+      break;
+  }
   if (references_.empty()) return;
 
   const auto has_next = [&] { return index_ + 1 < static_cast<int>(references_.size()); };
-  if (has_next() && touching(contacts)) {
-    const Eigen::Vector3d not_made = references_[index_].T_world_palm.translation() - T_world_commanded_.translation();
-    for (std::size_t later = index_ + 1; later < references_.size(); ++later)
-      references_[later].T_world_palm.translation() -= not_made;
-    ++index_;
-    segment_start_s_ = t_s;
-  }
+  if (has_next() && touching(contacts))
+    move_on(references_[index_].T_world_palm.translation() - T_world_commanded_.translation(), t_s);
   const Eigen::Isometry3d& target = references_[index_].T_world_palm;
   const Eigen::Vector3d to_target = target.translation() - T_world_commanded_.translation();
   const Eigen::Vector3d turn = rotation_error(target.linear(), T_world_commanded_.linear());
@@ -122,23 +139,11 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
         T_world_commanded_.linear();
   }
   const bool palm_there =
-      (target.translation() + surface_offset_m_ - T_world_palm.translation()).norm() < options_.tolerance_m &&
+      (target.translation() + guard_.offset() - T_world_palm.translation()).norm() < options_.tolerance_m &&
       rotation_error(target.linear(), T_world_palm.linear()).norm() < options_.tolerance_rad;
   if (has_next() && ((arrived && palm_there) || t_s - segment_start_s_ > options_.timeout_s)) {
     ++index_;
     segment_start_s_ = t_s;
-  }
-}
-
-void ArmTask::follow_surface(std::span<const core::Contact> contacts, double dt) {
-  if (options_.force_limit_N <= 0.0 || dt <= 0.0) return;
-  Eigen::Vector3d excess_N = Eigen::Vector3d::Zero();
-  for (const core::Contact& contact : contacts)
-    excess_N += std::max(0.0, contact.force_N - options_.force_limit_N) * contact.normal;
-  if (excess_N.squaredNorm() > 0.0) {
-    surface_offset_m_ += options_.force_admittance_m_s_N * dt * excess_N;
-  } else {
-    surface_offset_m_ *= std::exp(-dt / options_.force_relax_time_s);
   }
 }
 
@@ -153,7 +158,7 @@ void ArmTask::compute(const Dynamics& dynamics, std::span<const core::Contact> c
   J_v_.rightCols(J_v_.cols() - a).setZero();
   J_w_.rightCols(J_w_.cols() - a).setZero();
   const Eigen::Vector3d force_N =
-      options_.stiffness_N_m * (T_world_commanded_.translation() + surface_offset_m_ - T_world_palm.translation()) +
+      options_.stiffness_N_m * (T_world_commanded_.translation() + guard_.offset() - T_world_palm.translation()) +
       options_.damping_N_s_m * v_commanded_;
   const Eigen::Vector3d torque_N_m =
       options_.rotational_stiffness_N_m_rad * rotation_error(T_world_commanded_.linear(), T_world_palm.linear()) +

@@ -76,9 +76,16 @@ ArmTaskOptions read_arm_task(ParameterReader& read) {
               options.posture_stiffness_N_m_rad);
   read.number("arm_posture_damping_N_m_s_rad", "ArmTaskOptions::posture_damping_N_m_s_rad",
               options.posture_damping_N_m_s_rad);
-  read.number("arm_force_limit_N", "ArmTaskOptions::force_limit_N", options.force_limit_N);
-  read.number("arm_force_admittance_m_s_N", "ArmTaskOptions::force_admittance_m_s_N", options.force_admittance_m_s_N);
-  read.number("arm_force_relax_time_s", "ArmTaskOptions::force_relax_time_s", options.force_relax_time_s);
+  ForceGuardOptions& guard = options.guard;
+  read.number("arm_force_limit_N", "ForceGuardOptions::soft_limit_N", guard.soft_limit_N);
+  read.number("arm_force_admittance_m_s_N", "ForceGuardOptions::admittance_m_s_N", guard.admittance_m_s_N);
+  read.number("arm_force_relax_time_s", "ForceGuardOptions::relax_time_s", guard.relax_time_s);
+  read.number("arm_force_hard_limit_N", "ForceGuardOptions::hard_limit_N", guard.hard_limit_N);
+  read.number("arm_force_hold_s", "ForceGuardOptions::hold_s", guard.hold_s);
+  read.number("arm_force_hold_window_s", "ForceGuardOptions::hold_window_s", guard.hold_window_s);
+  read.number("arm_retreat_speed_m_s", "ForceGuardOptions::retreat_speed_m_s", guard.retreat_speed_m_s);
+  read.number("arm_retreat_release_N", "ForceGuardOptions::release_N", guard.release_N);
+  read.number("arm_retreat_max_m", "ForceGuardOptions::max_retreat_m", guard.max_retreat_m);
   read.validate(options);
   return options;
 }

@@ -147,6 +147,8 @@ std::vector<ControllerPool> pool_runs(std::span<const ReportedRun> runs, SceneOf
     total.mean_force_N = pooled(total.mean_force_N, total.steps_in_contact, add.mean_force_N, add.steps_in_contact);
     total.steps_in_contact += add.steps_in_contact;
     pool->peak_force_N = std::max(pool->peak_force_N, run.peak_force_N);
+    pool->yields += count_events(run.record, "yield");
+    pool->retreats += count_events(run.record, "retreat");
     if (run.coverage_5mm) {
       pool->coverage_5mm = pooled(pool->coverage_5mm, pool->scored, {*run.coverage_5mm, 0.0}, 1);
       ++pool->scored;
@@ -167,6 +169,11 @@ std::vector<ControllerPool> pool_runs(std::span<const ReportedRun> runs, SceneOf
 
 }  // namespace
 
+int count_events(const RunRecord& record, std::string_view kind) {
+  return static_cast<int>(
+      std::count_if(record.events.begin(), record.events.end(), [&](const RunEvent& e) { return e.kind == kind; }));
+}
+
 std::vector<ControllerPool> pool_by_controller(std::span<const ReportedRun> runs) {
   return pool_runs(runs, [](const ReportedRun&) { return std::string(); });
 }
@@ -180,14 +187,17 @@ std::string runs_markdown(std::span<const ReportedRun> runs) {
   const bool bump = std::any_of(runs.begin(), runs.end(), [](const ReportedRun& r) { return r.bump_hit.has_value(); });
   std::ostringstream out;
   out << "| scene | controller | seed | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) "
-         "| real-time factor | status |"
-      << (coverage ? " coverage@5mm |" : "") << (bump ? " bump center error |" : "") << "\n|---|---|---|---|---|---|---|---|---|---|"
+         "| guard: yields / retreats | real-time factor | status |"
+      << (coverage ? " coverage@5mm |" : "") << (bump ? " bump center error |" : "")
+      << "\n|---|---|---|---|---|---|---|---|---|---|---|"
       << (coverage ? "---|" : "") << (bump ? "---|" : "") << "\n";
   for (const ReportedRun& run : runs) {
     const core::ContactStatistics& s = run.statistics;
     out << "| " << run.scene << " | " << run.record.controller << " | " << run.record.seed << " | " << s.steps_in_contact << " | "
         << mean_std(s.contacts) << " | " << mean_std(s.max_force_N) << " | " << mean_std(s.mean_force_N) << " | "
-        << fixed(run.peak_force_N, 2) << " | " << fixed(run.record.real_time_factor, 2) << " | " << run.record.status << " |";
+        << fixed(run.peak_force_N, 2) << " | " << count_events(run.record, "yield") << " / "
+        << count_events(run.record, "retreat") << " | " << fixed(run.record.real_time_factor, 2) << " | "
+        << run.record.status << " |";
     if (coverage)
       out << ' ' << (run.coverage_5mm ? fixed(100.0 * *run.coverage_5mm, 1) + " % of " + run.coverage_region : "") << " |";
     if (bump) {
@@ -216,6 +226,9 @@ std::string controllers_markdown(std::span<const ControllerPool> pools) {
   row("Nb. contacts", [](const ControllerPool& p) { return mean_std(p.statistics.contacts); });
   row("Max force (N)", [](const ControllerPool& p) { return mean_std(p.statistics.max_force_N); });
   row("Average force (N)", [](const ControllerPool& p) { return mean_std(p.statistics.mean_force_N); });
+  row("Peak force (N)", [](const ControllerPool& p) { return fixed(p.peak_force_N, 2); });
+  row("Guard: yields / retreats",
+      [](const ControllerPool& p) { return std::to_string(p.yields) + " / " + std::to_string(p.retreats); });
   row("runs / steps in contact", [](const ControllerPool& p) {
     return std::to_string(p.runs) + " / " + std::to_string(p.statistics.steps_in_contact);
   });
@@ -227,14 +240,15 @@ std::string scenes_markdown(std::span<const ControllerPool> pools) {
   const bool coverage = std::any_of(pools.begin(), pools.end(), [](const ControllerPool& p) { return p.scored > 0; });
   const bool bump = std::any_of(pools.begin(), pools.end(), [](const ControllerPool& p) { return p.bumps > 0; });
   std::ostringstream out;
-  out << "| scene | controller | runs | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) |"
+  out << "| scene | controller | runs | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) "
+         "| guard: yields / retreats |"
       << (coverage ? " coverage@5mm (%) |" : "") << (bump ? " bump: hits, center error (mm) |" : "")
-      << "\n|---|---|---|---|---|---|---|---|" << (coverage ? "---|" : "") << (bump ? "---|" : "") << "\n";
+      << "\n|---|---|---|---|---|---|---|---|---|" << (coverage ? "---|" : "") << (bump ? "---|" : "") << "\n";
   for (const ControllerPool& pool : pools) {
     const core::ContactStatistics& s = pool.statistics;
     out << "| " << pool.scene << " | " << pool.controller << " | " << pool.runs << " | " << s.steps_in_contact
         << " | " << mean_std(s.contacts) << " | " << mean_std(s.max_force_N) << " | " << mean_std(s.mean_force_N)
-        << " | " << fixed(pool.peak_force_N, 2) << " |";
+        << " | " << fixed(pool.peak_force_N, 2) << " | " << pool.yields << " / " << pool.retreats << " |";
     if (coverage)
       out << ' ' << (pool.scored > 0 ? mean_std({100.0 * pool.coverage_5mm.mean, 100.0 * pool.coverage_5mm.std}) : "")
           << " |";
@@ -266,7 +280,8 @@ std::string report_markdown(std::span<const ReportedRun> runs) {
 std::string runs_csv(std::span<const ReportedRun> runs) {
   std::ostringstream out;
   out << "dir,scene,controller,seed,status,steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,"
-         "mean_force_mean,mean_force_std,peak_force,sim_s,real_time_factor,coverage_5mm,bump_hit,bump_center_error\n";
+         "mean_force_mean,mean_force_std,peak_force,sim_s,real_time_factor,coverage_5mm,bump_hit,bump_center_error,"
+         "yields,retreats\n";
   for (const ReportedRun& run : runs) {
     const core::ContactStatistics& s = run.statistics;
     out << csv_field(run.dir.string()) << ',' << csv_field(run.scene) << ',' << csv_field(run.record.controller) << ','
@@ -276,7 +291,8 @@ std::string runs_csv(std::span<const ReportedRun> runs) {
         << exact(run.record.sim_s) << ',' << exact(run.record.real_time_factor) << ','
         << (run.coverage_5mm ? exact(*run.coverage_5mm) : "") << ','
         << (run.bump_hit ? (*run.bump_hit ? "1" : "0") : "") << ','
-        << (run.bump_center_error_m ? exact(*run.bump_center_error_m) : "") << '\n';
+        << (run.bump_center_error_m ? exact(*run.bump_center_error_m) : "") << ',' << count_events(run.record, "yield")
+        << ',' << count_events(run.record, "retreat") << '\n';
   }
   return out.str();
 }

@@ -179,6 +179,12 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   info.sim_s = world.time_s();
   info.summary = core::contact_statistics(series.rows());
+  for (const control::ArmEvent& event : prepared.controller->arm_events()) {
+    const std::string link = event.link >= 0 && event.link < static_cast<int>(robot.links.size())
+                                 ? robot.links[static_cast<std::size_t>(event.link)].name
+                                 : "";
+    info.events.push_back({event.t_s, control::arm_event_name(event.kind), link, event.force_N});
+  }
   run.commit(info);
   return {run.final_path(), info};
 }

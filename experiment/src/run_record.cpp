@@ -69,6 +69,24 @@ class RecordReader {
     return values;
   }
 
+  /// The events, when there are any.
+  void events(RunRecord& record) const {
+    if (!root_.contains("events")) return;
+    const nlohmann::json& events = root_["events"];
+    if (!events.is_array()) throw core::InputError(file_, "events: expected a list");
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      const std::string path = "events[" + std::to_string(i) + "]";
+      RunEvent event;
+      event.t_s = get<double>(events[i], "t_s", path + ".t_s");
+      event.kind = get<std::string>(events[i], "kind", path + ".kind");
+      event.link = get<std::string>(events[i], "link", path + ".link");
+      event.force_N = get<double>(events[i], "force_N", path + ".force_N");
+      if (event.kind != "yield" && event.kind != "retreat")
+        throw core::InputError(file_, path + ".kind: expected yield or retreat, got '" + event.kind + "'");
+      record.events.push_back(std::move(event));
+    }
+  }
+
   /// The object block, when there is one.
   void object(RunRecord& record) const {
     if (!root_.contains("object")) return;
@@ -97,7 +115,7 @@ class RecordReader {
 
 void write_run_record(const std::filesystem::path& file, const RunRecord& record) {
   const sim::LibraryVersions versions = sim::library_versions();
-  const nlohmann::json run = {
+  nlohmann::json run = {
       {"scene", record.scene},
       {"controller", record.controller},
       {"seed", record.seed},
@@ -115,7 +133,10 @@ void write_run_record(const std::filesystem::path& file, const RunRecord& record
         {"contacts", to_json(record.summary.contacts)},
         {"max_force", to_json(record.summary.max_force_N)},
         {"mean_force", to_json(record.summary.mean_force_N)}}},
+      {"events", nlohmann::json::array()},
   };
+  for (const RunEvent& event : record.events)
+    run["events"].push_back({{"t_s", event.t_s}, {"kind", event.kind}, {"link", event.link}, {"force_N", event.force_N}});
   core::write_file_atomically(file, [&](std::ostream& out) { out << run.dump(2) << '\n'; });
 }
 
@@ -142,6 +163,7 @@ RunRecord read_run_record(const std::filesystem::path& file) {
   record.summary.contacts = reader.mean_std(summary, "contacts", "summary.contacts");
   record.summary.max_force_N = reader.mean_std(summary, "max_force", "summary.max_force");
   record.summary.mean_force_N = reader.mean_std(summary, "mean_force", "summary.mean_force");
+  reader.events(record);
   return record;
 }
 

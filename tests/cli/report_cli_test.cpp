@@ -32,6 +32,10 @@ void write_run(const fs::path& dir, const std::string& controller, int steps, in
   record.seed = 1;
   record.sim_s = 1.0;
   record.wall_s = 1.0 / 6.5;
+  // The active run's arm met the force guard: two yields and a retreat.
+  if (controller == "active")
+    record.events = {{0.01, "yield", "index_tip", 1.2}, {0.02, "yield", "index_tip", 1.4},
+                     {0.03, "retreat", "index_tip", 2.6}};
   palpate::experiment::write_run_record(dir / "run.json", record);
 }
 
@@ -55,7 +59,11 @@ TEST(ReportCli, PrintsAndWritesTheTables) {
   EXPECT_NE(palpate::testing::read_text(dir / "plots" / "contacts.svg").find("<svg"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "plots" / "contacts.svg.tmp"));
   const std::string csv = palpate::testing::read_text(dir / "runs.csv");
-  EXPECT_NE(csv.find(",exp2-cup1,active,1,completed,100,5,0,0.5,0,0.5,0,0.5,1,6.5,,,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",exp2-cup1,active,1,completed,100,5,0,0.5,0,0.5,0,0.5,1,6.5,,,,2,1\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",exp2-cup1,low-compliance,1,completed,300,2,0,0.25,0,0.25,0,0.25,1,6.5,,,,0,0\n"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(result.out.find("| Guard: yields / retreats | 2 / 1 | 0 / 0 |"), std::string::npos) << result.out;
 }
 
 // From the runs' own directory, with paths relative to it (gnuplot runs in the

@@ -3,7 +3,8 @@
 // shifts the later references by the descent not made. Its posture term
 // moves only the redundant elbow: it puts no wrench on the palm. Its surface
 // following backs the palm's target away from contacts pressing harder than
-// the limit, and lets it return once they do not.
+// the limit, and lets it return once they do not. A jam above the hard limit
+// makes the hand retreat and abandon the reference; a strike does not.
 
 #include "palpate/control/arm_task.hpp"
 
@@ -128,12 +129,13 @@ TEST_F(ArmTask, SurfaceFollowingBacksAwayFromContactsThatPressTooHardAndThenRetu
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
 
   control::ArmTaskOptions options;
-  options.force_limit_N = 1.0;
-  options.force_admittance_m_s_N = 0.1;
-  options.force_relax_time_s = 0.5;
+  options.guard.soft_limit_N = 1.0;
+  options.guard.admittance_m_s_N = 0.1;
+  options.guard.relax_time_s = 0.5;
+  options.guard.hard_limit_N = 0.0;  // no retreat: this test is the soft limit's
   control::ArmTask task(options, {{start, {}}}, layout.palm_link, layout.first_hand_dof, q);
   control::ArmTaskOptions off = options;
-  off.force_limit_N = 0.0;
+  off.guard.soft_limit_N = 0.0;
   control::ArmTask fixed(off, {{start, {}}}, layout.palm_link, layout.first_hand_dof, q);
   Eigen::VectorXd tau(n), tau_fixed(n);
   Eigen::MatrixXd B(n, n);
@@ -165,6 +167,97 @@ TEST_F(ArmTask, SurfaceFollowingBacksAwayFromContactsThatPressTooHardAndThenRetu
   const std::vector<core::Contact> gentle{light};
   for (int i = 0; i < 500; ++i, t_s += 1e-3) task.compute(dynamics, gentle, t_s, tau, B);
   EXPECT_NEAR((task.surface_offset() - std::exp(-1.0) * offset).norm(), 0.0, 1e-12);
+}
+
+TEST_F(ArmTask, AJamAboveTheHardLimitRetreatsAlongTheNormalAndMovesOnAStrikeDoesNot) {
+  const int finger = layout.tactile_surfaces[1].link;
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  control::ArmReference down{start, {}};  // 5 s away at the default speed
+  down.T_world_palm.translation().z() -= 0.1;
+  control::ArmReference away{start, {}};
+  away.T_world_palm.translation().x() += 0.05;
+  control::ArmTaskOptions options;
+  options.guard.soft_limit_N = 0.0;  // this test is the hard limit's
+  const control::ForceGuardOptions& guard = options.guard;
+  control::ArmTask task(options, {down, away}, layout.palm_link, layout.first_hand_dof, q);
+  Eigen::VectorXd tau(n);
+  Eigen::MatrixXd B(n, n);
+  double t_s = 0.0;
+  const auto tick = [&](const std::vector<core::Contact>& contacts) {
+    task.compute(dynamics, contacts, t_s, tau, B);
+    t_s += 1e-3;
+  };
+  core::Contact pressing = contact_on(finger);
+  pressing.normal = Eigen::Vector3d(0.0, 1.0, 1.0).normalized();
+
+  // A strike: one step far above the limit, then the contact settles.
+  tick({});
+  pressing.force_N = 10.0;
+  tick({pressing});
+  pressing.force_N = 0.5;
+  for (int i = 0; i < 20; ++i) tick({pressing});
+  EXPECT_TRUE(task.events().empty());
+  EXPECT_EQ(task.reference_index(), 0);
+
+  // A contact hammering a step in three (a jam, the spheres' fingertip): the
+  // hand retreats once it has been above the limit for hold_s within the window.
+  int blows = 0;
+  for (int i = 0; i < 30 && task.events().empty(); ++i) {
+    pressing.force_N = i % 3 == 0 ? 5.0 : 0.6;
+    blows += i % 3 == 0;
+    tick({pressing});
+  }
+  const Eigen::Vector3d before = task.commanded().translation();
+  ASSERT_EQ(task.events().size(), 1U);
+  EXPECT_EQ(blows, static_cast<int>(std::round(guard.hold_s / 1e-3)));
+  const control::ArmEvent& event = task.events().front();
+  EXPECT_EQ(event.kind, control::ArmEvent::Kind::retreat);
+  EXPECT_EQ(event.link, finger);
+  EXPECT_DOUBLE_EQ(event.force_N, 5.0);
+
+  // It backs away along the contact's normal at the retreat speed while the
+  // contact still presses, and stays on the reference...
+  pressing.force_N = 1.0;
+  for (int i = 0; i < 100; ++i) tick({pressing});
+  const Eigen::Vector3d retreat = task.commanded().translation() - before;
+  EXPECT_NEAR(retreat.normalized().dot(pressing.normal), 1.0, 1e-12);
+  EXPECT_NEAR(retreat.norm(), guard.retreat_speed_m_s * 0.1, 1e-12);
+  EXPECT_EQ(task.reference_index(), 0);
+  // ... until nothing has pressed above release_N for a whole window: then it
+  // abandons the reference for the next, which stays where the scene put it.
+  pressing.force_N = 0.3;
+  for (int i = 0; i < 20; ++i) tick({pressing});
+  EXPECT_EQ(task.reference_index(), 1);
+  for (int i = 0; i < 10000; ++i) tick({});
+  EXPECT_NEAR((task.commanded().translation() - away.T_world_palm.translation()).norm(), 0.0, 1e-9);
+  EXPECT_EQ(task.events().size(), 1U);
+}
+
+TEST_F(ArmTask, ARetreatEndsAfterItsLongestDistanceEvenWhenThePressingGoesOn) {
+  const int finger = layout.tactile_surfaces[1].link;
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  control::ArmTaskOptions options;
+  control::ArmReference down{start, {}};
+  down.T_world_palm.translation().z() -= 0.1;
+  control::ArmTask task(options, {down, {start, {}}}, layout.palm_link, layout.first_hand_dof, q);
+  Eigen::VectorXd tau(n);
+  Eigen::MatrixXd B(n, n);
+  core::Contact pressing = contact_on(finger);
+  pressing.normal = Eigen::Vector3d::UnitZ();
+  pressing.force_N = 5.0;
+  double t_s = 0.0;
+  for (int i = 0; i < 2000 && task.reference_index() == 0; ++i, t_s += 1e-3)
+    task.compute(dynamics, {&pressing, 1}, t_s, tau, B);
+  ASSERT_EQ(task.events().size(), 2U);
+  // The first event is the soft limit's yield, then the retreat.
+  EXPECT_EQ(task.events().front().kind, control::ArmEvent::Kind::yield);
+  EXPECT_EQ(task.events()[1].kind, control::ArmEvent::Kind::retreat);
+  EXPECT_EQ(task.reference_index(), 1);
+  // Up along the normal by the longest retreat, from where the descent had got
+  // to (and one tick toward the next reference, on the tick the retreat ended).
+  const double descended_m = options.speed_m_s * (task.events()[1].t_s - 1e-3);
+  EXPECT_NEAR(task.commanded().translation().z() - start.translation().z(),
+              options.guard.max_retreat_m - descended_m - options.speed_m_s * 1e-3, 1e-9);
 }
 
 }  // namespace

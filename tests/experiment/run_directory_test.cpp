@@ -52,6 +52,7 @@ TEST(RunDirectory, CommittedRecordReadsBackWithItsFiles) {
   record.summary.steps_in_contact = 42;
   record.summary.contacts = {3.5, 0.5};
   record.summary.max_force_N = {0.6, 0.1};
+  record.events = {{1.5, "yield", "index_tip", 1.25}, {1.502, "retreat", "index_tip", 2.5}};
   {
     RunDirectory run(dir / "run");
     std::ofstream(run.file("tactile.pcd")) << "cloud";
@@ -75,6 +76,7 @@ TEST(RunDirectory, CommittedRecordReadsBackWithItsFiles) {
   EXPECT_EQ(read.summary.steps_in_contact, 42);
   EXPECT_DOUBLE_EQ(read.summary.contacts.mean, 3.5);
   EXPECT_DOUBLE_EQ(read.summary.max_force_N.std, 0.1);
+  EXPECT_EQ(read.events, record.events);
   // Computed by the writer, not copied from the record.
   EXPECT_DOUBLE_EQ(read.real_time_factor, 5.0);
   EXPECT_GT(read.peak_rss_mb, 0.0);

@@ -82,6 +82,7 @@ class ActiveController final : public Controller {
   void compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,
                Eigen::Ref<Eigen::VectorXd> tau_N_m) override;
   [[nodiscard]] int reference_index() const override { return arm_task_.reference_index(); }
+  [[nodiscard]] std::span<const ArmEvent> arm_events() const override { return arm_task_.events(); }
 
   [[nodiscard]] const ActiveControllerOptions& options() const { return options_; }
   [[nodiscard]] const ArmTask& arm_task() const { return arm_task_; }

@@ -10,7 +10,10 @@
 // task moves on to the next reference when the commanded frame has arrived
 // and the palm is within tolerance of it, or when the reference's timeout has
 // passed; after the last it holds there. A reference may also end early on
-// touch (Exp 2: the hand descends into the cup until the fingers touch).
+// touch (Exp 2: the hand descends into the cup until the fingers touch: the
+// later references are shifted by the part of this one's translation not
+// made), or be abandoned by the force guard's retreat (the later references
+// stay as they are).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -18,6 +21,7 @@
 #include <vector>
 
 #include "palpate/control/dynamics.hpp"
+#include "palpate/control/force_guard.hpp"
 #include "palpate/core/contact.hpp"
 
 namespace palpate::control {
@@ -43,15 +47,10 @@ struct ArmTaskOptions {
   /// pulls the palm off its commanded frame.
   double posture_stiffness_N_m_rad = 5.0;
   double posture_damping_N_m_s_rad = 1.0;
-  /// Surface following (the thesis adapts the tracked frame from the tactile
-  /// contacts): while contacts press harder than force_limit_N, the frame the
-  /// palm is held to backs away along their normals at
-  /// force_admittance_m_s_N per newton of excess, Σᵢ max(0, fᵢ − limit) nᵢ;
-  /// without excess the offset decays back with time constant
-  /// force_relax_time_s. 0 (the default) turns it off; ≥ 0, the others > 0.
-  double force_limit_N = 0.0;
-  double force_admittance_m_s_N = 0.02;
-  double force_relax_time_s = 2.0;
+  /// The force guard (force_guard.hpp): surface following above its soft
+  /// limit (the thesis adapts the tracked frame from the tactile contacts),
+  /// a retreat above its hard limit.
+  ForceGuardOptions guard;
 
   /// Throws core::OptionError naming the bad field ("ArmTaskOptions::stiffness_N_m";
   /// make_controller renames it to the scene's parameter).
@@ -93,14 +92,18 @@ class ArmTask {
   [[nodiscard]] int reference_index() const { return references_.empty() ? -1 : index_; }
   /// The commanded frame after the last compute().
   [[nodiscard]] const Eigen::Isometry3d& commanded() const { return T_world_commanded_; }
-  /// The surface-following offset of the palm's target from the commanded
-  /// frame (world, m) after the last compute(); zero when it is off.
-  [[nodiscard]] const Eigen::Vector3d& surface_offset() const { return surface_offset_m_; }
+  /// The force guard's offset of the palm's target from the commanded frame
+  /// (world, m) after the last compute(); zero when nothing pressed too hard.
+  [[nodiscard]] const Eigen::Vector3d& surface_offset() const { return guard_.offset(); }
+  /// The force guard's yields and retreats so far.
+  [[nodiscard]] const std::vector<ArmEvent>& events() const { return guard_.events(); }
   [[nodiscard]] const ArmTaskOptions& options() const { return options_; }
 
  private:
   void advance(const Eigen::Isometry3d& T_world_palm, std::span<const core::Contact> contacts, double t_s);
-  void follow_surface(std::span<const core::Contact> contacts, double dt);
+  /// Ends the current reference, shifting the later ones by `not_made` (the
+  /// part of its translation not made when the object was met).
+  void move_on(const Eigen::Vector3d& not_made, double t_s);
   /// Whether every group of the current reference's until_touching has a link in `contacts`.
   [[nodiscard]] bool touching(std::span<const core::Contact> contacts) const;
 
@@ -118,7 +121,7 @@ class ArmTask {
   /// Velocity of the commanded frame over the last tick (feedforward), world frame.
   Eigen::Vector3d v_commanded_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_commanded_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d surface_offset_m_ = Eigen::Vector3d::Zero();
+  ForceGuard guard_;
   Eigen::Matrix3Xd J_v_, J_w_, J_scratch_, J_difference_;
   /// The palm's rows J over the arm's joints (6 × a), (J Jᵀ)⁻¹ J, I − J⁺J
   /// (a × a) and the arm's distance to its rest posture (a): sized once, as

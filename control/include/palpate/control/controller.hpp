@@ -7,6 +7,7 @@
 #include <span>
 
 #include "palpate/control/dynamics.hpp"
+#include "palpate/control/force_guard.hpp"
 #include "palpate/core/contact.hpp"
 
 namespace palpate::control {
@@ -25,6 +26,10 @@ class Controller {
   /// Index of the reference frame (or trajectory segment) tracked after the
   /// last compute(); −1 when the controller tracks none.
   [[nodiscard]] virtual int reference_index() const { return -1; }
+
+  /// The arm's force-guard events so far (yields and retreats); none for a
+  /// controller without an arm task.
+  [[nodiscard]] virtual std::span<const ArmEvent> arm_events() const { return {}; }
 };
 
 }  // namespace palpate::control

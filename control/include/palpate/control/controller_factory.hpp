@@ -11,7 +11,10 @@
 //     arm_speed_m_s, arm_angular_speed_rad_s, reference_tolerance_m,
 //     reference_tolerance_rad, reference_timeout_s,
 //     arm_posture_stiffness_N_m_rad, arm_posture_damping_N_m_s_rad,
-//     arm_force_limit_N, arm_force_admittance_m_s_N, arm_force_relax_time_s
+//     the force guard's arm_force_limit_N (soft), arm_force_admittance_m_s_N,
+//     arm_force_relax_time_s, arm_force_hard_limit_N, arm_force_hold_s,
+//     arm_force_hold_window_s,
+//     arm_retreat_speed_m_s, arm_retreat_release_N, arm_retreat_max_m
 //   active only: f_d, approach_speed_m_s, approach_gain_N_s_m,
 //     distal_fraction, posture_stiffness_N_m_rad, posture_damping_N_m_s_rad,
 //     free_posture_stiffness_N_m_rad,

@@ -39,6 +39,7 @@ class JointPdController final : public Controller {
   void compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,
                Eigen::Ref<Eigen::VectorXd> tau_N_m) override;
   [[nodiscard]] int reference_index() const override { return arm_task_.reference_index(); }
+  [[nodiscard]] std::span<const ArmEvent> arm_events() const override { return arm_task_.events(); }
   [[nodiscard]] const JointPdOptions& options() const { return options_; }
 
  private:

@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "palpate/core/time_series_recorder.hpp"
@@ -63,6 +64,9 @@ struct ReportedRun {
 
 /// Runs pooled: statistics over the union of their steps with a contact (not
 /// the mean of the runs' means).
+/// How many of the record's events are of `kind` ("yield", "retreat").
+[[nodiscard]] int count_events(const RunRecord& record, std::string_view kind);
+
 struct ControllerPool {
   /// Empty when the pool spans scenes (pool_by_controller).
   std::string scene;
@@ -71,6 +75,9 @@ struct ControllerPool {
   core::ContactStatistics statistics;
   /// The highest peak_force_N of the runs, N.
   double peak_force_N = 0.0;
+  /// The force guard's events of the runs (RunRecord::events), by kind.
+  int yields = 0;
+  int retreats = 0;
   /// Over the runs that have them: coverage at 5 mm (mean, population std;
   /// `scored` runs), and how many bumps were compared and hit, with the
   /// center errors of those detected.

@@ -9,12 +9,25 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "palpate/core/time_series_recorder.hpp"
 #include "palpate/evaluate/run_object_pose.hpp"
 #include "palpate/sim/versions.hpp"
 
 namespace palpate::experiment {
+
+/// A force-guard event of the run (control::ArmEvent, with the link's name).
+struct RunEvent {
+  double t_s = 0.0;
+  /// "yield" (a contact above the soft limit: the palm's target gives way)
+  /// or "retreat" (above the hard limit: the reference is abandoned).
+  std::string kind;
+  std::string link;
+  double force_N = 0.0;
+
+  bool operator==(const RunEvent&) const = default;
+};
 
 struct RunRecord {
   /// The scene file (or the source name of a scene built in code), absolute.
@@ -35,6 +48,9 @@ struct RunRecord {
   double sim_s = 0.0;
   /// Over the steps with at least one contact (contact_statistics of the time series).
   core::ContactStatistics summary;
+  /// The arm's force-guard events, in time order (optional in run.json:
+  /// records before the guard have none).
+  std::vector<RunEvent> events;
   /// Written by write_run_record (sim_s / wall_s, this process's peak RSS,
   /// the versions of palpate, Bullet and Eigen); filled in by read_run_record.
   double real_time_factor = 0.0;

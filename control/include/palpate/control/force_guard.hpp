@@ -1,0 +1,100 @@
+#pragma once
+// The arm's guard against pressing too hard, in every arm mode (held or
+// impedance) and under every controller. Two limits on the tactile contacts'
+// forces:
+//   soft: the palm's target yields along the pressing contacts' normals,
+//     Σᵢ max(0, fᵢ − soft) nᵢ at `admittance` m/s per newton of excess, and
+//     returns when nothing presses too hard (time constant relax_time_s);
+//   hard: above it for hold_s in all within the last hold_window_s (a jam,
+//     steady or hammering a step in three; not the one-step impulse of a
+//     strike), the current reference is abandoned: the commanded
+//     frame retreats along the pressing contacts' mean normal until every
+//     contact has stayed under release_N for a hold window (or after
+//     max_retreat_m), and the task goes on with the next reference.
+// Each yield and retreat is an event of the run.
+
+#include <Eigen/Core>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "palpate/core/contact.hpp"
+
+namespace palpate::control {
+
+struct ForceGuardOptions {
+  /// The soft limit, N (≥ 0; 0 turns yielding off), how fast the target
+  /// yields per newton above it (m/s/N, > 0) and the time constant of its
+  /// return (s, > 0).
+  double soft_limit_N = 1.0;
+  double admittance_m_s_N = 0.3;
+  double relax_time_s = 2.0;
+  /// The hard limit, N (≥ 0; 0 turns retreats off), and how long the
+  /// contacts must be above it in all within the last hold_window_s before the
+  /// hand retreats, s (≥ 0; the window ≥ hold_s): a single step's impulse is no jam.
+  double hard_limit_N = 2.0;
+  double hold_s = 0.003;
+  double hold_window_s = 0.01;
+  /// The retreat: its speed (m/s, > 0), the force under which every contact
+  /// must be for it to end (N, ≥ 0), and its longest distance (m, > 0).
+  double retreat_speed_m_s = 0.05;
+  double release_N = 0.5;
+  double max_retreat_m = 0.03;
+
+  /// Throws core::OptionError naming the bad field ("ForceGuardOptions::hold_s").
+  void validate() const;
+};
+
+struct ArmEvent {
+  enum class Kind { yield, retreat };
+  double t_s = 0.0;
+  Kind kind = Kind::yield;
+  /// The model link pressing hardest, and its force, N.
+  int link = -1;
+  double force_N = 0.0;
+};
+
+[[nodiscard]] const char* arm_event_name(ArmEvent::Kind kind);
+
+class ForceGuard {
+ public:
+  explicit ForceGuard(const ForceGuardOptions& options);
+
+  /// What the arm task is to do after update().
+  enum class Action { track, retreat, retreat_done };
+
+  /// Updates the guard with the contacts sensed at t_s, dt after the last
+  /// update. `approach_m_s` is the commanded frame's velocity: a retreat
+  /// without contact normals to go by goes back along it.
+  Action update(std::span<const core::Contact> contacts, double t_s, double dt, const Eigen::Vector3d& approach_m_s);
+
+  /// While retreating: the commanded frame's displacement for a tick of dt.
+  [[nodiscard]] Eigen::Vector3d retreat_step(double dt);
+
+  /// The soft limit's offset of the palm's target from the commanded frame, world, m.
+  [[nodiscard]] const Eigen::Vector3d& offset() const { return offset_m_; }
+  [[nodiscard]] bool retreating() const { return retreating_; }
+  [[nodiscard]] const std::vector<ArmEvent>& events() const { return events_; }
+  [[nodiscard]] const ForceGuardOptions& options() const { return options_; }
+
+ private:
+  void yield(std::span<const core::Contact> contacts, double t_s, double dt);
+
+  ForceGuardOptions options_;
+  Eigen::Vector3d offset_m_ = Eigen::Vector3d::Zero();
+  /// Yielding since the last yield event, and the last time anything pressed
+  /// above the soft limit (a new yield event needs a quiet spell first).
+  bool yielding_ = false;
+  double last_excess_s_ = 0.0;
+  /// The ticks (their time and length) with a contact above the hard limit,
+  /// within the last hold_window_s.
+  std::vector<std::pair<double, double>> over_ticks_;
+  bool retreating_ = false;
+  Eigen::Vector3d retreat_direction_ = Eigen::Vector3d::UnitZ();
+  double retreated_m_ = 0.0;
+  /// While retreating: the last time a contact was above release_N.
+  double pressed_s_ = 0.0;
+  std::vector<ArmEvent> events_;
+};
+
+}  // namespace palpate::control
