@@ -7,7 +7,9 @@ add_library(palpate_core
   src/ground_truth.cpp
   src/tactile_cloud.cpp
   src/cloud_io_pcd.cpp
+  src/ply_format.cpp
   src/cloud_io_ply.cpp
+  src/mesh_io_ply.cpp
   src/cloud_io.cpp
   src/tactile_cloud_recorder.cpp
   src/time_series_recorder.cpp

@@ -88,6 +88,8 @@ void ArmTask::move_on(const Eigen::Vector3d& not_made, double t_s) {
     references_[later].T_world_palm.translation() -= not_made;
   ++index_;
   segment_start_s_ = t_s;
+  retreats_here_ = 0;
+  speed_fraction_ = 1.0;
 }
 
 void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const core::Contact> contacts, double t_s) {
@@ -109,9 +111,14 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
       return;
     }
     case ForceGuard::Action::retreat_done:
-      // The later references stay where the scene put them: shifted as a
-      // touch shifts them, every later stroke of Exp 1 would miss the object.
-      if (!references_.empty()) move_on(Eigen::Vector3d::Zero(), t_s);
+      // A first jam (a bump in a stroke) resumes the reference from where the
+      // hand backed off to; another on the same reference abandons it. The
+      // later references stay where the scene put them: shifted as a touch
+      // shifts them, every later stroke of Exp 1 would miss the object.
+      if (!references_.empty() && ++retreats_here_ == guard_.options().retreats_to_abandon)
+        move_on(Eigen::Vector3d::Zero(), t_s);
+      else
+        speed_fraction_ = guard_.options().resume_speed_fraction;
       break;
     case ForceGuard::Action::track:
       break;
@@ -128,7 +135,8 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   if (!arrived && dt > 0.0) {
     // Both motions take the same time, so the frame moves on a straight line
     // while it turns about a fixed axis.
-    const double duration = std::max(to_target.norm() / options_.speed_m_s, turn.norm() / options_.angular_speed_rad_s);
+    const double duration = std::max(to_target.norm() / options_.speed_m_s, turn.norm() / options_.angular_speed_rad_s) /
+                            speed_fraction_;
     const double fraction = std::min(1.0, dt / duration);
     v_commanded_ = fraction * to_target / dt;
     w_commanded_ = fraction * turn / dt;
@@ -141,10 +149,8 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   const bool palm_there =
       (target.translation() + guard_.offset() - T_world_palm.translation()).norm() < options_.tolerance_m &&
       rotation_error(target.linear(), T_world_palm.linear()).norm() < options_.tolerance_rad;
-  if (has_next() && ((arrived && palm_there) || t_s - segment_start_s_ > options_.timeout_s)) {
-    ++index_;
-    segment_start_s_ = t_s;
-  }
+  if (has_next() && ((arrived && palm_there) || t_s - segment_start_s_ > options_.timeout_s))
+    move_on(Eigen::Vector3d::Zero(), t_s);
 }
 
 void ArmTask::compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <set>
 #include <utility>
 
@@ -33,6 +34,16 @@ class ParameterReader {
     known_.insert(key);
     names_.add(field_name, key);
     if (const auto it = parameters_.find(key); it != parameters_.end()) field = parse_number(key, it->second);
+  }
+  void count(const std::string& key, const char* field_name, int& field) {
+    known_.insert(key);
+    names_.add(field_name, key);
+    if (const auto it = parameters_.find(key); it != parameters_.end()) {
+      const double value = parse_number(key, it->second);
+      if (value != std::floor(value) || std::abs(value) > 1e9)
+        throw core::OptionError(key, "must be a whole number, got " + it->second);
+      field = static_cast<int>(value);
+    }
   }
   void flag(const std::string& key, bool& field) {
     known_.insert(key);
@@ -86,6 +97,8 @@ ArmTaskOptions read_arm_task(ParameterReader& read) {
   read.number("arm_retreat_speed_m_s", "ForceGuardOptions::retreat_speed_m_s", guard.retreat_speed_m_s);
   read.number("arm_retreat_release_N", "ForceGuardOptions::release_N", guard.release_N);
   read.number("arm_retreat_max_m", "ForceGuardOptions::max_retreat_m", guard.max_retreat_m);
+  read.count("arm_retreats_to_abandon", "ForceGuardOptions::retreats_to_abandon", guard.retreats_to_abandon);
+  read.number("arm_resume_speed_fraction", "ForceGuardOptions::resume_speed_fraction", guard.resume_speed_fraction);
   read.validate(options);
   return options;
 }

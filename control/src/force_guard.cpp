@@ -36,6 +36,9 @@ void ForceGuardOptions::validate() const {
   core::require_positive(retreat_speed_m_s, "ForceGuardOptions::retreat_speed_m_s");
   core::require_non_negative(release_N, "ForceGuardOptions::release_N");
   core::require_positive(max_retreat_m, "ForceGuardOptions::max_retreat_m");
+  core::require_at_least(retreats_to_abandon, 0, "ForceGuardOptions::retreats_to_abandon");
+  core::require(resume_speed_fraction > 0.0 && resume_speed_fraction <= 1.0, "ForceGuardOptions::resume_speed_fraction",
+                "must be in (0, 1], got " + core::format_number(resume_speed_fraction));
   core::require(hard_limit_N == 0.0 || release_N < hard_limit_N, "ForceGuardOptions::release_N",
                 "must be below the hard limit (" + core::format_number(hard_limit_N) + " N), got " +
                     core::format_number(release_N));

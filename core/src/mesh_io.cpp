@@ -14,6 +14,7 @@
 
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
+#include "mesh_io_ply.hpp"
 
 namespace palpate::core {
 namespace {
@@ -99,6 +100,12 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
   }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "no such file");
+  if (lower_extension(path) == ".ply") {
+    TriangleMesh mesh = detail::read_ply_mesh(path);
+    if (mesh.num_faces() == 0) throw InputError(path, "mesh has no triangles");
+    if (const std::string defect = find_mesh_defect(mesh); !defect.empty()) throw InputError(path, defect);
+    return mesh;
+  }
 
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TEXCOORDS |

@@ -7,7 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "palpate/geometry/mesh_boolean.hpp"
 #include "palpate/objects/surface_of_revolution.hpp"
+#include "primitive_meshes.hpp"
 
 namespace palpate::objects {
 namespace {
@@ -143,6 +145,9 @@ std::string describe(const CupParams& params) {
        << " m) to the inner bottom (z = " << h.inner_bottom_m << " m); wall " << params.wall_m
        << " m (horizontal), rim rounded as a half circle of that diameter; solid base " << params.bottom_m
        << " m thick. Axis along z.";
+  if (params.handle_thickness_m > 0.0)
+    text << " Handle on the +x side: a ring of " << params.handle_diameter_m << " m in the xz plane, "
+         << params.handle_thickness_m << " m thick, fused with the outer wall at mid-height.";
   return text.str();
 }
 
@@ -162,6 +167,14 @@ void CupParams::validate() const {
   if (shape == CupShape::waisted &&
       !(waist_inner_diameter_m > 0.0 && waist_inner_diameter_m < rim_inner_diameter_m)) {
     fail("waist_inner_diameter_m", "must be > 0 and below rim_inner_diameter_m");
+  }
+  if (handle_thickness_m != 0.0) {
+    if (shape != CupShape::cylinder) fail("handle_thickness_m", "a handle needs the straight cylinder");
+    if (!(handle_thickness_m > 0.0 && handle_thickness_m / 2.0 < wall_m))
+      fail("handle_thickness_m", "must be > 0 and fuse inside the wall (thickness / 2 < wall_m)");
+    const double reach = handle_diameter_m / 2.0 + handle_thickness_m / 2.0;
+    if (!(handle_diameter_m > handle_thickness_m && 2.0 * reach < depth_m))
+      fail("handle_diameter_m", "must exceed the thickness and fit the cup's height");
   }
   if (shape == CupShape::bowl) {
     if (!(depth_m - wall_m / 2.0 > rim_inner_diameter_m / 2.0)) {
@@ -198,8 +211,21 @@ GeneratedObject build_cup(const CupParams& params, const std::string& name) {
   GeneratedObject object;
   object.truth.name = name;
   object.truth.mesh = revolved.mesh;
+  // The handle stays outside: the inside's faces come through the union as they are.
   object.truth.regions["inside"] = core::submesh(
       revolved.mesh, Eigen::Map<const Eigen::VectorXi>(inside.data(), static_cast<Eigen::Index>(inside.size())));
+  if (params.handle_thickness_m > 0.0) {
+    const CupHeights h = heights_of(params);
+    const double ring = params.handle_diameter_m / 2.0;
+    const double outer = params.rim_inner_diameter_m / 2.0 + params.wall_m;
+    // The ring's inner centre line runs on the outer wall: half its section is in the wall.
+    const Eigen::Vector3d center(outer + ring, 0.0, (h.inner_bottom_m + h.rim_top_m) / 2.0);
+    constexpr int kRingSegments = 48, kTubeSegments = 16;
+    object.truth.mesh = geometry::mesh_union(
+        {revolved.mesh, torus_mesh(center, Eigen::Vector3d::UnitY(), ring, params.handle_thickness_m / 2.0,
+                                   kRingSegments, kTubeSegments)});
+    round_to_float(object.truth.mesh);
+  }
   object.description = describe(params);
   object.region_descriptions["inside"] = "inner wall and inner bottom (not the rim top, not the outside)";
   return object;

@@ -1,11 +1,13 @@
 #include <stdexcept>
+#include <vector>
 
 #include "palpate/objects/object_catalog.hpp"
 
 namespace palpate::objects {
 
 std::vector<std::string> object_names() {
-  return {"table-bump", "spheres", "cup1", "cup2", "cup3", "cup4", "vacuum-robot", "mailbox"};
+  return {"table-bump", "spheres", "cup1",    "cup2",    "cup3",    "cup4",   "vacuum-robot",
+          "mailbox",    "cup-080", "cup-090", "mug-100", "cup-110", "cup-120"};
 }
 
 TableBumpParams table_bump_params() { return {}; }
@@ -54,6 +56,29 @@ CupParams cup_params(int number) {
   return cup;
 }
 
+// Everyday cups and mugs, 0.08–0.12 m inside: narrower than the hand's
+// finger row at rest, so the hand must close it to enter. Ceramic walls
+// (6 mm) and depths of a coffee cup or a mug.
+std::vector<EverydayCup> everyday_cups() {
+  std::vector<EverydayCup> cups;
+  const auto add = [&](const char* name, CupShape shape, double rim_m, double bottom_m, double depth_m) {
+    CupParams cup;
+    cup.shape = shape;
+    cup.rim_inner_diameter_m = rim_m;
+    cup.bottom_inner_diameter_m = bottom_m;
+    cup.depth_m = depth_m;
+    cup.wall_m = 0.006;
+    cups.push_back({name, cup});
+  };
+  add("cup-080", CupShape::cylinder, 0.080, 0.0, 0.085);
+  add("cup-090", CupShape::tapered, 0.090, 0.070, 0.090);
+  add("mug-100", CupShape::cylinder, 0.100, 0.0, 0.095);
+  cups.back().params.handle_thickness_m = 0.010;
+  add("cup-110", CupShape::cylinder, 0.110, 0.0, 0.100);
+  add("cup-120", CupShape::tapered, 0.120, 0.095, 0.100);
+  return cups;
+}
+
 VacuumRobotParams vacuum_robot_params() { return {}; }
 
 MailboxParams mailbox_params() { return {}; }
@@ -65,6 +90,8 @@ GeneratedObject generate_object(const std::string& name) {
     const std::string cup = "cup" + std::to_string(number);
     if (name == cup) return build_cup(cup_params(number), cup);
   }
+  for (const EverydayCup& cup : everyday_cups())
+    if (name == cup.name) return build_cup(cup.params, cup.name);
   if (name == "vacuum-robot") return build_vacuum_robot(vacuum_robot_params());
   if (name == "mailbox") return build_mailbox(mailbox_params());
   std::string known;

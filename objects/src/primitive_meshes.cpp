@@ -158,4 +158,30 @@ Prism prism_mesh(const std::vector<Eigen::Vector2d>& outline_uv, const std::vect
   return prism;
 }
 
+core::TriangleMesh torus_mesh(const Eigen::Vector3d& center_m, const Eigen::Vector3d& axis, double ring_radius_m,
+                              double tube_radius_m, int ring_segments, int tube_segments) {
+  const Eigen::Vector3d w = axis.normalized();
+  const Eigen::Vector3d u = w.unitOrthogonal(), v = w.cross(u);
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> faces;
+  const auto index = [&](int i, int j) { return (i % ring_segments) * tube_segments + (j % tube_segments); };
+  for (int i = 0; i < ring_segments; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / ring_segments;
+    const Eigen::Vector3d radial = std::cos(a) * u + std::sin(a) * v;
+    for (int j = 0; j < tube_segments; ++j) {
+      const double b = 2.0 * std::numbers::pi * j / tube_segments;
+      vertices.push_back(center_m + (ring_radius_m + tube_radius_m * std::cos(b)) * radial +
+                         tube_radius_m * std::sin(b) * w);
+    }
+  }
+  // Counter-clockwise seen from outside: (radial, w) turn with b, the ring with a.
+  for (int i = 0; i < ring_segments; ++i) {
+    for (int j = 0; j < tube_segments; ++j) {
+      faces.emplace_back(index(i, j), index(i + 1, j), index(i + 1, j + 1));
+      faces.emplace_back(index(i, j), index(i + 1, j + 1), index(i, j + 1));
+    }
+  }
+  return to_mesh(vertices, faces);
+}
+
 }  // namespace palpate::objects

@@ -35,6 +35,13 @@ struct Prism {
                                const std::vector<Eigen::Vector2d>& bottom_interior_uv,
                                const std::vector<Eigen::Vector2d>& top_interior_uv);
 
+/// Torus around the axis through `center_m` along `axis` (unit), of centre-line
+/// radius `ring_radius_m` and section radius `tube_radius_m` < ring radius,
+/// with `ring_segments` × `tube_segments` quads split in two.
+[[nodiscard]] core::TriangleMesh torus_mesh(const Eigen::Vector3d& center_m, const Eigen::Vector3d& axis,
+                                            double ring_radius_m, double tube_radius_m, int ring_segments,
+                                            int tube_segments);
+
 /// Levels from `from` to `to` in equal steps no longer than `max_step`, both ends included.
 [[nodiscard]] std::vector<double> even_levels(double from, double to, double max_step);
 

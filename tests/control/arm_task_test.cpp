@@ -178,6 +178,7 @@ TEST_F(ArmTask, AJamAboveTheHardLimitRetreatsAlongTheNormalAndMovesOnAStrikeDoes
   away.T_world_palm.translation().x() += 0.05;
   control::ArmTaskOptions options;
   options.guard.soft_limit_N = 0.0;  // this test is the hard limit's
+  options.guard.retreats_to_abandon = 1;
   const control::ForceGuardOptions& guard = options.guard;
   control::ArmTask task(options, {down, away}, layout.palm_link, layout.first_hand_dof, q);
   Eigen::VectorXd tau(n);
@@ -237,6 +238,7 @@ TEST_F(ArmTask, ARetreatEndsAfterItsLongestDistanceEvenWhenThePressingGoesOn) {
   const int finger = layout.tactile_surfaces[1].link;
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
   control::ArmTaskOptions options;
+  options.guard.retreats_to_abandon = 1;
   control::ArmReference down{start, {}};
   down.T_world_palm.translation().z() -= 0.1;
   control::ArmTask task(options, {down, {start, {}}}, layout.palm_link, layout.first_hand_dof, q);
@@ -258,6 +260,32 @@ TEST_F(ArmTask, ARetreatEndsAfterItsLongestDistanceEvenWhenThePressingGoesOn) {
   const double descended_m = options.speed_m_s * (task.events()[1].t_s - 1e-3);
   EXPECT_NEAR(task.commanded().translation().z() - start.translation().z(),
               options.guard.max_retreat_m - descended_m - options.speed_m_s * 1e-3, 1e-9);
+}
+
+TEST_F(ArmTask, ByDefaultARetreatResumesTheReferenceFromWhereTheHandBackedOffTo) {
+  const int finger = layout.tactile_surfaces[1].link;
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  control::ArmReference down{start, {}};
+  down.T_world_palm.translation().z() -= 0.1;
+  const control::ArmTaskOptions options;
+  ASSERT_EQ(options.guard.retreats_to_abandon, 0);
+  control::ArmTask task(options, {down, {start, {}}}, layout.palm_link, layout.first_hand_dof, q);
+  Eigen::VectorXd tau(n);
+  Eigen::MatrixXd B(n, n);
+  core::Contact pressing = contact_on(finger);
+  pressing.normal = Eigen::Vector3d::UnitZ();
+  pressing.force_N = 5.0;
+  double t_s = 0.0;
+  for (int i = 0; i < 200; ++i, t_s += 1e-3) task.compute(dynamics, {&pressing, 1}, t_s, tau, B);
+  const double backed_off_z = task.commanded().translation().z();
+  EXPECT_GT(backed_off_z, start.translation().z());
+  // Released: the descent goes on toward the same reference, slower. (For
+  // the hold window it takes to release, the first 10 ms, it still backs off.)
+  for (int i = 0; i < 1000; ++i, t_s += 1e-3) task.compute(dynamics, {}, t_s, tau, B);
+  EXPECT_EQ(task.reference_index(), 0);
+  const double resumed_speed_m_s = options.guard.resume_speed_fraction * options.speed_m_s;
+  const double expected_m = resumed_speed_m_s * 0.99 - options.guard.retreat_speed_m_s * 0.01;
+  EXPECT_NEAR(backed_off_z - task.commanded().translation().z(), expected_m, 0.02 * expected_m);
 }
 
 }  // namespace

@@ -221,14 +221,14 @@ TEST(CloudIo, BadInputNamesFileAndProblem) {
   expect_error(dir / "header.ply", ":4: unknown PLY property type");
   std::ofstream(dir / "cut.ply") << "ply\nformat binary_little_endian 1.0\nelement vertex 10\nproperty float x\n"
                                     "property float y\nproperty float z\nend_header\n1234";
-  expect_error(dir / "cut.ply", "declares 10 vertices, more than the 4 bytes after it can hold");
+  expect_error(dir / "cut.ply", "declares 10 'vertex' elements, more than the 4 bytes after it can hold");
   // Bytes enough for the count, but 4 of the 6 values.
   std::ofstream(dir / "short.ply") << "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
                                       "property float y\nproperty float z\nend_header\n0 0 0 0     \n";
   expect_error(dir / "short.ply", "PLY body ends");
   std::ofstream(dir / "huge.ply") << "ply\nformat ascii 1.0\nelement vertex 1099511627776\nproperty float x\n"
                                      "property float y\nproperty float z\nend_header\n0 0 0\n";
-  expect_error(dir / "huge.ply", "declares 1099511627776 vertices");
+  expect_error(dir / "huge.ply", "declares 1099511627776 'vertex' elements");
   std::ofstream(dir / "notply.ply") << "solid stl\n";
   expect_error(dir / "notply.ply", "not a PLY file");
 }

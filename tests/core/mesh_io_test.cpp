@@ -61,6 +61,27 @@ TEST(MeshIo, ReadsOffWithQuads) {
   EXPECT_NEAR(surface_area(mesh), 1.0, 1e-12);
 }
 
+TEST(MeshIo, ReadsPlyPolygonsAndABinaryBodyThatStartsLikeWhiteSpace) {
+  const auto dir = fresh_dir("mesh_ply");
+  // A binary body whose first byte is '\n' (x = 0.04 as float: 0a d7 23 3d);
+  // assimp's PLY reader skipped it and failed an assertion.
+  std::ofstream out(dir / "square.ply", std::ios::binary);
+  out << "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+         "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const float corners[4][3] = {{0.04f, 0, 0}, {1.04f, 0, 0}, {1.04f, 1, 0}, {0.04f, 1, 0}};
+  out.write(reinterpret_cast<const char*>(corners), sizeof corners);
+  const unsigned char count = 4;
+  const int quad[4] = {0, 1, 2, 3};
+  out.write(reinterpret_cast<const char*>(&count), 1);
+  out.write(reinterpret_cast<const char*>(quad), sizeof quad);
+  out.close();
+  const TriangleMesh mesh = read_mesh(dir / "square.ply");
+  ASSERT_EQ(mesh.num_vertices(), 4);
+  EXPECT_EQ(mesh.num_faces(), 2);  // the quad as a fan
+  EXPECT_FLOAT_EQ(static_cast<float>(mesh.vertices(0, 0)), 0.04f);
+  EXPECT_NEAR(surface_area(mesh), 1.0, 1e-6);
+}
+
 TEST(MeshIo, BadInputNamesTheFile) {
   const auto dir = fresh_dir("mesh_bad");
   const auto expect_error = [](const std::filesystem::path& path, const std::string& fragment) {
@@ -77,7 +98,31 @@ TEST(MeshIo, BadInputNamesTheFile) {
   std::ofstream(dir / "mesh.xyz") << "1 2 3\n";
   expect_error(dir / "mesh.xyz", "unsupported mesh extension");
   std::ofstream(dir / "garbage.ply") << "this is not a mesh\n";
-  expect_error(dir / "garbage.ply", "cannot read mesh");
+  expect_error(dir / "garbage.ply", "not a PLY file");
+  const std::string square_header =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n";
+  const std::string square_vertices = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+  const auto faces_header = [&](int faces) {
+    return square_header + "element face " + std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  };
+  std::ofstream(dir / "index_high.ply") << faces_header(1) << square_vertices << "3 0 1 4\n";
+  expect_error(dir / "index_high.ply", "face 0: vertex index 4 is out of range (4 vertices)");
+  std::ofstream(dir / "index_negative.ply") << faces_header(1) << square_vertices << "3 0 -1 2\n";
+  expect_error(dir / "index_negative.ply", "is out of range");
+  std::ofstream(dir / "index_huge.ply") << faces_header(1) << square_vertices << "3 0 2147483647 2\n";
+  expect_error(dir / "index_huge.ply", "is out of range");
+  std::ofstream(dir / "two_indices.ply") << faces_header(1) << square_vertices << "2 0 1\n";
+  expect_error(dir / "two_indices.ply", "face 0 has 2 vertex indices");
+  std::ofstream(dir / "short_list.ply") << faces_header(1) << square_vertices << "4 0 1 2\n";
+  expect_error(dir / "short_list.ply", "PLY body ends");
+  std::ofstream(dir / "nan.ply") << faces_header(1) << "0 0 0\n1 nan 0\n1 1 0\n0 1 0\n3 0 1 2\n";
+  expect_error(dir / "nan.ply", "vertex 1 is not finite");
+  std::ofstream(dir / "letters.ply") << faces_header(1) << "0 0 0\n1 0.01x 0\n1 1 0\n0 1 0\n3 0 1 2\n";
+  expect_error(dir / "letters.ply", "'0.01x' in the PLY body is not a number");
+  std::ofstream(dir / "many_faces.ply") << faces_header(1000000000) << square_vertices << "3 0 1 2\n";
+  expect_error(dir / "many_faces.ply", "declares 1000000000 'face' elements");
+  std::ofstream(dir / "cloud.ply") << square_header << "end_header\n" << square_vertices;
+  expect_error(dir / "cloud.ply", "no face element");
   std::ofstream(dir / "truncated.off") << "OFF\n4 1 0\n0 0 0\n1 0\n";
   expect_error(dir / "truncated.off", "");
 }

@@ -1,7 +1,7 @@
 // The force guard in a real run: the held arm drives the palm down through
 // a table. Without the guard the fingers are crushed between palm and table;
-// with it the hand retreats once the jam is held, abandons that reference,
-// and the run records the event. (The touch's own strike, before any guard
+// with it the hand retreats once the jam is held (and resumes, or abandons
+// the reference when told to), and the run records the event. (The touch's own strike, before any guard
 // can act, is not the guard's to bound.)
 
 #include <gtest/gtest.h>
@@ -18,8 +18,8 @@
 namespace palpate::experiment {
 namespace {
 
-/// Palm down over the table's top (z = 0.05 m), fingers slightly bent; the
-/// second reference is 5 cm below where the fingertips meet the top.
+/// Palm down over the table's top, fingers slightly bent, 2 cm above where
+/// the fingertips meet it; the second reference is 7 cm lower.
 std::string driven_into_table(const std::string& guard_parameters) {
   const std::string data = PALPATE_DATA_DIR;
   return testing::arm_hand_robot_yaml("[-0.5, 0, 0.35]") +
@@ -30,10 +30,10 @@ std::string driven_into_table(const std::string& guard_parameters) {
          "  arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.05" +
          guard_parameters + "}}\n"
          "references:\n"
-         "  - {xyz: [-0.12, 0, 0.26], rpy: [3.14159265, 0, 0]}\n"
+         "  - {xyz: [-0.12, 0, 0.21], rpy: [3.14159265, 0, 0]}\n"
          "  - {xyz: [-0.12, 0, 0.10], rpy: [3.14159265, 0, 0]}\n"
-         "  - {xyz: [-0.12, 0, 0.26], rpy: [3.14159265, 0, 0]}\n"
-         "duration_s: 5\n"
+         "  - {xyz: [-0.12, 0, 0.21], rpy: [3.14159265, 0, 0]}\n"
+         "duration_s: 3\n"
          "friction: 0.4\n";
 }
 
@@ -75,8 +75,13 @@ TEST(ForceGuardEpisode, APalmDrivenIntoTheTableRetreatsInsteadOfCrushingTheFinge
   EXPECT_GT(retreat->force_N, 2.0);  // the default hard limit
   EXPECT_FALSE(retreat->link.empty());
   EXPECT_LE(guarded.pressing_peak_N, 3.0);
-  // The reference into the table was abandoned for the next.
-  EXPECT_EQ(guarded.last_reference, 2);
+  // Each retreat resumed the descent (slower), which the table stopped again.
+  EXPECT_EQ(guarded.last_reference, 1);
+
+  // Told to abandon a reference at its first retreat, the hand goes on to the next.
+  const Outcome abandoning = run(", arm_retreats_to_abandon: 1", "abandon");
+  EXPECT_LE(abandoning.pressing_peak_N, 3.0);
+  EXPECT_EQ(abandoning.last_reference, 2);
 }
 
 }  // namespace

@@ -95,7 +95,7 @@ TEST_P(CommittedObject, LoadsAsAWatertightSolidInOnePieceOnTheGround) {
 /// The regions the thesis' experiments score, besides `all`.
 std::set<std::string> expected_regions(const std::string& name) {
   if (name == "table-bump") return {"top"};
-  if (name.rfind("cup", 0) == 0) return {"inside"};
+  if (name.rfind("cup", 0) == 0 || name.rfind("mug", 0) == 0) return {"inside"};
   return {};
 }
 

@@ -12,8 +12,8 @@
 // passed; after the last it holds there. A reference may also end early on
 // touch (Exp 2: the hand descends into the cup until the fingers touch: the
 // later references are shifted by the part of this one's translation not
-// made), or be abandoned by the force guard's retreat (the later references
-// stay as they are).
+// made), or be abandoned after the force guard's retreats (the later
+// references stay as they are).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -122,6 +122,10 @@ class ArmTask {
   Eigen::Vector3d v_commanded_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_commanded_ = Eigen::Vector3d::Zero();
   ForceGuard guard_;
+  /// Retreats made on the current reference, and the fraction of the speeds
+  /// it is approached at (below 1 once resumed after a retreat).
+  int retreats_here_ = 0;
+  double speed_fraction_ = 1.0;
   Eigen::Matrix3Xd J_v_, J_w_, J_scratch_, J_difference_;
   /// The palm's rows J over the arm's joints (6 × a), (J Jᵀ)⁻¹ J, I − J⁺J
   /// (a × a) and the arm's distance to its rest posture (a): sized once, as

@@ -14,7 +14,8 @@
 //     the force guard's arm_force_limit_N (soft), arm_force_admittance_m_s_N,
 //     arm_force_relax_time_s, arm_force_hard_limit_N, arm_force_hold_s,
 //     arm_force_hold_window_s,
-//     arm_retreat_speed_m_s, arm_retreat_release_N, arm_retreat_max_m
+//     arm_retreat_speed_m_s, arm_retreat_release_N, arm_retreat_max_m,
+//     arm_retreats_to_abandon (a whole number), arm_resume_speed_fraction
 //   active only: f_d, approach_speed_m_s, approach_gain_N_s_m,
 //     distal_fraction, posture_stiffness_N_m_rad, posture_damping_N_m_s_rad,
 //     free_posture_stiffness_N_m_rad,

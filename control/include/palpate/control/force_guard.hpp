@@ -7,10 +7,12 @@
 //     returns when nothing presses too hard (time constant relax_time_s);
 //   hard: above it for hold_s in all within the last hold_window_s (a jam,
 //     steady or hammering a step in three; not the one-step impulse of a
-//     strike), the current reference is abandoned: the commanded
+//     strike), the commanded
 //     frame retreats along the pressing contacts' mean normal until every
 //     contact has stayed under release_N for a hold window (or after
-//     max_retreat_m), and the task goes on with the next reference.
+//     max_retreat_m); then the task resumes the reference (from where the
+//     hand backed off to), or after retreats_to_abandon retreats on it goes
+//     on with the next one.
 // Each yield and retreat is an event of the run.
 
 #include <Eigen/Core>
@@ -40,6 +42,15 @@ struct ForceGuardOptions {
   double retreat_speed_m_s = 0.05;
   double release_N = 0.5;
   double max_retreat_m = 0.03;
+  /// The retreat that abandons the current reference (≥ 0; 0: none does):
+  /// the earlier ones resume it from where the hand backed off to (a bump in
+  /// a stroke), this one moves on to the next (a frame the hand cannot
+  /// reach; the reference's timeout ends it too). Resuming kept more contacts
+  /// on the shipped scenes (docs/NOTES.md, "The force guard").
+  int retreats_to_abandon = 0;
+  /// A resumed reference is approached at this fraction of the arm's speeds,
+  /// in (0, 1]: the hand comes back to what stopped it gently.
+  double resume_speed_fraction = 0.25;
 
   /// Throws core::OptionError naming the bad field ("ForceGuardOptions::hold_s").
   void validate() const;

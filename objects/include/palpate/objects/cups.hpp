@@ -1,7 +1,7 @@
 #pragma once
-// Exp 2 of the thesis: four cups whose inside the hand explores, fingers first
-// along the cup's axis. Each is a solid of revolution: outer wall, rounded rim,
-// inner wall, inner bottom, solid base.
+// Exp 2 of the thesis: cups whose inside the hand explores, fingers first
+// along the cup's axis. Each is a solid of revolution (outer wall, rounded
+// rim, inner wall, inner bottom, solid base), a mug with a handle fused to it.
 
 #include <string>
 
@@ -36,6 +36,11 @@ struct CupParams {
   double profile_step_m = 0.0025;
   /// Steps around the axis.
   int segments = 128;
+  /// A mug's handle (cylinder and tapered cups): a ring of round section in
+  /// the xz plane on the +x side, fused with the outer wall at mid-height.
+  /// Diameter of its section, m (0: no handle), and of its centre line, m.
+  double handle_thickness_m = 0.0;
+  double handle_diameter_m = 0.055;
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;

@@ -15,7 +15,8 @@
 
 namespace palpate::objects {
 
-/// table-bump, spheres, cup1, cup2, cup3, cup4, vacuum-robot, mailbox.
+/// table-bump, spheres, cup1, cup2, cup3, cup4, vacuum-robot, mailbox, and the
+/// everyday cups cup-080, cup-090, mug-100, cup-110, cup-120.
 [[nodiscard]] std::vector<std::string> object_names();
 
 /// Catalog parameters of each object.
@@ -23,6 +24,13 @@ namespace palpate::objects {
 [[nodiscard]] SphereUnionParams spheres_params();
 /// `number` 1…4 (cylinder, tapered, bowl, waisted); std::invalid_argument otherwise.
 [[nodiscard]] CupParams cup_params(int number);
+/// The everyday cups, by name: inner diameters 0.08–0.12 m, straight or
+/// tapered, mug-100 with a handle (the force-regulation scenes of Exp 2).
+struct EverydayCup {
+  std::string name;
+  CupParams params;
+};
+[[nodiscard]] std::vector<EverydayCup> everyday_cups();
 [[nodiscard]] VacuumRobotParams vacuum_robot_params();
 [[nodiscard]] MailboxParams mailbox_params();
 

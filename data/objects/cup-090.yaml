@@ -1,0 +1,9 @@
+name: cup-090
+description: Exp 2 tapered cup, wider at the rim. Inner diameter 0.090 m at the rim, 0.070 m at the bottom; depth 0.090 m from the rim top (z = 0.098 m) to the inner bottom (z = 0.008 m); wall 0.006 m (horizontal), rim rounded as a half circle of that diameter; solid base 0.008 m thick. Axis along z.
+units: m
+mesh: cup-090.ply
+frame: z up, origin at the centre of the base on the ground plane (z = 0 is the lowest point), metres
+regions:
+  inside:
+    mesh: cup-090.inside.ply
+    description: inner wall and inner bottom (not the rim top, not the outside)

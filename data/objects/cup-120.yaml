@@ -1,0 +1,9 @@
+name: cup-120
+description: Exp 2 tapered cup, wider at the rim. Inner diameter 0.120 m at the rim, 0.095 m at the bottom; depth 0.100 m from the rim top (z = 0.108 m) to the inner bottom (z = 0.008 m); wall 0.006 m (horizontal), rim rounded as a half circle of that diameter; solid base 0.008 m thick. Axis along z.
+units: m
+mesh: cup-120.ply
+frame: z up, origin at the centre of the base on the ground plane (z = 0 is the lowest point), metres
+regions:
+  inside:
+    mesh: cup-120.inside.ply
+    description: inner wall and inner bottom (not the rim top, not the outside)
