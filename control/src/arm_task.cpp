@@ -89,7 +89,7 @@ void ArmTask::move_on(const Eigen::Vector3d& not_made, double t_s) {
   ++index_;
   segment_start_s_ = t_s;
   retreats_here_ = 0;
-  speed_fraction_ = 1.0;
+  slow_for_m_ = 0.0;
 }
 
 void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const core::Contact> contacts, double t_s) {
@@ -118,7 +118,7 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
       if (!references_.empty() && ++retreats_here_ == guard_.options().retreats_to_abandon)
         move_on(Eigen::Vector3d::Zero(), t_s);
       else
-        speed_fraction_ = guard_.options().resume_speed_fraction;
+        slow_for_m_ = 2.0 * guard_.last_retreat_m();
       break;
     case ForceGuard::Action::track:
       break;
@@ -135,12 +135,14 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   if (!arrived && dt > 0.0) {
     // Both motions take the same time, so the frame moves on a straight line
     // while it turns about a fixed axis.
+    const double speed_fraction = slow_for_m_ > 0.0 ? guard_.options().resume_speed_fraction : 1.0;
     const double duration = std::max(to_target.norm() / options_.speed_m_s, turn.norm() / options_.angular_speed_rad_s) /
-                            speed_fraction_;
+                            speed_fraction;
     const double fraction = std::min(1.0, dt / duration);
     v_commanded_ = fraction * to_target / dt;
     w_commanded_ = fraction * turn / dt;
     T_world_commanded_.translation() += fraction * to_target;
+    slow_for_m_ = std::max(0.0, slow_for_m_ - fraction * to_target.norm());
     T_world_commanded_.linear() =
         Eigen::AngleAxisd(fraction * turn.norm(), turn.norm() > 0 ? turn.normalized() : Eigen::Vector3d::UnitZ())
             .toRotationMatrix() *

@@ -262,13 +262,14 @@ TEST_F(ArmTask, ARetreatEndsAfterItsLongestDistanceEvenWhenThePressingGoesOn) {
               options.guard.max_retreat_m - descended_m - options.speed_m_s * 1e-3, 1e-9);
 }
 
-TEST_F(ArmTask, ByDefaultARetreatResumesTheReferenceFromWhereTheHandBackedOffTo) {
+TEST_F(ArmTask, ByDefaultARetreatResumesTheReferenceFromWhereTheHandBackedOff) {
   const int finger = layout.tactile_surfaces[1].link;
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
   control::ArmReference down{start, {}};
   down.T_world_palm.translation().z() -= 0.1;
-  const control::ArmTaskOptions options;
+  control::ArmTaskOptions options;
   ASSERT_EQ(options.guard.retreats_to_abandon, 0);
+  options.guard.resume_speed_fraction = 0.25;
   control::ArmTask task(options, {down, {start, {}}}, layout.palm_link, layout.first_hand_dof, q);
   Eigen::VectorXd tau(n);
   Eigen::MatrixXd B(n, n);
@@ -279,13 +280,18 @@ TEST_F(ArmTask, ByDefaultARetreatResumesTheReferenceFromWhereTheHandBackedOffTo)
   for (int i = 0; i < 200; ++i, t_s += 1e-3) task.compute(dynamics, {&pressing, 1}, t_s, tau, B);
   const double backed_off_z = task.commanded().translation().z();
   EXPECT_GT(backed_off_z, start.translation().z());
-  // Released: the descent goes on toward the same reference, slower. (For
-  // the hold window it takes to release, the first 10 ms, it still backs off.)
-  for (int i = 0; i < 1000; ++i, t_s += 1e-3) task.compute(dynamics, {}, t_s, tau, B);
+  // Released: the descent goes on toward the same reference, slower for
+  // twice the distance backed off, then at full speed. (For the hold window
+  // it takes to release, the first 10 ms, it still backs off.)
+  for (int i = 0; i < 10; ++i, t_s += 1e-3) task.compute(dynamics, {}, t_s, tau, B);
+  const double released_z = task.commanded().translation().z();
+  const double slow_speed_m_s = options.guard.resume_speed_fraction * options.speed_m_s;
+  for (int i = 0; i < 100; ++i, t_s += 1e-3) task.compute(dynamics, {}, t_s, tau, B);
+  EXPECT_NEAR(released_z - task.commanded().translation().z(), slow_speed_m_s * 0.1, 1e-9);
   EXPECT_EQ(task.reference_index(), 0);
-  const double resumed_speed_m_s = options.guard.resume_speed_fraction * options.speed_m_s;
-  const double expected_m = resumed_speed_m_s * 0.99 - options.guard.retreat_speed_m_s * 0.01;
-  EXPECT_NEAR(backed_off_z - task.commanded().translation().z(), expected_m, 0.02 * expected_m);
+  // Past twice the distance backed off (about 2 × 10 mm here, 4 s slowly), full speed again.
+  for (int i = 0; i < 6000; ++i, t_s += 1e-3) task.compute(dynamics, {}, t_s, tau, B);
+  EXPECT_GT(released_z - task.commanded().translation().z(), slow_speed_m_s * 6.1 + 0.01);
 }
 
 }  // namespace

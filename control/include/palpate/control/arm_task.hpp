@@ -122,10 +122,10 @@ class ArmTask {
   Eigen::Vector3d v_commanded_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_commanded_ = Eigen::Vector3d::Zero();
   ForceGuard guard_;
-  /// Retreats made on the current reference, and the fraction of the speeds
-  /// it is approached at (below 1 once resumed after a retreat).
+  /// Retreats made on the current reference, and how far it is still to be
+  /// approached slowly after the last one, m.
   int retreats_here_ = 0;
-  double speed_fraction_ = 1.0;
+  double slow_for_m_ = 0.0;
   Eigen::Matrix3Xd J_v_, J_w_, J_scratch_, J_difference_;
   /// The palm's rows J over the arm's joints (6 × a), (J Jᵀ)⁻¹ J, I − J⁺J
   /// (a × a) and the arm's distance to its rest posture (a): sized once, as

@@ -49,8 +49,10 @@ struct ForceGuardOptions {
   /// on the shipped scenes (docs/NOTES.md, "The force guard").
   int retreats_to_abandon = 0;
   /// A resumed reference is approached at this fraction of the arm's speeds,
-  /// in (0, 1]: the hand comes back to what stopped it gently.
-  double resume_speed_fraction = 0.25;
+  /// in (0, 1], for twice the distance the hand backed off, so that a fast
+  /// approach comes back to what stopped it gently. Full speed by default:
+  /// slower cost contacts on the shipped scenes (docs/NOTES.md).
+  double resume_speed_fraction = 1.0;
 
   /// Throws core::OptionError naming the bad field ("ForceGuardOptions::hold_s").
   void validate() const;
@@ -85,6 +87,8 @@ class ForceGuard {
   /// The soft limit's offset of the palm's target from the commanded frame, world, m.
   [[nodiscard]] const Eigen::Vector3d& offset() const { return offset_m_; }
   [[nodiscard]] bool retreating() const { return retreating_; }
+  /// How far the last retreat backed off, m.
+  [[nodiscard]] double last_retreat_m() const { return retreated_m_; }
   [[nodiscard]] const std::vector<ArmEvent>& events() const { return events_; }
   [[nodiscard]] const ForceGuardOptions& options() const { return options_; }
 
