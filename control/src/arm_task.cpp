@@ -111,10 +111,10 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
       return;
     }
     case ForceGuard::Action::retreat_done:
-      // A first jam (a bump in a stroke) resumes the reference from where the
-      // hand backed off to; another on the same reference abandons it. The
-      // later references stay where the scene put them: shifted as a touch
-      // shifts them, every later stroke of Exp 1 would miss the object.
+      // The reference resumes from where the hand backed off to (a bump in a
+      // stroke), unless this retreat is the one that abandons it. The later
+      // references stay where the scene put them: shifted as a touch shifts
+      // them, every later stroke of Exp 1 would miss the object.
       if (!references_.empty() && ++retreats_here_ == guard_.options().retreats_to_abandon)
         move_on(Eigen::Vector3d::Zero(), t_s);
       else

@@ -32,8 +32,9 @@ CupParams cup_params(int number) {
       break;
     case 2:
       cup.shape = CupShape::tapered;
-      // 0.160 m gave an inside region that assimp 5.2's PLY reader rejects
-      // (an assertion in its triangulation step); 0.158 m reads back.
+      // 0.158 m, not 0.160: that once met a bug of assimp's PLY reader,
+      // which palpate no longer uses for PLY; kept so that cup2 stays the
+      // object the runs and tables were made on.
       cup.rim_inner_diameter_m = 0.158;
       cup.bottom_inner_diameter_m = 0.120;
       cup.depth_m = 0.110;

@@ -7,12 +7,11 @@
 //     returns when nothing presses too hard (time constant relax_time_s);
 //   hard: above it for hold_s in all within the last hold_window_s (a jam,
 //     steady or hammering a step in three; not the one-step impulse of a
-//     strike), the commanded
-//     frame retreats along the pressing contacts' mean normal until every
-//     contact has stayed under release_N for a hold window (or after
-//     max_retreat_m); then the task resumes the reference (from where the
-//     hand backed off to), or after retreats_to_abandon retreats on it goes
-//     on with the next one.
+//     strike), the commanded frame retreats along the pressing contacts'
+//     mean normal until every contact has stayed under release_N for a hold
+//     window (or after max_retreat_m); then the task resumes the reference
+//     from where the hand backed off to, or, at the retreats_to_abandon-th
+//     retreat on it, goes on with the next one.
 // Each yield and retreat is an event of the run.
 
 #include <Eigen/Core>
