@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -31,27 +32,20 @@ class ParameterReader {
  public:
   explicit ParameterReader(const Parameters& parameters) : parameters_(parameters) {}
   void number(const std::string& key, const char* field_name, double& field) {
-    known_.insert(key);
-    names_.add(field_name, key);
-    if (const auto it = parameters_.find(key); it != parameters_.end()) field = parse_number(key, it->second);
+    if (const std::optional<double> value = read(key, field_name)) field = *value;
   }
   void count(const std::string& key, const char* field_name, int& field) {
-    known_.insert(key);
-    names_.add(field_name, key);
-    if (const auto it = parameters_.find(key); it != parameters_.end()) {
-      const double value = parse_number(key, it->second);
-      if (value != std::floor(value) || std::abs(value) > 1e9)
-        throw core::OptionError(key, "must be a whole number, got " + it->second);
-      field = static_cast<int>(value);
-    }
+    const std::optional<double> value = read(key, field_name);
+    if (!value) return;
+    if (*value != std::floor(*value) || std::abs(*value) > 1e9)
+      throw core::OptionError(key, "must be a whole number, got " + parameters_.at(key));
+    field = static_cast<int>(*value);
   }
   void flag(const std::string& key, bool& field) {
-    known_.insert(key);
-    if (const auto it = parameters_.find(key); it != parameters_.end()) {
-      const double value = parse_number(key, it->second);
-      if (value != 0.0 && value != 1.0) throw core::OptionError(key, "must be 0 or 1");
-      field = value == 1.0;
-    }
+    const std::optional<double> value = read(key, nullptr);
+    if (!value) return;
+    if (*value != 0.0 && *value != 1.0) throw core::OptionError(key, "must be 0 or 1");
+    field = *value == 1.0;
   }
   /// Throws core::OptionError for the first parameter no read asked for.
   void reject_unknown() const {
@@ -65,6 +59,16 @@ class ParameterReader {
   }
 
  private:
+  /// Declares `key` (setting options field `field_name`, when given) and
+  /// returns its number when the scene gives it.
+  std::optional<double> read(const std::string& key, const char* field_name) {
+    known_.insert(key);
+    if (field_name != nullptr) names_.add(field_name, key);
+    const auto it = parameters_.find(key);
+    if (it == parameters_.end()) return std::nullopt;
+    return parse_number(key, it->second);
+  }
+
   const Parameters& parameters_;
   std::set<std::string> known_;
   core::OptionNames names_;

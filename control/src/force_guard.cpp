@@ -46,16 +46,21 @@ void ForceGuardOptions::validate() const {
 
 const char* arm_event_name(ArmEvent::Kind kind) { return kind == ArmEvent::Kind::yield ? "yield" : "retreat"; }
 
-ForceGuard::ForceGuard(const ForceGuardOptions& options) : options_(options) { options_.validate(); }
+ForceGuard::ForceGuard(const ForceGuardOptions& options) : options_(options) {
+  options_.validate();
+  // The window holds a tick per millisecond at 1 kHz: sized here, not in the loop.
+  constexpr double kTicksPerSecond = 1000.0;
+  over_ticks_.reserve(static_cast<std::size_t>(options_.hold_window_s * kTicksPerSecond) + 2);
+}
 
-void ForceGuard::yield(std::span<const core::Contact> contacts, double t_s, double dt) {
+void ForceGuard::yield(std::span<const core::Contact> contacts, const core::Contact* pressing, double t_s,
+                       double dt) {
   if (options_.soft_limit_N <= 0.0 || dt <= 0.0) return;
   Eigen::Vector3d excess_N = Eigen::Vector3d::Zero();
   for (const core::Contact& contact : contacts)
     excess_N += std::max(0.0, contact.force_N - options_.soft_limit_N) * contact.normal;
   if (excess_N.squaredNorm() > 0.0) {
     if (!yielding_) {
-      const core::Contact* pressing = hardest_contact(contacts);
       events_.push_back({t_s, ArmEvent::Kind::yield, pressing->link, pressing->force_N});
       yielding_ = true;
     }
@@ -69,8 +74,8 @@ void ForceGuard::yield(std::span<const core::Contact> contacts, double t_s, doub
 
 ForceGuard::Action ForceGuard::update(std::span<const core::Contact> contacts, double t_s, double dt,
                                       const Eigen::Vector3d& approach_m_s) {
-  yield(contacts, t_s, dt);
   const core::Contact* pressing = hardest_contact(contacts);
+  yield(contacts, pressing, t_s, dt);
   if (retreating_) {
     // Released once every contact has stayed under release_N for a whole
     // hold window: a hammering contact is under it between its blows.

@@ -2,13 +2,8 @@
 // binary_big_endian file. Elements before the vertices (rare) are skipped;
 // elements after them (faces of a mesh) are not read at all.
 
-#include <algorithm>
-#include <cstdint>
 #include <fstream>
-#include <iterator>
 #include <optional>
-#include <sstream>
-#include <string>
 #include <vector>
 
 #include "cloud_fields.hpp"

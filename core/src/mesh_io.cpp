@@ -90,23 +90,8 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
   }
 }
 
-}  // namespace
-
-TriangleMesh read_mesh(const std::filesystem::path& path) {
-  const MeshFormat* format = find_format(path);
-  if (format == nullptr || !format->readable) {
-    throw InputError(path, "unsupported mesh extension '" + path.extension().string() + "' (supported: " +
-                               supported_list(false) + ")");
-  }
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "no such file");
-  if (lower_extension(path) == ".ply") {
-    TriangleMesh mesh = detail::read_ply_mesh(path);
-    if (mesh.num_faces() == 0) throw InputError(path, "mesh has no triangles");
-    if (const std::string defect = find_mesh_defect(mesh); !defect.empty()) throw InputError(path, defect);
-    return mesh;
-  }
-
+/// The mesh as assimp reads it (OBJ, STL, OFF), welded; read_mesh checks it.
+TriangleMesh read_with_assimp(const std::filesystem::path& path) {
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TEXCOORDS |
                                                           aiComponent_COLORS | aiComponent_TANGENTS_AND_BITANGENTS |
@@ -119,7 +104,6 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
   std::vector<std::array<double, 3>> vertices;
   std::vector<std::array<int, 3>> faces;
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), index_of, vertices, faces);
-  if (faces.empty()) throw InputError(path, "mesh has no triangles");
 
   TriangleMesh mesh;
   mesh.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
@@ -130,6 +114,21 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
   for (std::size_t f = 0; f < faces.size(); ++f) {
     mesh.faces.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
   }
+  return mesh;
+}
+
+}  // namespace
+
+TriangleMesh read_mesh(const std::filesystem::path& path) {
+  const MeshFormat* format = find_format(path);
+  if (format == nullptr || !format->readable) {
+    throw InputError(path, "unsupported mesh extension '" + path.extension().string() + "' (supported: " +
+                               supported_list(false) + ")");
+  }
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "no such file");
+  TriangleMesh mesh = lower_extension(path) == ".ply" ? detail::read_ply_mesh(path) : read_with_assimp(path);
+  if (mesh.num_faces() == 0) throw InputError(path, "mesh has no triangles");
   if (const std::string defect = find_mesh_defect(mesh); !defect.empty()) throw InputError(path, defect);
   return mesh;
 }

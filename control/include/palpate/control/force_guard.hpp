@@ -92,7 +92,8 @@ class ForceGuard {
   [[nodiscard]] const ForceGuardOptions& options() const { return options_; }
 
  private:
-  void yield(std::span<const core::Contact> contacts, double t_s, double dt);
+  /// The soft limit's offset and yield events; `pressing` is the hardest of `contacts`.
+  void yield(std::span<const core::Contact> contacts, const core::Contact* pressing, double t_s, double dt);
 
   ForceGuardOptions options_;
   Eigen::Vector3d offset_m_ = Eigen::Vector3d::Zero();
