@@ -9,7 +9,11 @@ add_library(palpate_core
   src/cloud_io_pcd.cpp
   src/ply_format.cpp
   src/cloud_io_ply.cpp
+  src/welded_mesh_builder.cpp
   src/mesh_io_ply.cpp
+  src/mesh_io_obj.cpp
+  src/mesh_io_stl.cpp
+  src/mesh_io_off.cpp
   src/cloud_io.cpp
   src/tactile_cloud_recorder.cpp
   src/time_series_recorder.cpp

@@ -1,36 +1,33 @@
 #include "palpate/core/mesh_io.hpp"
 
 #include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <map>
 #include <memory>
-#include <vector>
 
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
-#include "mesh_io_ply.hpp"
+#include "mesh_readers.hpp"
 
 namespace palpate::core {
 namespace {
 
 struct MeshFormat {
   const char* extension;
-  bool readable;
+  TriangleMesh (*read)(const std::filesystem::path&);
   const char* assimp_export_id;  // nullptr: read only
 };
 
 // Open3D-style extension table: one row per format palpate reads or writes.
+// palpate reads every format itself (why: mesh_readers.hpp); assimp writes.
 constexpr std::array<MeshFormat, 4> kMeshFormats{{
-    {".ply", true, "plyb"},
-    {".obj", true, "objnomtl"},
-    {".stl", true, "stlb"},
-    {".off", true, nullptr},
+    {".ply", detail::read_ply_mesh, "plyb"},
+    {".obj", detail::read_obj_mesh, "objnomtl"},
+    {".stl", detail::read_stl_mesh, "stlb"},
+    {".off", detail::read_off_mesh, nullptr},
 }};
 
 std::string lower_extension(const std::filesystem::path& path) {
@@ -57,77 +54,19 @@ std::string supported_list(bool for_writing) {
   return list;
 }
 
-// Files from other tools often repeat a vertex per face (STL always does);
-// welding exactly equal positions restores the connectivity that
-// watertightness checks and area sampling rely on.
-void append_welded(const aiMesh& source, const aiMatrix4x4& transform,
-                   std::map<std::array<double, 3>, int>& index_of, std::vector<std::array<double, 3>>& vertices,
-                   std::vector<std::array<int, 3>>& faces) {
-  std::vector<int> local(source.mNumVertices);
-  for (unsigned v = 0; v < source.mNumVertices; ++v) {
-    const aiVector3D p = transform * source.mVertices[v];
-    const std::array<double, 3> key{p.x, p.y, p.z};
-    const auto [it, inserted] = index_of.emplace(key, static_cast<int>(vertices.size()));
-    if (inserted) vertices.push_back(key);
-    local[v] = it->second;
-  }
-  for (unsigned f = 0; f < source.mNumFaces; ++f) {
-    const aiFace& face = source.mFaces[f];
-    if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-    faces.push_back({local[face.mIndices[0]], local[face.mIndices[1]], local[face.mIndices[2]]});
-  }
-}
-
-void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
-             std::map<std::array<double, 3>, int>& index_of, std::vector<std::array<double, 3>>& vertices,
-             std::vector<std::array<int, 3>>& faces) {
-  const aiMatrix4x4 transform = parent * node.mTransformation;
-  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
-    append_welded(*scene.mMeshes[node.mMeshes[m]], transform, index_of, vertices, faces);
-  }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) {
-    collect(scene, *node.mChildren[c], transform, index_of, vertices, faces);
-  }
-}
-
-/// The mesh as assimp reads it (OBJ, STL, OFF), welded; read_mesh checks it.
-TriangleMesh read_with_assimp(const std::filesystem::path& path) {
-  Assimp::Importer importer;
-  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TEXCOORDS |
-                                                          aiComponent_COLORS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                                          aiComponent_MATERIALS);
-  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_RemoveComponent | aiProcess_Triangulate);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
-    throw InputError(path, std::string("cannot read mesh: ") + importer.GetErrorString());
-  }
-  std::map<std::array<double, 3>, int> index_of;
-  std::vector<std::array<double, 3>> vertices;
-  std::vector<std::array<int, 3>> faces;
-  collect(*scene, *scene->mRootNode, aiMatrix4x4(), index_of, vertices, faces);
-
-  TriangleMesh mesh;
-  mesh.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
-  for (std::size_t v = 0; v < vertices.size(); ++v) {
-    mesh.vertices.row(static_cast<Eigen::Index>(v)) << vertices[v][0], vertices[v][1], vertices[v][2];
-  }
-  mesh.faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    mesh.faces.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
-  }
-  return mesh;
-}
-
 }  // namespace
 
 TriangleMesh read_mesh(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a mesh file");
   const MeshFormat* format = find_format(path);
-  if (format == nullptr || !format->readable) {
+  if (format == nullptr) {
     throw InputError(path, "unsupported mesh extension '" + path.extension().string() + "' (supported: " +
                                supported_list(false) + ")");
   }
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "no such file");
-  TriangleMesh mesh = lower_extension(path) == ".ply" ? detail::read_ply_mesh(path) : read_with_assimp(path);
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "not a regular file");
+  TriangleMesh mesh = format->read(path);
   if (mesh.num_faces() == 0) throw InputError(path, "mesh has no triangles");
   if (const std::string defect = find_mesh_defect(mesh); !defect.empty()) throw InputError(path, defect);
   return mesh;

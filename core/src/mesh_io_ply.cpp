@@ -1,14 +1,14 @@
-#include "mesh_io_ply.hpp"
+#include "mesh_readers.hpp"
 
 #include <array>
 #include <cmath>
 #include <fstream>
-#include <map>
 #include <vector>
 
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/option_check.hpp"
 #include "ply_format.hpp"
+#include "welded_mesh_builder.hpp"
 
 namespace palpate::core::detail {
 namespace {
@@ -45,11 +45,8 @@ TriangleMesh read_ply_mesh(const std::filesystem::path& path) {
   const int indices = index_list(face, path);
 
   PlyBodyReader body(in, header.format, path);
-  // Welded as read: index_of maps a position to its first vertex.
-  std::map<std::array<double, 3>, int> index_of;
-  std::vector<std::array<double, 3>> vertices;
-  std::vector<int> welded;
-  std::vector<std::array<int, 3>> faces;
+  WeldedMeshBuilder builder;
+  std::vector<int> welded;  // file index → welded index
   for (int e = 0; e < static_cast<int>(header.elements.size()); ++e) {
     const PlyElement& element = header.elements[static_cast<std::size_t>(e)];
     if (e != vertex_element && e != face_element) {
@@ -71,9 +68,7 @@ TriangleMesh read_ply_mesh(const std::filesystem::path& path) {
         }
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
           throw InputError(path, "vertex " + std::to_string(i) + " is not finite");
-        const auto [it, inserted] = index_of.emplace(p, static_cast<int>(vertices.size()));
-        if (inserted) vertices.push_back(p);
-        welded.push_back(it->second);
+        welded.push_back(builder.add_vertex(p));
         continue;
       }
       if (vertex_element > face_element)
@@ -96,18 +91,11 @@ TriangleMesh read_ply_mesh(const std::filesystem::path& path) {
                                        " is out of range (" + std::to_string(welded.size()) + " vertices)");
           polygon.push_back(welded[static_cast<std::size_t>(index)]);
         }
-        for (std::size_t c = 1; c + 1 < polygon.size(); ++c) faces.push_back({polygon[0], polygon[c], polygon[c + 1]});
+        builder.add_polygon(polygon);
       }
     }
   }
-  TriangleMesh mesh;
-  mesh.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
-  for (std::size_t v = 0; v < vertices.size(); ++v)
-    mesh.vertices.row(static_cast<Eigen::Index>(v)) << vertices[v][0], vertices[v][1], vertices[v][2];
-  mesh.faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    mesh.faces.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
-  return mesh;
+  return builder.build();
 }
 
 }  // namespace palpate::core::detail

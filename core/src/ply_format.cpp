@@ -1,10 +1,11 @@
 #include "ply_format.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <iterator>
 #include <optional>
 #include <sstream>
+
+#include "text_words.hpp"
 
 namespace palpate::core::detail {
 namespace {
@@ -21,7 +22,7 @@ std::optional<PlyScalar> scalar_named(const std::string& name) {
   return std::nullopt;
 }
 
-std::vector<std::string> split_words(const std::string& line) {
+std::vector<std::string> header_words(const std::string& line) {
   std::istringstream words(line);
   return {std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
 }
@@ -40,13 +41,10 @@ PlyFormat parse_format(const std::string& name, const std::filesystem::path& pat
 }
 
 PlyElement parse_element(const std::vector<std::string>& words, const std::filesystem::path& path, int line) {
-  try {
-    const long long count = std::stoll(words[2]);
-    if (count < 0) throw std::invalid_argument(words[2]);
-    return PlyElement{words[1], static_cast<std::size_t>(count), {}};
-  } catch (const std::exception&) {
+  const std::optional<std::int64_t> count = parse_integer(words[2]);
+  if (!count || *count < 0)
     throw InputError(path, line, "PLY element count '" + words[2] + "' is not a non-negative integer");
-  }
+  return PlyElement{words[1], static_cast<std::size_t>(*count), {}};
 }
 
 PlyProperty parse_property(const std::vector<std::string>& words, const std::string& text,
@@ -90,7 +88,7 @@ PlyHeader read_ply_header(std::istream& in, const std::filesystem::path& path) {
   while (std::getline(in, line)) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::vector<std::string> words = split_words(line);
+    const std::vector<std::string> words = header_words(line);
     if (words.empty()) continue;
     const std::string& key = words[0];
     if (key == "end_header") {
@@ -123,12 +121,9 @@ double PlyBodyReader::read(const PlyScalar& type) {
   if (format_ == PlyFormat::ascii) {
     std::string word;
     if (!(in_ >> word)) throw truncated();
-    double value = 0.0;
-    const char* begin = word.data() + (word.starts_with('+') ? 1 : 0);
-    const char* end = word.data() + word.size();
-    const auto [stop, error] = std::from_chars(begin, end, value);
-    if (error != std::errc{} || stop != end) throw InputError(path_, "'" + word + "' in the PLY body is not a number");
-    return value;
+    const std::optional<double> value = parse_number(word);
+    if (!value) throw InputError(path_, "'" + word + "' in the PLY body is not a number");
+    return *value;
   }
   unsigned char bytes[8];
   in_.read(reinterpret_cast<char*>(bytes), type.size);

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <limits>
 
 #include "palpate/core/input_error.hpp"
 #include "../support/scratch_dir.hpp"
@@ -124,7 +127,119 @@ TEST(MeshIo, BadInputNamesTheFile) {
   std::ofstream(dir / "cloud.ply") << square_header << "end_header\n" << square_vertices;
   expect_error(dir / "cloud.ply", "no face element");
   std::ofstream(dir / "truncated.off") << "OFF\n4 1 0\n0 0 0\n1 0\n";
-  expect_error(dir / "truncated.off", "");
+  expect_error(dir / "truncated.off", ":4: vertex 1 needs x y z");
+  expect_error(dir, "is a directory");
+}
+
+// The malformed files that crashed assimp or passed through it silently, and
+// their like: each refused, naming the line or element.
+TEST(MeshIo, ObjOffAndStlRefuseMalformedGeometry) {
+  const auto dir = fresh_dir("mesh_text_bad");
+  int n = 0;
+  const auto expect_error = [&](const std::string& extension, const std::string& text, const std::string& fragment) {
+    const auto path = dir / ("case" + std::to_string(n++) + extension);
+    std::ofstream(path, std::ios::binary) << text;
+    try {
+      (void)read_mesh(path);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.find(path.string()), 0U) << what;
+      EXPECT_NE(what.find(fragment), std::string::npos) << what;
+    }
+  };
+  const std::string square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+  expect_error(".obj", square + "f 1 2 5\n", ":5: face refers to vertex 5 of 4");
+  expect_error(".obj", square + "f 1 2 -7\n", ":5: face refers to vertex");
+  expect_error(".obj", square + "f 1 2 2147483648\n", ":5: face refers to vertex 2147483648 of 4");
+  expect_error(".obj", square + "f 1 0 2\n", ":5: face corner '0' has no vertex index");
+  expect_error(".obj", square + "f 1 abc 2\n", ":5: face corner 'abc'");
+  expect_error(".obj", square + "f 1 2\n", ":5: face has 2 corners");
+  expect_error(".obj", "v 0 nan 0\n" + square + "f 1 2 3\n", ":1: vertex 1 is not finite");
+  expect_error(".obj", "v 0 0.01x 0\n", ":1: vertex value '0.01x' is not a number");
+  expect_error(".obj", "v 0 0\n", ":1: vertex has 2 values");
+  expect_error(".obj", square, "mesh has no triangles");
+  expect_error(".off", "OFF\n1000000000000 1 0\n0 0 0\n", "OFF ends after 1 of 1000000000000 vertices");
+  expect_error(".off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 4\n", ":7: vertex index '4' is not a whole number in [0, 4)");
+  expect_error(".off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 -1 2\n", "vertex index '-1'");
+  expect_error(".off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2\n", ":7: face 0 declares 4 corners and gives 3");
+  expect_error(".off", "OFF\n4 1 0\n0 0 0\n1 inf 0\n1 1 0\n0 1 0\n3 0 1 2\n", ":4: vertex 1 is not finite");
+  expect_error(".off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n", "OFF ends after 1 of 2 faces");
+  expect_error(".off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n", ":8: more data after");
+  expect_error(".off", "OFF\n4 -1 0\n", "face count '-1'");
+  expect_error(".off", "ply\n", "not an OFF file");
+  const std::string facet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n";
+  expect_error(".stl", "solid t\n" + facet + "facet normal 0 0 1\nouter loop\nvertex 0 0 0\n", "ends inside the facet of line 9");
+  expect_error(".stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\n", ":6: ascii STL: facet has 2 vertices");
+  expect_error(".stl", "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 nan\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n", "line 2: vertex is not finite");
+  expect_error(".stl", "solid t\nvertex 0 0 0\n", ":2: ascii STL: 'vertex' outside");
+  expect_error(".stl", "solid t\n" + facet + "bogus\n", ":9: ascii STL: unexpected 'bogus'");
+  expect_error(".stl", "hello", "not an STL file");
+  std::string binary(84, '\0');
+  binary[80] = 2;  // two triangles declared, one given
+  binary += std::string(50, '\0');
+  expect_error(".stl", binary, "binary STL header declares 2 triangles, which need 184 bytes; the file has 134");
+  binary = std::string(84, '\0') + std::string(50, '\0');
+  binary[80] = 1;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(binary.data() + 84 + 12, &nan, sizeof nan);
+  expect_error(".stl", binary, "triangle 0: vertex is not finite");
+}
+
+TEST(MeshIo, ReadsObjStatementsItCarriesPast) {
+  const auto dir = fresh_dir("mesh_obj");
+  const auto path = dir / "square.obj";
+  // Relative and slashed corners, a face before its last vertex, and the
+  // statements that carry no triangles.
+  std::ofstream(path) << "# square\nmtllib a.mtl\no square\nv 0 0 0\nv 1 0 0 1.0\nv 1 1 0 0.5 0.5 0.5\n"
+                         "vt 0 0\nvn 0 0 1\ng g0\nusemtl m\ns off\nf 1/1/1 2//1 -1/1\nf 1 3 4\nv 0 1 0\nl 1 2\n";
+  const TriangleMesh mesh = read_mesh(path);
+  EXPECT_EQ(mesh.num_vertices(), 4);
+  EXPECT_EQ(mesh.num_faces(), 2);
+  EXPECT_NEAR(surface_area(mesh), 1.0, 1e-12);
+}
+
+TEST(MeshIo, ReadsAsciiStlAndBinaryStlWhoseHeaderSaysSolid) {
+  const auto dir = fresh_dir("mesh_stl");
+  std::ofstream(dir / "ascii.stl") << "solid t\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n"
+                                      "      vertex 1 0 0\n      vertex 1 1 0\n    endloop\n  endfacet\n"
+                                      "  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n      vertex 1 1 0\n"
+                                      "      vertex 0 1 0\n    endloop\n  endfacet\nendsolid t\n";
+  const TriangleMesh ascii = read_mesh(dir / "ascii.stl");
+  EXPECT_EQ(ascii.num_vertices(), 4);
+  EXPECT_EQ(ascii.num_faces(), 2);
+  EXPECT_NEAR(surface_area(ascii), 1.0, 1e-12);
+
+  std::string binary = "solid but binary";
+  binary.resize(84, ' ');
+  const std::uint32_t count = 1;
+  std::memcpy(binary.data() + 80, &count, sizeof count);
+  const float record[12] = {0, 0, 1, 0, 0, 0, 2, 0, 0, 0, 2, 0};
+  binary.append(reinterpret_cast<const char*>(record), sizeof record);
+  binary.append(2, '\0');
+  std::ofstream(dir / "binary.stl", std::ios::binary) << binary;
+  const TriangleMesh mesh = read_mesh(dir / "binary.stl");
+  EXPECT_EQ(mesh.num_faces(), 1);
+  EXPECT_NEAR(surface_area(mesh), 2.0, 1e-12);
+}
+
+// The shipped objects written by assimp's exporters read back as the PLY
+// reader reads them: the readers agree with another implementation on
+// well-formed files.
+TEST(MeshIo, ReadsWhatAssimpWritesAsThePlyReaderReadsIt) {
+  const auto dir = fresh_dir("mesh_assimp_agree");
+  for (const char* name : {"cup-090.ply", "mug-100.ply", "spheres.ply"}) {
+    const TriangleMesh original = read_mesh(std::filesystem::path(PALPATE_DATA_DIR) / "objects" / name);
+    for (const char* extension : {".obj", ".stl"}) {
+      const auto path = dir / (std::string(name) + extension);
+      write_mesh(original, path);
+      const TriangleMesh loaded = read_mesh(path);
+      EXPECT_EQ(loaded.num_faces(), original.num_faces()) << path;
+      EXPECT_EQ(loaded.num_vertices(), original.num_vertices()) << path;
+      EXPECT_NEAR(surface_area(loaded), surface_area(original), 1e-6 * surface_area(original)) << path;
+      EXPECT_NEAR(signed_volume(loaded), signed_volume(original), 1e-6 * std::abs(signed_volume(original))) << path;
+    }
+  }
 }
 
 TEST(MeshIo, WriteRejectsUnknownExtensionAndLeavesNothing) {

@@ -1,6 +1,7 @@
 #pragma once
-// Mesh files through assimp, chosen by extension (Open3D-style table):
-// read .ply .obj .stl .off; write .ply (binary) .obj .stl (binary).
+// Mesh files, chosen by extension (Open3D-style table): read .ply .obj .stl
+// .off (by palpate's own strict readers); write .ply (binary) .obj .stl
+// (binary) through assimp.
 
 #include <filesystem>
 
@@ -9,8 +10,9 @@
 namespace palpate::core {
 
 /// Reads a triangle mesh; polygons are triangulated and duplicate vertices joined.
-/// Throws InputError naming the file for a missing, unreadable or empty mesh or
-/// an unsupported extension.
+/// Throws InputError naming the file (and the line or element) for a missing,
+/// unreadable, malformed or empty mesh, a non-finite vertex, an index out of
+/// range or an unsupported extension.
 [[nodiscard]] TriangleMesh read_mesh(const std::filesystem::path& path);
 
 /// Throws the InputError write_mesh would throw for `path`'s extension, so that
