@@ -1,5 +1,7 @@
 add_library(palpate_core
   src/input_error.cpp
+  src/input_file.cpp
+  src/yaml_keys.cpp
   src/option_check.cpp
   src/atomic_file.cpp
   src/triangle_mesh.cpp

@@ -6,6 +6,7 @@
 #include "cloud_fields.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/input_file.hpp"
 
 namespace palpate::core {
 namespace detail {
@@ -101,12 +102,11 @@ std::string lower_extension(const std::filesystem::path& path) {
 }  // namespace
 
 TactileCloud read_cloud(const std::filesystem::path& path) {
+  require_input_file(path, "cloud");
   const std::string ext = lower_extension(path);
   if (ext != ".pcd" && ext != ".ply") {
     throw InputError(path, "unsupported cloud extension '" + path.extension().string() + "' (supported: .pcd, .ply)");
   }
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "no such file");
   TactileCloud cloud = ext == ".pcd" ? read_pcd(path) : read_ply_cloud(path);
   // Everything downstream (trees, fits, metrics) assumes finite samples;
   // organized PCL clouds mark missing points with NaN, and they are refused

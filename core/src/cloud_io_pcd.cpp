@@ -1,8 +1,11 @@
 // PCD v0.7 (PCL's format): header of KEY VALUE lines, then ascii, binary
 // (point records) or binary_compressed (LZF of the field-by-field arrays).
 
+#include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -10,6 +13,7 @@
 #include "palpate/core/cloud_io.hpp"
 #include "palpate/core/input_error.hpp"
 #include "sample_record.hpp"
+#include "text_words.hpp"
 
 namespace palpate::core {
 namespace {
@@ -39,14 +43,19 @@ std::vector<std::string> split_words(const std::string& line) {
 }
 
 std::size_t parse_count(const std::string& word, const std::filesystem::path& path, int line, const char* key) {
-  try {
-    std::size_t used = 0;
-    const long long value = std::stoll(word, &used);
-    if (used != word.size() || value < 0) throw std::invalid_argument(word);
-    return static_cast<std::size_t>(value);
-  } catch (const std::exception&) {
+  const std::optional<std::int64_t> value = detail::parse_integer(word);
+  if (!value || *value < 0)
     throw InputError(path, line, std::string("PCD ") + key + " '" + word + "' is not a non-negative integer");
-  }
+  return static_cast<std::size_t>(*value);
+}
+
+/// Bytes from the reading position to the end of `in`.
+std::uintmax_t remaining_bytes(std::istream& in) {
+  const std::streampos here = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streampos end = in.tellg();
+  in.seekg(here);
+  return here < 0 || end < here ? 0 : static_cast<std::uintmax_t>(end - here);
 }
 
 PcdHeader read_header(std::istream& in, const std::filesystem::path& path) {
@@ -95,12 +104,19 @@ PcdHeader read_header(std::istream& in, const std::filesystem::path& path) {
       (!counts.empty() && counts.size() != header.fields.size())) {
     throw InputError(path, "PCD header: FIELDS, SIZE, TYPE and COUNT list different numbers of fields");
   }
+  if (width != 0 && height > std::numeric_limits<std::size_t>::max() / width)
+    throw InputError(path, "PCD WIDTH × HEIGHT overflows");
   if (!have_points) header.points = width * height;
+  if (have_points && header.points != width * height)
+    throw InputError(path, "PCD POINTS " + std::to_string(header.points) + " differs from WIDTH × HEIGHT = " +
+                               std::to_string(width) + " × " + std::to_string(height));
   std::size_t offset = 0;
   for (std::size_t i = 0; i < header.fields.size(); ++i) {
     PcdField& field = header.fields[i];
     field.size = static_cast<int>(parse_count(sizes[i], path, 0, "SIZE"));
-    field.count = counts.empty() ? 1 : static_cast<int>(parse_count(counts[i], path, 0, "COUNT"));
+    const std::size_t count = counts.empty() ? 1 : parse_count(counts[i], path, 0, "COUNT");
+    if (count < 1 || count > 1'000'000) throw InputError(path, "PCD field " + field.name + ": COUNT " + counts[i] + " is not in [1, 1000000]");
+    field.count = static_cast<int>(count);
     if (types[i] == "F") {
       field.kind = ScalarKind::floating;
       if (field.size != 4 && field.size != 8) throw InputError(path, "PCD field " + field.name + ": float of size " + sizes[i]);
@@ -163,15 +179,11 @@ void read_ascii_body(std::istream& in, const PcdHeader& header, TactileCloud& cl
       for (int c = 0; c < field.count; ++c) {
         std::string word;
         if (!(in >> word)) throw InputError(path, "PCD ends after " + std::to_string(p) + " of " + std::to_string(header.points) + " points");
-        double value = 0.0;
-        try {
-          value = std::stod(word);
-        } catch (const std::exception&) {
-          // PCL writes "nan" for missing points, which stod accepts; anything
-          // else is not a number.
-          throw InputError(path, "point " + std::to_string(p) + ": '" + word + "' is not a number");
-        }
-        if (field.target && c == 0) detail::set_sample_field(sample, *field.target, value);
+        // PCL writes "nan" for missing points, which is a number here;
+        // read_cloud refuses it with the point named.
+        const std::optional<double> value = detail::parse_number(word);
+        if (!value) throw InputError(path, "point " + std::to_string(p) + ": '" + word + "' is not a number");
+        if (field.target && c == 0) detail::set_sample_field(sample, *field.target, *value);
       }
     }
   }
@@ -187,6 +199,17 @@ TactileCloud read_pcd(const std::filesystem::path& path) {
   for (const PcdField& field : header.fields) {
     if (field.target) present.mark(*field.target);
   }
+  // The header's counts are checked against the file before anything is allocated.
+  const std::uintmax_t remaining = remaining_bytes(in);
+  std::size_t values_each = 0;
+  for (const PcdField& field : header.fields) values_each += static_cast<std::size_t>(field.count);
+  const std::size_t bytes_each = header.data == "ascii" ? values_each : header.record_size;
+  const bool compressed = header.data == "binary_compressed";
+  // LZF turns 3 bytes into at most 264: a compressed body is at least 1/88 of its size.
+  const std::uintmax_t capacity = compressed ? remaining * 88 : remaining;
+  if (bytes_each > 0 && header.points > capacity / bytes_each)
+    throw InputError(path, "PCD header declares " + std::to_string(header.points) + " points, more than the " +
+                               std::to_string(remaining) + " bytes after it can hold");
   TactileCloud cloud;
   present.apply_to(cloud, path.string());
   cloud.samples.resize(header.points);
@@ -206,6 +229,7 @@ TactileCloud read_pcd(const std::filesystem::path& path) {
     in.read(reinterpret_cast<char*>(sizes), sizeof sizes);
     if (!in) throw InputError(path, "PCD binary_compressed data is truncated");
     if (sizes[1] != body_size) throw InputError(path, "PCD binary_compressed size does not match the header");
+    if (sizes[0] > remaining) throw InputError(path, "PCD binary_compressed data is truncated");
     std::vector<unsigned char> compressed(sizes[0]);
     in.read(reinterpret_cast<char*>(compressed.data()), sizes[0]);
     if (static_cast<std::size_t>(in.gcount()) != sizes[0]) throw InputError(path, "PCD binary_compressed data is truncated");

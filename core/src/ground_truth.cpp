@@ -11,6 +11,8 @@
 
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/text_file.hpp"
+#include "palpate/core/yaml_keys.hpp"
 #include "palpate/core/mesh_io.hpp"
 
 namespace palpate::core {
@@ -28,11 +30,11 @@ class MetadataParser {
   explicit MetadataParser(fs::path yaml_path) : yaml_path_(std::move(yaml_path)) {}
 
   GroundTruthObject parse() const {
+    const std::string text = read_text_file(yaml_path_, "object metadata");
+    check_unique_yaml_keys(text, yaml_path_);
     YAML::Node root;
     try {
-      root = YAML::LoadFile(yaml_path_.string());
-    } catch (const YAML::BadFile&) {
-      throw InputError(yaml_path_, "cannot open the file");
+      root = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
       throw InputError(yaml_path_, e.mark.line + 1, "malformed YAML: " + e.msg);
     }

@@ -10,6 +10,7 @@
 
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/input_file.hpp"
 #include "mesh_readers.hpp"
 
 namespace palpate::core {
@@ -57,15 +58,12 @@ std::string supported_list(bool for_writing) {
 }  // namespace
 
 TriangleMesh read_mesh(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "is a directory, not a mesh file");
+  require_input_file(path, "mesh");
   const MeshFormat* format = find_format(path);
   if (format == nullptr) {
     throw InputError(path, "unsupported mesh extension '" + path.extension().string() + "' (supported: " +
                                supported_list(false) + ")");
   }
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, "no such file");
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "not a regular file");
   TriangleMesh mesh = format->read(path);
   if (mesh.num_faces() == 0) throw InputError(path, "mesh has no triangles");
   if (const std::string defect = find_mesh_defect(mesh); !defect.empty()) throw InputError(path, defect);

@@ -150,7 +150,7 @@ Scene parse_scene(const std::string& yaml, const std::filesystem::path& source) 
 }
 
 Scene load_scene(const std::filesystem::path& file) {
-  return parse_scene(core::read_text_file(file, "cannot open scene file"), file);
+  return parse_scene(core::read_text_file(file, "scene"), file);
 }
 
 sim::RobotModel build_scene_robot(const Scene& scene) {

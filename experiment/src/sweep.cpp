@@ -46,7 +46,7 @@ Sweep parse_sweep(const std::string& text, const std::filesystem::path& source) 
 }
 
 Sweep load_sweep(const std::filesystem::path& file) {
-  return parse_sweep(core::read_text_file(file, "cannot open sweep file"), file);
+  return parse_sweep(core::read_text_file(file, "sweep"), file);
 }
 
 std::vector<SweepRun> sweep_runs(const Sweep& sweep) {

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/yaml_keys.hpp"
 
 namespace palpate::experiment::yaml {
 
@@ -109,6 +110,7 @@ class Reader {
 
 /// Parses `text`; a syntax error names the source and line.
 inline YAML::Node parse(const std::string& text, const fs::path& source) {
+  core::check_unique_yaml_keys(text, source);
   try {
     return YAML::Load(text);
   } catch (const YAML::ParserException& error) {

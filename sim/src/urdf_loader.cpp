@@ -291,7 +291,7 @@ RobotModel parse_urdf(const std::string& urdf_xml, const std::filesystem::path& 
 }
 
 RobotModel load_urdf(const std::filesystem::path& file) {
-  return parse_urdf(core::read_text_file(file, "cannot open the URDF file"), file);
+  return parse_urdf(core::read_text_file(file, "URDF"), file);
 }
 
 }  // namespace palpate::sim

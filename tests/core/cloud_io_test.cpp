@@ -211,7 +211,7 @@ TEST(CloudIo, BadInputNamesFileAndProblem) {
   std::ofstream(dir / "nan.pcd") << "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n"
                                     "0 0 0\nnan 0 0\n";
   expect_error(dir / "nan.pcd", "sample 1 has a non-finite position");
-  std::ofstream(dir / "short.pcd") << "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n0 0 0\n";
+  std::ofstream(dir / "short.pcd") << "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n0 0 0\n         \n";
   expect_error(dir / "short.pcd", "ends after 1 of 3 points");
   std::ofstream(dir / "noxyz.pcd") << "FIELDS a b\nSIZE 4 4\nTYPE F F\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA ascii\n";
   expect_error(dir / "noxyz.pcd", "no x y z");
@@ -231,6 +231,20 @@ TEST(CloudIo, BadInputNamesFileAndProblem) {
   expect_error(dir / "huge.ply", "declares 1099511627776 'vertex' elements");
   std::ofstream(dir / "notply.ply") << "solid stl\n";
   expect_error(dir / "notply.ply", "not a PLY file");
+  const std::string xyz = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n";
+  std::ofstream(dir / "wide.pcd") << xyz << "WIDTH 4294967295\nHEIGHT 1\nPOINTS 4294967295\nDATA ascii\n0 0 0\n";
+  expect_error(dir / "wide.pcd", "declares 4294967295 points, more than the 6 bytes after it can hold");
+  std::ofstream(dir / "wide_binary.pcd") << xyz << "WIDTH 1000\nHEIGHT 1\nPOINTS 1000\nDATA binary\n123456789012";
+  expect_error(dir / "wide_binary.pcd", "declares 1000 points");
+  std::ofstream(dir / "points.pcd") << xyz << "WIDTH 2\nHEIGHT 2\nPOINTS 3\nDATA ascii\n0 0 0\n0 0 0\n0 0 0\n";
+  expect_error(dir / "points.pcd", "PCD POINTS 3 differs from WIDTH × HEIGHT = 2 × 2");
+  std::ofstream(dir / "letters.pcd") << xyz << "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n0 0.01x 0\n";
+  expect_error(dir / "letters.pcd", "point 0: '0.01x' is not a number");
+  std::ofstream(dir / "count.pcd") << xyz << "COUNT 1 0 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n0 0\n";
+  expect_error(dir / "count.pcd", "PCD field y: COUNT 0 is not in [1, 1000000]");
+  std::ofstream(dir / "width.pcd") << xyz << "WIDTH 1x\nHEIGHT 1\nPOINTS 1\nDATA ascii\n0 0 0\n";
+  expect_error(dir / "width.pcd", ":4: PCD WIDTH '1x' is not a non-negative integer");
+  expect_error(dir, "is a directory, not a cloud file");
 }
 
 TEST(CloudIo, WriteToMissingDirectoryIsInputError) {
