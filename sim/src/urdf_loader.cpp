@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <mutex>
 #include <sstream>
 
@@ -114,14 +115,44 @@ class UrdfConverter {
     model_.source = source_.string();
     const urdf::LinkConstSharedPtr root = urdf_.getRoot();
     if (!root) throw core::InputError(source_, "no root link");
-    add_link(*root, -1, nullptr);
+    add_links_from(*root);
     return std::move(model_);
   }
 
  private:
   [[noreturn]] void fail(const std::string& message) const { throw core::InputError(source_, message); }
 
-  void add_link(const urdf::Link& link, int parent, const urdf::Joint* parent_joint) {
+  /// Depth first, children in document order, without recursion: a long
+  /// chain must not exhaust the stack. A link reached twice closes a loop
+  /// that urdfdom lets through (a fixed joint from a finger back to the palm).
+  void add_links_from(const urdf::Link& root) {
+    struct Pending {
+      const urdf::Link* link;
+      int parent;
+      const urdf::Joint* joint;
+    };
+    std::vector<Pending> stack{{&root, -1, nullptr}};
+    std::set<std::string> added;
+    while (!stack.empty()) {
+      const Pending next = stack.back();
+      stack.pop_back();
+      if (!added.insert(next.link->name).second)
+        fail("joint '" + next.joint->name + "' closes a loop: link '" + next.link->name +
+             "' is reached twice (a URDF must be a tree)");
+      const int index = add_link(*next.link, next.parent, next.joint);
+      std::vector<urdf::JointSharedPtr> children = next.link->child_joints;
+      std::sort(children.begin(), children.end(), [this](const auto& a, const auto& b) {
+        return extras_.joint_order.at(a->name) > extras_.joint_order.at(b->name);  // reversed: popped in order
+      });
+      for (const urdf::JointSharedPtr& joint : children) {
+        const urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
+        if (!child) fail("joint '" + joint->name + "': no child link '" + joint->child_link_name + "'");
+        stack.push_back({child.get(), index, joint.get()});
+      }
+    }
+  }
+
+  int add_link(const urdf::Link& link, int parent, const urdf::Joint* parent_joint) {
     const int index = model_.num_links();
     LinkInfo info;
     info.name = link.name;
@@ -133,15 +164,7 @@ class UrdfConverter {
       if (collision && collision->geometry) info.collisions.push_back(shape_of(link.name, *collision));
     model_.links.push_back(std::move(info));
     if (parent_joint != nullptr) model_.joints.push_back(joint_of(*parent_joint, parent, index));
-
-    std::vector<urdf::JointSharedPtr> children = link.child_joints;
-    std::sort(children.begin(), children.end(), [this](const auto& a, const auto& b) {
-      return extras_.joint_order.at(a->name) < extras_.joint_order.at(b->name);
-    });
-    for (const urdf::JointSharedPtr& joint : children) {
-      const urdf::LinkConstSharedPtr child = urdf_.getLink(joint->child_link_name);
-      add_link(*child, index, joint.get());
-    }
+    return index;
   }
 
   LinkInertia inertia_of(const urdf::Link& link) const {

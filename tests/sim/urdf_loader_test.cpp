@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "palpate/core/input_error.hpp"
+#include "palpate/core/text_file.hpp"
 #include "palpate/sim/urdf_loader.hpp"
 #include "sim_test_robots.hpp"
 #include "support/scratch_dir.hpp"
@@ -117,6 +118,32 @@ TEST(UrdfLoader, NonPositiveShapeSize) {
 TEST(UrdfLoader, BadTactileValue) {
   EXPECT_THAT(load_error("<robot name=\"r\">\n<palpate tactile=\"some\"/>\n<link name=\"a\"/></robot>"),
               AllOf(HasSubstr(":2:"), HasSubstr("\"all\" or \"none\"")));
+}
+
+// urdfdom accepts a joint that leads back to an ancestor; the converter
+// walked such a loop without end.
+TEST(UrdfLoader, JointCycleIsRefused) {
+  const std::filesystem::path hand = std::filesystem::path(PALPATE_DATA_DIR) / "robots" / "allegro.urdf";
+  std::string urdf = core::read_text_file(hand, "URDF");
+  const std::string loop = R"(<joint name="loop" type="fixed"><parent link="index_link_0"/><child link="palm"/></joint>)";
+  urdf.insert(urdf.rfind("</robot>"), loop);
+  try {
+    (void)parse_urdf(urdf, "loop.urdf");
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("loop.urdf"), HasSubstr("closes a loop"))) << e.what();
+  }
+}
+
+TEST(UrdfLoader, LongChainLoads) {
+  std::string urdf = R"(<robot name="chain"><link name="l0"/>)";
+  for (int i = 1; i <= 20000; ++i) {
+    urdf += "<link name=\"l" + std::to_string(i) + "\"/><joint name=\"j" + std::to_string(i) +
+            "\" type=\"fixed\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" + std::to_string(i) +
+            "\"/></joint>";
+  }
+  urdf += "</robot>";
+  EXPECT_EQ(parse_urdf(urdf, "chain.urdf").num_links(), 20001);
 }
 
 TEST(UrdfLoader, MissingFile) {
