@@ -8,6 +8,7 @@ add_executable(palpate
   report.cpp
   sweep.cpp
   demo.cpp
+  signal_cleanup.cpp
 )
 target_link_libraries(palpate PRIVATE palpate_experiment palpate_objects palpate_geometry CLI11::CLI11)
 target_compile_definitions(palpate PRIVATE PALPATE_VERSION="${PROJECT_VERSION}"

@@ -16,6 +16,7 @@
 namespace palpate::cli {
 
 evaluate::MetricsReport run_evaluate(EvaluateArguments& arguments) {
+  core::check_output_file(arguments.out);
   arguments.options.samples = static_cast<Eigen::Index>(arguments.samples);
   if (!arguments.reconstruction.empty()) arguments.files.reconstruction = arguments.reconstruction;
   // A cloud in a run directory is in world coordinates: the ground truth goes where the run put its object.
@@ -50,7 +51,9 @@ void add_evaluate_command(CLI::App& app) {
   table.add("--samples", arguments->samples, "EvaluationOptions::samples",
                       "Uniform area samples on the region and on the reconstruction")
       ->capture_default_str();
-  command->add_option("--seed", arguments->options.seed, "Seed of the surface samples")->capture_default_str();
+  command->add_option("--seed", arguments->options.seed, "Seed of the surface samples")
+      ->check(whole_number())
+      ->capture_default_str();
   command->add_option("--out", arguments->out, "Output metrics.json")->required();
   table.also("--delta", "CoverageOptions::curve_delta_m");
   table.also("--tau", "MeshComparisonOptions::taus_m");

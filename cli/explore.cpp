@@ -49,7 +49,8 @@ void add_explore_command(CLI::App& app) {
   std::string names;
   for (const std::string& name : control::controller_names()) names += (names.empty() ? "" : "|") + name;
   table.add("--controller", arguments->controller, "ExploreSettings::controller", "Controller instead of the scene's: " + names);
-  command->add_option("--seed", arguments->seed, "Seed of the sensor noise instead of the scene's");
+  command->add_option("--seed", arguments->seed, "Seed of the sensor noise instead of the scene's")
+      ->check(whole_number());
   table.add("--duration", arguments->duration_s, "ExploreSettings::duration_s", "Simulated duration instead of the scene's, s");
   command->add_option("--out", arguments->out, "Run directory to create (must not exist)")->required();
   command->add_flag("!--no-occupancy", arguments->occupancy, "Do not record the OctoMap occupancy (occupancy.bt)");

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "signal_cleanup.hpp"
 #include "palpate/experiment/mpi_world.hpp"
 #include "palpate/core/input_error.hpp"
 
@@ -22,6 +23,8 @@ int palpate::cli::print_failure(const std::exception& e) {
 }
 
 int main(int argc, char** argv) {
+  palpate::cli::remove_temporaries_on_signals();
+  if (!palpate::cli::die_with_parent_when_asked()) return kExitInternal;
   CLI::App app{"palpate: tactile exploration of unknown objects, reconstruction and evaluation"};
   app.set_version_flag("--version", PALPATE_VERSION);
   app.require_subcommand(1);

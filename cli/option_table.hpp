@@ -13,6 +13,17 @@
 
 namespace palpate::cli {
 
+/// A whole number >= 0 for an unsigned option: CLI11 would wrap "-1" round
+/// to 2^64 - 1.
+inline CLI::Validator whole_number() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        return digits ? std::string() : "must be a whole number >= 0, got " + text;
+      },
+      "UINT");
+}
+
 class OptionTable {
  public:
   explicit OptionTable(CLI::App* command) : command_(command), names_(std::make_shared<core::OptionNames>()) {}

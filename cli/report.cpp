@@ -30,6 +30,10 @@ void run_report(const ReportArguments& arguments) {
     if (!std::filesystem::is_directory(dir)) throw core::InputError(dir, "not a run directory");
     runs.push_back(experiment::read_reported_run(dir));
   }
+  // ... and every output checked (the plots' directory made) before the first is.
+  if (!arguments.out.empty()) core::check_output_file(arguments.out);
+  if (!arguments.csv.empty()) core::check_output_file(arguments.csv);
+  if (!arguments.plots.empty()) experiment::make_plots_directory(arguments.plots);
   const std::string markdown = experiment::report_markdown(runs);
   std::cout << markdown;
   if (!arguments.out.empty()) {

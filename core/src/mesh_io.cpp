@@ -71,6 +71,7 @@ TriangleMesh read_mesh(const std::filesystem::path& path) {
 }
 
 void check_mesh_output_path(const std::filesystem::path& path) {
+  check_output_file(path);
   const MeshFormat* format = find_format(path);
   if (format == nullptr || format->assimp_export_id == nullptr) {
     throw InputError(path, "unsupported mesh extension '" + path.extension().string() +

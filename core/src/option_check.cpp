@@ -35,6 +35,16 @@ void require_at_least(long long value, long long minimum, std::string_view field
   require(value >= minimum, field, "must be >= " + std::to_string(minimum) + ", got " + std::to_string(value));
 }
 
+void require_count_in_range(long long value, long long low, long long high, std::string_view field) {
+  require(value >= low && value <= high, field,
+          "must be in [" + std::to_string(low) + ", " + std::to_string(high) + "], got " + std::to_string(value));
+}
+
+void require_positive_at_most(double value, double high, std::string_view field) {
+  require(value > 0.0 && value <= high, field,
+          "must be in (0, " + format_number(high) + "], got " + format_number(value));
+}
+
 void require_finite(double value, std::string_view field) {
   require(std::isfinite(value), field, "must be finite, got " + format_number(value));
 }

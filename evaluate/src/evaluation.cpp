@@ -27,7 +27,7 @@ void EvaluationOptions::validate() const {
   core::require(!region.empty(), "EvaluationOptions::region", "must name a region (\"all\" for the whole mesh)");
   core::require_positive(delta_m, "EvaluationOptions::delta_m");
   core::require_positive(tau_m, "EvaluationOptions::tau_m");
-  core::require_at_least(samples, 1, "EvaluationOptions::samples");
+  core::require_count_in_range(samples, 1, 10'000'000, "EvaluationOptions::samples");
 }
 
 MetricsReport evaluate_metrics(const core::GroundTruthObject& object, const core::TactileCloud& cloud,

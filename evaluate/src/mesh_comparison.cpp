@@ -40,7 +40,7 @@ double fraction_within(const Eigen::VectorXd& distances_m, double tau_m) {
 void MeshComparisonOptions::validate() const {
   core::require(!taus_m.empty(), "MeshComparisonOptions::taus_m", "at least one τ is needed");
   for (const double tau : taus_m) core::require_positive(tau, "MeshComparisonOptions::taus_m");
-  core::require_at_least(reconstruction_samples, 1, "MeshComparisonOptions::reconstruction_samples");
+  core::require_count_in_range(reconstruction_samples, 1, 10'000'000, "MeshComparisonOptions::reconstruction_samples");
 }
 
 MeshComparison compare_meshes(const core::TriangleMesh& reconstruction, const core::TriangleMesh& truth,

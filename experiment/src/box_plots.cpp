@@ -5,11 +5,19 @@
 
 #include "palpate/experiment/child_process.hpp"
 #include "palpate/core/atomic_file.hpp"
+#include "palpate/core/input_error.hpp"
 
 namespace palpate::experiment {
 
+void make_plots_directory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw core::InputError(dir, "cannot make the plots directory (" + ec.message() + ")");
+  if (!std::filesystem::is_directory(dir, ec)) throw core::InputError(dir, "is a file, not a plots directory");
+}
+
 void write_box_plots(const std::vector<ReportedRun>& runs, const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
+  make_plots_directory(dir);
   core::write_file_atomically(dir / "box_plots.dat", [&](std::ostream& out) { out << box_plot_data(runs); });
   core::write_file_atomically(dir / "box_plots.gp",
                               [&](std::ostream& out) { out << box_plot_script(runs, "box_plots.dat"); });

@@ -1,6 +1,7 @@
 #include "palpate/experiment/child_process.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <string_view>
 
 extern char** environ;
 
@@ -31,11 +33,29 @@ pid_t start_child(const std::string& program, const std::vector<std::string>& ar
                                      0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   }
+  // palpate blocks the signals it handles in every thread (one thread takes
+  // them); a child must not inherit that mask.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+
+  std::vector<std::string> environment;
+  for (char** variable = environ; *variable != nullptr; ++variable)
+    if (!std::string_view(*variable).starts_with("PALPATE_DIE_WITH_PARENT=")) environment.emplace_back(*variable);
+  if (options.die_with_parent) environment.push_back("PALPATE_DIE_WITH_PARENT=" + std::to_string(::getpid()));
+  std::vector<char*> envp;
+  for (std::string& variable : environment) envp.push_back(variable.data());
+  envp.push_back(nullptr);
+
   pid_t pid = 0;
   const bool search = program.find('/') == std::string::npos;
-  const int error = search ? posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ)
-                           : posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
+  const int error = search ? posix_spawnp(&pid, program.c_str(), &actions, &attributes, argv.data(), envp.data())
+                           : posix_spawn(&pid, program.c_str(), &actions, &attributes, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attributes);
   if (error != 0) throw std::runtime_error("cannot start " + program + ": " + std::strerror(error));
   return pid;
 }

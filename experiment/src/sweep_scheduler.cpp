@@ -1,5 +1,6 @@
 #include "palpate/experiment/sweep_scheduler.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -8,11 +9,13 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/option_check.hpp"
+#include "palpate/core/temporary_paths.hpp"
 #include "palpate/experiment/box_plots.hpp"
 #include "palpate/experiment/child_process.hpp"
 #include "palpate/experiment/experiment_table.hpp"
@@ -62,7 +65,19 @@ pid_t start_explore(const std::filesystem::path& program, const SweepRun& run, c
     duration << *run.duration_s;
     arguments.insert(arguments.end(), {"--duration", duration.str()});
   }
-  return start_child(program.string(), arguments, {.output = log, .directory = std::nullopt});
+  // A log left by an earlier sweep's child is unlinked, not truncated: a
+  // child still writing it then writes to a file nobody reads.
+  std::error_code ec;
+  fs::remove(log, ec);
+  return start_child(program.string(), arguments, {.output = log, .directory = std::nullopt, .die_with_parent = true});
+}
+
+/// A resumed sweep may find a run of the killed one still ending (its
+/// temporary removed as it dies of the parent's death): the run waits for it
+/// rather than race it.
+void wait_for_other_writers(const fs::path& run_dir) {
+  for (int tries = 0; tries < 300 && core::clean_stale_temporaries(run_dir); ++tries)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
 }
 
 /// Runs `pending`, up to --jobs at once, each line of progress marked with
@@ -77,6 +92,7 @@ std::vector<std::string> make_runs(const std::vector<const SweepRun*>& pending, 
   while (next < pending.size() || !running.empty()) {
     while (next < pending.size() && static_cast<int>(running.size()) < arguments.jobs) {
       const SweepRun& run = *pending[next++];
+      wait_for_other_writers(arguments.out / run.name);
       running[start_explore(arguments.explore_program, run, arguments.out / run.name, log_of(run))] = &run;
     }
     const FinishedChild child = wait_for_child();

@@ -2,7 +2,11 @@
 // Measuring an OctoMap tree inside a box, and quiet .bt I/O; private to
 // reconstruct/ (shared by the recorder and the reader of .bt files).
 
+#include <fcntl.h>
 #include <octomap/OcTree.h>
+#include <unistd.h>
+
+#include <cstdio>
 
 #include <iostream>
 #include <sstream>
@@ -16,18 +20,36 @@ namespace palpate::reconstruct {
 /// box or not.
 [[nodiscard]] OccupancyVolumes measure_tree(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box);
 
-/// OctoMap's binary reader reports errors on std::cerr; palpate reports to its
-/// caller instead (one line), so std::cerr is muted meanwhile.
+/// OctoMap's binary reader reports errors on std::cerr and, through its
+/// OCTOMAP_ERROR macro, with fprintf on stderr; palpate reports to its caller
+/// instead (one line), so both are muted meanwhile: std::cerr's buffer, and
+/// file descriptor 2 pointed at /dev/null.
 class MutedStdErr {
  public:
-  MutedStdErr() : saved_(std::cerr.rdbuf(sink_.rdbuf())) {}
-  ~MutedStdErr() { std::cerr.rdbuf(saved_); }
+  MutedStdErr() : saved_(std::cerr.rdbuf(sink_.rdbuf())) {
+    std::fflush(stderr);
+    saved_fd_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, STDERR_FILENO);
+      ::close(null);
+    }
+  }
+  ~MutedStdErr() {
+    std::fflush(stderr);
+    if (saved_fd_ >= 0) {
+      ::dup2(saved_fd_, STDERR_FILENO);
+      ::close(saved_fd_);
+    }
+    std::cerr.rdbuf(saved_);
+  }
   MutedStdErr(const MutedStdErr&) = delete;
   MutedStdErr& operator=(const MutedStdErr&) = delete;
 
  private:
   std::ostringstream sink_;
   std::streambuf* saved_;
+  int saved_fd_ = -1;
 };
 
 }  // namespace palpate::reconstruct

@@ -8,7 +8,7 @@
 namespace palpate::sim {
 
 void EpisodeOptions::validate() const {
-  core::require_positive(duration_s, "EpisodeOptions::duration_s");
+  core::require_positive_at_most(duration_s, 1800.0, "EpisodeOptions::duration_s");
   core::require_positive(max_joint_speed_rad_s, "EpisodeOptions::max_joint_speed_rad_s");
 }
 

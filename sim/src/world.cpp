@@ -81,7 +81,7 @@ class ManifoldDispatcher : public btCollisionDispatcher {
 }  // namespace
 
 void WorldOptions::validate() const {
-  core::require_positive(time_step_s, "WorldOptions::time_step_s");
+  core::require_in_range(time_step_s, 0.0005, 0.01, "WorldOptions::time_step_s");
   core::require(gravity_m_s2.allFinite(), "WorldOptions::gravity_m_s2", "must be finite");
   core::require_at_least(solver_iterations, 1, "WorldOptions::solver_iterations");
   core::require(contact_erp > 0.0 && contact_erp <= 1.0, "WorldOptions::contact_erp",

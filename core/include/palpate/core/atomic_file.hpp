@@ -9,6 +9,11 @@
 
 namespace palpate::core {
 
+/// Throws the InputError replace_atomically would throw for `target` before
+/// writing anything (its directory missing, no file name, a directory in its
+/// place), so that a command checks every output before its work starts.
+void check_output_file(const std::filesystem::path& target);
+
 /// Calls write(tmp) with a temporary path in the directory of `target`, then
 /// renames tmp to target. If write throws, tmp is removed and the exception
 /// propagates. Throws InputError when the directory does not exist.

@@ -35,6 +35,8 @@ void require_positive(double value, std::string_view field);      // finite and 
 void require_non_negative(double value, std::string_view field);  // finite and >= 0
 void require_in_range(double value, double low, double high, std::string_view field);
 void require_at_least(long long value, long long minimum, std::string_view field);
+void require_count_in_range(long long value, long long low, long long high, std::string_view field);
+void require_positive_at_most(double value, double high, std::string_view field);  // in (0, high]
 void require_finite(double value, std::string_view field);
 /// Throws OptionError(field, problem) unless condition holds.
 void require(bool condition, std::string_view field, const std::string& problem);

@@ -23,7 +23,8 @@ struct EvaluationOptions {
   double delta_m = 0.005;
   /// An extra τ for the F-score beside 1, 2, 5, 10 and 20 mm; m, > 0.
   double tau_m = 0.005;
-  /// Uniform area samples on the region and on the reconstruction; > 0. The
+  /// Uniform area samples on the region and on the reconstruction; in [1, 10⁷]
+  /// (the bound keeps the samples and their trees under about 2 GB). The
   /// default gives coverage fractions with a standard error ≤ 0.5/√N ≈ 0.0011,
   /// about 6 samples per mm² on a cup's 0.03 m² inside.
   Eigen::Index samples = 200000;

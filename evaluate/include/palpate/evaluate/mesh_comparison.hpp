@@ -17,7 +17,7 @@ namespace palpate::evaluate {
 struct MeshComparisonOptions {
   /// The τ at which the F-score is reported, metres; each > 0.
   std::vector<double> taus_m{0.001, 0.002, 0.005, 0.010, 0.020};
-  /// Uniform area samples drawn on the reconstruction; > 0.
+  /// Uniform area samples drawn on the reconstruction; in [1, 10⁷].
   Eigen::Index reconstruction_samples = 200000;
   /// Seed of the reconstruction's samples (std::mt19937_64).
   std::uint64_t seed = 1;

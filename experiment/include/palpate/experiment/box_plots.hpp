@@ -8,6 +8,10 @@
 
 namespace palpate::experiment {
 
+/// Makes DIR (and its parents) for the plots. Throws core::InputError naming
+/// DIR when it cannot be made or a file is in its place.
+void make_plots_directory(const std::filesystem::path& dir);
+
 /// Writes DIR/box_plots.dat and DIR/box_plots.gp, then runs gnuplot on them
 /// for DIR/contacts.svg and DIR/max_force.svg. Each file appears whole
 /// (gnuplot draws to temporaries, renamed when it is done). Throws

@@ -16,10 +16,15 @@ struct ChildOptions {
   std::optional<std::filesystem::path> output;
   /// The child's working directory when set.
   std::optional<std::filesystem::path> directory;
+  /// A palpate child asks the kernel to end it when this process dies
+  /// (PALPATE_DIE_WITH_PARENT, cli/signal_cleanup.hpp), so that no run of a
+  /// killed sweep goes on writing.
+  bool die_with_parent = false;
 };
 
 /// Starts `program` (a path, or a name looked up on PATH) with `arguments`
-/// (argv[1…]). Throws std::runtime_error when it cannot be started.
+/// (argv[1…]), no signal blocked in it. Throws std::runtime_error when it
+/// cannot be started.
 pid_t start_child(const std::string& program, const std::vector<std::string>& arguments,
                   const ChildOptions& options = {});
 

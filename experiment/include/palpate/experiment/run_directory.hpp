@@ -4,7 +4,7 @@
 // (written by commit()), and whatever other recorders add.
 //
 // All-or-nothing: files are written into a temporary sibling directory
-// "DIR.tmp-<pid>-<n>", and commit() writes run.json last and then renames the
+// "DIR.tmp-<host>-<pid>-<n>" (core/temporary_paths.hpp), and commit() writes run.json last and then renames the
 // directory to DIR. A run that throws before commit() (bad input, I/O error,
 // a crash) leaves no DIR, and the destructor removes the temporary directory.
 // A run that diverged is committed all the same, with status "diverged" and
@@ -20,8 +20,10 @@ namespace palpate::experiment {
 
 class RunDirectory {
  public:
-  /// Creates the temporary directory beside `dir`. Throws core::InputError
-  /// when `dir` already exists or its parent directory does not.
+  /// Creates the temporary directory beside `dir`, after removing those of
+  /// dead processes. Throws core::InputError when `dir` names no directory,
+  /// already exists, its parent does not, a live process is writing it, or
+  /// the temporary cannot be made (a read-only or virtual file system).
   explicit RunDirectory(std::filesystem::path dir);
   /// Removes the temporary directory unless commit() succeeded.
   ~RunDirectory();

@@ -26,7 +26,9 @@
 namespace palpate::sim {
 
 struct EpisodeOptions {
-  /// Simulated duration, s; > 0. The episode takes round(duration / time step) steps.
+  /// Simulated duration, s; in (0, 1800]. The episode takes round(duration /
+  /// time step) steps, and its recorders reserve a row a step: the bound keeps
+  /// that memory within a few hundred MB (the thesis' runs last under a minute).
   double duration_s = 1.0;
   /// A joint faster than this has run away, rad/s; > 0. Below Bullet's own
   /// clamp of 100 rad/s, which would otherwise hide a runaway; the Allegro's

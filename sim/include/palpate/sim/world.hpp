@@ -20,7 +20,8 @@
 namespace palpate::sim {
 
 struct WorldOptions {
-  /// Integration step, s; > 0. Each step() is exactly one Bullet step.
+  /// Integration step, s; in [0.0005, 0.01]. Each step() is exactly one Bullet
+  /// step; below the bound a run's step count (and memory) grows without use.
   double time_step_s = 1e-3;
   /// Gravity in the world frame, m/s².
   Eigen::Vector3d gravity_m_s2{0.0, 0.0, -9.81};
