@@ -176,8 +176,14 @@ Eigen::VectorXd initial_posture(const Scene& scene, const sim::RobotModel& robot
     for (int d = 0; d < robot.num_dofs(); ++d)
       if (robot.dof_joint(d).name == name) dof = d;
     if (dof < 0) throw core::InputError(scene.file, "initial_posture: '" + name + "' is not a revolute joint of " + robot.source);
+    const sim::JointInfo& joint = robot.dof_joint(dof);
+    if (!(value >= joint.lower_rad && value <= joint.upper_rad))
+      throw core::InputError(scene.file, "initial_posture." + name + ": " + core::format_number(value) +
+                                             " rad is outside the joint's range [" + core::format_number(joint.lower_rad) +
+                                             ", " + core::format_number(joint.upper_rad) + "]");
     q[dof] = value;
   }
+  // Joints the scene leaves out start at 0, or at the limit nearest to it.
   for (int d = 0; d < robot.num_dofs(); ++d)
     q[d] = std::clamp(q[d], robot.dof_joint(d).lower_rad, robot.dof_joint(d).upper_rad);
   return q;

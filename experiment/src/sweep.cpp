@@ -67,7 +67,7 @@ std::vector<SweepRun> sweep_runs(const Sweep& sweep) {
         SweepRun run{file, controller, seed, sweep.duration_s,
                      file.stem().string() + "-" + controller + "-seed" + std::to_string(seed)};
         if (std::any_of(runs.begin(), runs.end(), [&](const SweepRun& r) { return r.name == run.name; }))
-          throw core::InputError(sweep.file, "two runs would be called '" + run.name + "' (a scene listed twice?)");
+          throw core::InputError(sweep.file, "two runs would be called '" + run.name + "' (a scene or a seed listed twice?)");
         runs.push_back(std::move(run));
       }
     }

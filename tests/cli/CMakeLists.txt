@@ -42,3 +42,6 @@ palpate_cli_test(placed_object_run_cli_test.cpp palpate_core LABELS slow)
 
 # Every option error of every command names the flag the user wrote.
 palpate_cli_test(option_names_cli_test.cpp palpate_core)
+
+# Hundreds of malformed inputs to every command (issue: refused cleanly, nothing written).
+palpate_cli_test(malformed_input_campaign_test.cpp palpate_core LABELS slow)

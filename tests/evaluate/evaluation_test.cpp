@@ -112,7 +112,7 @@ TEST(Evaluation, BadInputIsAnInputErrorNamingIt) {
   EXPECT_THAT(message(table.cloud, options), HasSubstr("EvaluationOptions::tau_m: must be > 0"));
   options = small_options("all");
   options.samples = 0;
-  EXPECT_THAT(message(table.cloud, options), HasSubstr("EvaluationOptions::samples: must be >= 1"));
+  EXPECT_THAT(message(table.cloud, options), HasSubstr("EvaluationOptions::samples: must be in [1, 10000000], got 0"));
 }
 
 TEST(Evaluation, MissingFilesAreNamed) {

@@ -122,7 +122,7 @@ TEST(Scene, WrongTypeNamesFileLineAndKey) {
   expect_error(edited("seed: 42", "seed: -3"), "24:", "key 'seed': expected a non-negative integer");
   expect_error(edited("  force_noise_N", "  force_noise_N: -0.01"), "16:", "key 'sensor.force_noise_N': must be >= 0, got -");
   expect_error(edited("  force_noise_N", "  stiffness_N_m: -1"), "16:", "key 'sensor.stiffness_N_m': must be >= 0, got -");
-  expect_error(edited("duration_s", "duration_s: 0"), "23:", "key 'duration_s': must be > 0");
+  expect_error(edited("duration_s", "duration_s: 0"), "23:", "key 'duration_s': must be in (0, 1800], got 0");
   expect_error(edited("  - {rpy", "  - {rpy: [0, 0, 0], until_touching: index_link_0}"), "22:",
                "key 'references[1].until_touching': expected a list of link names");
   expect_error(edited("  - {rpy", "  - {rpy: [0, 0, 0], until: [index_link_0]}"), "22:",

@@ -68,7 +68,7 @@ TEST(Sweep, BadSweepsNameTheFileLineAndKey) {
               ::testing::HasSubstr(file + ":2: unknown controller 'gentle'"));
   EXPECT_THAT(error_of("scenes: [../scenes/exp2-cup1.yaml]\nseeds: [1, -2]\n"),
               ::testing::HasSubstr("expected a non-negative integer, got '-2'"));
-  EXPECT_THAT(error_of("scenes: [../scenes/exp2-cup1.yaml]\nduration_s: 0\n"), ::testing::HasSubstr("must be > 0"));
+  EXPECT_THAT(error_of("scenes: [../scenes/exp2-cup1.yaml]\nduration_s: 0\n"), ::testing::HasSubstr("must be in (0, 1800], got 0"));
   EXPECT_THAT(error_of("scenes: [../scenes/exp2-cup1.yaml, ../scenes/exp2-cup1.yaml]\n"),
               ::testing::HasSubstr("two runs would be called 'exp2-cup1-active-seed1'"));
   EXPECT_THAT(error_of("scenes: [../scenes/no-such-scene.yaml]\n"), ::testing::HasSubstr("no-such-scene.yaml"));
