@@ -45,3 +45,6 @@ palpate_cli_test(option_names_cli_test.cpp palpate_core)
 
 # Hundreds of malformed inputs to every command (issue: refused cleanly, nothing written).
 palpate_cli_test(malformed_input_campaign_test.cpp palpate_core LABELS slow)
+
+# Signals and stale temporaries (explore and sweep interrupted).
+palpate_cli_test(signals_cli_test.cpp palpate_core)
