@@ -83,9 +83,16 @@ TEST(Scene, BuildsTheRobotWithItsTactileLinksAndPosture) {
   for (const sim::LinkInfo& link : robot.links) tactile += link.tactile;
   EXPECT_EQ(tactile, 2);
   EXPECT_TRUE(robot.links[*robot.find_link("thumb_tip")].tactile);
-  const Eigen::VectorXd q = initial_posture(scene, robot);
+  // A joint the scene leaves out starts at 0, clamped into its range; one it
+  // names outside its range is refused.
+  Scene unlisted = scene;
+  unlisted.initial_posture_rad.erase("thumb_joint_0");
+  const Eigen::VectorXd q = initial_posture(unlisted, robot);
   EXPECT_EQ(q[1], 0.6);
-  EXPECT_EQ(q[7 + 12], robot.dof_joint(7 + 12).lower_rad);  // 0 clamped into the thumb's range
+  EXPECT_EQ(q[7 + 12], robot.dof_joint(7 + 12).lower_rad);
+  EXPECT_THAT([&] { (void)initial_posture(scene, robot); },
+              ::testing::ThrowsMessage<core::InputError>(
+                  ::testing::HasSubstr("initial_posture.thumb_joint_0: 0 rad is outside the joint's range")));
 
   Scene wrong = scene;
   wrong.tactile_links = {"index_tip", "sixth_finger"};
