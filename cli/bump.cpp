@@ -49,11 +49,22 @@ void add_bump_command(CLI::App& app) {
   command->add_option("--truth", arguments->truth,
                       "Object metadata YAML with a bump: block, to report center_error, height_error and hit");
   command->add_option("--out", arguments->out, "Output bump.json")->required();
-  table.add("--plane-threshold", o.plane_distance_threshold_m, "BumpOptions::plane_distance_threshold_m", "RANSAC inlier distance to the plane, m")
+  table.add("--plane-threshold", o.plane_distance_threshold_m, "BumpOptions::plane_distance_threshold_m",
+            "Narrowest inlier band of the plane (RANSAC's), m; a noisier cloud widens it")
+      ->capture_default_str();
+  table.add("--plane-band-per-noise", o.plane_band_per_noise, "BumpOptions::plane_band_per_noise",
+            "Inlier band in units of the noise estimated from the plane's residuals")
       ->capture_default_str();
   table.add("--ransac-iterations", o.ransac_max_iterations, "BumpOptions::ransac_max_iterations", "Maximum RANSAC hypotheses")
       ->capture_default_str();
-  table.add("--min-rise", o.min_rise_m, "BumpOptions::min_rise_m", "Height above the plane from which a sample is raised, m")
+  table.add("--min-rise", o.min_rise_m, "BumpOptions::min_rise_m",
+            "Height above the plane a sample needs to be raised, whatever the noise, m")
+      ->capture_default_str();
+  table.add("--rise-per-noise", o.rise_per_noise, "BumpOptions::rise_per_noise",
+            "A raised sample's cell must also rise this many standard errors (noise / sqrt(samples in the cell))")
+      ->capture_default_str();
+  table.add("--rise-cell", o.rise_cell_m, "BumpOptions::rise_cell_m",
+            "Side of the in-plane cells whose mean height is tested against the noise, m")
       ->capture_default_str();
   table.add("--cluster-tolerance", o.cluster_tolerance_m, "BumpOptions::cluster_tolerance_m",
                    "Raised samples this close in the plane form one cluster, m")

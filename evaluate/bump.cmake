@@ -4,6 +4,7 @@ target_sources(palpate_evaluate PRIVATE
   src/bump_report.cpp
   src/bump_files.cpp
   src/bump/supporting_plane.cpp
+  src/bump/raised_samples.cpp
   src/bump/in_plane_clusters.cpp
   src/bump/cap_fit.cpp
 )

@@ -8,6 +8,7 @@
 
 #include "bump/cap_fit.hpp"
 #include "bump/in_plane_clusters.hpp"
+#include "bump/raised_samples.hpp"
 #include "bump/supporting_plane.hpp"
 #include "palpate/core/option_check.hpp"
 #include "palpate/core/input_error.hpp"
@@ -20,7 +21,7 @@ using bump_detail::RaisedCosineCap;
 
 // The touched top of a bump: robust to a few samples pushed up by noise.
 constexpr double kObservedRisePercentile = 0.95;
-// The raised part of a raised-cosine bump 2–5 times taller than min_rise_m
+// The raised part of a raised-cosine bump 2–5 times taller than the rise threshold
 // ends at 1/2–0.7 of its radius: the initial radius is 1.5× the raised extent,
 // and no smaller than a fingertip can resolve.
 constexpr double kInitialRadiusPerRaisedExtent = 1.5;
@@ -58,14 +59,26 @@ BumpEstimate estimate_on_plane(const core::TactileCloud& cloud, const PlaneFrame
   BumpEstimate estimate;
   estimate.plane = frame.plane;
 
+  const double sigma_m = frame.plane.noise_sigma_m;
+  estimate.lone_sample_rise_m = std::max(options.min_rise_m, options.rise_per_noise * sigma_m);
+
   const std::size_t n = cloud.size();
   std::vector<Eigen::Vector2d> uv(n);
   std::vector<double> height_m(n);
-  std::vector<int> raised;  // indices into the cloud
   for (std::size_t i = 0; i < n; ++i) {
     uv[i] = frame.in_plane(cloud.samples[i].position);
     height_m[i] = frame.height(cloud.samples[i].position);
-    if (height_m[i] > options.min_rise_m) raised.push_back(static_cast<int>(i));
+  }
+  const std::vector<char> is_raised =
+      bump_detail::find_raised(uv, height_m,
+                               {.min_rise_m = options.min_rise_m,
+                                .per_noise = options.rise_per_noise,
+                                .noise_sigma_m = sigma_m,
+                                .cell_m = options.rise_cell_m,
+                                .below_plane_m = frame.plane.band_m});
+  std::vector<int> raised;  // indices into the cloud
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_raised[i]) raised.push_back(static_cast<int>(i));
   }
 
   std::vector<Eigen::Vector2d> raised_uv;
@@ -104,7 +117,7 @@ BumpEstimate estimate_on_plane(const core::TactileCloud& cloud, const PlaneFrame
   std::vector<Eigen::Vector2d> fit_uv;
   std::vector<double> fit_height_m;
   for (std::size_t i = 0; i < n; ++i) {
-    const bool around = height_m[i] <= options.min_rise_m && height_m[i] >= -options.plane_distance_threshold_m &&
+    const bool around = !is_raised[i] && height_m[i] >= -frame.plane.band_m &&
                         (uv[i] - shape.centroid).norm() <= fit_reach_m;
     if (in_bump[i] || around) {
       fit_uv.push_back(uv[i]);
@@ -141,8 +154,8 @@ void check_cloud(const core::TactileCloud& cloud, const std::string& source) {
 
 std::optional<BumpEstimate> try_estimate(const core::TactileCloud& cloud, const BumpOptions& options) {
   if (cloud.size() < 3) return std::nullopt;
-  const auto frame =
-      bump_detail::fit_supporting_plane(cloud, options.plane_distance_threshold_m, options.ransac_max_iterations);
+  const auto frame = bump_detail::fit_supporting_plane(cloud, options.plane_distance_threshold_m,
+                                                       options.plane_band_per_noise, options.ransac_max_iterations);
   if (!frame) return std::nullopt;
   return estimate_on_plane(cloud, *frame, options);
 }
@@ -157,7 +170,10 @@ bool agrees(const BumpEstimate& prefix, const BumpEstimate& final_estimate, cons
 void BumpOptions::validate() const {
   core::require_positive(plane_distance_threshold_m, "BumpOptions::plane_distance_threshold_m");
   core::require_at_least(ransac_max_iterations, 1, "BumpOptions::ransac_max_iterations");
+  core::require_positive(plane_band_per_noise, "BumpOptions::plane_band_per_noise");
   core::require_positive(min_rise_m, "BumpOptions::min_rise_m");
+  core::require_non_negative(rise_per_noise, "BumpOptions::rise_per_noise");
+  core::require_positive(rise_cell_m, "BumpOptions::rise_cell_m");
   core::require_positive(cluster_tolerance_m, "BumpOptions::cluster_tolerance_m");
   core::require_at_least(min_cluster_size, 1, "BumpOptions::min_cluster_size");
   core::require_positive(max_footprint_m, "BumpOptions::max_footprint_m");

@@ -18,8 +18,11 @@ nlohmann::json optional_json(const std::optional<T>& value) {
 
 nlohmann::json options_json(const BumpOptions& o) {
   return {{"plane_distance_threshold_m", o.plane_distance_threshold_m},
+          {"plane_band_per_noise", o.plane_band_per_noise},
           {"ransac_max_iterations", o.ransac_max_iterations},
           {"min_rise_m", o.min_rise_m},
+          {"rise_per_noise", o.rise_per_noise},
+          {"rise_cell_m", o.rise_cell_m},
           {"cluster_tolerance_m", o.cluster_tolerance_m},
           {"min_cluster_size", o.min_cluster_size},
           {"max_footprint_m", o.max_footprint_m},
@@ -43,6 +46,12 @@ std::string BumpReport::to_json() const {
   j["bump_samples"] = e.bump_samples;
   j["first_detected_t"] = optional_json(report.first_detected_t_s);
   j["false_bumps"] = e.false_bumps;
+  j["noise_sigma"] = e.plane.noise_sigma_m;
+  j["thresholds"] = {{"plane_band", e.plane.band_m},
+                     {"lone_sample_rise", e.lone_sample_rise_m},
+                     {"min_rise", report.options.min_rise_m},
+                     {"rise_per_noise", report.options.rise_per_noise},
+                     {"rise_cell", report.options.rise_cell_m}};
   j["plane"] = {{"normal", vector_json(e.plane.normal)}, {"offset", e.plane.offset_m}, {"inliers", e.plane.inliers}};
   j["num_samples"] = report.num_samples;
   j["options"] = options_json(report.options);
@@ -66,7 +75,11 @@ std::string BumpReport::brief() const {
   std::ostringstream out;
   out << std::fixed << std::setprecision(1);
   out << "plane: " << e.plane.inliers << " of " << report.num_samples << " samples within "
-      << report.options.plane_distance_threshold_m * 1e3 << " mm\n";
+      << std::setprecision(2) << e.plane.band_m * 1e3 << " mm, noise sigma " << e.plane.noise_sigma_m * 1e3
+      << " mm; raised: above " << report.options.min_rise_m * 1e3 << " mm and " << report.options.rise_per_noise
+      << " sigma / sqrt(n) in " << report.options.rise_cell_m * 1e3 << " mm cells (alone: above "
+      << e.lone_sample_rise_m * 1e3 << " mm)\n"
+      << std::setprecision(1);
   if (!e.detected) {
     out << "bump: not detected" << (report.truth ? " (truth: miss)" : "") << "\n";
     return out.str();

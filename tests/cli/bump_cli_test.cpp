@@ -98,7 +98,11 @@ TEST_F(BumpCli, LocatesTheBumpAndScoresItAgainstTheTruth) {
   EXPECT_GE(j.at("first_detected_t").get<double>(), 13.6);
   EXPECT_LE(j.at("first_detected_t").get<double>(), 16.6 + 0.25);
   EXPECT_EQ(j.at("false_bumps").get<int>(), 0);
+  // A noiseless cloud: its noise estimate is far below the floors, which decide.
+  EXPECT_LT(j.at("noise_sigma").get<double>(), 1e-4);
+  EXPECT_DOUBLE_EQ(j.at("thresholds").at("lone_sample_rise").get<double>(), 0.002);
   EXPECT_NE(out_.find("bump: center"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("noise sigma"), std::string::npos) << out_;
 }
 
 TEST_F(BumpCli, WithoutTruthThereIsNoScore) {
@@ -136,6 +140,12 @@ TEST_F(BumpCli, BadOptionIsBadInput) {
                    dir_ / "bump.json");
   expect_bad_input(run(quoted("tactile.pcd") + " --time-step 0 --out " + quoted("bump.json")), err_, "--time-step",
                    dir_ / "bump.json");
+  expect_bad_input(run(quoted("tactile.pcd") + " --rise-per-noise -1 --out " + quoted("bump.json")), err_,
+                   "--rise-per-noise", dir_ / "bump.json");
+  expect_bad_input(run(quoted("tactile.pcd") + " --rise-cell 0 --out " + quoted("bump.json")), err_, "--rise-cell",
+                   dir_ / "bump.json");
+  expect_bad_input(run(quoted("tactile.pcd") + " --plane-band-per-noise 0 --out " + quoted("bump.json")), err_,
+                   "--plane-band-per-noise", dir_ / "bump.json");
 }
 
 }  // namespace

@@ -10,3 +10,4 @@ palpate_test(evaluation_test.cpp palpate_evaluate)
 # Bump localization.
 palpate_test(bump_test.cpp palpate_evaluate)
 target_link_libraries(bump_test PRIVATE palpate_objects)
+palpate_test(bump_noise_test.cpp palpate_evaluate)

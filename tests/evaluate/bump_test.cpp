@@ -293,6 +293,12 @@ TEST(Bump, JsonCarriesTheEstimate) {
   EXPECT_EQ(j.at("plane").at("inliers").get<std::size_t>(), report.estimate.plane.inliers);
   EXPECT_DOUBLE_EQ(j.at("plane").at("normal").at(2).get<double>(), report.estimate.plane.normal.z());
   EXPECT_DOUBLE_EQ(j.at("options").at("min_rise_m").get<double>(), 0.002);
+  EXPECT_DOUBLE_EQ(j.at("options").at("rise_per_noise").get<double>(), report.options.rise_per_noise);
+  EXPECT_DOUBLE_EQ(j.at("noise_sigma").get<double>(), report.estimate.plane.noise_sigma_m);
+  EXPECT_DOUBLE_EQ(j.at("thresholds").at("plane_band").get<double>(), report.estimate.plane.band_m);
+  EXPECT_DOUBLE_EQ(j.at("thresholds").at("lone_sample_rise").get<double>(), report.estimate.lone_sample_rise_m);
+  EXPECT_DOUBLE_EQ(j.at("thresholds").at("rise_cell").get<double>(), report.options.rise_cell_m);
+  EXPECT_NE(report.brief().find("noise sigma"), std::string::npos) << report.brief();
   EXPECT_DOUBLE_EQ(j.at("center_error").get<double>(), *report.truth->center_error_m);
   EXPECT_TRUE(j.at("hit").get<bool>());
   EXPECT_NE(report.brief().find("center error"), std::string::npos);
@@ -336,7 +342,13 @@ TEST(Bump, BadInputNamesTheFileOrOption) {
             std::string::npos);
   EXPECT_NE(option_error([](BumpOptions& o) { o.ransac_max_iterations = 0; }).find("BumpOptions::ransac_max_iterations: must be"),
             std::string::npos);
+  EXPECT_NE(option_error([](BumpOptions& o) { o.plane_band_per_noise = 0.0; }).find("BumpOptions::plane_band_per_noise: must be"),
+            std::string::npos);
   EXPECT_NE(option_error([](BumpOptions& o) { o.min_rise_m = -0.002; }).find("BumpOptions::min_rise_m: must be"), std::string::npos);
+  EXPECT_NE(option_error([](BumpOptions& o) { o.rise_per_noise = -1.0; }).find("BumpOptions::rise_per_noise: must be"),
+            std::string::npos);
+  EXPECT_NE(option_error([](BumpOptions& o) { o.rise_cell_m = 0.0; }).find("BumpOptions::rise_cell_m: must be"),
+            std::string::npos);
   EXPECT_NE(option_error([](BumpOptions& o) { o.cluster_tolerance_m = std::nan(""); }).find("BumpOptions::cluster_tolerance_m: must be"),
             std::string::npos);
   EXPECT_NE(option_error([](BumpOptions& o) { o.min_cluster_size = 0; }).find("BumpOptions::min_cluster_size: must be"), std::string::npos);

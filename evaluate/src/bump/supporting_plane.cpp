@@ -11,6 +11,7 @@
 #include <pcl/sample_consensus/sac_model_plane.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -19,6 +20,12 @@ namespace {
 
 // RANSAC stops once a plane with more support is this unlikely to exist.
 constexpr double kRansacConfidence = 0.999;
+// The band has settled when a refit changes it by less than this fraction.
+// From a band of a third of the noise, it takes about 6 refits.
+constexpr double kBandSettled = 0.01;
+constexpr int kMaxBandRefits = 30;
+// MAD × this is the standard deviation of Gaussian values.
+constexpr double kGaussianMadScale = 1.4826;
 
 struct LeastSquaresPlane {
   Eigen::Vector3d normal;
@@ -48,10 +55,32 @@ std::vector<int> select_inliers(const std::vector<Eigen::Vector3d>& points, cons
   return inliers;
 }
 
+double residual_scale(const std::vector<Eigen::Vector3d>& points, const LeastSquaresPlane& plane,
+                      const std::vector<int>& inliers) {
+  std::vector<double> residuals_m;
+  residuals_m.reserve(inliers.size());
+  for (int i : inliers) residuals_m.push_back(plane.normal.dot(points[i] - plane.centroid));
+  return robust_scale(std::move(residuals_m));
+}
+
+double median_in_place(std::vector<double>& values) {
+  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), middle, values.end());
+  if (values.size() % 2 == 1) return *middle;
+  return 0.5 * (*middle + *std::max_element(values.begin(), middle));
+}
+
 }  // namespace
 
-std::optional<PlaneFrame> fit_supporting_plane(const core::TactileCloud& cloud, double distance_threshold_m,
-                                               int max_iterations) {
+double robust_scale(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  const double median = median_in_place(values);
+  for (double& v : values) v = std::abs(v - median);
+  return kGaussianMadScale * median_in_place(values);
+}
+
+std::optional<PlaneFrame> fit_supporting_plane(const core::TactileCloud& cloud, double min_band_m,
+                                               double band_per_noise, int max_iterations) {
   // Centred before the conversion to PCL's float points, so that precision
   // does not depend on where the object sits in the world.
   std::vector<Eigen::Vector3d> points;
@@ -73,12 +102,12 @@ std::optional<PlaneFrame> fit_supporting_plane(const core::TactileCloud& cloud, 
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
   for (const auto& p : points) scatter += p * p.transpose();
   const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues();
-  if (spread[1] / static_cast<double>(points.size()) < distance_threshold_m * distance_threshold_m) {
+  if (spread[1] / static_cast<double>(points.size()) < min_band_m * min_band_m) {
     return std::nullopt;
   }
 
   auto model = std::make_shared<pcl::SampleConsensusModelPlane<pcl::PointXYZ>>(pcl_cloud);
-  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, distance_threshold_m);
+  pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, min_band_m);
   ransac.setMaxIterations(max_iterations);
   ransac.setProbability(kRansacConfidence);
   // PCL reports every degenerate random sample (three nearly collinear
@@ -94,13 +123,25 @@ std::optional<PlaneFrame> fit_supporting_plane(const core::TactileCloud& cloud, 
 
   // RANSAC's plane passes through three samples; least squares on its inliers
   // averages their noise, and re-selecting the inliers against that plane
-  // removes the bias of the first selection.
+  // removes the bias of the first selection. A band narrower than the noise
+  // clips the residuals, so their scale underestimates it: each refit widens
+  // the band toward band_per_noise times the scale, which converges (at 3,
+  // to within 0.5 % of the noise) from any narrower start.
   std::vector<int> inliers(ransac_inliers.begin(), ransac_inliers.end());
   LeastSquaresPlane fitted = fit_least_squares(points, inliers);
-  inliers = select_inliers(points, fitted, distance_threshold_m);
+  double band_m = min_band_m;
+  inliers = select_inliers(points, fitted, band_m);
   if (inliers.size() < 3) return std::nullopt;
-  fitted = fit_least_squares(points, inliers);
-  inliers = select_inliers(points, fitted, distance_threshold_m);
+  for (int refit = 0; refit < kMaxBandRefits; ++refit) {
+    fitted = fit_least_squares(points, inliers);
+    const double next_band_m = std::max(min_band_m, band_per_noise * residual_scale(points, fitted, inliers));
+    const bool settled = std::abs(next_band_m - band_m) <= kBandSettled * band_m;
+    band_m = next_band_m;
+    inliers = select_inliers(points, fitted, band_m);
+    if (inliers.size() < 3) return std::nullopt;
+    if (settled) break;
+  }
+  const double noise_sigma_m = residual_scale(points, fitted, inliers);
 
   Eigen::Vector3d normal = fitted.normal;
   Eigen::Vector3d sensed_normal_sum = Eigen::Vector3d::Zero();
@@ -115,6 +156,8 @@ std::optional<PlaneFrame> fit_supporting_plane(const core::TactileCloud& cloud, 
   frame.plane.normal = normal;
   frame.plane.offset_m = -normal.dot(frame.origin);
   frame.plane.inliers = inliers.size();
+  frame.plane.band_m = band_m;
+  frame.plane.noise_sigma_m = noise_sigma_m;
   // Any in-plane axis will do; the one least aligned with the normal is stable.
   Eigen::Index least_aligned = 0;
   normal.cwiseAbs().minCoeff(&least_aligned);

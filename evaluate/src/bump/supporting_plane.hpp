@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 #include "palpate/core/tactile_cloud.hpp"
 #include "palpate/evaluate/bump.hpp"
@@ -31,12 +32,19 @@ struct PlaneFrame {
   }
 };
 
-/// RANSAC (PCL) on the finite positions of `cloud` (at least 3), then least
-/// squares on the inliers, twice (refit, re-select inliers, refit). The normal
-/// is oriented along the inliers' mean sensed normal, or +z when the cloud has
-/// no normals. Returns nothing for samples along a line (their spread across
-/// it below the inlier band) or when RANSAC finds no plane.
-[[nodiscard]] std::optional<PlaneFrame> fit_supporting_plane(const core::TactileCloud& cloud,
-                                                             double distance_threshold_m, int max_iterations);
+/// RANSAC (PCL) on the finite positions of `cloud` (at least 3) with the
+/// band min_band_m, then least squares on the inliers, re-selected against
+/// each refit. Between refits the noise scale of the inliers' residuals sets
+/// the band to max(min_band_m, band_per_noise · scale), until the band
+/// settles. The normal is oriented along the inliers' mean sensed normal, or
+/// +z when the cloud has no normals. Returns nothing for samples along a line
+/// (their spread across it below min_band_m) or when RANSAC finds no plane.
+[[nodiscard]] std::optional<PlaneFrame> fit_supporting_plane(const core::TactileCloud& cloud, double min_band_m,
+                                                             double band_per_noise, int max_iterations);
+
+/// 1.4826 × the median absolute deviation of `values` from their median: the
+/// standard deviation for Gaussian values, unmoved by up to half of them
+/// being outliers. Zero for no values.
+[[nodiscard]] double robust_scale(std::vector<double> values);
 
 }  // namespace palpate::evaluate::bump_detail

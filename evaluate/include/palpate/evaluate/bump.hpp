@@ -7,9 +7,19 @@
 //     squares on its inliers; the dominant plane, so samples on the table's
 //     sides or elsewhere are simply outliers. Its normal points out of the
 //     object (the mean sensed normal of the inliers; +z when the cloud carries
-//     no normals).
-//  2. raised samples: signed height above the plane > min_rise_m. Samples on
-//     the sides are below the plane and never count.
+//     no normals). The sensor noise σ̂ is the robust scale of the inliers'
+//     signed residuals (1.4826 × their median absolute deviation); the inlier
+//     band widens to plane_band_per_noise · σ̂ when that is wider than
+//     plane_distance_threshold_m, and band and σ̂ are re-estimated in turn until
+//     the band settles (a band narrower than the noise clips the residuals,
+//     and their scale with them).
+//  2. raised samples: signed height above the plane > min_rise_m, and more
+//     than the noise explains: the mean height of the samples in the sample's
+//     in-plane cell (rise_cell_m square) exceeds rise_per_noise · σ̂ / √(samples
+//     in the cell). A sample alone in its cell is thus raised above
+//     max(min_rise_m, rise_per_noise · σ̂); where the skin sensed one spot many
+//     times, their mean says so with less noise. Samples on the sides are
+//     below the plane and never count.
 //  3. Euclidean clustering of the raised samples by their in-plane coordinates.
 //     A cluster is a candidate bump when it has at least min_cluster_size
 //     samples and its footprint is at most max_footprint_m across.
@@ -19,9 +29,12 @@
 //     touched on one side only is still centred; the height is the fitted
 //     apex, which holds when no stroke crossed the apex itself. The other
 //     candidates are false bumps.
-// Limit: samples on a single stroke across the bump are symmetric about that
+// Limits: samples on a single stroke across the bump are symmetric about that
 // stroke, so the axis is put on it: across the strokes the error is then up to
-// the stroke's distance from the axis (at most half the stroke spacing).
+// the stroke's distance from the axis (at most half the stroke spacing). The
+// cell test takes the samples' noise as independent (as the simulated skin's
+// is); noise that drifts slowly, so that one spot sensed many times is off by
+// the same amount each time, can pass it as a bump.
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -38,14 +51,30 @@ namespace palpate::evaluate {
 /// Each field's `palpate bump` flag is given in brackets.
 struct BumpOptions {
   /// [--plane-threshold] RANSAC inlier band: samples within this distance of
-  /// the plane support it, m.
+  /// the plane support it, m. The narrowest band: a noisier cloud widens it
+  /// to plane_band_per_noise · σ̂.
   double plane_distance_threshold_m = 0.001;
+  /// [--plane-band-per-noise] The inlier band in units of the estimated noise
+  /// σ̂: at 3, 0.3 % of the table's samples fall outside it, and σ̂ from the
+  /// clipped residuals is within 0.5 % of the noise's true scale.
+  double plane_band_per_noise = 3.0;
   /// [--ransac-iterations] RANSAC gives up after this many hypotheses (it
   /// stops earlier once a plane is found with 99.9% confidence).
   int ransac_max_iterations = 1000;
-  /// [--min-rise] A sample is raised when its height above the plane exceeds
-  /// this, m. Twice the inlier band, so sensor noise on a flat table stays below it.
+  /// [--min-rise] A sample is raised only when its height above the plane
+  /// exceeds this, m, whatever the noise. Twice the narrowest inlier band, so
+  /// that a slightly uneven table stays below it.
   double min_rise_m = 0.002;
+  /// [--rise-per-noise] ... and when the mean height of its cell's samples
+  /// exceeds this many standard errors of that mean (σ̂ / √(samples in the
+  /// cell)). At 4 a flat cell passes with probability 3·10⁻⁵: none of the few
+  /// thousand cells a run covers, while a 10 mm bump passes at σ̂ = 1.5 mm.
+  double rise_per_noise = 4.0;
+  /// [--rise-cell] Side of the square in-plane cells whose samples' mean
+  /// height is tested against the noise, m. Small against a bump (a 3 mm cell
+  /// on the apex of a 15 mm radius bump averages it 0.2 mm low), large enough
+  /// to hold the many samples of a contact held or dragged over it.
+  double rise_cell_m = 0.003;
   /// [--cluster-tolerance] Raised samples closer than this in the plane belong
   /// to one cluster, m. Wider than the 0.02 m between neighbouring fingertips,
   /// so that a bump crossed by two fingers' strokes stays one cluster; raised
@@ -79,12 +108,21 @@ struct BumpOptions {
 struct SupportingPlane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit, out of the object
   double offset_m = 0.0;
-  std::size_t inliers = 0;  ///< samples within plane_distance_threshold_m
+  std::size_t inliers = 0;  ///< samples within band_m
+  /// The inlier band used: max(plane_distance_threshold_m, plane_band_per_noise · noise_sigma_m), m.
+  double band_m = 0.0;
+  /// The sensor noise along the normal: 1.4826 × the median absolute
+  /// deviation of the inliers' signed distances to the plane, m (for Gaussian
+  /// noise, its standard deviation).
+  double noise_sigma_m = 0.0;
 };
 
 /// The bump as seen in one cloud (no time analysis).
 struct BumpEstimate {
   SupportingPlane plane;
+  /// What a sample alone in its cell must rise above the plane to be raised:
+  /// max(min_rise_m, rise_per_noise · plane.noise_sigma_m), m.
+  double lone_sample_rise_m = 0.0;
   bool detected = false;
   /// Foot of the bump axis on the fitted plane, world frame, m (zero when not detected).
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
@@ -128,8 +166,10 @@ struct BumpReport {
   std::optional<RunObjectPose> object_pose;
 
   /// The report as a JSON document (keys: detected, center, height, radius,
-  /// observed_rise, bump_samples, first_detected_t, false_bumps, plane {normal,
-  /// offset, inliers}, num_samples, options, and with truth: truth,
+  /// observed_rise, bump_samples, first_detected_t, false_bumps, noise_sigma,
+  /// thresholds {plane_band, lone_sample_rise, min_rise, rise_per_noise,
+  /// rise_cell} (the ones used on the whole cloud), plane {normal, offset,
+  /// inliers}, num_samples, options, and with truth: truth,
   /// center_error, height_error, hit, object_pose). Absent values are null. SI units.
   [[nodiscard]] std::string to_json() const;
   /// A few lines for people.
