@@ -74,12 +74,12 @@ std::string BumpReport::brief() const {
   const BumpEstimate& e = report.estimate;
   std::ostringstream out;
   out << std::fixed << std::setprecision(1);
-  out << "plane: " << e.plane.inliers << " of " << report.num_samples << " samples within "
-      << std::setprecision(2) << e.plane.band_m * 1e3 << " mm, noise sigma " << e.plane.noise_sigma_m * 1e3
-      << " mm; raised: above " << report.options.min_rise_m * 1e3 << " mm and " << report.options.rise_per_noise
-      << " sigma / sqrt(n) in " << report.options.rise_cell_m * 1e3 << " mm cells (alone: above "
-      << e.lone_sample_rise_m * 1e3 << " mm)\n"
+  out << "plane: " << e.plane.inliers << " of " << report.num_samples << " samples within " << e.plane.band_m * 1e3
+      << " mm, noise sigma " << std::setprecision(3) << e.plane.noise_sigma_m * 1e3 << " mm\n"
       << std::setprecision(1);
+  out << "raised: above " << report.options.min_rise_m * 1e3 << " mm, in " << report.options.rise_cell_m * 1e3
+      << " mm cells rising " << std::defaultfloat << report.options.rise_per_noise << std::fixed
+      << " sigma / sqrt(n) (a lone sample: above " << e.lone_sample_rise_m * 1e3 << " mm)\n";
   if (!e.detected) {
     out << "bump: not detected" << (report.truth ? " (truth: miss)" : "") << "\n";
     return out.str();

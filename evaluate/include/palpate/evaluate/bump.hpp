@@ -67,9 +67,10 @@ struct BumpOptions {
   double min_rise_m = 0.002;
   /// [--rise-per-noise] ... and when the mean height of its cell's samples
   /// exceeds this many standard errors of that mean (σ̂ / √(samples in the
-  /// cell)). At 4 a flat cell passes with probability 3·10⁻⁵: none of the few
-  /// thousand cells a run covers, while a 10 mm bump passes at σ̂ = 1.5 mm.
-  double rise_per_noise = 4.0;
+  /// cell)). At 5 a flat cell passes with probability 3·10⁻⁷, so that none of
+  /// the thousands of cells a run covers does (docs/NOTES.md, "Bump
+  /// localization under position noise"). 0 leaves min_rise_m alone.
+  double rise_per_noise = 5.0;
   /// [--rise-cell] Side of the square in-plane cells whose samples' mean
   /// height is tested against the noise, m. Small against a bump (a 3 mm cell
   /// on the apex of a 15 mm radius bump averages it 0.2 mm low), large enough
