@@ -113,7 +113,9 @@ PcdHeader read_header(std::istream& in, const std::filesystem::path& path) {
   std::size_t offset = 0;
   for (std::size_t i = 0; i < header.fields.size(); ++i) {
     PcdField& field = header.fields[i];
-    field.size = static_cast<int>(parse_count(sizes[i], path, 0, "SIZE"));
+    const std::size_t size = parse_count(sizes[i], path, 0, "SIZE");
+    if (size > 8) throw InputError(path, "PCD field " + field.name + ": SIZE " + sizes[i] + " is not 1, 2, 4 or 8");
+    field.size = static_cast<int>(size);
     const std::size_t count = counts.empty() ? 1 : parse_count(counts[i], path, 0, "COUNT");
     if (count < 1 || count > 1'000'000) throw InputError(path, "PCD field " + field.name + ": COUNT " + counts[i] + " is not in [1, 1000000]");
     field.count = static_cast<int>(count);

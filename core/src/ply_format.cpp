@@ -134,6 +134,8 @@ double PlyBodyReader::read(const PlyScalar& type) {
 std::size_t PlyBodyReader::read_count(const PlyProperty& list) {
   const double count = read(list.list_count_type);
   if (!(count >= 0.0) || count != std::floor(count)) throw InputError(path_, "PLY list length is not a whole number ≥ 0");
+  // Longer than any file: what follows cannot hold it (and it would not fit a size_t).
+  if (count > 1e15) throw truncated();
   return static_cast<std::size_t>(count);
 }
 
@@ -147,6 +149,7 @@ void PlyBodyReader::skip_property(const PlyProperty& property) {
 }
 
 void PlyBodyReader::skip_element(const PlyElement& element) {
+  if (element.properties.empty()) return;  // holds no bytes, however many it counts
   for (std::size_t i = 0; i < element.count; ++i)
     for (const PlyProperty& property : element.properties) skip_property(property);
 }

@@ -115,7 +115,10 @@ class UrdfConverter {
     model_.source = source_.string();
     const urdf::LinkConstSharedPtr root = urdf_.getRoot();
     if (!root) throw core::InputError(source_, "no root link");
-    add_links_from(*root);
+    const std::set<std::string> added = add_links_from(*root);
+    for (const auto& [name, link] : urdf_.links_)
+      if (!added.contains(name))
+        fail("link '" + name + "' is not connected to the root link '" + root->name + "'");
     return std::move(model_);
   }
 
@@ -125,7 +128,8 @@ class UrdfConverter {
   /// Depth first, children in document order, without recursion: a long
   /// chain must not exhaust the stack. A link reached twice closes a loop
   /// that urdfdom lets through (a fixed joint from a finger back to the palm).
-  void add_links_from(const urdf::Link& root) {
+  /// Returns the links added.
+  std::set<std::string> add_links_from(const urdf::Link& root) {
     struct Pending {
       const urdf::Link* link;
       int parent;
@@ -150,6 +154,7 @@ class UrdfConverter {
         stack.push_back({child.get(), index, joint.get()});
       }
     }
+    return added;
   }
 
   int add_link(const urdf::Link& link, int parent, const urdf::Joint* parent_joint) {
@@ -310,6 +315,17 @@ class UrdfConverter {
 RobotModel parse_urdf(const std::string& urdf_xml, const std::filesystem::path& source) {
   XmlExtras extras = read_xml_extras(urdf_xml, source);
   const urdf::ModelInterfaceSharedPtr urdf = parse_with_urdfdom(urdf_xml, source);
+  // urdfdom links a joint's parent to its child by shared pointers; a joint
+  // from a link to itself would keep the model alive for ever.
+  struct ReleaseLinks {
+    urdf::ModelInterface& model;
+    ~ReleaseLinks() {
+      for (auto& [name, link] : model.links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+    }
+  } release{*urdf};
   return UrdfConverter(*urdf, std::move(extras), source).convert();
 }
 

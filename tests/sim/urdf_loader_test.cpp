@@ -135,6 +135,24 @@ TEST(UrdfLoader, JointCycleIsRefused) {
   }
 }
 
+// A joint from a link to itself leaves that link (and what hangs from it)
+// unreachable from the root; it was silently dropped.
+TEST(UrdfLoader, LinkNotConnectedToTheRootIsRefused) {
+  const std::filesystem::path hand = std::filesystem::path(PALPATE_DATA_DIR) / "robots" / "allegro.urdf";
+  std::string urdf = core::read_text_file(hand, "URDF");
+  const std::size_t joint = urdf.find("<joint name=\"index_joint_1\"");
+  ASSERT_NE(joint, std::string::npos);
+  const std::size_t parent = urdf.find("<parent link=\"", joint);
+  const std::size_t end = urdf.find("\"/>", parent);
+  urdf.replace(parent, end + 3 - parent, "<parent link=\"index_link_1\"/>");
+  try {
+    (void)parse_urdf(urdf, "self.urdf");
+    ADD_FAILURE() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("is not connected to the root link")) << e.what();
+  }
+}
+
 TEST(UrdfLoader, LongChainLoads) {
   std::string urdf = R"(<robot name="chain"><link name="l0"/>)";
   for (int i = 1; i <= 20000; ++i) {
