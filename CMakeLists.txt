@@ -12,6 +12,11 @@ endif()
 option(PALPATE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PALPATE_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(PALPATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The libFuzzer targets of tests/fuzz share the sanitizer build: every
+# library is compiled with libFuzzer's coverage instrumentation
+# (-fsanitize=fuzzer-no-link, which the sanitizer runtime satisfies in the
+# ordinary test executables) and only the fuzz targets link libFuzzer.
+option(PALPATE_FUZZ "Build the libFuzzer targets (needs clang and PALPATE_SANITIZE)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -21,15 +26,22 @@ endif()
 add_compile_options(-Wall -Wextra)
 if(PALPATE_SANITIZE)
   # GCC 12's -Wmaybe-uninitialized gives false positives in CGAL and the
-  # standard library once the sanitizers instrument the code.
+  # standard library once the sanitizers instrument the code (clang has no
+  # such warning).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g1 -fno-sanitize-recover=undefined
-                      -Wno-maybe-uninitialized)
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   # Under __SANITIZE_ADDRESS__ Eigen stops trusting malloc's 16-byte
   # alignment and frees through its own aligned allocator, while Debian's
   # prebuilt PCL allocates clouds with plain malloc: freeing a PCL cloud from
   # our code then reads out of bounds. Keep Eigen on malloc, as PCL is.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(PALPATE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT PALPATE_SANITIZE)
+    message(FATAL_ERROR "PALPATE_FUZZ needs clang (CXX=clang++) and PALPATE_SANITIZE=ON")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Every dependency is a Debian package installed by scripts/bootstrap.

@@ -1,15 +1,21 @@
 # The two commands of the README, for a fresh Debian machine:
 #   make demo   installs what is missing, builds, explores cup4 with the active controller, scores it
 #   make test   installs what is missing, builds, runs the test suite
-# Other targets: build, test-sanitize (fast tests under ASan + UBSan), bench, clean.
+# Other targets: build, test-sanitize (fast tests under ASan + UBSan), fuzz (the
+# libFuzzer targets of tests/fuzz, FUZZ_SECONDS each, in the sanitizer build), bench, clean.
 
 BUILD_DIR    ?= build
 SANITIZE_DIR ?= build-sanitize
 JOBS         ?= $(shell nproc)
 DEMO_DIR     ?= $(BUILD_DIR)/demo
 PALPATE      := $(BUILD_DIR)/cli/palpate
+# The sanitizer build uses clang, so that the fuzz targets can share it.
+SANITIZE_CC  ?= clang
+SANITIZE_CXX ?= clang++
+SANITIZE_FUZZ = $(if $(findstring clang,$(SANITIZE_CXX)),ON,OFF)
+FUZZ_SECONDS ?= 50
 
-.PHONY: bootstrap configure build test test-sanitize demo bench clean
+.PHONY: bootstrap configure build test configure-sanitize test-sanitize fuzz demo bench clean
 
 bootstrap:
 	@scripts/bootstrap
@@ -24,13 +30,23 @@ build: configure
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
-# The fast tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
-test-sanitize: bootstrap
-	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release -DPALPATE_SANITIZE=ON -DPALPATE_BUILD_BENCH=OFF \
+configure-sanitize: bootstrap
+	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release \
+	  -DCMAKE_C_COMPILER=$(shell command -v $(SANITIZE_CC)) -DCMAKE_CXX_COMPILER=$(shell command -v $(SANITIZE_CXX)) \
+	  -DPALPATE_SANITIZE=ON -DPALPATE_FUZZ=$(SANITIZE_FUZZ) -DPALPATE_BUILD_BENCH=OFF \
 	  > $(SANITIZE_DIR).configure.log 2>&1 || (cat $(SANITIZE_DIR).configure.log; exit 1)
+
+# The fast tests again, built with AddressSanitizer and UndefinedBehaviorSanitizer.
+test-sanitize: configure-sanitize
 	cmake --build $(SANITIZE_DIR) -j$(JOBS) -- --no-print-directory
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SANITIZE_DIR) -L fast --output-on-failure -j$(JOBS)
+
+# Each input reader under libFuzzer for FUZZ_SECONDS, from a scratch copy of
+# its committed corpus (tests/fuzz/README.md); fails on any finding.
+fuzz: configure-sanitize
+	cmake --build $(SANITIZE_DIR) -j$(JOBS) --target palpate_fuzz_targets -- --no-print-directory
+	tests/fuzz/run_fuzz $(SANITIZE_DIR)/tests/fuzz $(FUZZ_SECONDS)
 
 # The main job on the default scene (`palpate demo`): the active controller
 # explores cup4 (Exp 2), then the run's cloud is scored on the cup's inside.

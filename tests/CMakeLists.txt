@@ -27,6 +27,9 @@ add_subdirectory(sim)
 add_subdirectory(control)
 add_subdirectory(experiment)
 add_subdirectory(cli)
+if(PALPATE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The module dependency rules of docs/ARCHITECTURE.md, on the sources.
 add_test(NAME Architecture.DependencyRules

@@ -1,0 +1,4 @@
+name: tetra
+units: m
+mesh: tetra.ply
+regions: {all: {mesh: tetra.ply}}

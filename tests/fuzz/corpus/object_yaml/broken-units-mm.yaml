@@ -1,0 +1,3 @@
+name: tetra
+units: mm
+mesh: tetra.ply

@@ -1,0 +1,3 @@
+name: tetra
+units: m
+mesh: tetra.ply

@@ -1,0 +1,2 @@
+scenes: []
+seeds: [-1]

@@ -1,0 +1,1 @@
+scenes: [../scenes/exp2-cup1.yaml]
