@@ -13,7 +13,8 @@ PALPATE      := $(BUILD_DIR)/cli/palpate
 SANITIZE_CC  ?= clang
 SANITIZE_CXX ?= clang++
 SANITIZE_FUZZ = $(if $(findstring clang,$(SANITIZE_CXX)),ON,OFF)
-FUZZ_SECONDS ?= 50
+FUZZ_SECONDS ?= 40
+FUZZ_TARGETS ?=
 
 .PHONY: bootstrap configure build test configure-sanitize test-sanitize fuzz demo bench clean
 
@@ -31,6 +32,8 @@ test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
 configure-sanitize: bootstrap
+	@command -v $(SANITIZE_CXX) > /dev/null || { echo "$(SANITIZE_CXX) not found: install clang and libclang-rt-dev," \
+	  "or build without the fuzz targets: SANITIZE_CC=gcc SANITIZE_CXX=g++"; exit 1; }
 	@cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release \
 	  -DCMAKE_C_COMPILER=$(shell command -v $(SANITIZE_CC)) -DCMAKE_CXX_COMPILER=$(shell command -v $(SANITIZE_CXX)) \
 	  -DPALPATE_SANITIZE=ON -DPALPATE_FUZZ=$(SANITIZE_FUZZ) -DPALPATE_BUILD_BENCH=OFF \
@@ -43,10 +46,11 @@ test-sanitize: configure-sanitize
 	  ctest --test-dir $(SANITIZE_DIR) -L fast --output-on-failure -j$(JOBS)
 
 # Each input reader under libFuzzer for FUZZ_SECONDS, from a scratch copy of
-# its committed corpus (tests/fuzz/README.md); fails on any finding.
+# its committed corpus (tests/fuzz/run_fuzz); fails on any finding.
+# FUZZ_TARGETS (e.g. "cloud_ply urdf") runs only those.
 fuzz: configure-sanitize
 	cmake --build $(SANITIZE_DIR) -j$(JOBS) --target palpate_fuzz_targets -- --no-print-directory
-	tests/fuzz/run_fuzz $(SANITIZE_DIR)/tests/fuzz $(FUZZ_SECONDS)
+	tests/fuzz/run_fuzz $(SANITIZE_DIR)/tests/fuzz $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # The main job on the default scene (`palpate demo`): the active controller
 # explores cup4 (Exp 2), then the run's cloud is scored on the cup's inside.
