@@ -20,7 +20,10 @@ option(PALPATE_FUZZ "Build the libFuzzer targets (needs clang and PALPATE_SANITI
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  # Paths under the source tree are hashed relative to it, so that another
+  # clone (CI's, say) reuses what this one compiled.
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      "${CMAKE_COMMAND};-E;env;CCACHE_BASEDIR=${CMAKE_SOURCE_DIR};CCACHE_NOHASHDIR=1;${CCACHE_PROGRAM}")
 endif()
 
 add_compile_options(-Wall -Wextra)
