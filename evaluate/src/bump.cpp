@@ -178,7 +178,7 @@ void BumpOptions::validate() const {
   core::require_at_least(min_cluster_size, 1, "BumpOptions::min_cluster_size");
   core::require_positive(max_footprint_m, "BumpOptions::max_footprint_m");
   core::require_non_negative(fit_margin_m, "BumpOptions::fit_margin_m");
-  core::require_positive(time_step_s, "BumpOptions::time_step_s");
+  core::require_in_range(time_step_s, 0.01, 1e6, "BumpOptions::time_step_s");
   core::require_positive(settle_center_tolerance_m, "BumpOptions::settle_center_tolerance_m");
   core::require_positive(settle_height_tolerance_m, "BumpOptions::settle_height_tolerance_m");
 }

@@ -138,7 +138,7 @@ struct OccupancyRecorder::Map {
 };
 
 void OccupancyOptions::validate() const {
-  core::require_positive(resolution_m, "OccupancyOptions::resolution_m");
+  core::require_in_range(resolution_m, 0.0005, 0.1, "OccupancyOptions::resolution_m");
   core::require(remark_voxels > 0.0 && remark_voxels <= 1.0, "OccupancyOptions::remark_voxels",
                 "must be in (0, 1], got " + core::format_number(remark_voxels));
 }

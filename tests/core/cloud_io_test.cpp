@@ -244,6 +244,12 @@ TEST(CloudIo, BadInputNamesFileAndProblem) {
   expect_error(dir / "count.pcd", "PCD field y: COUNT 0 is not in [1, 1000000]");
   std::ofstream(dir / "width.pcd") << xyz << "WIDTH 1x\nHEIGHT 1\nPOINTS 1\nDATA ascii\n0 0 0\n";
   expect_error(dir / "width.pcd", ":4: PCD WIDTH '1x' is not a non-negative integer");
+  // Found by the fuzz targets: sizes that wrapped round when cast to int.
+  std::ofstream(dir / "size.pcd") << "FIELDS x y z\nSIZE 4 4 4294967300\nTYPE F F F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n"
+                                     "DATA binary\n123456789012";
+  expect_error(dir / "size.pcd", "PCD field z: SIZE 4294967300 is not 1, 2, 4 or 8");
+  std::ofstream(dir / "count_huge.pcd") << xyz << "COUNT 1 1 4294967295\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary\n1234";
+  expect_error(dir / "count_huge.pcd", "COUNT 4294967295 is not in [1, 1000000]");
   expect_error(dir, "is a directory, not a cloud file");
 }
 

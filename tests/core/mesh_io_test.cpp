@@ -124,6 +124,15 @@ TEST(MeshIo, BadInputNamesTheFile) {
   expect_error(dir / "letters.ply", "'0.01x' in the PLY body is not a number");
   std::ofstream(dir / "many_faces.ply") << faces_header(1000000000) << square_vertices << "3 0 1 2\n";
   expect_error(dir / "many_faces.ply", "declares 1000000000 'face' elements");
+  // Found by the fuzz targets: a list length beyond size_t (its cast was
+  // undefined), and an element of no properties counted 10^18 times (skipped
+  // one by one, it never ended).
+  std::ofstream(dir / "list_huge.ply") << faces_header(1) << square_vertices << "1e30 0 1 2\n";
+  expect_error(dir / "list_huge.ply", "PLY body ends");
+  std::ofstream(dir / "empty_element.ply") << "ply\nformat ascii 1.0\nelement nothing 1000000000000000000\n"
+                                           << faces_header(1).substr(std::string("ply\nformat ascii 1.0\n").size())
+                                           << square_vertices << "3 0 1 4\n";
+  expect_error(dir / "empty_element.ply", "face 0: vertex index 4 is out of range");
   std::ofstream(dir / "cloud.ply") << square_header << "end_header\n" << square_vertices;
   expect_error(dir / "cloud.ply", "no face element");
   std::ofstream(dir / "truncated.off") << "OFF\n4 1 0\n0 0 0\n1 0\n";

@@ -91,7 +91,8 @@ struct BumpOptions {
   /// the cluster enter the cap fit: they pin down where the bump meets the plane.
   double fit_margin_m = 0.01;
   /// [--time-step] The prefixes of the cloud used for first_detected_t end
-  /// every time_step_s (at multiples of it), s.
+  /// every time_step_s (at multiples of it), s; >= 0.01 (each prefix is a
+  /// whole estimate: a finer grid costs hours, not precision).
   double time_step_s = 0.25;
   /// [--settle-center] A prefix's estimate agrees with the final one when its
   /// center is within this distance of the final center (m; well inside the

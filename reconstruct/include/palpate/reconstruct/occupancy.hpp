@@ -16,7 +16,9 @@
 namespace palpate::reconstruct {
 
 struct OccupancyOptions {
-  /// Edge of the finest voxels, m; > 0.
+  /// Edge of the finest voxels, m; in [0.0005, 0.1]. The hand's volume is
+  /// marked free voxel by voxel: below the bound that is tens of millions of
+  /// voxels a step, and memory to match.
   double resolution_m = 0.002;
   /// A link's volume is marked free again once any point of it may have moved
   /// this many voxels since its last marking; in (0, 1]. Half a voxel keeps the
