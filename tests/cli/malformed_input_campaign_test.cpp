@@ -273,8 +273,7 @@ std::vector<std::tuple<std::string, std::string, std::string>> malformed_objects
 }
 
 /// Scene edits: (edited scene text, class, what the error names).
-std::vector<std::tuple<std::string, std::string, std::string>> malformed_scenes(const std::string& good,
-                                                                                 const fs::path& bad_urdf_dir) {
+std::vector<std::tuple<std::string, std::string, std::string>> malformed_scenes(const std::string& good) {
   std::vector<std::tuple<std::string, std::string, std::string>> scenes = {
       {replaced(good, "duration_s: 30", "duration_s: -1"), "bad value", "duration_s"},
       {replaced(good, "duration_s: 30", "duration_s: 1e9"), "bad value", "duration_s"},
@@ -306,26 +305,26 @@ std::vector<std::tuple<std::string, std::string, std::string>> malformed_scenes(
       {"", "empty", ""},
       {"[1, 2, 3]\n", "wrong type", ""},
   };
-  (void)bad_urdf_dir;
   return scenes;
 }
 
-/// URDF edits of the Allegro hand: (text, class, what the error names).
-std::vector<std::tuple<std::string, std::string, std::string>> malformed_urdfs() {
+/// URDF edits of the Allegro hand: (text, class); the error names the URDF.
+std::vector<std::pair<std::string, std::string>> malformed_urdfs() {
   const std::string good = core::read_text_file(kData / "robots" / "allegro.urdf", "URDF");
   const std::size_t inertia = good.find("<mass value=\"");
   const std::string mass = good.substr(inertia, good.find("/>", inertia) + 2 - inertia);
-  std::vector<std::tuple<std::string, std::string, std::string>> urdfs = {
-      {replaced(good, "</robot>", R"(<joint name="loop" type="fixed"><parent link="index_link_0"/><child link="palm"/></joint></robot>)"), "joint cycle", "loop"},
-      {replaced(good, mass, "<mass value=\"-1\"/>"), "bad value", "mass"},
-      {replaced(good, mass, "<mass value=\"0\"/>"), "bad value", "mass"},
-      {replaced(good, mass, "<mass value=\"nan\"/>"), "non-finite", "mass"},
-      {replaced(good, "</robot>", R"(<joint name="orphan" type="fixed"><parent link="nowhere"/><child link="palm"/></joint></robot>)"), "bad reference", ""},
-      {good.substr(0, good.size() / 2), "truncated", ""},
-      {good.substr(0, good.size() / 5), "truncated", ""},
-      {replaced(good, "<robot", "<robt"), "malformed XML", ""},
-      {"", "empty", ""},
-      {"not xml at all", "malformed XML", ""},
+  std::vector<std::pair<std::string, std::string>> urdfs = {
+      {replaced(good, "</robot>", R"(<joint name="loop" type="fixed"><parent link="index_link_0"/><child link="palm"/></joint></robot>)"), "joint cycle"},
+      {replaced(good, "</robot>", R"(<joint name="self" type="fixed"><parent link="index_tip"/><child link="index_tip"/></joint></robot>)"), "joint cycle"},
+      {replaced(good, mass, "<mass value=\"-1\"/>"), "bad value"},
+      {replaced(good, mass, "<mass value=\"0\"/>"), "bad value"},
+      {replaced(good, mass, "<mass value=\"nan\"/>"), "non-finite"},
+      {replaced(good, "</robot>", R"(<joint name="orphan" type="fixed"><parent link="nowhere"/><child link="palm"/></joint></robot>)"), "bad reference"},
+      {good.substr(0, good.size() / 2), "truncated"},
+      {good.substr(0, good.size() / 5), "truncated"},
+      {replaced(good, "<robot", "<robt"), "malformed XML"},
+      {"", "empty"},
+      {"not xml at all", "malformed XML"},
   };
   return urdfs;
 }
@@ -369,18 +368,17 @@ TEST(MalformedInputCampaign, EveryCommandRefusesEveryMalformedInputCleanly) {
   }
 
   // Scenes and the URDFs they name.
-  for (const auto& [text, kind, culprit] : malformed_scenes(scene_good, root)) {
+  for (const auto& [text, kind, culprit] : malformed_scenes(scene_good)) {
     const fs::path scene = campaign.input("scene.yaml");
     write(scene, text);
     campaign.add("explore", kind, quoted(scene) + " --out {out}/run", culprit.empty() ? scene.string() : culprit);
   }
-  for (const auto& [text, kind, culprit] : malformed_urdfs()) {
+  for (const auto& [text, kind] : malformed_urdfs()) {
     const fs::path urdf = campaign.input("hand.urdf");
     write(urdf, text);
     const fs::path scene = campaign.input("urdf-scene.yaml");
     write(scene, replaced(scene_good, kData.string() + "/robots/allegro.urdf", urdf.string()));
     campaign.add("explore", kind, quoted(scene) + " --out {out}/run", urdf.string());
-    (void)culprit;
   }
 
   // Sweeps.
