@@ -73,6 +73,41 @@ bool parse_tactile(const TiXmlElement& element, const char* allowed_true, const 
                              "\", got \"" + (value ? value : "") + "\"");
 }
 
+/// The joints must make a tree. urdfdom links each joint's parent link to
+/// its child by shared pointers before it looks for the root, so a loop both
+/// passes through or fails there and, either way, keeps its links alive for
+/// ever: loops are refused here, before urdfdom sees them.
+void require_tree(const TiXmlElement& robot, const std::filesystem::path& source) {
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child link → (joint, parent link)
+  for (const TiXmlElement* joint = robot.FirstChildElement("joint"); joint != nullptr;
+       joint = joint->NextSiblingElement("joint")) {
+    const TiXmlElement* parent = joint->FirstChildElement("parent");
+    const TiXmlElement* child = joint->FirstChildElement("child");
+    const char* name = joint->Attribute("name");
+    if (parent == nullptr || child == nullptr || name == nullptr || parent->Attribute("link") == nullptr ||
+        child->Attribute("link") == nullptr)
+      continue;  // urdfdom names what is missing
+    const auto [it, inserted] = parent_of.emplace(child->Attribute("link"), std::pair{name, parent->Attribute("link")});
+    if (!inserted)
+      throw core::InputError(source, "link '" + it->first + "' is the child of two joints, '" + it->second.first +
+                                         "' and '" + name + "' (a URDF must be a tree)");
+  }
+  std::set<std::string> below_a_root;  // links whose ancestors are known to end at a root
+  for (const auto& [link, joint] : parent_of) {
+    std::set<std::string> path;
+    std::string at = link;
+    while (!below_a_root.contains(at)) {
+      if (!path.insert(at).second)
+        throw core::InputError(source, "joint '" + parent_of.at(at).first + "' closes a loop: link '" + at +
+                                           "' is its own ancestor (a URDF must be a tree)");
+      const auto up = parent_of.find(at);
+      if (up == parent_of.end()) break;
+      at = up->second.second;
+    }
+    below_a_root.insert(path.begin(), path.end());
+  }
+}
+
 XmlExtras read_xml_extras(const std::string& urdf_xml, const std::filesystem::path& source) {
   TiXmlDocument document;
   document.Parse(urdf_xml.c_str());
@@ -84,6 +119,7 @@ XmlExtras read_xml_extras(const std::string& urdf_xml, const std::filesystem::pa
        joint = joint->NextSiblingElement("joint")) {
     if (const char* name = joint->Attribute("name")) extras.joint_order.emplace(name, static_cast<int>(extras.joint_order.size()));
   }
+  require_tree(*robot, source);
   if (const TiXmlElement* skin = robot->FirstChildElement("palpate")) extras.tactile_default = parse_tactile(*skin, "all", "none", source);
   for (const TiXmlElement* link = robot->FirstChildElement("link"); link != nullptr;
        link = link->NextSiblingElement("link")) {
@@ -115,10 +151,7 @@ class UrdfConverter {
     model_.source = source_.string();
     const urdf::LinkConstSharedPtr root = urdf_.getRoot();
     if (!root) throw core::InputError(source_, "no root link");
-    const std::set<std::string> added = add_links_from(*root);
-    for (const auto& [name, link] : urdf_.links_)
-      if (!added.contains(name))
-        fail("link '" + name + "' is not connected to the root link '" + root->name + "'");
+    add_links_from(*root);
     return std::move(model_);
   }
 
@@ -126,23 +159,17 @@ class UrdfConverter {
   [[noreturn]] void fail(const std::string& message) const { throw core::InputError(source_, message); }
 
   /// Depth first, children in document order, without recursion: a long
-  /// chain must not exhaust the stack. A link reached twice closes a loop
-  /// that urdfdom lets through (a fixed joint from a finger back to the palm).
-  /// Returns the links added.
-  std::set<std::string> add_links_from(const urdf::Link& root) {
+  /// chain must not exhaust the stack (require_tree has refused loops).
+  void add_links_from(const urdf::Link& root) {
     struct Pending {
       const urdf::Link* link;
       int parent;
       const urdf::Joint* joint;
     };
     std::vector<Pending> stack{{&root, -1, nullptr}};
-    std::set<std::string> added;
     while (!stack.empty()) {
       const Pending next = stack.back();
       stack.pop_back();
-      if (!added.insert(next.link->name).second)
-        fail("joint '" + next.joint->name + "' closes a loop: link '" + next.link->name +
-             "' is reached twice (a URDF must be a tree)");
       const int index = add_link(*next.link, next.parent, next.joint);
       std::vector<urdf::JointSharedPtr> children = next.link->child_joints;
       std::sort(children.begin(), children.end(), [this](const auto& a, const auto& b) {
@@ -154,7 +181,6 @@ class UrdfConverter {
         stack.push_back({child.get(), index, joint.get()});
       }
     }
-    return added;
   }
 
   int add_link(const urdf::Link& link, int parent, const urdf::Joint* parent_joint) {
@@ -315,17 +341,6 @@ class UrdfConverter {
 RobotModel parse_urdf(const std::string& urdf_xml, const std::filesystem::path& source) {
   XmlExtras extras = read_xml_extras(urdf_xml, source);
   const urdf::ModelInterfaceSharedPtr urdf = parse_with_urdfdom(urdf_xml, source);
-  // urdfdom links a joint's parent to its child by shared pointers; a joint
-  // from a link to itself would keep the model alive for ever.
-  struct ReleaseLinks {
-    urdf::ModelInterface& model;
-    ~ReleaseLinks() {
-      for (auto& [name, link] : model.links_) {
-        link->child_links.clear();
-        link->child_joints.clear();
-      }
-    }
-  } release{*urdf};
   return UrdfConverter(*urdf, std::move(extras), source).convert();
 }
 

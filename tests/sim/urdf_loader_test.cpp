@@ -131,13 +131,15 @@ TEST(UrdfLoader, JointCycleIsRefused) {
     (void)parse_urdf(urdf, "loop.urdf");
     ADD_FAILURE() << "no error";
   } catch (const core::InputError& e) {
-    EXPECT_THAT(e.what(), AllOf(HasSubstr("loop.urdf"), HasSubstr("closes a loop"))) << e.what();
+    EXPECT_THAT(e.what(), AllOf(HasSubstr("loop.urdf"), HasSubstr("link 'palm' is the child of two joints"),
+                                HasSubstr("a URDF must be a tree")))
+        << e.what();
   }
 }
 
-// A joint from a link to itself leaves that link (and what hangs from it)
-// unreachable from the root; it was silently dropped.
-TEST(UrdfLoader, LinkNotConnectedToTheRootIsRefused) {
+// A joint from a link to itself: urdfdom kept the model alive for ever (a
+// fuzz finding) and the link, unreachable from the root, was silently dropped.
+TEST(UrdfLoader, JointFromALinkToItselfIsRefused) {
   const std::filesystem::path hand = std::filesystem::path(PALPATE_DATA_DIR) / "robots" / "allegro.urdf";
   std::string urdf = core::read_text_file(hand, "URDF");
   const std::size_t joint = urdf.find("<joint name=\"index_joint_1\"");
@@ -149,8 +151,18 @@ TEST(UrdfLoader, LinkNotConnectedToTheRootIsRefused) {
     (void)parse_urdf(urdf, "self.urdf");
     ADD_FAILURE() << "no error";
   } catch (const core::InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("is not connected to the root link")) << e.what();
+    EXPECT_THAT(e.what(), HasSubstr("joint 'index_joint_1' closes a loop: link 'index_link_1' is its own ancestor"))
+        << e.what();
   }
+}
+
+TEST(UrdfLoader, LinkWithTwoParentsOrInALoopIsRefused) {
+  const std::string urdf = one_joint(R"(<limit lower="-1" upper="1" effort="1" velocity="1"/>)");
+  const std::string open = urdf.substr(0, urdf.size() - std::string("</robot>").size());
+  EXPECT_THAT(load_error(open + R"(<joint name="k" type="fixed"><parent link="a"/><child link="b"/></joint></robot>)"),
+              HasSubstr("link 'b' is the child of two joints, 'j' and 'k'"));
+  EXPECT_THAT(load_error(open + R"(<joint name="k" type="fixed"><parent link="b"/><child link="a"/></joint></robot>)"),
+              HasSubstr("closes a loop"));
 }
 
 TEST(UrdfLoader, LongChainLoads) {
