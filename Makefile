@@ -2,7 +2,7 @@
 #   make demo   installs what is missing, builds, explores cup4 with the active controller, scores it
 #   make test   installs what is missing, builds, runs the test suite
 # Other targets: build, test-sanitize (fast tests under ASan + UBSan), fuzz (the
-# libFuzzer targets of tests/fuzz, FUZZ_SECONDS each, in the sanitizer build), bench, clean.
+# libFuzzer targets of tests/fuzz, in the sanitizer build), bench, clean.
 
 BUILD_DIR    ?= build
 SANITIZE_DIR ?= build-sanitize
@@ -13,7 +13,7 @@ PALPATE      := $(BUILD_DIR)/cli/palpate
 SANITIZE_CC  ?= clang
 SANITIZE_CXX ?= clang++
 SANITIZE_FUZZ = $(if $(findstring clang,$(SANITIZE_CXX)),ON,OFF)
-FUZZ_SECONDS ?= 40
+FUZZ_SECONDS ?= 90
 FUZZ_TARGETS ?=
 
 .PHONY: bootstrap configure build test configure-sanitize test-sanitize fuzz demo bench clean
@@ -45,8 +45,9 @@ test-sanitize: configure-sanitize
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
 	  ctest --test-dir $(SANITIZE_DIR) -L fast --output-on-failure -j$(JOBS)
 
-# Each input reader under libFuzzer for FUZZ_SECONDS, from a scratch copy of
-# its committed corpus (tests/fuzz/run_fuzz); fails on any finding.
+# Each input reader under libFuzzer on FUZZ_RUNS inputs from FUZZ_SEED (at most
+# FUZZ_SECONDS), from a scratch copy of its committed corpus
+# (tests/fuzz/run_fuzz); fails on any finding.
 # FUZZ_TARGETS (e.g. "cloud_ply urdf") runs only those.
 fuzz: configure-sanitize
 	cmake --build $(SANITIZE_DIR) -j$(JOBS) --target palpate_fuzz_targets -- --no-print-directory
