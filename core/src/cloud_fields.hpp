@@ -3,8 +3,10 @@
 // file fills which member of TactileSample, and decoding of one scalar.
 
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -20,8 +22,10 @@ enum class SampleField { x, y, z, normal_x, normal_y, normal_z, force, t, link }
 /// sample member; nullopt for fields palpate ignores (rgb, curvature, …).
 std::optional<SampleField> sample_field_named(const std::string& name);
 
-/// Stores value into the member `field` of `sample` and marks it present.
-void set_sample_field(TactileSample& sample, SampleField field, double value);
+/// Stores value into the member `field` of `sample`. Throws InputError naming
+/// `path` and the point for a link that is not a whole number in int's range.
+void set_sample_field(TactileSample& sample, SampleField field, double value, const std::filesystem::path& path,
+                      std::size_t point);
 
 enum class ScalarKind { signed_int, unsigned_int, floating };
 

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <limits>
 
 #include "cloud_fields.hpp"
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/input_file.hpp"
+#include "palpate/core/option_check.hpp"
 
 namespace palpate::core {
 namespace detail {
@@ -24,7 +27,8 @@ std::optional<SampleField> sample_field_named(const std::string& name) {
   return std::nullopt;
 }
 
-void set_sample_field(TactileSample& sample, SampleField field, double value) {
+void set_sample_field(TactileSample& sample, SampleField field, double value, const std::filesystem::path& path,
+                      std::size_t point) {
   switch (field) {
     case SampleField::x: sample.position.x() = value; break;
     case SampleField::y: sample.position.y() = value; break;
@@ -34,7 +38,13 @@ void set_sample_field(TactileSample& sample, SampleField field, double value) {
     case SampleField::normal_z: sample.normal.z() = value; break;
     case SampleField::force: sample.force_N = value; break;
     case SampleField::t: sample.t_s = value; break;
-    case SampleField::link: sample.link = static_cast<std::int32_t>(value); break;
+    case SampleField::link:
+      if (!(value >= std::numeric_limits<std::int32_t>::min() && value <= std::numeric_limits<std::int32_t>::max()) ||
+          value != std::floor(value))
+        throw InputError(path, "point " + std::to_string(point) + ": link " + format_number(value) +
+                                   " is not a whole number in int's range");
+      sample.link = static_cast<std::int32_t>(value);
+      break;
   }
 }
 

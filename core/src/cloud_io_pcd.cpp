@@ -185,7 +185,7 @@ void read_ascii_body(std::istream& in, const PcdHeader& header, TactileCloud& cl
         // read_cloud refuses it with the point named.
         const std::optional<double> value = detail::parse_number(word);
         if (!value) throw InputError(path, "point " + std::to_string(p) + ": '" + word + "' is not a number");
-        if (field.target && c == 0) detail::set_sample_field(sample, *field.target, *value);
+        if (field.target && c == 0) detail::set_sample_field(sample, *field.target, *value, path, p);
       }
     }
   }
@@ -249,7 +249,7 @@ TactileCloud read_pcd(const std::filesystem::path& path) {
     const std::size_t start = by_field ? header.points * field.offset : field.offset;
     for (std::size_t p = 0; p < header.points; ++p) {
       const double value = detail::decode_scalar(body.data() + start + p * stride, field.kind, field.size, false);
-      detail::set_sample_field(cloud.samples[p], *field.target, value);
+      detail::set_sample_field(cloud.samples[p], *field.target, value, path, p);
     }
   }
   return cloud;

@@ -37,10 +37,11 @@ TactileCloud read_ply_cloud(const std::filesystem::path& path) {
   for (int e = 0; e < vertex_index; ++e) body.skip_element(header.elements[static_cast<std::size_t>(e)]);
   body.check_fits(vertex);
   cloud.samples.resize(vertex.count);
-  for (TactileSample& sample : cloud.samples) {
+  for (std::size_t i = 0; i < cloud.samples.size(); ++i) {
+    TactileSample& sample = cloud.samples[i];
     for (std::size_t p = 0; p < vertex.properties.size(); ++p) {
       if (targets[p]) {
-        detail::set_sample_field(sample, *targets[p], body.read(vertex.properties[p].type));
+        detail::set_sample_field(sample, *targets[p], body.read(vertex.properties[p].type), path, i);
       } else {
         body.skip_property(vertex.properties[p]);
       }

@@ -250,6 +250,13 @@ TEST(CloudIo, BadInputNamesFileAndProblem) {
   expect_error(dir / "size.pcd", "PCD field z: SIZE 4294967300 is not 1, 2, 4 or 8");
   std::ofstream(dir / "count_huge.pcd") << xyz << "COUNT 1 1 4294967295\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary\n1234";
   expect_error(dir / "count_huge.pcd", "COUNT 4294967295 is not in [1, 1000000]");
+  // Found by the fuzz targets: a link beyond int (its cast was undefined).
+  std::ofstream(dir / "link.pcd") << "FIELDS x y z link\nSIZE 4 4 4 4\nTYPE F F F F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n"
+                                     "DATA ascii\n0 0 0 2.18e20\n";
+  expect_error(dir / "link.pcd", "point 0: link 2.18e+20 is not a whole number in int's range");
+  std::ofstream(dir / "link.ply") << "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                     "property float z\nproperty float link\nend_header\n0 0 0 1.5\n";
+  expect_error(dir / "link.ply", "point 0: link 1.5 is not a whole number");
   expect_error(dir, "is a directory, not a cloud file");
 }
 
