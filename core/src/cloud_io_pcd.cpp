@@ -3,7 +3,6 @@
 
 #include <cstdint>
 #include <fstream>
-#include <iterator>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -37,11 +36,6 @@ struct PcdHeader {
   std::size_t record_size = 0;
 };
 
-std::vector<std::string> split_words(const std::string& line) {
-  std::istringstream words(line);
-  return {std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
-}
-
 std::size_t parse_count(const std::string& word, const std::filesystem::path& path, int line, const char* key) {
   const std::optional<std::int64_t> value = detail::parse_integer(word);
   if (!value || *value < 0)
@@ -70,7 +64,7 @@ PcdHeader read_header(std::istream& in, const std::filesystem::path& path) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
-    const std::vector<std::string> words = split_words(line);
+    const std::vector<std::string> words = detail::split_words_copied(line);
     if (words.empty()) continue;
     const std::string& key = words[0];
     const std::vector<std::string> values(words.begin() + 1, words.end());

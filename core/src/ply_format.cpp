@@ -1,9 +1,7 @@
 #include "ply_format.hpp"
 
 #include <cmath>
-#include <iterator>
 #include <optional>
-#include <sstream>
 
 #include "text_words.hpp"
 
@@ -20,11 +18,6 @@ std::optional<PlyScalar> scalar_named(const std::string& name) {
   if (name == "float" || name == "float32") return PlyScalar{ScalarKind::floating, 4};
   if (name == "double" || name == "float64") return PlyScalar{ScalarKind::floating, 8};
   return std::nullopt;
-}
-
-std::vector<std::string> header_words(const std::string& line) {
-  std::istringstream words(line);
-  return {std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
 }
 
 PlyScalar require_scalar(const std::string& name, const std::filesystem::path& path, int line) {
@@ -88,7 +81,7 @@ PlyHeader read_ply_header(std::istream& in, const std::filesystem::path& path) {
   while (std::getline(in, line)) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::vector<std::string> words = header_words(line);
+    const std::vector<std::string> words = split_words_copied(line);
     if (words.empty()) continue;
     const std::string& key = words[0];
     if (key == "end_header") {

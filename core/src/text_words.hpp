@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -42,6 +43,12 @@ inline std::vector<std::string_view> split_words(std::string_view line) {
     if (i > start) words.push_back(line.substr(start, i - start));
   }
   return words;
+}
+
+/// split_words, each word copied: for headers whose words outlive the line.
+inline std::vector<std::string> split_words_copied(std::string_view line) {
+  const std::vector<std::string_view> words = split_words(line);
+  return {words.begin(), words.end()};
 }
 
 }  // namespace palpate::core::detail
