@@ -9,6 +9,7 @@ add_library(palpate_control STATIC
   src/hand_arm_layout.cpp
   src/active_controller.cpp
   src/joint_pd_controller.cpp
+  src/rest_posture_ramp.cpp
   src/controller_factory.cpp
 )
 target_include_directories(palpate_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

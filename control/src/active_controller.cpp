@@ -11,6 +11,10 @@
 namespace palpate::control {
 namespace {
 
+/// Closer than this to a limit, a joint is on it (rad): Bullet's limit
+/// constraint lets it in by about this much.
+constexpr double kOnLimit_rad = 0.01;
+
 /// Two unit vectors completing the unit n to an orthonormal basis.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> tangents(const Eigen::Vector3d& n) {
   const Eigen::Vector3d t1 = n.unitOrthogonal();
@@ -124,9 +128,19 @@ void ActiveController::approach_free_links(const Dynamics& dynamics, std::span<c
     // Jᵀ J couples only the joints that move the link (the arm's and its
     // finger's, 11 of 23; none when only joints outside the projection
     // move it): the m × m product cost more than the rest of the loop.
+    // A joint on its limit whose push would drive it further in is left out:
+    // the limit holds the link there, and the push would only load the
+    // limit, which the null space cannot see (a finger blocked short of a wall).
+    const Eigen::VectorXd& q = dynamics.q();
     int num_moving = 0;
-    for (int j = 0; j < m; ++j)
-      if (!J_block.col(j).isZero(0.0)) moving_[num_moving++] = j;
+    for (int j = 0; j < m; ++j) {
+      if (J_block.col(j).isZero(0.0)) continue;
+      const int d = b + j;
+      const double push = J_block.col(j).dot(v_desired);
+      const bool blocked = (push < 0.0 && q[d] <= dynamics.q_lower()[d] + kOnLimit_rad) ||
+                           (push > 0.0 && q[d] >= dynamics.q_upper()[d] - kOnLimit_rad);
+      if (!blocked) moving_[num_moving++] = j;
+    }
     for (int u = 0; u < num_moving; ++u) {
       const int j = moving_[u];
       x_[j] += options_.approach_gain_N_s_m * J_block.col(j).dot(v_desired);
@@ -140,16 +154,23 @@ void ActiveController::approach_free_links(const Dynamics& dynamics, std::span<c
 
 void ActiveController::hold_posture(const Dynamics& dynamics, bool free) {
   const Eigen::VectorXd& q = dynamics.q();
+  const Eigen::VectorXd& rest = arm_task_.rest_posture();
   const double posture_stiffness =
       free ? options_.free_posture_stiffness_N_m_rad : options_.posture_stiffness_N_m_rad;
   for (int d = layout_.first_hand_dof; d < layout_.n; ++d) {
     const int i = d - block_start_;
-    x_[i] += posture_stiffness * (layout_.rest_posture[d] - q[d]);
+    x_[i] += posture_stiffness * (rest[d] - q[d]);
+    // A rest posture a reference moved near a limit (a closed finger row)
+    // is not fought: the margin ends at it, and grows back as the rest
+    // posture returns (at the ramp's speed, so the finger does not spring).
+    double lower_margin = options_.lower_limit_margin_rad, upper_margin = options_.limit_margin_rad;
+    if (arm_task_.rest_posture_moved(d)) {
+      lower_margin = std::min(lower_margin, std::max(0.0, rest[d] - dynamics.q_lower()[d]));
+      upper_margin = std::min(upper_margin, std::max(0.0, dynamics.q_upper()[d] - rest[d]));
+    }
     const double above_lower = q[d] - dynamics.q_lower()[d], below_upper = dynamics.q_upper()[d] - q[d];
-    if (above_lower < options_.lower_limit_margin_rad)
-      x_[i] += options_.limit_stiffness_N_m_rad * (options_.lower_limit_margin_rad - above_lower);
-    if (below_upper < options_.limit_margin_rad)
-      x_[i] -= options_.limit_stiffness_N_m_rad * (options_.limit_margin_rad - below_upper);
+    if (above_lower < lower_margin) x_[i] += options_.limit_stiffness_N_m_rad * (lower_margin - above_lower);
+    if (below_upper < upper_margin) x_[i] -= options_.limit_stiffness_N_m_rad * (upper_margin - below_upper);
     B_(i, i) += options_.posture_damping_N_m_s_rad;
   }
 }

@@ -33,6 +33,7 @@ void ArmTaskOptions::validate() const {
   core::require_positive(timeout_s, "ArmTaskOptions::timeout_s");
   core::require_non_negative(posture_stiffness_N_m_rad, "ArmTaskOptions::posture_stiffness_N_m_rad");
   core::require_non_negative(posture_damping_N_m_s_rad, "ArmTaskOptions::posture_damping_N_m_s_rad");
+  core::require_positive(hand_posture_speed_rad_s, "ArmTaskOptions::hand_posture_speed_rad_s");
   guard.validate();
 }
 
@@ -59,6 +60,7 @@ ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> refere
       num_arm_dofs_(num_arm_dofs),
       rest_posture_(rest_posture),
       guard_(options.guard),
+      rest_(rest_posture, options.hand_posture_speed_rad_s),
       J_v_(3, rest_posture.size()),
       J_w_(3, rest_posture.size()),
       J_scratch_(3, rest_posture.size()),
@@ -70,6 +72,11 @@ ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> refere
   options_.validate();
   if (num_arm_dofs < 0 || num_arm_dofs > rest_posture.size())
     throw std::invalid_argument("ArmTask: num_arm_dofs out of range");
+  for (const ArmReference& reference : references_) {
+    if (reference.rest_posture.size() != 0 && reference.rest_posture.size() != rest_posture.size())
+      throw std::invalid_argument("ArmTask: a reference's rest_posture must be empty or of size n");
+    if (!(reference.wait_s >= 0.0)) throw std::invalid_argument("ArmTask: a reference's wait_s must be >= 0");
+  }
 }
 
 bool ArmTask::touching(std::span<const core::Contact> contacts) const {
@@ -88,6 +95,7 @@ void ArmTask::move_on(const Eigen::Vector3d& not_made, double t_s) {
     references_[later].T_world_palm.translation() -= not_made;
   ++index_;
   segment_start_s_ = t_s;
+  arrived_s_ = -1.0;
   retreats_here_ = 0;
   slow_for_m_ = 0.0;
 }
@@ -103,6 +111,8 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   const Eigen::Vector3d approach_m_s = v_commanded_;
   v_commanded_.setZero();
   w_commanded_.setZero();
+  const bool own_posture = !references_.empty() && references_[index_].rest_posture.size() != 0;
+  rest_.update(own_posture ? references_[index_].rest_posture : rest_posture_, dt);
   switch (guard_.update(contacts, t_s, dt, approach_m_s)) {
     case ForceGuard::Action::retreat: {
       const Eigen::Vector3d step = guard_.retreat_step(dt);
@@ -151,8 +161,9 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   const bool palm_there =
       (target.translation() + guard_.offset() - T_world_palm.translation()).norm() < options_.tolerance_m &&
       rotation_error(target.linear(), T_world_palm.linear()).norm() < options_.tolerance_rad;
-  if (has_next() && ((arrived && palm_there) || t_s - segment_start_s_ > options_.timeout_s))
-    move_on(Eigen::Vector3d::Zero(), t_s);
+  if (arrived && palm_there && arrived_s_ < 0.0) arrived_s_ = t_s;
+  const bool waited = arrived_s_ >= 0.0 && t_s - arrived_s_ >= references_[index_].wait_s;
+  if (has_next() && (waited || t_s - segment_start_s_ > options_.timeout_s)) move_on(Eigen::Vector3d::Zero(), t_s);
 }
 
 void ArmTask::compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,

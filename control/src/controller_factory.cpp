@@ -89,6 +89,7 @@ ArmTaskOptions read_arm_task(ParameterReader& read) {
   read.number("reference_timeout_s", "ArmTaskOptions::timeout_s", options.timeout_s);
   read.number("arm_posture_stiffness_N_m_rad", "ArmTaskOptions::posture_stiffness_N_m_rad",
               options.posture_stiffness_N_m_rad);
+  read.number("hand_posture_speed_rad_s", "ArmTaskOptions::hand_posture_speed_rad_s", options.hand_posture_speed_rad_s);
   read.number("arm_posture_damping_N_m_s_rad", "ArmTaskOptions::posture_damping_N_m_s_rad",
               options.posture_damping_N_m_s_rad);
   ForceGuardOptions& guard = options.guard;

@@ -38,7 +38,7 @@ void JointPdController::compute(const Dynamics& dynamics, std::span<const core::
   // on the velocity the other's torque produces too.
   B_.block(b, b, m, m).diagonal().array() += options_.d_gain;
   rhs_ = tau_task_;
-  rhs_.segment(b, m) += options_.p_gain * (layout_.rest_posture.segment(b, m) - dynamics.q().segment(b, m));
+  rhs_.segment(b, m) += options_.p_gain * (arm_task_.rest_posture().segment(b, m) - dynamics.q().segment(b, m));
   rhs_.noalias() -= B_ * dynamics.qdot();
   implicit_.solve(M_, B_, rhs_, layout_.time_step_s, y_);
 

@@ -1,7 +1,10 @@
-# Exp 2's protocol (the thesis, §4.4.1, as data/scenes/exp2-cup1.yaml) on a straight cup of 0.080 m inside,
-# narrower than the hand's finger row at rest (the force-regulation scenes:
-# everyday cups and mugs are 0.07-0.10 m inside). The depths are cup1's,
-# measured from this cup's rim top (z = 0.093 m).
+# Exp 2's protocol (the thesis, section 4.4.1) on a straight cup of 0.080 m inside, found by touch:
+# the hand descends over the cup until anything touches (the rim, for every cup
+# the row does not clear), so the later references are heights relative to the
+# palm at that touch, whatever the cup's height. The hand then lifts 2 cm,
+# closes its finger row, enters 5 cm below the touch, opens the row against the
+# wall (until every finger touches, at most 3 s), turns a quarter turn about the
+# cup's axis and lifts out.
 name: exp2-cup-080
 robot:
   arm: ../robots/lwr.urdf
@@ -26,21 +29,33 @@ initial_posture:
   thumb_joint_1: 0.0
   thumb_joint_2: 0.0
   thumb_joint_3: 0.0
+# The finger row closed to enter an opening narrower than it is at rest:
+# index and ring turned toward the middle finger, all three a little bent.
+hand_postures:
+  closed_row: {index_joint_0: -0.45, ring_joint_0: 0.45,
+    index_joint_1: 0.3, index_joint_2: 0.3, index_joint_3: 0.3,
+    middle_joint_1: 0.1, middle_joint_2: 0.1, middle_joint_3: 0.1,
+    ring_joint_1: 0.3, ring_joint_2: 0.3, ring_joint_3: 0.3}
 object:
   mesh: ../objects/cup-080.ply
   pose: {xyz: [0, 0, 0]}
+  # Each run sets the cup down anew: 5 mm and 2 degrees (standard deviations), from the seed.
+  placement_noise: {xy_m: 0.005, yaw_rad: 0.035}
 controller:
   name: active
   parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15,
     arm_angular_speed_rad_s: 0.1}
 references:
   - {xyz: [-0.012, 0, 0.30], rpy: [3.14159265, 0, 0]}
-  - {xyz: [-0.012, 0, 0.175], rpy: [3.14159265, 0, 0]}
-  - {xyz: [-0.012, 0, 0.150], rpy: [3.14159265, 0, 0], until_touching: [index_link_0, middle_link_0, ring_link_0]}
-  - {xyz: [0, -0.012, 0.150], rpy: [3.14159265, 0, 1.5707963]}
-  - {xyz: [0, -0.012, 0.30], rpy: [3.14159265, 0, 1.5707963]}
+  # Down until the first touch; the later heights are relative to the palm there.
+  - {xyz: [-0.012, 0, 0.0], rpy: [3.14159265, 0, 0], until_touching: [palm]}
+  - {xyz: [-0.012, 0, 0.02], rpy: [3.14159265, 0, 0], hand_posture: closed_row, wait_s: 1.0}
+  - {xyz: [-0.012, 0, -0.05], rpy: [3.14159265, 0, 0], hand_posture: closed_row}
+  - {xyz: [-0.012, 0, -0.05], rpy: [3.14159265, 0, 0], wait_s: 3, until_touching: [index_link_0, middle_link_0, ring_link_0]}
+  - {xyz: [0, -0.012, -0.05], rpy: [3.14159265, 0, 1.5707963]}
+  - {xyz: [0, -0.012, 0.15], rpy: [3.14159265, 0, 1.5707963]}
 duration_s: 30
 seed: 1
-# Smooth cup and skin (a contact's coefficient is 0.4 × 0.4): with more
+# Smooth cup and skin (a contact's coefficient is 0.4 x 0.4): with more
 # friction, tips stick to the wall and the other links cannot follow.
 friction: 0.4

@@ -36,6 +36,9 @@ std::vector<control::ArmReference> arm_references(const Scene& scene, const sim:
   for (std::size_t i = 0; i < scene.references.size(); ++i) {
     control::ArmReference& reference = references.emplace_back();
     reference.T_world_palm = scene.references[i].T_world_palm;
+    reference.wait_s = scene.references[i].wait_s;
+    if (!scene.references[i].hand_posture.empty())
+      reference.rest_posture = hand_posture(scene, robot, scene.references[i].hand_posture, layout.rest_posture);
     for (const std::string& name : scene.references[i].until_touching) {
       const std::string key = "references[" + std::to_string(i) + "].until_touching";
       const std::optional<int> root = robot.find_link(name);

@@ -66,8 +66,8 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
   Scene scene;
   scene.file = r.source();
   scene.name = r.source().stem().string();
-  r.check_map(root, "", {"name", "robot", "initial_posture", "object", "sensor", "controller", "references",
-                         "duration_s", "seed", "friction"});
+  r.check_map(root, "", {"name", "robot", "initial_posture", "hand_postures", "object", "sensor", "controller",
+                         "references", "duration_s", "seed", "friction"});
   if (const YAML::Node name = root["name"]) scene.name = r.text(name, "name");
   read_robot(r, r.required(root, "", "robot"), scene);
   if (const YAML::Node posture = root["initial_posture"]) {
@@ -75,6 +75,17 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
     for (auto it = posture.begin(); it != posture.end(); ++it) {
       const std::string joint = it->first.Scalar();
       scene.initial_posture_rad[joint] = r.number(it->second, "initial_posture." + joint);
+    }
+  }
+  if (const YAML::Node postures = root["hand_postures"]) {
+    if (!postures.IsMap()) r.fail(postures, "key 'hand_postures': expected a map of posture name to joint angles");
+    for (auto it = postures.begin(); it != postures.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      const std::string path = "hand_postures." + name;
+      if (!it->second.IsMap()) r.fail(it->second, "key '" + path + "': expected a map of joint name to angle");
+      std::map<std::string, double>& posture = scene.hand_postures_rad[name];
+      for (auto joint = it->second.begin(); joint != it->second.end(); ++joint)
+        posture[joint->first.Scalar()] = r.number(joint->second, path + "." + joint->first.Scalar());
     }
   }
   const YAML::Node object = r.required(root, "", "object");
@@ -106,7 +117,18 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
     for (std::size_t i = 0; i < references.size(); ++i) {
       const std::string path = "references[" + std::to_string(i) + "]";
       Scene::Reference& reference = scene.references.emplace_back();
-      reference.T_world_palm = r.pose(references[i], path, {"xyz", "rpy", "until_touching"});
+      reference.T_world_palm = r.pose(references[i], path, {"xyz", "rpy", "until_touching", "wait_s", "hand_posture"});
+      if (const YAML::Node wait = references[i]["wait_s"]) {
+        reference.wait_s = r.number(wait, path + ".wait_s");
+        if (!(reference.wait_s >= 0.0 && reference.wait_s <= 1800.0))
+          r.fail(wait, "key '" + path + ".wait_s': must be in [0, 1800] s, got " + core::format_number(reference.wait_s));
+      }
+      if (const YAML::Node posture = references[i]["hand_posture"]) {
+        reference.hand_posture = r.text(posture, path + ".hand_posture");
+        if (!scene.hand_postures_rad.contains(reference.hand_posture))
+          r.fail(posture, "key '" + path + ".hand_posture': no posture '" + reference.hand_posture +
+                              "' in hand_postures");
+      }
       std::vector<std::string>& links = reference.until_touching;
       if (const YAML::Node touching = references[i]["until_touching"]) {
         if (!touching.IsSequence() || touching.size() == 0)
@@ -169,20 +191,40 @@ sim::RobotModel build_scene_robot(const Scene& scene) {
   return robot;
 }
 
-Eigen::VectorXd initial_posture(const Scene& scene, const sim::RobotModel& robot) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());
-  for (const auto& [name, value] : scene.initial_posture_rad) {
+namespace {
+
+/// Sets q's joints named in `posture`, each checked against its range; `key` names the map in errors.
+void set_named_joints(const Scene& scene, const sim::RobotModel& robot, const std::map<std::string, double>& posture,
+                      const std::string& key, Eigen::VectorXd& q) {
+  for (const auto& [name, value] : posture) {
     int dof = -1;
     for (int d = 0; d < robot.num_dofs(); ++d)
       if (robot.dof_joint(d).name == name) dof = d;
-    if (dof < 0) throw core::InputError(scene.file, "initial_posture: '" + name + "' is not a revolute joint of " + robot.source);
+    if (dof < 0) throw core::InputError(scene.file, key + ": '" + name + "' is not a revolute joint of " + robot.source);
     const sim::JointInfo& joint = robot.dof_joint(dof);
     if (!(value >= joint.lower_rad && value <= joint.upper_rad))
-      throw core::InputError(scene.file, "initial_posture." + name + ": " + core::format_number(value) +
+      throw core::InputError(scene.file, key + "." + name + ": " + core::format_number(value) +
                                              " rad is outside the joint's range [" + core::format_number(joint.lower_rad) +
                                              ", " + core::format_number(joint.upper_rad) + "]");
     q[dof] = value;
   }
+}
+
+}  // namespace
+
+Eigen::VectorXd hand_posture(const Scene& scene, const sim::RobotModel& robot, const std::string& name,
+                             const Eigen::VectorXd& q_rest) {
+  const auto posture = scene.hand_postures_rad.find(name);
+  if (posture == scene.hand_postures_rad.end())
+    throw core::InputError(scene.file, "hand_postures: no posture '" + name + "'");
+  Eigen::VectorXd q = q_rest;
+  set_named_joints(scene, robot, posture->second, "hand_postures." + name, q);
+  return q;
+}
+
+Eigen::VectorXd initial_posture(const Scene& scene, const sim::RobotModel& robot) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());
+  set_named_joints(scene, robot, scene.initial_posture_rad, "initial_posture", q);
   // Joints the scene leaves out start at 0, or at the limit nearest to it.
   for (int d = 0; d < robot.num_dofs(); ++d)
     q[d] = std::clamp(q[d], robot.dof_joint(d).lower_rad, robot.dof_joint(d).upper_rad);

@@ -71,6 +71,13 @@ Eigen::VectorXd reference_torque(const control::ActiveControllerOptions& options
                                                            options.approach_speed_m_s);
       dynamics.point_jacobian(surface.link, p, J);
       J.leftCols(b).setZero();  // outside the projection the links are not servoed
+      // A joint within 0.01 rad of a limit is not pushed further into it.
+      for (int d = b; d < n; ++d) {
+        const double push = J.col(d).dot(v);
+        if ((push < 0.0 && dynamics.q()[d] <= dynamics.q_lower()[d] + 0.01) ||
+            (push > 0.0 && dynamics.q()[d] >= dynamics.q_upper()[d] - 0.01))
+          J.col(d).setZero();
+      }
       x += options.approach_gain_N_s_m * J.transpose() * v;
       B += options.approach_gain_N_s_m * J.transpose() * J;
     }

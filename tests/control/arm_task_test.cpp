@@ -28,6 +28,13 @@ core::Contact contact_on(int link) {
   return contact;
 }
 
+control::ArmReference reference_at(const Eigen::Isometry3d& T_world_palm, std::vector<std::vector<int>> until_touching = {}) {
+  control::ArmReference reference;
+  reference.T_world_palm = T_world_palm;
+  reference.until_touching = std::move(until_touching);
+  return reference;
+}
+
 /// The arm bent at its shoulder and elbow, the hand straight.
 Eigen::VectorXd bent_arm(const sim::RobotModel& robot) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());
@@ -53,8 +60,8 @@ TEST_F(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
   const int finger_a = layout.tactile_surfaces[1].link, finger_b = layout.tactile_surfaces[2].link;
 
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
-  control::ArmReference above{start, {}};
-  control::ArmReference down{start, {{finger_a}, {finger_b}}};
+  control::ArmReference above = reference_at(start);
+  control::ArmReference down = reference_at(start, {{finger_a}, {finger_b}});
   down.T_world_palm.translation().z() -= 0.1;
   control::ArmReference aside = down;
   aside.until_touching.clear();
@@ -101,7 +108,7 @@ TEST_F(ArmTask, PostureTermPutsNoWrenchOnThePalm) {
   // At the first tick the commanded frame is the palm's own: only the posture acts.
   control::ArmTaskOptions options;
   options.posture_stiffness_N_m_rad = 5.0;
-  control::ArmTask task(options, {{dynamics.link_pose(layout.palm_link), {}}}, layout.palm_link, a, rest);
+  control::ArmTask task(options, {reference_at(dynamics.link_pose(layout.palm_link))}, layout.palm_link, a, rest);
   Eigen::VectorXd tau(n);
   Eigen::MatrixXd B(n, n);
   task.compute(dynamics, {}, 0.0, tau, B);
@@ -133,10 +140,10 @@ TEST_F(ArmTask, SurfaceFollowingBacksAwayFromContactsThatPressTooHardAndThenRetu
   options.guard.admittance_m_s_N = 0.1;
   options.guard.relax_time_s = 0.5;
   options.guard.hard_limit_N = 0.0;  // no retreat: this test is the soft limit's
-  control::ArmTask task(options, {{start, {}}}, layout.palm_link, layout.first_hand_dof, q);
+  control::ArmTask task(options, {reference_at(start)}, layout.palm_link, layout.first_hand_dof, q);
   control::ArmTaskOptions off = options;
   off.guard.soft_limit_N = 0.0;
-  control::ArmTask fixed(off, {{start, {}}}, layout.palm_link, layout.first_hand_dof, q);
+  control::ArmTask fixed(off, {reference_at(start)}, layout.palm_link, layout.first_hand_dof, q);
   Eigen::VectorXd tau(n), tau_fixed(n);
   Eigen::MatrixXd B(n, n);
 
@@ -172,9 +179,9 @@ TEST_F(ArmTask, SurfaceFollowingBacksAwayFromContactsThatPressTooHardAndThenRetu
 TEST_F(ArmTask, AJamAboveTheHardLimitRetreatsAlongTheNormalAndMovesOnAStrikeDoesNot) {
   const int finger = layout.tactile_surfaces[1].link;
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
-  control::ArmReference down{start, {}};  // 5 s away at the default speed
+  control::ArmReference down = reference_at(start);  // 5 s away at the default speed
   down.T_world_palm.translation().z() -= 0.1;
-  control::ArmReference away{start, {}};
+  control::ArmReference away = reference_at(start);
   away.T_world_palm.translation().x() += 0.05;
   control::ArmTaskOptions options;
   options.guard.soft_limit_N = 0.0;  // this test is the hard limit's
@@ -239,9 +246,9 @@ TEST_F(ArmTask, ARetreatEndsAfterItsLongestDistanceEvenWhenThePressingGoesOn) {
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
   control::ArmTaskOptions options;
   options.guard.retreats_to_abandon = 1;
-  control::ArmReference down{start, {}};
+  control::ArmReference down = reference_at(start);
   down.T_world_palm.translation().z() -= 0.1;
-  control::ArmTask task(options, {down, {start, {}}}, layout.palm_link, layout.first_hand_dof, q);
+  control::ArmTask task(options, {down, reference_at(start)}, layout.palm_link, layout.first_hand_dof, q);
   Eigen::VectorXd tau(n);
   Eigen::MatrixXd B(n, n);
   core::Contact pressing = contact_on(finger);
@@ -265,12 +272,12 @@ TEST_F(ArmTask, ARetreatEndsAfterItsLongestDistanceEvenWhenThePressingGoesOn) {
 TEST_F(ArmTask, ByDefaultARetreatResumesTheReferenceFromWhereTheHandBackedOff) {
   const int finger = layout.tactile_surfaces[1].link;
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
-  control::ArmReference down{start, {}};
+  control::ArmReference down = reference_at(start);
   down.T_world_palm.translation().z() -= 0.1;
   control::ArmTaskOptions options;
   ASSERT_EQ(options.guard.retreats_to_abandon, 0);
   options.guard.resume_speed_fraction = 0.25;
-  control::ArmTask task(options, {down, {start, {}}}, layout.palm_link, layout.first_hand_dof, q);
+  control::ArmTask task(options, {down, reference_at(start)}, layout.palm_link, layout.first_hand_dof, q);
   Eigen::VectorXd tau(n);
   Eigen::MatrixXd B(n, n);
   core::Contact pressing = contact_on(finger);
@@ -295,3 +302,48 @@ TEST_F(ArmTask, ByDefaultARetreatResumesTheReferenceFromWhereTheHandBackedOff) {
 }
 
 }  // namespace
+
+TEST_F(ArmTask, AReferencePostureIsApproachedAtItsSpeedAndAWaitEndsOnTouch) {
+  const int finger = layout.tactile_surfaces[1].link;
+  const int d = layout.first_hand_dof + 1;
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  control::ArmReference closed = reference_at(start);
+  closed.rest_posture = q;
+  closed.rest_posture[d] += 0.2;
+  closed.wait_s = 0.5;
+  control::ArmReference open = reference_at(start, {{finger}});
+  open.wait_s = 5.0;
+  control::ArmReference last = reference_at(start);
+  control::ArmTaskOptions options;
+  options.hand_posture_speed_rad_s = 0.5;
+  control::ArmTask task(options, {closed, open, last}, layout.palm_link, layout.first_hand_dof, q);
+
+  Eigen::VectorXd tau(n);
+  Eigen::MatrixXd B(n, n);
+  double t_s = 0.0;
+  auto tick = [&](const std::vector<core::Contact>& contacts) {
+    task.compute(dynamics, contacts, t_s, tau, B);
+    t_s += 1e-3;
+  };
+  // 0.2 rad at 0.5 rad/s: 0.4 s; the other joints stay.
+  for (int i = 0; i < 201; ++i) tick({});
+  EXPECT_NEAR(task.rest_posture()[d] - q[d], 0.1, 1e-3);
+  EXPECT_TRUE(task.rest_posture_moved(d));
+  EXPECT_FALSE(task.rest_posture_moved(d + 1));
+  EXPECT_EQ(task.rest_posture()[d + 1], q[d + 1]);
+  // The palm is already there: the task waits 0.5 s, not less.
+  EXPECT_EQ(task.reference_index(), 0);
+  while (t_s < 0.45) tick({});
+  EXPECT_EQ(task.reference_index(), 0);
+  EXPECT_NEAR(task.rest_posture()[d] - q[d], 0.2, 1e-12);
+  while (t_s < 0.6) tick({});
+  ASSERT_EQ(task.reference_index(), 1);
+  // Back toward the task's own rest posture, at the same speed.
+  const double moved_rad = task.rest_posture()[d] - q[d];
+  ASSERT_GT(moved_rad, 0.12);
+  for (int i = 0; i < 100; ++i) tick({});
+  EXPECT_NEAR(task.rest_posture()[d] - q[d], moved_rad - 0.05, 1e-9);
+  // The 5 s wait ends at the first touch of its group.
+  tick({contact_on(finger)});
+  EXPECT_EQ(task.reference_index(), 2);
+}

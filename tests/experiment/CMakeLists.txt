@@ -11,3 +11,4 @@ target_include_directories(experiment_table_test PRIVATE ${CMAKE_CURRENT_SOURCE_
 palpate_test(run_directory_test.cpp palpate_experiment)
 palpate_test(box_plots_test.cpp palpate_experiment)
 palpate_test(force_guard_episode_test.cpp palpate_experiment)
+palpate_test(cup_entry_episode_test.cpp palpate_experiment LABELS slow)

@@ -18,10 +18,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "palpate/control/dynamics.hpp"
 #include "palpate/control/force_guard.hpp"
+#include "palpate/control/rest_posture_ramp.hpp"
 #include "palpate/core/contact.hpp"
 
 namespace palpate::control {
@@ -47,6 +49,8 @@ struct ArmTaskOptions {
   /// pulls the palm off its commanded frame.
   double posture_stiffness_N_m_rad = 5.0;
   double posture_damping_N_m_s_rad = 1.0;
+  /// How fast the hand's rest posture moves to a reference's own, rad/s; > 0.
+  double hand_posture_speed_rad_s = 0.5;
   /// The force guard (force_guard.hpp): surface following above its soft
   /// limit (the thesis adapts the tracked frame from the tactile contacts),
   /// a retreat above its hard limit.
@@ -59,6 +63,10 @@ struct ArmTaskOptions {
 
 /// One frame the palm is to reach.
 struct ArmReference {
+  ArmReference() = default;
+  ArmReference(const Eigen::Isometry3d& T_world_palm_in, std::vector<std::vector<int>> until_touching_in = {})
+      : T_world_palm(T_world_palm_in), until_touching(std::move(until_touching_in)) {}
+
   Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
   /// Groups of model links (the tactile links of one finger each, say). When
   /// not empty, the reference also ends once every group has a link in
@@ -66,6 +74,15 @@ struct ArmReference {
   /// reference is shifted by the part of this one's translation not made.
   /// The last reference never ends, so there it has no effect.
   std::vector<std::vector<int>> until_touching;
+  /// After arriving, how long the task waits here before it moves on, s
+  /// (≥ 0); a wait ends early once every group of until_touching touches
+  /// (the fingers opening against a wall, say).
+  double wait_s = 0.0;
+  /// The robot's rest posture while this reference is tracked (size n; the
+  /// hand's joints are read, the rest is ignored); empty: the layout's.
+  /// The hand closes its finger row to enter an opening, say, and opens it
+  /// inside.
+  Eigen::VectorXd rest_posture;
 };
 
 class ArmTask {
@@ -90,6 +107,11 @@ class ArmTask {
 
   /// The reference being tracked; −1 without references.
   [[nodiscard]] int reference_index() const { return references_.empty() ? -1 : index_; }
+  /// The hand's rest posture now (size n): moving at hand_posture_speed_rad_s
+  /// toward the current reference's own (or back to the one the task was made with).
+  [[nodiscard]] const Eigen::VectorXd& rest_posture() const { return rest_.current(); }
+  /// Whether joint d's rest posture is away from the one the task was made with.
+  [[nodiscard]] bool rest_posture_moved(int d) const { return rest_.moved(d); }
   /// The commanded frame after the last compute().
   [[nodiscard]] const Eigen::Isometry3d& commanded() const { return T_world_commanded_; }
   /// The force guard's offset of the palm's target from the commanded frame
@@ -117,11 +139,14 @@ class ArmTask {
   int index_ = 0;
   double last_t_s_ = 0.0;
   double segment_start_s_ = 0.0;
+  /// When the commanded frame arrived at the current reference, s; −1 before.
+  double arrived_s_ = -1.0;
   Eigen::Isometry3d T_world_commanded_ = Eigen::Isometry3d::Identity();
   /// Velocity of the commanded frame over the last tick (feedforward), world frame.
   Eigen::Vector3d v_commanded_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d w_commanded_ = Eigen::Vector3d::Zero();
   ForceGuard guard_;
+  RestPostureRamp rest_;
   /// Retreats made on the current reference, and how far it is still to be
   /// approached slowly after the last one, m.
   int retreats_here_ = 0;

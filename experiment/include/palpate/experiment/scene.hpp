@@ -82,6 +82,9 @@ struct Scene {
   Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
   /// Joint name → initial position, rad.
   std::map<std::string, double> initial_posture_rad;
+  /// Named hand postures a reference may rest in: name → (joint name →
+  /// position, rad); a joint left out keeps its initial position.
+  std::map<std::string, std::map<std::string, double>> hand_postures_rad;
 
   std::filesystem::path object_mesh;
   /// As written; a run places the object at draw_object_pose(T_world_object,
@@ -102,6 +105,10 @@ struct Scene {
   struct Reference {
     Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
     std::vector<std::string> until_touching;
+    /// control::ArmReference::wait_s, s.
+    double wait_s = 0.0;
+    /// A key of hand_postures_rad; empty: the initial posture.
+    std::string hand_posture;
   };
   std::vector<Reference> references;
   double duration_s = 0.0;
@@ -140,5 +147,11 @@ void validate_scene_settings(const Scene& scene);
 /// the others, each clamped into its limits. Throws core::InputError for a
 /// name that is not a revolute joint of `robot`.
 [[nodiscard]] Eigen::VectorXd initial_posture(const Scene& scene, const sim::RobotModel& robot);
+
+/// `q_rest` (size robot.num_dofs()) with the joints of the scene's hand
+/// posture `name` set. Throws core::InputError for an unknown posture, a
+/// joint that is not a revolute joint of `robot`, or an angle outside its range.
+[[nodiscard]] Eigen::VectorXd hand_posture(const Scene& scene, const sim::RobotModel& robot, const std::string& name,
+                                           const Eigen::VectorXd& q_rest);
 
 }  // namespace palpate::experiment
