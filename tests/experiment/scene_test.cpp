@@ -136,6 +136,32 @@ TEST(Scene, WrongTypeNamesFileLineAndKey) {
                "unknown key 'references[1].until'");
 }
 
+TEST(Scene, ReadsHandPosturesAndChecksTheReferencesThatNameThem) {
+  const std::string with_posture =
+      edited("object:", "hand_postures:\n  closed: {index_joint_0: -0.4}\nobject:");
+  const std::string text = [&] {
+    std::string t = with_posture;
+    const auto at = t.find("  - {rpy");
+    t.replace(at, t.find('\n', at) - at, "  - {rpy: [0, 0, 0], hand_posture: closed, wait_s: 2.5}");
+    return t;
+  }();
+  const Scene scene = parse_scene(text, "scene.yaml");
+  ASSERT_EQ(scene.references.size(), 2u);
+  EXPECT_EQ(scene.references[1].hand_posture, "closed");
+  EXPECT_DOUBLE_EQ(scene.references[1].wait_s, 2.5);
+  EXPECT_DOUBLE_EQ(scene.hand_postures_rad.at("closed").at("index_joint_0"), -0.4);
+
+  auto replaced = [&](const std::string& reference) {
+    std::string t = with_posture;
+    const auto at = t.find("  - {rpy");
+    t.replace(at, t.find('\n', at) - at, reference);
+    return t;
+  };
+  expect_error(replaced("  - {rpy: [0, 0, 0], hand_posture: open}"), "24:", "key 'references[1].hand_posture': no posture 'open' in hand_postures");
+  expect_error(replaced("  - {rpy: [0, 0, 0], wait_s: -1}"), "24:", "key 'references[1].wait_s': must be in [0, 1800] s, got -1");
+  expect_error(edited("object:", "hand_postures:\n  closed: [0.1]\nobject:"), "11:", "key 'hand_postures.closed': expected a map of joint name to angle");
+}
+
 TEST(Scene, MissingKeyNamesFileLineAndKey) {
   expect_error(edited("duration_s", ""), "1:", "missing key 'duration_s'");
   expect_error(edited("  mesh: objects", ""), "11:", "missing key 'object.mesh'");  // the map's first line
