@@ -5,14 +5,19 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "metric_bench_meshes.hpp"
 #include "palpate/core/ground_truth.hpp"
+#include "palpate/evaluate/mesh_comparison.hpp"
 #include "palpate/evaluate/surface_sampling.hpp"
 #include "palpate/reconstruct/occupancy.hpp"
+#include "palpate/reconstruct/pcl_poisson.hpp"
 #include "palpate/reconstruct/surface_reconstruction.hpp"
 
 namespace palpate::bench {
@@ -65,6 +70,101 @@ void BM_AlphaWrap(benchmark::State& state) {
   run_method(state, [](const reconstruct::OrientedPoints& p) { return reconstruct::reconstruct_alpha_wrap(p, {}); });
 }
 BENCHMARK(BM_AlphaWrap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// Poisson of an open patch, as touch gives it: 20,000 samples of one region
+// (a cup's inside) offset along the normal by N(0, σ²), preprocessed as
+// `palpate reconstruct` does, then palpate's Poisson and, beside it, PCL's on
+// the same points. Scored against the whole object: precision (and the
+// reconstruction's side of Chamfer and Hausdorff) against the whole mesh,
+// recall against the sampled region. Args: case (0 cup4 inside, 1 mug-100
+// inside, 2 the whole spheres object), σ in µm.
+struct PatchCase {
+  const char* object;
+  const char* region;
+};
+constexpr PatchCase kPatchCases[] = {{"cup4", "inside"}, {"mug-100", "inside"}, {"spheres", "all"}};
+
+struct Patch {
+  core::GroundTruthObject truth;
+  evaluate::SurfaceSamples region_samples;
+  reconstruct::OrientedPoints points;
+  std::string label;
+};
+
+const Patch& patch(std::int64_t index, std::int64_t noise_um) {
+  static std::map<std::pair<std::int64_t, std::int64_t>, Patch> cache;
+  Patch& p = cache[{index, noise_um}];
+  if (p.label.empty()) {
+    const PatchCase& c = kPatchCases[index];
+    p.truth = core::load_ground_truth(std::string(PALPATE_DATA_DIR) + "/objects/" + c.object + ".yaml");
+    const core::TriangleMesh& region = core::region_mesh(p.truth, c.region);
+    // std::normal_distribution needs σ > 0: "noiseless" is 1 nm.
+    const double noise_m = std::max(1e-6 * static_cast<double>(noise_um), 1e-9);
+    const core::TactileCloud cloud = tactile_cloud_on(region, kPoints, noise_m, 1.0, 1);
+    p.points = reconstruct::preprocess(cloud, {}, /*need_normals=*/true, c.object);
+    p.region_samples = evaluate::sample_surface_uniformly(region, 100000, 3);
+    p.label = std::string(c.object) + " " + c.region + " sigma " + std::to_string(noise_um) + " um";
+  }
+  return p;
+}
+
+/// Wall time of the last palpate Poisson run per (case, σ), s: the peer's ratio.
+std::map<std::pair<std::int64_t, std::int64_t>, double>& palpate_times_s() {
+  static std::map<std::pair<std::int64_t, std::int64_t>, double> times;
+  return times;
+}
+
+void score(benchmark::State& state, const Patch& p, const core::TriangleMesh& mesh, double seconds) {
+  evaluate::MeshComparisonOptions options;
+  options.taus_m = {0.005};
+  options.reconstruction_samples = 100000;
+  const evaluate::MeshComparison comparison = evaluate::compare_meshes(mesh, p.truth.mesh, p.region_samples, options);
+  state.counters["F5mm"] = comparison.fscores.front().f;
+  state.counters["precision"] = comparison.fscores.front().precision;
+  state.counters["recall"] = comparison.fscores.front().recall;
+  state.counters["chamfer_mm"] = 1e3 * comparison.chamfer_m;
+  state.counters["hausdorff_mm"] = 1e3 * comparison.hausdorff_m;
+  state.counters["faces"] = static_cast<double>(mesh.num_faces());
+  state.counters["wall_s"] = seconds;
+  state.SetLabel(p.label);
+}
+
+template <class Method>
+double timed_runs(benchmark::State& state, Method method, core::TriangleMesh& mesh) {
+  double total_s = 0.0;
+  int runs = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    mesh = method();
+    total_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++runs;
+  }
+  return total_s / runs;
+}
+
+void BM_PoissonPatch(benchmark::State& state) {
+  const Patch& p = patch(state.range(0), state.range(1));
+  core::TriangleMesh mesh;
+  const double seconds = timed_runs(state, [&] { return reconstruct::reconstruct_poisson(p.points, {}); }, mesh);
+  palpate_times_s()[{state.range(0), state.range(1)}] = seconds;
+  score(state, p, mesh, seconds);
+}
+
+void BM_PclPoissonPatch(benchmark::State& state) {
+  const Patch& p = patch(state.range(0), state.range(1));
+  core::TriangleMesh mesh;
+  const double seconds = timed_runs(state, [&] { return reconstruct::reconstruct_pcl_poisson(p.points, {}); }, mesh);
+  score(state, p, mesh, seconds);
+  const auto palpate = palpate_times_s().find({state.range(0), state.range(1)});
+  if (palpate != palpate_times_s().end()) state.counters["pcl_over_palpate"] = seconds / palpate->second;
+}
+
+void patch_args(benchmark::internal::Benchmark* b) {
+  b->Args({0, 1000})->Args({0, 0})->Args({0, 2000})->Args({1, 1000})->Args({2, 1000});
+  b->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+}
+BENCHMARK(BM_PoissonPatch)->Apply(patch_args);
+BENCHMARK(BM_PclPoissonPatch)->Apply(patch_args);
 
 // Voxel grid and outlier removal of 100,000 samples with normals (what a run
 // of a few minutes of touch yields) down to the points the methods get.

@@ -151,6 +151,9 @@ void add_reconstruct_command(CLI::App& app) {
   table.add("--poisson-min-thickness", o.poisson.min_thickness_ratio, "PoissonOptions::min_thickness_ratio",
                       "Poisson: reject clouds flatter than this (smallest / largest principal spread)")
       ->capture_default_str();
+  table.add("--poisson-trim", o.poisson.trim_distance_spacings, "PoissonOptions::trim_distance_spacings",
+                      "Poisson: cut away faces farther than this from every point, in units of s (0: the closed surface)")
+      ->capture_default_str();
   // Alpha wrapping.
   table.add("--relative-alpha", o.alpha_wrap.relative_alpha, "AlphaWrapOptions::relative_alpha", "alpha-wrap: alpha = bbox diagonal / this")
       ->capture_default_str();

@@ -1,5 +1,5 @@
 # Surfaces from tactile clouds (PCL preprocessing; CGAL Poisson, alpha wrapping
-# and advancing front; PCL greedy projection) and OctoMap occupancy from an
+# and advancing front; PCL greedy projection; PCL Poisson, the bench's peer) and OctoMap occupancy from an
 # episode. PCL, CGAL and OctoMap appear only in this module's .cpp files, one
 # CGAL-heavy file per method so that each compiles on its own.
 set(PALPATE_RECONSTRUCT_PCL_LIBRARIES ${PCL_COMMON_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
@@ -11,6 +11,8 @@ add_library(palpate_reconstruct
   src/preprocessing.cpp
   src/normal_orientation.cpp
   src/poisson.cpp
+  src/pcl_poisson.cpp
+  src/surface_trimming.cpp
   src/alpha_wrap.cpp
   src/advancing_front.cpp
   src/greedy_projection.cpp

@@ -1,4 +1,5 @@
-// Poisson surface reconstruction with CGAL (implicit function solved with Eigen).
+// Poisson surface reconstruction with CGAL (implicit function solved with
+// Eigen), trimmed to the points.
 
 #include "palpate/reconstruct/poisson.hpp"
 
@@ -13,6 +14,7 @@
 #include "palpate/core/option_check.hpp"
 #include "palpate/core/input_error.hpp"
 #include "spans_volume.hpp"
+#include "surface_trimming.hpp"
 
 namespace palpate::reconstruct {
 
@@ -22,6 +24,7 @@ void PoissonOptions::validate() const {
   core::require_positive(max_triangle_radius_spacings, "PoissonOptions::max_triangle_radius_spacings");
   core::require_positive(max_surface_distance_spacings, "PoissonOptions::max_surface_distance_spacings");
   core::require_in_range(min_thickness_ratio, 0.0, 1.0, "PoissonOptions::min_thickness_ratio");
+  core::require_non_negative(trim_distance_spacings, "PoissonOptions::trim_distance_spacings");
 }
 
 Eigen::Index poisson_minimum_points(const PoissonOptions& options) {
@@ -63,7 +66,17 @@ core::TriangleMesh reconstruct_poisson(const OrientedPoints& points, const Poiss
     throw core::InputError(points.source, "poisson found no surface through the " + std::to_string(points.size()) +
                                               " points (too few, or normals inconsistent)");
   }
-  return to_triangle_mesh(mesh);
+  core::TriangleMesh closed = to_triangle_mesh(mesh);
+  if (options.trim_distance_spacings == 0.0) return closed;
+  core::TriangleMesh trimmed =
+      keep_faces_near_points(closed, points.points, options.trim_distance_spacings * spacing_m);
+  if (trimmed.num_faces() == 0) {
+    throw core::InputError(points.source, "poisson's surface passes farther than " +
+                                              core::format_number(options.trim_distance_spacings) +
+                                              " average spacings from every one of the " +
+                                              std::to_string(points.size()) + " points (normals inconsistent?)");
+  }
+  return trimmed;
 }
 
 }  // namespace palpate::reconstruct

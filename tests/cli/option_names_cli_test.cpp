@@ -57,7 +57,8 @@ TEST_F(OptionNames, ReconstructNamesEveryMethodsFlag) {
                      {"--poisson-angle", "45"},
                      {"--poisson-radius", "0"},
                      {"--poisson-distance", "-1"},
-                     {"--poisson-min-thickness", "2"}});
+                     {"--poisson-min-thickness", "2"},
+                     {"--poisson-trim", "-1"}});
   expect_each_named(base + "alpha-wrap", mesh,
                     {{"--relative-alpha", "0"}, {"--relative-offset", "-5"}, {"--alpha", "-1"}, {"--offset", "-1"}});
   expect_each_named(base + "afsr", mesh, {{"--afsr-radius-ratio", "0.5"}, {"--afsr-beta", "2"}});

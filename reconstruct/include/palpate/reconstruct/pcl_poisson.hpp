@@ -1,0 +1,30 @@
+#pragma once
+// PCL's Poisson surface reconstruction (pcl::Poisson: Kazhdan's PoissonRecon
+// on an adaptive octree, marching cubes of the indicator function) with the
+// defaults of PCL's own pcl_poisson_reconstruction tool. It is the peer that
+// bench/reconstruct_bench.cpp runs beside palpate's Poisson on the same points.
+
+#include "palpate/core/triangle_mesh.hpp"
+#include "palpate/reconstruct/preprocessing.hpp"
+
+namespace palpate::reconstruct {
+
+struct PclPoissonOptions {
+  /// Maximum depth of the octree: the finest cell is the bounding cube / 2^depth; in [1, 12].
+  int depth = 8;
+  /// Depth from which the solver works on blocks, and the iso-surface extraction; in [1, depth].
+  int solver_divide = 8;
+  int iso_divide = 8;
+  /// Weight of the interpolation of the points (screening); ≥ 0.
+  double point_weight = 4.0;
+
+  /// Throws core::OptionError naming the bad field ("Struct::field").
+  void validate() const;
+};
+
+/// Requires points.has_normals() and at least 4 points. Throws
+/// core::InputError naming points.source when PCL finds no surface.
+[[nodiscard]] core::TriangleMesh reconstruct_pcl_poisson(const OrientedPoints& points,
+                                                         const PclPoissonOptions& options);
+
+}  // namespace palpate::reconstruct
