@@ -1,5 +1,6 @@
 // Poisson and alpha wrapping of 20,000 oriented points drawn uniformly on cup1
-// and on the spheres object (target: each ≤ 3 s on one core), the
+// and on the spheres object (target: each ≤ 3 s on one core), Poisson of a
+// noisy open patch scored beside PCL's Poisson (its ratio and F-scores), the
 // preprocessing of a 100,000-sample cloud, and one 1 ms episode step of the
 // occupancy recorder with a hand's worth of links.
 
@@ -77,7 +78,10 @@ BENCHMARK(BM_AlphaWrap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iteratio
 // the same points. Scored against the whole object: precision (and the
 // reconstruction's side of Chamfer and Hausdorff) against the whole mesh,
 // recall against the sampled region. Args: case (0 cup4 inside, 1 mug-100
-// inside, 2 the whole spheres object), σ in µm.
+// inside, 2 the whole spheres object), σ in µm. Counters: F5mm, precision,
+// recall, chamfer_mm, hausdorff_mm, faces, wall_s (the mean wall time of the
+// method alone, preprocessing excluded), and for PCL pcl_over_palpate, its
+// wall time over palpate's on the same case (run BM_PoissonPatch with it).
 struct PatchCase {
   const char* object;
   const char* region;
@@ -150,6 +154,16 @@ void BM_PoissonPatch(benchmark::State& state) {
   score(state, p, mesh, seconds);
 }
 
+// The closed level set (--poisson-trim 0), as palpate's Poisson was before trimming.
+void BM_PoissonClosedPatch(benchmark::State& state) {
+  const Patch& p = patch(state.range(0), state.range(1));
+  reconstruct::PoissonOptions closed;
+  closed.trim_distance_spacings = 0.0;
+  core::TriangleMesh mesh;
+  const double seconds = timed_runs(state, [&] { return reconstruct::reconstruct_poisson(p.points, closed); }, mesh);
+  score(state, p, mesh, seconds);
+}
+
 void BM_PclPoissonPatch(benchmark::State& state) {
   const Patch& p = patch(state.range(0), state.range(1));
   core::TriangleMesh mesh;
@@ -161,9 +175,10 @@ void BM_PclPoissonPatch(benchmark::State& state) {
 
 void patch_args(benchmark::internal::Benchmark* b) {
   b->Args({0, 1000})->Args({0, 0})->Args({0, 2000})->Args({1, 1000})->Args({2, 1000});
-  b->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+  b->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 }
 BENCHMARK(BM_PoissonPatch)->Apply(patch_args);
+BENCHMARK(BM_PoissonClosedPatch)->Args({0, 1000})->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 BENCHMARK(BM_PclPoissonPatch)->Apply(patch_args);
 
 // Voxel grid and outlier removal of 100,000 samples with normals (what a run

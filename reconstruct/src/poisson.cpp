@@ -66,17 +66,16 @@ core::TriangleMesh reconstruct_poisson(const OrientedPoints& points, const Poiss
     throw core::InputError(points.source, "poisson found no surface through the " + std::to_string(points.size()) +
                                               " points (too few, or normals inconsistent)");
   }
-  core::TriangleMesh closed = to_triangle_mesh(mesh);
-  if (options.trim_distance_spacings == 0.0) return closed;
-  core::TriangleMesh trimmed =
-      keep_faces_near_points(closed, points.points, options.trim_distance_spacings * spacing_m);
-  if (trimmed.num_faces() == 0) {
-    throw core::InputError(points.source, "poisson's surface passes farther than " +
-                                              core::format_number(options.trim_distance_spacings) +
-                                              " average spacings from every one of the " +
-                                              std::to_string(points.size()) + " points (normals inconsistent?)");
+  if (options.trim_distance_spacings > 0.0) {
+    trim_to_points(mesh, points.points, options.trim_distance_spacings * spacing_m, spacing_m);
+    if (mesh.number_of_faces() == 0) {
+      throw core::InputError(points.source, "poisson's surface passes farther than " +
+                                                core::format_number(options.trim_distance_spacings) +
+                                                " average spacings from every one of the " +
+                                                std::to_string(points.size()) + " points (normals inconsistent?)");
+    }
   }
-  return trimmed;
+  return to_triangle_mesh(mesh);
 }
 
 }  // namespace palpate::reconstruct

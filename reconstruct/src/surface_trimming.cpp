@@ -1,7 +1,11 @@
-// Trimming a surface to its points with a PCL k-d tree of the points.
+// Trimming a surface to its points: a PCL k-d tree of the points, CGAL's edge
+// splitting and repair of the cut.
 
 #include "surface_trimming.hpp"
 
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/repair.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
@@ -9,59 +13,101 @@
 #include <vector>
 
 namespace palpate::reconstruct {
+namespace {
 
-core::TriangleMesh keep_faces_near_points(const core::TriangleMesh& mesh, const Eigen::MatrixX3d& points,
-                                          double max_distance_m) {
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  cloud->resize(static_cast<std::size_t>(points.rows()));
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    (*cloud)[static_cast<std::size_t>(i)].getVector3fMap() = points.row(i).transpose().cast<float>();
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Vertex = SurfaceMesh::Vertex_index;
+using Face = SurfaceMesh::Face_index;
+using Edge = SurfaceMesh::Edge_index;
+
+// Each round splits the straddling faces' long edges; the fans it makes
+// straddle in turn with shorter edges, so a few rounds bring a face of
+// tens of spacings down to edge_m.
+constexpr int kSplitRounds = 6;
+
+class PointProximity {
+ public:
+  PointProximity(const Eigen::MatrixX3d& points, double max_distance_m)
+      : points_(points), bound_m2_(max_distance_m * max_distance_m) {
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    cloud->resize(static_cast<std::size_t>(points.rows()));
+    for (Eigen::Index i = 0; i < points.rows(); ++i) {
+      (*cloud)[static_cast<std::size_t>(i)].getVector3fMap() = points.row(i).transpose().cast<float>();
+    }
+    tree_.setInputCloud(cloud);
   }
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud(cloud);
-  std::vector<int> index(1);
-  std::vector<float> squared_m2(1);
-  // The tree searches in float; the distance to the point it finds is measured in double.
-  const double bound_m2 = max_distance_m * max_distance_m;
-  const auto near = [&](const Eigen::Vector3d& p) {
+
+  /// Whether a point lies within the bound of `p`. The tree searches in float;
+  /// the distance to the point it finds is measured in double.
+  bool near(const Kernel::Point_3& p) {
     pcl::PointXYZ query;
-    query.getVector3fMap() = p.cast<float>();
-    if (tree.nearestKSearch(query, 1, index, squared_m2) < 1) return false;
-    return (points.row(index[0]).transpose() - p).squaredNorm() <= bound_m2;
+    query.x = static_cast<float>(p.x());
+    query.y = static_cast<float>(p.y());
+    query.z = static_cast<float>(p.z());
+    if (tree_.nearestKSearch(query, 1, index_, squared_m2_) < 1) return false;
+    const Eigen::Vector3d found = points_.row(index_[0]).transpose();
+    return (found - Eigen::Vector3d(p.x(), p.y(), p.z())).squaredNorm() <= bound_m2_;
+  }
+
+ private:
+  const Eigen::MatrixX3d& points_;
+  double bound_m2_;
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  std::vector<int> index_ = std::vector<int>(1);
+  std::vector<float> squared_m2_ = std::vector<float>(1);
+};
+
+}  // namespace
+
+void trim_to_points(SurfaceMesh& mesh, const Eigen::MatrixX3d& points, double max_distance_m, double edge_m) {
+  PointProximity proximity(points, max_distance_m);
+  // -1: not measured yet (vertices the splits add start so).
+  auto [vertex_near, created] = mesh.add_property_map<Vertex, signed char>("v:palpate_near", -1);
+  const auto near = [&](Vertex v) {
+    if (vertex_near[v] < 0) vertex_near[v] = proximity.near(mesh.point(v)) ? 1 : 0;
+    return vertex_near[v] == 1;
+  };
+  /// 2: kept; 1: cut but some corner is near (the face straddles the cut); 0: far.
+  const auto classify = [&](Face f) {
+    int near_corners = 0;
+    for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) near_corners += near(v) ? 1 : 0;
+    if (near_corners == 0) return 0;
+    if (near_corners < 3) return 1;
+    const auto h = mesh.halfedge(f);
+    const Kernel::Point_3 centroid = CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                                                    mesh.point(mesh.target(mesh.next(h))));
+    return proximity.near(centroid) ? 2 : 1;
   };
 
-  std::vector<char> vertex_near(static_cast<std::size_t>(mesh.vertices.rows()));
-  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
-    vertex_near[static_cast<std::size_t>(v)] = near(mesh.vertices.row(v).transpose());
-  }
-  std::vector<Eigen::Index> kept_faces;
-  kept_faces.reserve(static_cast<std::size_t>(mesh.faces.rows()));
-  for (Eigen::Index f = 0; f < mesh.faces.rows(); ++f) {
-    const Eigen::Vector3i corners = mesh.faces.row(f).transpose();
-    if (!vertex_near[corners(0)] || !vertex_near[corners(1)] || !vertex_near[corners(2)]) continue;
-    const Eigen::Vector3d centroid =
-        (mesh.vertices.row(corners(0)) + mesh.vertices.row(corners(1)) + mesh.vertices.row(corners(2))).transpose() /
-        3.0;
-    if (near(centroid)) kept_faces.push_back(f);
+  for (int round = 0; round < kSplitRounds; ++round) {
+    std::vector<Edge> long_edges;
+    for (const Face f : mesh.faces()) {
+      if (classify(f) != 1) continue;
+      // The edges the cut crosses (a near and a far end); when all three corners
+      // are near and the centroid is not, every edge.
+      int near_corners = 0;
+      for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) near_corners += near(v) ? 1 : 0;
+      for (const auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+        if (near_corners < 3 && near(mesh.source(h)) == near(mesh.target(h))) continue;
+        if (CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))) > edge_m * edge_m) {
+          long_edges.push_back(mesh.edge(h));
+        }
+      }
+    }
+    if (long_edges.empty()) break;
+    std::sort(long_edges.begin(), long_edges.end());
+    long_edges.erase(std::unique(long_edges.begin(), long_edges.end()), long_edges.end());
+    PMP::split_long_edges(long_edges, edge_m, mesh);
   }
 
-  core::TriangleMesh trimmed;
-  std::vector<int> new_index(static_cast<std::size_t>(mesh.vertices.rows()), -1);
-  int vertices = 0;
-  trimmed.faces.resize(static_cast<Eigen::Index>(kept_faces.size()), 3);
-  for (std::size_t k = 0; k < kept_faces.size(); ++k) {
-    for (int c = 0; c < 3; ++c) {
-      int& renumbered = new_index[static_cast<std::size_t>(mesh.faces(kept_faces[k], c))];
-      if (renumbered < 0) renumbered = vertices++;
-      trimmed.faces(static_cast<Eigen::Index>(k), c) = renumbered;
-    }
+  std::vector<Face> cut;
+  for (const Face f : mesh.faces()) {
+    if (classify(f) != 2) cut.push_back(f);
   }
-  trimmed.vertices.resize(vertices, 3);
-  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v) {
-    const int renumbered = new_index[static_cast<std::size_t>(v)];
-    if (renumbered >= 0) trimmed.vertices.row(renumbered) = mesh.vertices.row(v);
-  }
-  return trimmed;
+  for (const Face f : cut) CGAL::Euler::remove_face(mesh.halfedge(f), mesh);
+  PMP::duplicate_non_manifold_vertices(mesh);
+  mesh.remove_property_map(vertex_near);
+  mesh.collect_garbage();
 }
 
 }  // namespace palpate::reconstruct

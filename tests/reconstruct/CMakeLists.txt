@@ -6,3 +6,6 @@ target_link_libraries(surface_reconstruction_test PRIVATE palpate_evaluate palpa
 palpate_test(occupancy_test.cpp palpate_reconstruct)
 palpate_test(sparse_cloud_test.cpp palpate_reconstruct)
 target_link_libraries(sparse_cloud_test PRIVATE palpate_evaluate palpate_objects)
+# Poisson trimmed to open patches (a band inside cup1, cup4's noisy inside): about a second each.
+palpate_test(poisson_test.cpp palpate_reconstruct LABELS slow)
+target_link_libraries(poisson_test PRIVATE palpate_evaluate palpate_objects)

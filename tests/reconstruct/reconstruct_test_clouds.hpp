@@ -60,6 +60,17 @@ inline core::TactileCloud cup_band_cloud() {
   return cloud;
 }
 
+/// `count` uniform samples of region `region` of `object`, each moved along its
+/// normal by N(0, noise_m²) (noise_m > 0), with the exact normals: a noisy open patch.
+inline core::TactileCloud noisy_region_cloud(const core::GroundTruthObject& object, const std::string& region,
+                                             Eigen::Index count, double noise_m, std::uint64_t seed) {
+  evaluate::SurfaceSamples samples = evaluate::sample_surface_uniformly(core::region_mesh(object, region), count, seed);
+  std::mt19937_64 random(seed + 1);
+  std::normal_distribution<double> noise(0.0, noise_m);
+  for (Eigen::Index i = 0; i < samples.size(); ++i) samples.points.row(i) += noise(random) * samples.normals.row(i);
+  return cloud_from(samples);
+}
+
 /// F-score at τ of `reconstruction` against `truth`, from 20,000 samples of each.
 inline double fscore_at(const core::TriangleMesh& reconstruction, const core::TriangleMesh& truth, double tau_m) {
   evaluate::MeshComparisonOptions options;

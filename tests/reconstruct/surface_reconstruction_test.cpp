@@ -40,7 +40,9 @@ TEST_P(DenseSamples, PoissonIsWithinFiveMillimetres) {
   const double f = testing::fscore_at(result.mesh, truth_, kTau);
   std::printf("%s poisson: %lld faces, F@5mm %.4f\n", GetParam(), static_cast<long long>(result.mesh.num_faces()), f);
   EXPECT_GE(f, 0.95);
-  // The implicit function's level set is closed and its winding follows the normals.
+  // The implicit function's level set is closed and its winding follows the
+  // normals; on samples of a whole closed object no face is far from them, so
+  // trimming leaves it closed.
   const geometry::MeshValidity validity = geometry::check_mesh_validity(result.mesh);
   EXPECT_TRUE(validity.closed);
   EXPECT_GT(validity.volume_m3, 0.0);
