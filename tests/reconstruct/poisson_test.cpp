@@ -11,6 +11,7 @@
 #include "palpate/evaluate/point_index.hpp"
 #include "palpate/geometry/mesh_validity.hpp"
 #include "palpate/geometry/surface_distance.hpp"
+#include "palpate/reconstruct/pcl_poisson.hpp"
 #include "reconstruct_test_clouds.hpp"
 
 namespace palpate::reconstruct {
@@ -67,6 +68,14 @@ TEST_F(PoissonOnABand, ClosedOptionClosesTheBandFarFromThePoints) {
   EXPECT_GE(points_within(points_.points, mesh, 0.001), 0.99);
   // What the trimming removes: the level set closes the band far from it.
   EXPECT_GT(surface_to_points_max_m(mesh, points_.points), 10.0 * spacing_m_);
+}
+
+TEST_F(PoissonOnABand, PclPoissonTheBenchsPeerCoversThePoints) {
+  const core::TriangleMesh mesh = reconstruct_pcl_poisson(points_, {});
+  EXPECT_GE(points_within(points_.points, mesh, 0.001), 0.99);
+  PclPoissonOptions deeper_than_possible;
+  deeper_than_possible.depth = 13;
+  EXPECT_THROW(deeper_than_possible.validate(), core::OptionError);
 }
 
 TEST(PoissonTrim, NoisyCupInsideIsWithinFiveMillimetresOfTheWholeCup) {
