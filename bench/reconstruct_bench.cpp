@@ -154,7 +154,7 @@ void BM_PoissonPatch(benchmark::State& state) {
   score(state, p, mesh, seconds);
 }
 
-// The closed level set (--poisson-trim 0), as palpate's Poisson was before trimming.
+// The closed level set (--poisson-trim 0) on the same points.
 void BM_PoissonClosedPatch(benchmark::State& state) {
   const Patch& p = patch(state.range(0), state.range(1));
   reconstruct::PoissonOptions closed;
