@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <map>
 #include <string>
 #include <utility>
@@ -79,9 +80,10 @@ BENCHMARK(BM_AlphaWrap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iteratio
 // reconstruction's side of Chamfer and Hausdorff) against the whole mesh,
 // recall against the sampled region. Args: case (0 cup4 inside, 1 mug-100
 // inside, 2 the whole spheres object), σ in µm. Counters: F5mm, precision,
-// recall, chamfer_mm, hausdorff_mm, faces, wall_s (the mean wall time of the
-// method alone, preprocessing excluded), and for PCL pcl_over_palpate, its
-// wall time over palpate's on the same case (run BM_PoissonPatch with it).
+// recall, chamfer_mm, hausdorff_mm, faces, wall_s and cpu_s (the mean wall and
+// process CPU time of the method alone, preprocessing excluded), and for PCL
+// pcl_over_palpate_wall and _cpu, its times over palpate's on the same case
+// (run BM_PoissonPatch with it).
 struct PatchCase {
   const char* object;
   const char* region;
@@ -112,13 +114,19 @@ const Patch& patch(std::int64_t index, std::int64_t noise_um) {
   return p;
 }
 
-/// Wall time of the last palpate Poisson run per (case, σ), s: the peer's ratio.
-std::map<std::pair<std::int64_t, std::int64_t>, double>& palpate_times_s() {
-  static std::map<std::pair<std::int64_t, std::int64_t>, double> times;
+/// Mean wall and process CPU time of one run of a method, s.
+struct RunTimes {
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+};
+
+/// palpate's Poisson times per (case, σ), for the peer's ratio.
+std::map<std::pair<std::int64_t, std::int64_t>, RunTimes>& palpate_times() {
+  static std::map<std::pair<std::int64_t, std::int64_t>, RunTimes> times;
   return times;
 }
 
-void score(benchmark::State& state, const Patch& p, const core::TriangleMesh& mesh, double seconds) {
+void score(benchmark::State& state, const Patch& p, const core::TriangleMesh& mesh, const RunTimes& times) {
   evaluate::MeshComparisonOptions options;
   options.taus_m = {0.005};
   options.reconstruction_samples = 100000;
@@ -129,29 +137,32 @@ void score(benchmark::State& state, const Patch& p, const core::TriangleMesh& me
   state.counters["chamfer_mm"] = 1e3 * comparison.chamfer_m;
   state.counters["hausdorff_mm"] = 1e3 * comparison.hausdorff_m;
   state.counters["faces"] = static_cast<double>(mesh.num_faces());
-  state.counters["wall_s"] = seconds;
+  state.counters["wall_s"] = times.wall_s;
+  state.counters["cpu_s"] = times.cpu_s;
   state.SetLabel(p.label);
 }
 
 template <class Method>
-double timed_runs(benchmark::State& state, Method method, core::TriangleMesh& mesh) {
-  double total_s = 0.0;
+RunTimes timed_runs(benchmark::State& state, Method method, core::TriangleMesh& mesh) {
+  RunTimes total;
   int runs = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     mesh = method();
-    total_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    total.cpu_s += static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    total.wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++runs;
   }
-  return total_s / runs;
+  return {total.wall_s / runs, total.cpu_s / runs};
 }
 
 void BM_PoissonPatch(benchmark::State& state) {
   const Patch& p = patch(state.range(0), state.range(1));
   core::TriangleMesh mesh;
-  const double seconds = timed_runs(state, [&] { return reconstruct::reconstruct_poisson(p.points, {}); }, mesh);
-  palpate_times_s()[{state.range(0), state.range(1)}] = seconds;
-  score(state, p, mesh, seconds);
+  const RunTimes times = timed_runs(state, [&] { return reconstruct::reconstruct_poisson(p.points, {}); }, mesh);
+  palpate_times()[{state.range(0), state.range(1)}] = times;
+  score(state, p, mesh, times);
 }
 
 // The closed level set (--poisson-trim 0) on the same points.
@@ -160,17 +171,21 @@ void BM_PoissonClosedPatch(benchmark::State& state) {
   reconstruct::PoissonOptions closed;
   closed.trim_distance_spacings = 0.0;
   core::TriangleMesh mesh;
-  const double seconds = timed_runs(state, [&] { return reconstruct::reconstruct_poisson(p.points, closed); }, mesh);
-  score(state, p, mesh, seconds);
+  const RunTimes times = timed_runs(state, [&] { return reconstruct::reconstruct_poisson(p.points, closed); }, mesh);
+  score(state, p, mesh, times);
 }
 
+// On a shared machine the CPU ratio is the steadier of the two.
 void BM_PclPoissonPatch(benchmark::State& state) {
   const Patch& p = patch(state.range(0), state.range(1));
   core::TriangleMesh mesh;
-  const double seconds = timed_runs(state, [&] { return reconstruct::reconstruct_pcl_poisson(p.points, {}); }, mesh);
-  score(state, p, mesh, seconds);
-  const auto palpate = palpate_times_s().find({state.range(0), state.range(1)});
-  if (palpate != palpate_times_s().end()) state.counters["pcl_over_palpate"] = seconds / palpate->second;
+  const RunTimes times = timed_runs(state, [&] { return reconstruct::reconstruct_pcl_poisson(p.points, {}); }, mesh);
+  score(state, p, mesh, times);
+  const auto palpate = palpate_times().find({state.range(0), state.range(1)});
+  if (palpate != palpate_times().end()) {
+    state.counters["pcl_over_palpate_wall"] = times.wall_s / palpate->second.wall_s;
+    state.counters["pcl_over_palpate_cpu"] = times.cpu_s / palpate->second.cpu_s;
+  }
 }
 
 void patch_args(benchmark::internal::Benchmark* b) {

@@ -9,6 +9,7 @@
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -20,9 +21,9 @@ using Vertex = SurfaceMesh::Vertex_index;
 using Face = SurfaceMesh::Face_index;
 using Edge = SurfaceMesh::Edge_index;
 
-// Each round splits the straddling faces' long edges; the fans it makes
-// straddle in turn with shorter edges, so a few rounds bring a face of
-// tens of spacings down to edge_m.
+// Each round splits the long edges the cut crosses; the fans that makes are
+// crossed in turn along shorter edges, so a few rounds bring a face of tens
+// of spacings down to edge_m.
 constexpr int kSplitRounds = 6;
 
 class PointProximity {
@@ -62,33 +63,27 @@ class PointProximity {
 void trim_to_points(SurfaceMesh& mesh, const Eigen::MatrixX3d& points, double max_distance_m, double edge_m) {
   PointProximity proximity(points, max_distance_m);
   // -1: not measured yet (vertices the splits add start so).
-  auto [vertex_near, created] = mesh.add_property_map<Vertex, signed char>("v:palpate_near", -1);
+  auto vertex_near = mesh.add_property_map<Vertex, signed char>("v:palpate_near", -1).first;
   const auto near = [&](Vertex v) {
     if (vertex_near[v] < 0) vertex_near[v] = proximity.near(mesh.point(v)) ? 1 : 0;
     return vertex_near[v] == 1;
   };
-  /// 2: kept; 1: cut but some corner is near (the face straddles the cut); 0: far.
-  const auto classify = [&](Face f) {
-    int near_corners = 0;
-    for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) near_corners += near(v) ? 1 : 0;
-    if (near_corners == 0) return 0;
-    if (near_corners < 3) return 1;
-    const auto h = mesh.halfedge(f);
-    const Kernel::Point_3 centroid = CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
-                                                    mesh.point(mesh.target(mesh.next(h))));
-    return proximity.near(centroid) ? 2 : 1;
+  const auto near_corners = [&](Face f) {
+    int count = 0;
+    for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) count += near(v) ? 1 : 0;
+    return count;
   };
 
+  // The cut crosses the edges with a near and a far end: split those of the
+  // faces with one or two near corners. (A face whose corners are all near but
+  // whose centroid is not spans a gap between the points, and goes whole.)
   for (int round = 0; round < kSplitRounds; ++round) {
     std::vector<Edge> long_edges;
     for (const Face f : mesh.faces()) {
-      if (classify(f) != 1) continue;
-      // The edges the cut crosses (a near and a far end); when all three corners
-      // are near and the centroid is not, every edge.
-      int near_corners = 0;
-      for (const Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) near_corners += near(v) ? 1 : 0;
+      const int corners = near_corners(f);
+      if (corners == 0 || corners == 3) continue;
       for (const auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
-        if (near_corners < 3 && near(mesh.source(h)) == near(mesh.target(h))) continue;
+        if (near(mesh.source(h)) == near(mesh.target(h))) continue;
         if (CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))) > edge_m * edge_m) {
           long_edges.push_back(mesh.edge(h));
         }
@@ -102,7 +97,13 @@ void trim_to_points(SurfaceMesh& mesh, const Eigen::MatrixX3d& points, double ma
 
   std::vector<Face> cut;
   for (const Face f : mesh.faces()) {
-    if (classify(f) != 2) cut.push_back(f);
+    bool kept = near_corners(f) == 3;
+    if (kept) {
+      const auto h = mesh.halfedge(f);
+      kept = proximity.near(CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                                           mesh.point(mesh.target(mesh.next(h)))));
+    }
+    if (!kept) cut.push_back(f);
   }
   for (const Face f : cut) CGAL::Euler::remove_face(mesh.halfedge(f), mesh);
   PMP::duplicate_non_manifold_vertices(mesh);

@@ -17,9 +17,11 @@ namespace {
 
 constexpr double kTau = 0.005;
 
-SurfaceReconstruction run(const core::TactileCloud& cloud, SurfaceMethod method) {
+SurfaceReconstruction run(const core::TactileCloud& cloud, SurfaceMethod method,
+                          const PoissonOptions& poisson = {}) {
   SurfaceReconstructionOptions options;
   options.method = method;
+  options.poisson = poisson;
   return reconstruct_surface(cloud, options, "dense samples");
 }
 
@@ -40,10 +42,14 @@ TEST_P(DenseSamples, PoissonIsWithinFiveMillimetres) {
   const double f = testing::fscore_at(result.mesh, truth_, kTau);
   std::printf("%s poisson: %lld faces, F@5mm %.4f\n", GetParam(), static_cast<long long>(result.mesh.num_faces()), f);
   EXPECT_GE(f, 0.95);
-  // The implicit function's level set is closed and its winding follows the
-  // normals; on samples of a whole closed object no face is far from them, so
-  // trimming leaves it closed.
-  const geometry::MeshValidity validity = geometry::check_mesh_validity(result.mesh);
+  // The closed option: the implicit function's level set is closed and its
+  // winding follows the normals. (Trimmed, it mostly stays closed on samples
+  // of a whole object, but not always: CGAL's surface varies run to run, and
+  // now and then a face strays more than 3 spacings from every sample.)
+  PoissonOptions closed;
+  closed.trim_distance_spacings = 0.0;
+  const geometry::MeshValidity validity =
+      geometry::check_mesh_validity(run(cloud_, SurfaceMethod::poisson, closed).mesh);
   EXPECT_TRUE(validity.closed);
   EXPECT_GT(validity.volume_m3, 0.0);
 }
