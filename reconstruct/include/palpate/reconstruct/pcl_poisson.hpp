@@ -12,10 +12,11 @@ namespace palpate::reconstruct {
 struct PclPoissonOptions {
   /// Maximum depth of the octree: the finest cell is the bounding cube / 2^depth; in [1, 12].
   int depth = 8;
-  /// Depth from which the solver works on blocks, and the iso-surface extraction; in [1, depth].
+  /// Depths from which the solver and the iso-surface extraction work block by
+  /// block (less memory, more time); each in [1, depth].
   int solver_divide = 8;
   int iso_divide = 8;
-  /// Weight of the interpolation of the points (screening); ≥ 0.
+  /// Weight of interpolating the points against the smoothness of the indicator; ≥ 0.
   double point_weight = 4.0;
 
   /// Throws core::OptionError naming the bad field ("Struct::field").

@@ -43,7 +43,7 @@ struct PoissonOptions {
 [[nodiscard]] Eigen::Index poisson_minimum_points(const PoissonOptions& options);
 
 /// Requires points.has_normals(). Closed and consistently oriented when
-/// trim_distance_spacings is 0; otherwise open wherever the points are. Throws
+/// trim_distance_spacings is 0; otherwise open where the points end. Throws
 /// core::InputError naming points.source for fewer than poisson_minimum_points,
 /// for points that do not span a volume (see min_thickness_ratio), or when CGAL
 /// finds no implicit function or no surface (none left after trimming).
