@@ -9,6 +9,8 @@ add_library(palpate_experiment
   src/placed_ground_truth.cpp
   src/run_directory.cpp
   src/progress_line.cpp
+  src/link_trajectory.cpp
+  src/link_pose_recorder.cpp
   src/exploration.cpp
   src/run_scoring.cpp
   src/experiment_table.cpp

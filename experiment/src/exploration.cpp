@@ -12,6 +12,7 @@
 #include "palpate/core/mesh_io.hpp"
 #include "palpate/core/tactile_cloud_recorder.hpp"
 #include "palpate/core/time_series_recorder.hpp"
+#include "palpate/experiment/link_pose_recorder.hpp"
 #include "palpate/experiment/progress_line.hpp"
 #include "palpate/sim/arm_ik.hpp"
 #include "palpate/sim/episode.hpp"
@@ -146,6 +147,9 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   sim::Episode episode(robot, world, dynamics, skin, *prepared.controller);
   episode.add_recorder(cloud);
   episode.add_recorder(series);
+  LinkPoseRecorder poses(trajectory_links(robot), scene.T_world_object, world_options.time_step_s,
+                         run.file("links.json"), run.file("trajectory.csv"));
+  episode.add_recorder(poses);
   std::optional<reconstruct::OccupancyRecorder> occupancy;
   if (settings.occupancy) {
     occupancy.emplace(sim::hand_primitives(robot), run.file("occupancy.bt"), settings.occupancy_options);

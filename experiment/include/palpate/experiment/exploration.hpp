@@ -1,7 +1,8 @@
 #pragma once
 // One exploration run of a scene, end to end (`palpate explore`): robot,
 // world, object, tactile skin, controller, the episode, and the run
-// directory with tactile.pcd/.ply, timeseries.csv, occupancy.bt and run.json.
+// directory with tactile.pcd/.ply, timeseries.csv, trajectory.csv and links.json
+// (the link poses at 50 Hz), occupancy.bt and run.json.
 //
 // Everything the scene names is read and checked before the run directory
 // is created, so bad input leaves nothing behind. With an arm and reference
