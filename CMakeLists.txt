@@ -65,6 +65,13 @@ find_package(Threads REQUIRED)
 find_package(Bullet REQUIRED CONFIG CONFIGS BulletConfig-float64.cmake
              PATHS /usr/lib/x86_64-linux-gnu/cmake/bullet NO_DEFAULT_PATH)
 find_package(urdfdom REQUIRED)
+# The viewer's page carries three.js and its OrbitControls (Debian's libjs-three, r111).
+find_file(PALPATE_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
+find_file(PALPATE_ORBIT_CONTROLS_JS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls
+          NO_DEFAULT_PATH)
+if(NOT PALPATE_THREE_JS OR NOT PALPATE_ORBIT_CONTROLS_JS)
+  message(FATAL_ERROR "three.js not found: install libjs-three (scripts/bootstrap does)")
+endif()
 
 set(PALPATE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 

@@ -8,6 +8,7 @@ add_executable(palpate
   report.cpp
   sweep.cpp
   demo.cpp
+  view.cpp
   signal_cleanup.cpp
 )
 target_link_libraries(palpate PRIVATE palpate_experiment palpate_objects palpate_geometry CLI11::CLI11)

@@ -16,6 +16,7 @@ void add_reconstruct_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 /// Prints the one error line of `e` as main() does (bad input, or an
 /// internal failure) and returns its exit code, 2 or 1.

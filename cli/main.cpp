@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   palpate::cli::add_report_command(app);
   palpate::cli::add_sweep_command(app);
   palpate::cli::add_demo_command(app);
+  palpate::cli::add_view_command(app);
 
   try {
     app.parse(argc, argv);

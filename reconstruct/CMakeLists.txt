@@ -17,6 +17,7 @@ add_library(palpate_reconstruct
   src/surface_reconstruction.cpp
   src/occupancy_recorder.cpp
   src/occupancy_volumes.cpp
+  src/occupied_voxels.cpp
 )
 target_include_directories(palpate_reconstruct PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(palpate_reconstruct

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "octree_volumes.hpp"
@@ -27,8 +28,7 @@ OccupancyVolumes measure_tree(const octomap::OcTree& tree, const Eigen::AlignedB
   return volumes;
 }
 
-OccupancyVolumes measure_occupancy(const std::filesystem::path& map_path,
-                                   const std::optional<Eigen::AlignedBox3d>& box) {
+std::unique_ptr<octomap::OcTree> read_occupancy_file(const std::filesystem::path& map_path) {
   const std::filesystem::path file =
       std::filesystem::is_directory(map_path) ? map_path / "occupancy.bt" : map_path;
   std::ifstream in(file, std::ios::binary);
@@ -40,14 +40,22 @@ OccupancyVolumes measure_occupancy(const std::filesystem::path& map_path,
     throw core::InputError(file, "not an OctoMap binary file (.bt)");
   }
   in.seekg(0);
-  octomap::OcTree tree(0.1);
+  auto tree = std::make_unique<octomap::OcTree>(0.1);
   bool read = false;
   {
     const MutedStdErr muted;
-    read = tree.readBinary(in);
+    read = tree->readBinary(in);
   }
   if (!read) throw core::InputError(file, "cannot read the OctoMap binary file (truncated or corrupt)");
+  return tree;
+}
 
+OccupancyVolumes measure_occupancy(const std::filesystem::path& map_path,
+                                   const std::optional<Eigen::AlignedBox3d>& box) {
+  const std::unique_ptr<octomap::OcTree> read = read_occupancy_file(map_path);
+  const octomap::OcTree& tree = *read;
+  const std::filesystem::path file =
+      std::filesystem::is_directory(map_path) ? map_path / "occupancy.bt" : map_path;
   Eigen::AlignedBox3d measured_box;
   if (box) {
     measured_box = *box;

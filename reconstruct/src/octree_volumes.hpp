@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 
 #include <iostream>
 #include <sstream>
@@ -19,6 +21,11 @@ namespace palpate::reconstruct {
 /// inside `box`, by state; occupied_bounds covers every occupied leaf, in the
 /// box or not.
 [[nodiscard]] OccupancyVolumes measure_tree(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box);
+
+/// Reads an OctoMap binary file (.bt, or a run directory holding
+/// occupancy.bt). Throws core::InputError naming the file when it is missing,
+/// not an OctoMap binary file, truncated or corrupt.
+[[nodiscard]] std::unique_ptr<octomap::OcTree> read_occupancy_file(const std::filesystem::path& map_path);
 
 /// OctoMap's binary reader reports errors on std::cerr and, through its
 /// OCTOMAP_ERROR macro, with fprintf on stderr; palpate reports to its caller

@@ -48,3 +48,12 @@ palpate_cli_test(malformed_input_campaign_test.cpp palpate_core LABELS slow)
 
 # Signals and stale temporaries (explore and sweep interrupted).
 palpate_cli_test(signals_cli_test.cpp palpate_core)
+
+# palpate view's page: its files and bad input.
+palpate_cli_test(view_cli_test.cpp palpate_experiment)
+
+# palpate view's page in headless Chromium: screenshots, console errors, the
+# slider moving the hand, no network request (a browser start each: slow).
+find_package(PNG REQUIRED)
+palpate_cli_test(view_browser_cli_test.cpp palpate_experiment LABELS slow)
+target_link_libraries(view_browser_cli_test PRIVATE PNG::PNG nlohmann_json::nlohmann_json)
