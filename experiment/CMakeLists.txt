@@ -14,6 +14,7 @@ add_library(palpate_experiment
   src/exploration.cpp
   src/run_scoring.cpp
   src/experiment_table.cpp
+  src/gnuplot.cpp
   src/box_plots.cpp
   src/run_view.cpp
   src/headless_browser.cpp

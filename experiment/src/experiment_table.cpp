@@ -35,22 +35,6 @@ std::string csv_field(const std::string& text) {
   return quoted + "\"";
 }
 
-double quantile(const std::vector<double>& sorted, double p) {
-  const double position = p * static_cast<double>(sorted.size() - 1);
-  const std::size_t below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(below + 1, sorted.size() - 1);
-  return sorted[below] + (position - static_cast<double>(below)) * (sorted[above] - sorted[below]);
-}
-
-/// Gnuplot's quoted string: a backslash or quote escaped.
-std::string gnuplot_string(const std::string& text) {
-  std::string quoted = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    quoted += c;
-  }
-  return quoted + "\"";
-}
 
 /// metrics.json's coverage at 5 mm and bump.json's comparison, when the run has them.
 void read_scores(const std::filesystem::path& dir, ReportedRun& record) {
@@ -62,6 +46,17 @@ void read_scores(const std::filesystem::path& dir, ReportedRun& record) {
         !(*coverage)["0.005"].is_number())
       throw core::InputError(metrics_file, "no number at coverage.0.005 (is it palpate evaluate's metrics.json?)");
     record.coverage_5mm = (*coverage)["0.005"].get<double>();
+    const auto over_time = metrics.find("coverage_over_time");
+    const auto delta = metrics.find("coverage_over_time_delta");
+    if (over_time != metrics.end() && over_time->is_array()) {
+      for (const nlohmann::json& point : *over_time) {
+        if (!point.is_object() || !point.contains("t") || !point["t"].is_number() || !point.contains("coverage") ||
+            !point["coverage"].is_number())
+          throw core::InputError(metrics_file, "coverage_over_time: expected {t, coverage} numbers");
+        record.coverage_over_time.emplace_back(point["t"].get<double>(), point["coverage"].get<double>());
+      }
+      if (delta != metrics.end() && delta->is_number()) record.coverage_over_time_delta_m = delta->get<double>();
+    }
     const auto region = metrics.find("region");
     if (region != metrics.end() && region->is_object() && region->contains("name") && (*region)["name"].is_string())
       record.coverage_region = (*region)["name"].get<std::string>();
@@ -79,12 +74,50 @@ void read_scores(const std::filesystem::path& dir, ReportedRun& record) {
   }
 }
 
+/// The rows in bins of kSeriesBin_s from t = 0.
+std::vector<SeriesBin> series_bins(const std::vector<core::TimeSeriesRow>& rows) {
+  std::vector<SeriesBin> bins;
+  long long steps = 0, in_contact = 0;
+  long long current = -1;
+  const auto close = [&] {
+    if (steps == 0) return;
+    bins.back().contacts /= static_cast<double>(steps);
+    if (in_contact > 0) bins.back().mean_force_N /= static_cast<double>(in_contact);
+  };
+  for (const core::TimeSeriesRow& row : rows) {
+    const long long bin = static_cast<long long>(std::floor(row.t_s / kSeriesBin_s + 1e-9));
+    if (bin != current) {
+      close();
+      bins.push_back({static_cast<double>(bin) * kSeriesBin_s, 0.0, 0.0, 0.0});
+      current = bin;
+      steps = in_contact = 0;
+    }
+    SeriesBin& b = bins.back();
+    ++steps;
+    b.contacts += row.n_contacts;
+    b.max_force_N = std::max(b.max_force_N, row.max_force_N);
+    if (row.n_contacts > 0) {
+      ++in_contact;
+      b.mean_force_N += row.mean_force_N;
+    }
+  }
+  close();
+  return bins;
+}
+
 }  // namespace
+
+double quantile_of_sorted(const std::vector<double>& sorted, double p) {
+  const double position = p * static_cast<double>(sorted.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (position - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
 
 BoxSummary box_summary(std::vector<double> values) {
   if (values.empty()) return {};
   std::sort(values.begin(), values.end());
-  BoxSummary box{0.0, quantile(values, 0.25), quantile(values, 0.5), quantile(values, 0.75), 0.0};
+  BoxSummary box{0.0, quantile_of_sorted(values, 0.25), quantile_of_sorted(values, 0.5), quantile_of_sorted(values, 0.75), 0.0};
   const double reach = 1.5 * (box.q3 - box.q1);
   box.whisker_low = *std::lower_bound(values.begin(), values.end(), box.q1 - reach);
   box.whisker_high = *(std::upper_bound(values.begin(), values.end(), box.q3 + reach) - 1);
@@ -104,6 +137,9 @@ ReportedRun read_reported_run(const std::filesystem::path& dir) {
     contacts.push_back(row.n_contacts);
     max_force.push_back(row.max_force_N);
   }
+  record.contacts_steps.assign(contacts.begin(), contacts.end());
+  record.max_force_steps_N.assign(max_force.begin(), max_force.end());
+  record.series = series_bins(rows);
   if (!max_force.empty()) record.peak_force_N = *std::max_element(max_force.begin(), max_force.end());
   read_scores(dir, record);
   record.contacts_box = box_summary(std::move(contacts));
@@ -294,42 +330,6 @@ std::string runs_csv(std::span<const ReportedRun> runs) {
         << (run.bump_center_error_m ? exact(*run.bump_center_error_m) : "") << ',' << count_events(run.record, "yield")
         << ',' << count_events(run.record, "retreat") << '\n';
   }
-  return out.str();
-}
-
-std::string box_plot_data(std::span<const ReportedRun> runs) {
-  std::vector<std::string> controllers;
-  std::ostringstream out;
-  out << "# x label controller_index | contacts: whisker_low q1 median q3 whisker_high | max force (N): the same\n";
-  int x = 0;
-  for (const ReportedRun& run : runs) {
-    auto known = std::find(controllers.begin(), controllers.end(), run.record.controller);
-    if (known == controllers.end()) known = controllers.insert(controllers.end(), run.record.controller);
-    out << ++x << ' ' << gnuplot_string(run.scene + " " + run.record.controller) << ' ' << (known - controllers.begin() + 1);
-    for (const BoxSummary* box : {&run.contacts_box, &run.max_force_box})
-      out << ' ' << exact(box->whisker_low) << ' ' << exact(box->q1) << ' ' << exact(box->median) << ' '
-          << exact(box->q3) << ' ' << exact(box->whisker_high);
-    out << '\n';
-  }
-  return out.str();
-}
-
-std::string box_plot_script(std::span<const ReportedRun> runs, const std::string& data_file) {
-  std::ostringstream out;
-  out << "# Written by palpate report; run: gnuplot box_plots.gp (in this folder)\n"
-      << "set terminal svg size " << 200 + 60 * runs.size() << ",480 dynamic font 'sans,11'\n"
-      << "set style fill solid 0.35 border -1\nset boxwidth 0.6\nset xtics rotate by -35 noenhanced\n"
-      << "set key off\nset grid ytics\nset bmargin 9\nset rmargin 12\nset xrange [0.3:" << runs.size() + 0.7 << "]\n"
-      << "if (!exists(\"suffix\")) suffix = ''\n";
-  const auto plot = [&](const char* output, const char* title, const char* ylabel, int first) {
-    // candlesticks: x:box_min:whisker_min:whisker_max:box_max, then the colour.
-    out << "set output '" << output << "'.suffix\nset title '" << title << "'\nset ylabel '" << ylabel << "'\n"
-        << "plot " << gnuplot_string(data_file) << " using 1:" << first + 1 << ':' << first << ':' << first + 4
-        << ':' << first + 3 << ":3:xtic(2) with candlesticks lc variable whiskerbars, '' using 1:" << first + 2
-        << ':' << first + 2 << ':' << first + 2 << ':' << first + 2 << " with candlesticks lt -1 lw 2\n";
-  };
-  plot("contacts.svg", "Number of simultaneous contacts (steps with a contact)", "contacts", 4);
-  plot("max_force.svg", "Maximum contact force (steps with a contact)", "max force (N)", 9);
   return out.str();
 }
 

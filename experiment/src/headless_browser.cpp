@@ -17,7 +17,7 @@ namespace {
 /// A page of palpate's holds everything it draws; more than this is a hang.
 constexpr const char* kTimeout_s = "120";
 /// Virtual time the page's scripts get before the picture, ms.
-constexpr const char* kVirtualTimeBudget_ms = "10000";
+constexpr const char* kVirtualTimeBudget_ms = "3000";
 
 bool executable(const std::filesystem::path& file) {
   return std::filesystem::is_regular_file(file) && ::access(file.c_str(), X_OK) == 0;

@@ -31,7 +31,7 @@ std::vector<std::filesystem::path> write_run_figures(const std::filesystem::path
       {"cloud-top.png", "figure=1&t=end&hand=0&view=top"},
       {"cloud-front.png", "figure=1&t=end&hand=0&view=front"},
       {"cloud-side.png", "figure=1&t=end&hand=0&view=side"},
-      {"hand-iso.png", "figure=1&t=end&view=iso"},
+      {"hand-iso.png", "figure=1&t=busiest&view=iso"},
   };
   // The DOM first: a page that reports an error draws no figure.
   const BrowserRun check = run_headless_browser(view_html, figures.front().second, std::nullopt);

@@ -4,7 +4,8 @@
 // fetched. World frame z up, metres, seconds, newtons.
 //
 // The URL's hash sets the state, so that a headless browser can take fixed
-// pictures (experiment/headless_browser.cpp): #t=12.5 (or t=end),
+// pictures (experiment/headless_browser.cpp): #t=12.5 (or t=end, or
+// t=busiest: the frame with the most contacts),
 // color=time|force, view=iso|top|front|side, and object, reconstruction,
 // cloud, hand, voxels = 0|1; figure=1 hides the controls but the colour bar.
 // The page reports what went wrong in #palpate-errors and sets
@@ -307,25 +308,28 @@
     if (!state.playing && state.frame >= frameCount - 1) state.frame = 0;
     state.playing = !state.playing;
     playButton.textContent = state.playing ? 'pause' : 'play';
-    lastTick = null;
+    if (state.playing) requestAnimationFrame(tick);
   });
   document.getElementById('speed').addEventListener('change', (e) => { state.speed = Number(e.target.value); });
 
+  // Drawn on demand (a change of view, time or toggle) and on every frame only
+  // while playing: a still page costs nothing, and a headless browser's
+  // virtual time runs through it at once.
   function render() { renderer.render(scene, camera); }
+  controls.addEventListener('change', render);
   let lastTick = null;
   function tick(now) {
-    if (state.playing && frameCount > 0) {
-      if (lastTick !== null) {
-        const t = Math.min(currentTime() + state.speed * (now - lastTick) / 1000, frameTime[frameCount - 1]);
-        let f = state.frame;
-        while (f + 1 < frameCount && frameTime[f + 1] <= t) ++f;
-        state.frame = f;
-        if (f >= frameCount - 1) { state.playing = false; playButton.textContent = 'play'; }
-        showFrame();
-      }
-      lastTick = now;
+    if (!state.playing || frameCount === 0) { lastTick = null; return; }
+    if (lastTick !== null) {
+      const t = Math.min(currentTime() + state.speed * (now - lastTick) / 1000, frameTime[frameCount - 1]);
+      let f = state.frame;
+      while (f + 1 < frameCount && frameTime[f + 1] <= t) ++f;
+      state.frame = f;
+      if (f >= frameCount - 1) { state.playing = false; playButton.textContent = 'play'; }
+      showFrame();
+      render();
     }
-    render();
+    lastTick = now;
     requestAnimationFrame(tick);
   }
   window.addEventListener('resize', () => {
@@ -339,13 +343,22 @@
   const info = data.run;
   document.getElementById('run-title').textContent = info.title;
   document.getElementById('run-details').textContent = info.details;
+  // The frame with the most contacts (the earliest of ties).
+  function busiestFrame() {
+    let best = 0, most = -1;
+    for (let f = 0; f < frameCount; ++f) {
+      const n = samplesUpTo(frameTime[f] + stepTolerance_s) - samplesUpTo(frameTime[f] - stepTolerance_s);
+      if (n > most) { most = n; best = f; }
+    }
+    return best;
+  }
   const tHash = hash.get('t');
-  state.frame = tHash === 'end' ? Math.max(0, frameCount - 1) : tHash !== null ? frameAt(Number(tHash)) : frameCount > 0 ? frameCount - 1 : 0;
+  const lastFrame = Math.max(0, frameCount - 1);
+  state.frame = tHash === 'end' || tHash === null ? lastFrame : tHash === 'busiest' ? busiestFrame() : frameAt(Number(tHash));
   colorCloud();
   applyVisibility();
   setView(state.view);
   showFrame();
   render();
   document.body.dataset.status = 'ready';
-  requestAnimationFrame(tick);
 })();

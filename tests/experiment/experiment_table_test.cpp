@@ -2,6 +2,7 @@
 // union of their steps in contact (as the thesis pools its cups), not averaged
 // run by run; a run directory is read from its run.json and timeseries.csv.
 
+#include "palpate/experiment/box_plots.hpp"
 #include "palpate/experiment/experiment_table.hpp"
 
 #include <gtest/gtest.h>
@@ -94,9 +95,12 @@ TEST(ExperimentTable, PoolsAControllersRunsOverTheUnionOfTheirSteps) {
   EXPECT_NE(per_run.find("| exp2-cup1 | active | 3 |"), std::string::npos) << per_run;
   const std::string csv = runs_csv(runs);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
+  // Box plots: a box per scene and controller, side by side in the scene's
+  // group, in the controller's colour; every scene pooled in a last group.
   const std::string data = box_plot_data(runs);
-  EXPECT_NE(data.find("\n2 \"exp2-cup1 low-compliance\" 2 "), std::string::npos) << data;  // colour by controller
-  EXPECT_NE(data.find("\n3 \"exp2-cup2 active\" 1 "), std::string::npos) << data;
+  EXPECT_NE(data.find("\n2 16744206 \"exp2-cup1\" \"low-compliance\" 1 "), std::string::npos) << data;
+  EXPECT_NE(data.find("\n4 2062260 \"exp2-cup2\" \"active\" 1 "), std::string::npos) << data;
+  EXPECT_NE(data.find("\n7 2062260 \"all scenes\" \"active\" 2 "), std::string::npos) << data;
 }
 
 TEST(ExperimentTable, PoolsEachScenesSeedsApartAndKeepsTheirPeakForce) {

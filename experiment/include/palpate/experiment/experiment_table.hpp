@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "palpate/core/time_series_recorder.hpp"
@@ -31,6 +32,24 @@ struct BoxSummary {
 /// linearly between order statistics.
 [[nodiscard]] BoxSummary box_summary(std::vector<double> values);
 
+/// The p-quantile (p in [0, 1]) of `sorted` (ascending, not empty),
+/// interpolating linearly between order statistics.
+[[nodiscard]] double quantile_of_sorted(const std::vector<double>& sorted, double p);
+
+/// The width of the bins of ReportedRun::series, s.
+inline constexpr double kSeriesBin_s = 0.1;
+
+/// The time series' steps in [t_s, t_s + kSeriesBin_s).
+struct SeriesBin {
+  double t_s = 0.0;
+  /// The mean number of contacts of the bin's steps.
+  double contacts = 0.0;
+  /// The highest max force of its steps, N.
+  double max_force_N = 0.0;
+  /// The mean of the mean force of its steps with a contact (0 without one), N.
+  double mean_force_N = 0.0;
+};
+
 /// What one run directory (palpate explore) holds for the tables: its
 /// record, the statistics of its time series and its scores.
 struct ReportedRun {
@@ -44,6 +63,16 @@ struct ReportedRun {
   /// Distributions over the steps with a contact (the thesis' Figure 4.14).
   BoxSummary contacts_box;
   BoxSummary max_force_box;
+  /// The number of contacts and the max force (N) of each step with a
+  /// contact, in time order: what box plots pool across runs.
+  std::vector<float> contacts_steps;
+  std::vector<float> max_force_steps_N;
+  /// The time series in bins of kSeriesBin_s, for plots over time.
+  std::vector<SeriesBin> series;
+  /// From DIR/metrics.json when it is there: coverage at its
+  /// coverage_over_time_delta (a fraction) at t = 0, 1, 2 … s.
+  std::vector<std::pair<double, double>> coverage_over_time;
+  double coverage_over_time_delta_m = 0.0;
   /// The highest max force of any step, N (the thesis' "maximum of 1.32 N").
   double peak_force_N = 0.0;
   /// From DIR/metrics.json (palpate evaluate, or sweep --score) when it is
@@ -117,11 +146,5 @@ struct ControllerPool {
 /// coverage_5mm,bump_hit,bump_center_error (the last three empty when the
 /// run has no metrics.json / bump.json).
 [[nodiscard]] std::string runs_csv(std::span<const ReportedRun> runs);
-
-/// Box plots of the runs' number of contacts and max force, one box per run
-/// coloured by controller (the thesis' Figure 4.14): a data file and the
-/// gnuplot script that draws `contacts.svg` and `max_force.svg` from it.
-[[nodiscard]] std::string box_plot_data(std::span<const ReportedRun> runs);
-[[nodiscard]] std::string box_plot_script(std::span<const ReportedRun> runs, const std::string& data_file);
 
 }  // namespace palpate::experiment

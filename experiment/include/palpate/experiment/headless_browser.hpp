@@ -23,7 +23,7 @@ struct BrowserRun {
 };
 
 /// Loads file://PAGE#HASH in a window of width × height px, lets its scripts
-/// run (up to 10 s of virtual time), then writes a PNG screenshot to `png`
+/// run (up to 3 s of virtual time), then writes a PNG screenshot to `png`
 /// (atomically) when one is given, or dumps the DOM when not. Throws
 /// std::runtime_error when the browser is missing, fails, or writes no picture.
 BrowserRun run_headless_browser(const std::filesystem::path& page, const std::string& hash,
