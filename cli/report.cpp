@@ -1,5 +1,6 @@
 // palpate report: the tables of a set of exploration runs, like the thesis'
-// Table 4.3 (a column per controller, pooled over its runs) and a row per run.
+// Table 4.3 (a column per controller, pooled over its runs) and a row per run;
+// their box plots (--plots) and one HTML page of all of it (--html).
 
 #include <filesystem>
 #include <iostream>
@@ -12,6 +13,7 @@
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/experiment/experiment_table.hpp"
+#include "palpate/experiment/html_report.hpp"
 
 namespace palpate::cli {
 namespace {
@@ -21,6 +23,8 @@ struct ReportArguments {
   std::filesystem::path out;
   std::filesystem::path csv;
   std::filesystem::path plots;
+  std::filesystem::path html;
+  bool views = false;
 };
 
 void run_report(const ReportArguments& arguments) {
@@ -33,6 +37,8 @@ void run_report(const ReportArguments& arguments) {
   // ... and every output checked (the plots' directory made) before the first is.
   if (!arguments.out.empty()) core::check_output_file(arguments.out);
   if (!arguments.csv.empty()) core::check_output_file(arguments.csv);
+  if (!arguments.html.empty()) core::check_output_file(arguments.html);
+  if (arguments.views && arguments.html.empty()) throw core::InputError(std::string("--views"), "needs --html (the page that links to the views)");
   if (!arguments.plots.empty()) experiment::make_plots_directory(arguments.plots);
   const std::string markdown = experiment::report_markdown(runs);
   std::cout << markdown;
@@ -48,6 +54,12 @@ void run_report(const ReportArguments& arguments) {
     experiment::write_box_plots(runs, arguments.plots);
     std::cout << "wrote " << (arguments.plots / "contacts.svg").string() << " and "
               << (arguments.plots / "max_force.svg").string() << "\n";
+  }
+  if (!arguments.html.empty()) {
+    experiment::write_html_report(runs, arguments.html, {.write_views = arguments.views});
+    if (arguments.views)
+      for (const experiment::ReportedRun& run : runs) std::cout << "wrote " << (run.dir / "view.html").string() << "\n";
+    std::cout << "wrote " << arguments.html.string() << "\n";
   }
 }
 
@@ -65,6 +77,11 @@ void add_report_command(CLI::App& app) {
   command->add_option("--plots", arguments->plots,
                       "Draw box plots of each run's contacts and max force (contacts.svg, max_force.svg, with "
                       "their data and gnuplot script) into this directory");
+  command->add_option("--html", arguments->html,
+                      "Write one self-contained HTML page: the tables, the box plots, each run's contacts and forces "
+                      "over time, the coverage over time of scored runs, and a link to each run's view");
+  command->add_flag("--views", arguments->views,
+                    "With --html: also write each run's view page (RUN/view.html, as palpate view does)");
   command->callback([arguments] { run_report(*arguments); });
 }
 

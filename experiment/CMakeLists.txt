@@ -19,6 +19,7 @@ add_library(palpate_experiment
   src/run_view.cpp
   src/headless_browser.cpp
   src/run_figures.cpp
+  src/html_report.cpp
   src/child_process.cpp
   src/mpi_world.cpp
   src/sweep_scheduler.cpp

@@ -159,15 +159,17 @@ std::string box_plot_script(std::span<const ReportedRun> runs, const std::string
   std::ostringstream out;
   out << "# Written by palpate report; run: gnuplot box_plots.gp (in this folder)\n"
       << "if (!exists(\"suffix\")) suffix = ''\n"
-      << "set terminal svg size " << std::max(420, 160 + 34 * layout.slots()) << ",460 dynamic font 'sans,12' "
+      << "set terminal svg size " << std::max(560, 300 + 34 * layout.slots()) << ",460 dynamic font 'sans,12' "
       << "background '#ffffff'\n"
-      << "set style fill solid 0.55 border -1\nset boxwidth 0.75\nset grid ytics lc rgb '#dddddd'\n"
-      << "set key outside top center horizontal noenhanced\nset border 3\nset tics nomirror\n"
+      // Box borders and whiskers in the controller's colour, so that a box of
+      // no height (most steps with one number of contacts) still shows it.
+      << "set style fill solid 0.45 border\nset boxwidth 0.75\nset grid ytics lc rgb '#dddddd'\n"
+      << "set key outside right top vertical noenhanced\nset border 3\nset tics nomirror\nset bmargin 7\n"
       << "set xrange [0.2:" << layout.slots() + 0.8 << "]\nset xtics scale 0 noenhanced (";
   for (std::size_t g = 0; g < layout.groups.size(); ++g)
     out << (g ? ", " : "") << gnuplot_string(layout.groups[g]) << ' ' << exact(layout.center(g));
   out << ")\n";
-  if (layout.groups.size() > 3) out << "set xtics rotate by -25\nset bmargin 6\n";
+  if (layout.groups.size() > 3) out << "set xtics rotate by -25\n";
   const auto plot = [&](const char* output, const char* title, const char* ylabel, BoxSummary PooledBox::*member,
                         int first) {
     const auto [low, high] = y_range(boxes, member);
@@ -175,16 +177,17 @@ std::string box_plot_script(std::span<const ReportedRun> runs, const std::string
     out << "set output '" << output << "'.suffix\nset title '" << title << "'\nset ylabel '" << ylabel << "'\n"
         << "set yrange [" << exact(low) << ':' << exact(high) << "]\n"
         << "plot " << gnuplot_string(data_file) << " using 1:" << first + 1 << ':' << first << ':' << first + 4 << ':'
-        << first + 3 << ":2 with candlesticks lc rgb variable notitle whiskerbars 0.5, \\\n"
+        << first + 3 << ":2 with candlesticks lc rgb variable lw 1.5 notitle whiskerbars 0.5, \\\n"
         << "  '' using 1:" << first + 2 << ':' << first + 2 << ':' << first + 2 << ':' << first + 2
-        << " with candlesticks lt -1 lw 2 notitle, \\\n"
+        << ":2 with candlesticks lc rgb variable lw 4 notitle, \\\n"
         << "  '' using 1:" << first + 5 << " with points pt 7 ps 0.6 lc rgb '#000000' title 'mean'";
     for (const std::string& controller : layout.controllers)
       out << ", \\\n  NaN with boxes lc rgb '" << controller_colour(controller, layout.controllers) << "' title "
           << gnuplot_string(controller);
     out << '\n';
   };
-  out << "set label 1 'box: quartiles and median; whiskers: 5th and 95th percentiles' at graph 0, graph -0.13 font ',10'\n";
+  out << "set label 1 'box: quartiles, median (thick); whiskers: 5th and 95th percentiles; dot: mean' at screen 0.01, "
+         "screen 0.03 font ',10'\n";
   plot("contacts.svg", "Number of simultaneous contacts (steps with a contact)", "contacts", &PooledBox::contacts, 6);
   plot("max_force.svg", "Maximum contact force (steps with a contact)", "max force (N)", &PooledBox::max_force_N, 12);
   return out.str();
