@@ -95,4 +95,44 @@ TEST(ReportCli, RejectsARunWithoutItsRecordAndWritesNothing) {
   palpate::testing::expect_rejected(result, "not a run directory", out);
 }
 
+TEST(ReportCli, WritesOneSelfContainedHtmlPage) {
+  const fs::path dir = palpate::testing::fresh_dir("report_cli_html");
+  write_run(dir / "a", "active", 100, 5, 0.5);
+  write_run(dir / "b", "low-compliance", 300, 2, 0.25);
+  const auto result = palpate::testing::run_palpate(
+      "report " + quoted(dir / "a") + " " + quoted(dir / "b") + " --html " + quoted(dir / "report.html"), dir);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("wrote " + (dir / "report.html").string()), std::string::npos) << result.out;
+  const std::string page = palpate::testing::read_text(dir / "report.html");
+  // The Table 4.3 block, as the Markdown has it.
+  EXPECT_NE(page.find("<tr><td>Nb. contacts</td><td>5.00 ± 0.00</td><td>2.00 ± 0.00</td></tr>"), std::string::npos);
+  // Two box plots and a figure over time per run, inline.
+  std::size_t svgs = 0;
+  for (std::size_t at = page.find("<svg"); at != std::string::npos; at = page.find("<svg", at + 1)) ++svgs;
+  EXPECT_EQ(svgs, 4u);
+  EXPECT_NE(page.find("exp2-cup1, low-compliance, seed 1"), std::string::npos);
+  // A link to each run's view, relative to the page; nothing to fetch.
+  EXPECT_NE(page.find("href=\"a/view.html\""), std::string::npos);
+  EXPECT_NE(page.find("href=\"b/view.html\""), std::string::npos);
+  EXPECT_EQ(page.find("src="), std::string::npos);
+  EXPECT_EQ(page.find("<script"), std::string::npos);
+  // No temporary left beside it.
+  for (const auto& entry : fs::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+  fs::remove_all(dir);
+}
+
+TEST(ReportCli, ViewsNeedTheirRunsFilesAndTheHtmlPage) {
+  const fs::path dir = palpate::testing::fresh_dir("report_cli_views");
+  write_run(dir / "a", "active", 10, 1, 0.5);
+  // The run has no cloud: its view cannot be made, and nothing is written.
+  auto result = palpate::testing::run_palpate(
+      "report " + quoted(dir / "a") + " --html " + quoted(dir / "report.html") + " --views", dir);
+  palpate::testing::expect_rejected(result, (dir / "a" / "tactile.ply").string(), dir / "report.html");
+  EXPECT_FALSE(fs::exists(dir / "a" / "view.html"));
+  result = palpate::testing::run_palpate("report " + quoted(dir / "a") + " --views --out " + quoted(dir / "t.md"), dir);
+  palpate::testing::expect_rejected(result, "--views", dir / "t.md");
+  fs::remove_all(dir);
+}
+
 }  // namespace
