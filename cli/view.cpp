@@ -7,9 +7,11 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "commands.hpp"
+#include "palpate/experiment/headless_browser.hpp"
 #include "palpate/experiment/run_figures.hpp"
 #include "palpate/experiment/run_view.hpp"
 
@@ -26,7 +28,12 @@ struct ViewArguments {
 void run_view(const ViewArguments& arguments) {
   experiment::ViewOptions options;
   if (!arguments.mesh.empty()) options.mesh = arguments.mesh;
-  if (!arguments.figures.empty()) experiment::check_figures_directory(arguments.figures);
+  // Everything the figures need is there before the page is written.
+  if (!arguments.figures.empty()) {
+    if (!experiment::find_chromium())
+      throw std::runtime_error("--figures: no chromium to draw them (install it: scripts/bootstrap)");
+    experiment::check_figures_directory(arguments.figures);
+  }
   const std::uintmax_t bytes = experiment::write_run_view(arguments.run, options, arguments.out);
   std::cout << "wrote " << arguments.out.string() << " (" << (bytes + 512 * 1024) / (1024 * 1024) << " MB)\n";
   if (!arguments.figures.empty()) {

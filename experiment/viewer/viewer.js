@@ -165,7 +165,7 @@
     const centers = f32(data.voxels.centers);
     const sizes = f32(data.voxels.sizes);
     voxels = new THREE.InstancedMesh(new THREE.BoxBufferGeometry(1, 1, 1),
-      new THREE.MeshLambertMaterial({ color: 0x3caa5a, transparent: true, opacity: 0.5 }), data.voxels.count);
+      new THREE.MeshLambertMaterial({ color: 0xcc33aa, transparent: true, opacity: 0.35, depthWrite: false }), data.voxels.count);
     const matrix = new THREE.Matrix4();
     for (let i = 0; i < data.voxels.count; ++i) {
       matrix.makeScale(sizes[i], sizes[i], sizes[i]);

@@ -430,6 +430,28 @@ TEST(MalformedInputCampaign, EveryCommandRefusesEveryMalformedInputCleanly) {
   campaign.add("report", "not writable", quoted(base / "run") + " --out {out}/report.md --plots /proc/plots", "/proc/plots");
   campaign.add("report", "directory", quoted(base / "run") + " --csv {out}/runs.csv --out " + quoted(base), "is a directory");
 
+  // Run directories for view: the real run with one of its files broken.
+  const std::string trajectory = binary_file(base / "run" / "trajectory.csv");
+  const std::vector<std::tuple<std::string, std::string, std::string>> view_files = {
+      {"run.json", run_json.substr(0, run_json.size() / 2), "truncated"},
+      {"trajectory.csv", trajectory.substr(0, trajectory.size() / 2) + "x\n", "not a number"},
+      {"trajectory.csv", "t,body,x,y,z,qx,qy,qz,qw\n0,nobody,0,0,0,0,0,0,1\n", "inconsistent"},
+      {"links.json", "{\"links\": [{\"name\": \"palm\"}]}", "missing key"},
+      {"links.json", "{\"links\": [", "malformed JSON"},
+      {"tactile.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nend_header\n1\n", "truncated"},
+      {"occupancy.bt", "not an octree\n", "wrong format"},
+  };
+  for (const auto& [file, text, kind] : view_files) {
+    const fs::path dir = campaign.input("viewrun");
+    fs::create_directories(dir);
+    for (const auto& entry : fs::directory_iterator(base / "run")) fs::copy_file(entry.path(), dir / entry.path().filename());
+    write(dir / file, text);
+    campaign.add("view", kind, quoted(dir) + " --out {out}/view.html", (dir / file).string());
+  }
+  campaign.add("view", "missing file", "/nonexistent/run --out {out}/view.html", "/nonexistent/run");
+  campaign.add("view", "missing file", quoted(base / "run") + " --mesh /nonexistent/mesh.ply --out {out}/view.html",
+               "/nonexistent/mesh.ply");
+
   // Options: values out of range, not numbers, non-finite, and counts that
   // would not fit in memory.
   const std::string cloud = quoted(good_cloud);

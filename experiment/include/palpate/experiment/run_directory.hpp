@@ -1,6 +1,7 @@
 #pragma once
 // The directory one run writes (docs/ARCHITECTURE.md, "A run directory"): tactile.pcd,
-// tactile.ply, timeseries.csv (written by the recorders' finish()), run.json
+// tactile.ply, timeseries.csv, trajectory.csv, links.json (written by the
+// recorders' finish()), run.json
 // (written by commit()), and whatever other recorders add.
 //
 // All-or-nothing: files are written into a temporary sibling directory
