@@ -19,6 +19,7 @@
 #include "palpate/experiment/box_plots.hpp"
 #include "palpate/experiment/child_process.hpp"
 #include "palpate/experiment/experiment_table.hpp"
+#include "palpate/experiment/html_report.hpp"
 #include "palpate/experiment/mpi_world.hpp"
 #include "palpate/experiment/run_scoring.hpp"
 #include "palpate/experiment/sweep.hpp"
@@ -189,10 +190,13 @@ void run_sweep(const SweepOptions& arguments) {
   core::write_file_atomically(arguments.out / "report.md",
                               [&](std::ostream& out) { out << report_markdown(records); });
   core::write_file_atomically(arguments.out / "runs.csv", [&](std::ostream& out) { out << runs_csv(records); });
-  if (!records.empty()) write_box_plots(records, arguments.out / "plots");
+  if (!records.empty()) {
+    write_box_plots(records, arguments.out / "plots");
+    write_html_report(records, arguments.out / "report.html");
+  }
   std::cout << "\n" << controllers_markdown(pool_by_controller(records)) << "\nwrote "
-            << (arguments.out / "report.md").string() << ", " << (arguments.out / "runs.csv").string() << " and "
-            << (arguments.out / "plots").string() << "/\n";
+            << (arguments.out / "report.md").string() << ", " << (arguments.out / "runs.csv").string() << ", "
+            << (arguments.out / "report.html").string() << " and " << (arguments.out / "plots").string() << "/\n";
   if (total_failed > 0) {
     std::string names;
     for (const std::string& name : failed) names += (names.empty() ? "" : ", ") + name;

@@ -50,7 +50,7 @@ TEST(SweepCli, RunsEveryCombinationThenKeepsThem) {
             std::string::npos);
   int entries = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(out)) ++entries;
-  EXPECT_EQ(entries, 7);  // four runs, the two tables and the plots: no logs or temporaries left
+  EXPECT_EQ(entries, 8);  // four runs, the two tables, the HTML page and the plots: no logs or temporaries left
   EXPECT_TRUE(fs::exists(out / "plots" / "max_force.svg"));
 
   result = palpate::testing::run_palpate(command + " --score", dir);

@@ -122,4 +122,19 @@ TEST_F(ViewBrowser, ThePageMakesNoNetworkRequest) {
   EXPECT_EQ(page_requests, 0) << urls;
 }
 
+TEST_F(ViewBrowser, FiguresForPapersAreDrawnWithoutADisplay) {
+  const fs::path figures = *dir_ / "figures";
+  const auto result = palpate::testing::run_palpate(
+      "view " + quoted(*dir_ / "run") + " --out " + quoted(*dir_ / "figures.html") + " --figures " + quoted(figures),
+      *dir_);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* name : {"cloud-iso.png", "cloud-top.png", "cloud-front.png", "cloud-side.png", "hand-iso.png"}) {
+    const palpate::testing::RgbImage image = palpate::testing::read_png(figures / name);
+    ASSERT_EQ(image.width, 1600) << name;
+    ASSERT_EQ(image.height, 1200) << name;
+    // The object fills the middle of each view.
+    EXPECT_GT(palpate::testing::pixels_unlike(image, 400, 300, 1200, 900, kWhite), 800 * 600 / 10) << name;
+  }
+}
+
 }  // namespace
