@@ -7,7 +7,8 @@
 // pictures (experiment/headless_browser.cpp): #t=12.5 (or t=end, or
 // t=busiest: the frame with the most contacts),
 // color=time|force, view=iso|top|front|side, and object, reconstruction,
-// cloud, hand, voxels = 0|1; figure=1 hides the controls but the colour bar.
+// cloud, hand, voxels = 0|1; figure=1 hides the controls but the colour bar;
+// play=1 starts the replay.
 // The page reports what went wrong in #palpate-errors and sets
 // body[data-status] to "ready" once the first picture is drawn.
 'use strict';
@@ -361,4 +362,5 @@
   showFrame();
   render();
   document.body.dataset.status = 'ready';
+  if (flag('play', false)) playButton.click();
 })();

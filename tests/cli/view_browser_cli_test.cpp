@@ -137,4 +137,15 @@ TEST_F(ViewBrowser, FiguresForPapersAreDrawnWithoutADisplay) {
   }
 }
 
+TEST_F(ViewBrowser, PlayRunsTheReplayOn) {
+  // play=1 presses play at t = 0; the browser's virtual time drives the frames.
+  const palpate::experiment::BrowserRun run =
+      palpate::experiment::run_headless_browser(page(), "t=0&play=1", std::nullopt);
+  EXPECT_NE(run.dom.find("data-errors=\"0\""), std::string::npos) << run.dom.substr(0, 400);
+  const std::size_t label = run.dom.find("<span id=\"time-label\">t = ");
+  ASSERT_NE(label, std::string::npos) << run.dom;
+  const double t_s = std::stod(run.dom.substr(label + std::string("<span id=\"time-label\">t = ").size()));
+  EXPECT_GT(t_s, 0.0) << "the replay did not move on";
+}
+
 }  // namespace
