@@ -13,3 +13,5 @@ target_include_directories(arm_task_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../
 target_include_directories(active_controller_reference_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../sim)
 target_include_directories(active_controller_episode_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../sim ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(active_controller_plane_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+palpate_test(active_controller_limit_test.cpp palpate_sim)
+target_include_directories(active_controller_limit_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../sim)

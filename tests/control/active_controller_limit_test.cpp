@@ -1,0 +1,122 @@
+// A free link whose joint is on its limit is not pushed further into it by
+// the approach (eq. 4.4.1): the limit would take the push, a load the
+// contacts' null space cannot see. Away from the limit the same joint takes
+// the push. Measured as what doubling the approach gain adds to the joint's
+// torque, on the arm + hand at rest, with a contact on another finger (only
+// the two fingertips tactile).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "palpate/control/active_controller.hpp"
+#include "palpate/control/approach_velocity.hpp"
+#include "palpate/control/link_surface.hpp"
+#include "palpate/sim/hand_layout.hpp"
+#include "palpate/sim/multibody_dynamics.hpp"
+#include "sim_test_robots.hpp"
+
+namespace {
+
+using namespace palpate;
+
+class ActiveControllerLimit : public ::testing::Test {
+ protected:
+  ActiveControllerLimit() {
+    q[1] = 0.5;
+    q[3] = -1.0;
+    for (int d = layout.first_hand_dof; d < n; ++d) q[d] = 0.5 * (dynamics.q_lower()[d] + dynamics.q_upper()[d]);
+    for (int d = 0; d < n; ++d)
+      if (robot.dof_joint(d).name == "index_joint_3") joint = d;
+    for (int s = 0; s < static_cast<int>(layout.tactile_surfaces.size()); ++s) {
+      if (layout.tactile_surfaces[s].link == *robot.find_link("index_tip")) free_surface = s;
+      if (layout.tactile_surfaces[s].link == *robot.find_link("middle_tip")) touched_surface = s;
+    }
+  }
+
+  /// The index tip's approach push on `joint` (Jᵀ v, N·m per N·s/m) at the current state.
+  double push(const core::Contact& contact) const {
+    const geometry::LinkPrimitive& surface = layout.tactile_surfaces[free_surface];
+    const Eigen::Isometry3d T_world_link = dynamics.link_pose(surface.link);
+    const Eigen::Vector3d centre = T_world_link * surface.T_link_shape.translation();
+    const Eigen::Vector3d toward = control::approach_velocity(contact, centre, 1.0);
+    const Eigen::Vector3d p = control::desired_contact_point(surface, T_world_link, toward, options.distal_fraction);
+    const Eigen::Vector3d v = control::approach_velocity(contact, p, options.approach_speed_m_s);
+    Eigen::Matrix3Xd J(3, n);
+    dynamics.point_jacobian(surface.link, p, J);
+    return J.col(joint).dot(v);
+  }
+
+  /// What doubling the approach gain adds to `joint`'s torque.
+  double added_torque(const core::Contact& contact) {
+    Eigen::VectorXd tau_1(n), tau_2(n);
+    control::ActiveControllerOptions doubled = options;
+    doubled.approach_gain_N_s_m *= 2.0;
+    for (auto [o, tau] : {std::pair{&options, &tau_1}, std::pair{&doubled, &tau_2}}) {
+      control::ArmTask arm_task(control::ArmTaskOptions{}, {{dynamics.link_pose(layout.palm_link), {}}},
+                                layout.palm_link, layout.first_hand_dof, layout.rest_posture);
+      control::ActiveController controller(*o, layout, arm_task);
+      controller.compute(dynamics, std::span(&contact, 1), 0.0, *tau);
+    }
+    return tau_2[joint] - tau_1[joint];
+  }
+
+  /// Only the two fingertips are tactile, so that no other link's approach moves the joint.
+  sim::RobotModel robot = [] {
+    sim::RobotModel model = sim::test::arm_with_hand();
+    for (auto& link : model.links) link.tactile = link.name == "index_tip" || link.name == "middle_tip";
+    return model;
+  }();
+  int n = robot.num_dofs();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  sim::MultibodyDynamics dynamics{robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81)};
+  control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-12);
+  control::ActiveControllerOptions options = [] {
+    control::ActiveControllerOptions o;
+    o.arm_held = true;
+    return o;
+  }();
+  int joint = -1, free_surface = -1, touched_surface = -1;
+};
+
+TEST_F(ActiveControllerLimit, AFreeLinkOnItsJointLimitIsNotPushedFurtherIn) {
+  ASSERT_GE(joint, 0);
+  ASSERT_GE(free_surface, 0);
+  ASSERT_GE(touched_surface, 0);
+  dynamics.set_state(q, Eigen::VectorXd::Zero(n));
+  // A vanishing control period turns the implicit damping off, so that the
+  // index finger's torques are the approach's own: with the arm held and the
+  // only contact on the middle finger, N_Cᵀ is the identity on them.
+  layout = sim::hand_arm_layout(robot, q, 1e-12);
+
+  // A wall below the middle fingertip, its contact the one the index tip approaches.
+  const geometry::LinkPrimitive& touched = layout.tactile_surfaces[touched_surface];
+  core::Contact contact;
+  contact.link = touched.link;
+  contact.position = dynamics.link_pose(touched.link) * touched.T_link_shape.translation();
+  contact.normal = Eigen::Vector3d::UnitZ();
+  contact.force_N = 0.5;
+
+  // The limit the push drives the joint toward, and the joint on it / inside it.
+  const bool toward_upper = push(contact) > 0.0;
+  const double limit = toward_upper ? dynamics.q_upper()[joint] : dynamics.q_lower()[joint];
+  const double inward = toward_upper ? -1.0 : 1.0;
+
+  Eigen::VectorXd q_inside = q;
+  q_inside[joint] = limit + inward * 0.1;
+  dynamics.set_state(q_inside, Eigen::VectorXd::Zero(n));
+  const double push_inside = push(contact);
+  ASSERT_GT(std::abs(push_inside), 1e-4) << "the approach moves the joint";
+  ASSERT_EQ(push_inside > 0.0, toward_upper);
+  const double added_inside = added_torque(contact);
+  EXPECT_NEAR(added_inside, options.approach_gain_N_s_m * push_inside, 1e-6 * std::abs(options.approach_gain_N_s_m * push_inside));
+
+  Eigen::VectorXd q_on = q;
+  q_on[joint] = limit;
+  dynamics.set_state(q_on, Eigen::VectorXd::Zero(n));
+  const double push_on = push(contact);
+  ASSERT_EQ(push_on > 0.0, toward_upper) << "on the limit it would still push further in";
+  EXPECT_LT(std::abs(added_torque(contact)), 1e-6 * std::abs(options.approach_gain_N_s_m * push_on));
+}
+
+}  // namespace
