@@ -1,5 +1,6 @@
 // palpate explore: run a scene (robot, object, controller) and write its run
-// directory: tactile.pcd/.ply, timeseries.csv, occupancy.bt, run.json.
+// directory: tactile.pcd/.ply, timeseries.csv, trajectory.csv, links.json,
+// occupancy.bt, run.json.
 
 #include <cstdio>
 #include <filesystem>

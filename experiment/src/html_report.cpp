@@ -193,7 +193,7 @@ std::string html_report_page(std::span<const ReportedRun> runs, const std::files
          "thesis' Table 4.3 pools its cups.</p>\n"
       << markdown_html(report_markdown(runs));
   out << "<h2>Box plots per scene and controller</h2>\n<p class=\"caption\">Each box pools the steps with a contact of "
-         "the runs of one scene and controller (its seeds); box: quartiles and median (black); whiskers: 5th and 95th "
+         "the runs of one scene and controller (its seeds); box: quartiles and median (thick line); whiskers: 5th and 95th "
          "percentiles; dot: mean. The last group pools every scene.</p>\n<div class=\"figures\">\n"
       << "<div class=\"figure\" style=\"flex:1 1 560px\">" << contacts_svg
       << "</div>\n<div class=\"figure\" style=\"flex:1 1 560px\">" << max_force_svg
