@@ -1,5 +1,6 @@
 #include "palpate/experiment/link_pose_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -31,6 +32,7 @@ LinkPoseRecorder::LinkPoseRecorder(std::vector<TrajectoryLink> links, const Eige
       trajectory_csv_(std::move(trajectory_csv)) {
   if (!(time_step_s > 0.0)) throw std::invalid_argument("LinkPoseRecorder: time step must be > 0");
   trajectory_.links = std::move(links);
+  last_T_world_link_.assign(trajectory_.links.size(), Eigen::Isometry3d::Identity());
 }
 
 void LinkPoseRecorder::begin(long long steps) {
@@ -41,15 +43,27 @@ void LinkPoseRecorder::begin(long long steps) {
 }
 
 void LinkPoseRecorder::record(const core::StepRecord& step) {
-  if (step.t_s + kMarkTolerance_s < static_cast<double>(next_frame_) / kTrajectoryRate_Hz) return;
   const std::size_t links = trajectory_.links.size();
   if (step.T_world_link.size() < links) throw std::out_of_range("LinkPoseRecorder: a step has fewer poses than links");
-  trajectory_.t_s.push_back(step.t_s);
-  for (std::size_t i = 0; i < links; ++i) trajectory_.T_world_body.push_back(step.T_world_link[i]);
-  trajectory_.T_world_body.push_back(T_world_object_);
+  // The last step is kept as well, so that the replay ends where the run did
+  // (finish adds it when it fell between two marks); the copy does not allocate.
+  last_t_s_ = step.t_s;
+  std::copy_n(step.T_world_link.begin(), links, last_T_world_link_.begin());
+  if (step.t_s + kMarkTolerance_s < static_cast<double>(next_frame_) / kTrajectoryRate_Hz) return;
+  add_frame(step.t_s, step.T_world_link.first(links));
   next_frame_ = static_cast<long long>(std::floor((step.t_s + kMarkTolerance_s) * kTrajectoryRate_Hz)) + 1;
 }
 
-void LinkPoseRecorder::finish() { write_link_trajectory(trajectory_, links_json_, trajectory_csv_); }
+void LinkPoseRecorder::add_frame(double t_s, std::span<const Eigen::Isometry3d> T_world_link) {
+  trajectory_.t_s.push_back(t_s);
+  trajectory_.T_world_body.insert(trajectory_.T_world_body.end(), T_world_link.begin(), T_world_link.end());
+  trajectory_.T_world_body.push_back(T_world_object_);
+}
+
+void LinkPoseRecorder::finish() {
+  if (last_t_s_ && (trajectory_.t_s.empty() || *last_t_s_ > trajectory_.t_s.back()))
+    add_frame(*last_t_s_, last_T_world_link_);
+  write_link_trajectory(trajectory_, links_json_, trajectory_csv_);
+}
 
 }  // namespace palpate::experiment

@@ -79,6 +79,18 @@ TEST(LinkTrajectory, TheRecorderKeepsAFrameEvery20msWithTheObject) {
   fs::remove_all(dir);
 }
 
+TEST(LinkTrajectory, TheLastStepEndsTheTrajectory) {
+  const fs::path dir = testing::fresh_test_dir();
+  LinkPoseRecorder recorder(two_links(), Eigen::Isometry3d::Identity(), 1e-3, dir / "links.json", dir / "trajectory.csv");
+  run_steps(recorder, 51);  // t = 0 … 0.050 s: marks at 0, 20 and 40 ms, then the last step
+  recorder.finish();
+  const LinkTrajectory& trajectory = recorder.trajectory();
+  ASSERT_EQ(trajectory.frames(), 4u);
+  EXPECT_NEAR(trajectory.t_s.back(), 0.05, 1e-12);
+  EXPECT_NEAR(trajectory.pose(3, 1).translation().x(), 0.05, 1e-12);
+  fs::remove_all(dir);
+}
+
 TEST(LinkTrajectory, EqualTrajectoriesGiveEqualBytes) {
   const fs::path dir = testing::fresh_test_dir();
   for (const char* name : {"a", "b"}) {

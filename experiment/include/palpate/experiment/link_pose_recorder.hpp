@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <optional>
+#include <span>
 #include <vector>
 
 #include "palpate/core/step_recorder.hpp"
@@ -29,13 +31,20 @@ class LinkPoseRecorder final : public core::StepRecorder {
   /// Keeps the step's poses when it is the first at or after the next 20 ms
   /// mark. Throws std::out_of_range when the step has fewer poses than links.
   void record(const core::StepRecord& step) override;
+  /// Adds the last step as a frame when it fell between two marks, then
+  /// writes the files.
   void finish() override;
 
   [[nodiscard]] const LinkTrajectory& trajectory() const { return trajectory_; }
 
  private:
+  void add_frame(double t_s, std::span<const Eigen::Isometry3d> T_world_link);
+
   LinkTrajectory trajectory_;
   Eigen::Isometry3d T_world_object_;
+  /// The last step seen, for finish().
+  std::optional<double> last_t_s_;
+  std::vector<Eigen::Isometry3d> last_T_world_link_;
   double time_step_s_;
   long long next_frame_ = 0;
   std::filesystem::path links_json_;
