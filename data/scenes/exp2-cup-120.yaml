@@ -4,7 +4,8 @@
 # palm at that touch, whatever the cup's height. The hand then lifts 2 cm,
 # closes its finger row, enters 5 cm below the touch, opens the row against the
 # wall (until every finger touches, at most 3 s), turns a quarter turn about the
-# cup's axis and lifts out.
+# cup's axis and closes the row again to lift out (open, a finger caught on the
+# rim on the way up).
 name: exp2-cup-120
 robot:
   arm: ../robots/lwr.urdf
@@ -53,7 +54,7 @@ references:
   - {xyz: [-0.012, 0, -0.05], rpy: [3.14159265, 0, 0], hand_posture: closed_row}
   - {xyz: [-0.012, 0, -0.05], rpy: [3.14159265, 0, 0], wait_s: 3, until_touching: [index_link_0, middle_link_0, ring_link_0]}
   - {xyz: [0, -0.012, -0.05], rpy: [3.14159265, 0, 1.5707963]}
-  - {xyz: [0, -0.012, 0.15], rpy: [3.14159265, 0, 1.5707963]}
+  - {xyz: [0, -0.012, 0.15], rpy: [3.14159265, 0, 1.5707963], hand_posture: closed_row}
 duration_s: 30
 seed: 1
 # Smooth cup and skin (a contact's coefficient is 0.4 x 0.4): with more
