@@ -303,7 +303,7 @@
   }
   document.getElementById('view-select').value = state.view;
   document.getElementById('view-select').addEventListener('change', (e) => { setView(e.target.value); render(); });
-  slider.addEventListener('input', () => { state.frame = Number(slider.value); showFrame(); render(); });
+  slider.addEventListener('input', () => { state.frame = Number(slider.value); lastTick = null; showFrame(); render(); });
   const playButton = document.getElementById('play');
   playButton.addEventListener('click', () => {
     if (!state.playing && state.frame >= frameCount - 1) state.frame = 0;
@@ -318,11 +318,15 @@
   // virtual time runs through it at once.
   function render() { renderer.render(scene, camera); }
   controls.addEventListener('change', render);
-  let lastTick = null;
+  // The replay's own clock: re-read from the frame each tick, a display
+  // refreshing faster than the 50 Hz frames would never reach the next one.
+  let lastTick = null, playTime = 0;
   function tick(now) {
     if (!state.playing || frameCount === 0) { lastTick = null; return; }
-    if (lastTick !== null) {
-      const t = Math.min(currentTime() + state.speed * (now - lastTick) / 1000, frameTime[frameCount - 1]);
+    if (lastTick === null) playTime = currentTime();
+    else {
+      playTime = Math.min(playTime + state.speed * (now - lastTick) / 1000, frameTime[frameCount - 1]);
+      const t = playTime;
       let f = state.frame;
       while (f + 1 < frameCount && frameTime[f + 1] <= t) ++f;
       state.frame = f;
