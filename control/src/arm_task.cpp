@@ -53,12 +53,13 @@ void angular_jacobian(const Dynamics& dynamics, int link, Eigen::Ref<Eigen::Matr
 }
 
 ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> references, int palm_link,
-                 int num_arm_dofs, const Eigen::VectorXd& rest_posture)
+                 int num_arm_dofs, const Eigen::VectorXd& rest_posture, ReferenceSource* source)
     : options_(options),
       references_(std::move(references)),
       palm_link_(palm_link),
       num_arm_dofs_(num_arm_dofs),
       rest_posture_(rest_posture),
+      source_(source),
       guard_(options.guard),
       rest_(rest_posture, options.hand_posture_speed_rad_s),
       J_v_(3, rest_posture.size()),
@@ -72,11 +73,17 @@ ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> refere
   options_.validate();
   if (num_arm_dofs < 0 || num_arm_dofs > rest_posture.size())
     throw std::invalid_argument("ArmTask: num_arm_dofs out of range");
-  for (const ArmReference& reference : references_) {
-    if (reference.rest_posture.size() != 0 && reference.rest_posture.size() != rest_posture.size())
-      throw std::invalid_argument("ArmTask: a reference's rest_posture must be empty or of size n");
-    if (!(reference.wait_s >= 0.0)) throw std::invalid_argument("ArmTask: a reference's wait_s must be >= 0");
-  }
+  for (const ArmReference& reference : references_) check_reference(reference);
+}
+
+void ArmTask::check_reference(const ArmReference& reference) const {
+  if (reference.rest_posture.size() != 0 && reference.rest_posture.size() != rest_posture_.size())
+    throw std::invalid_argument("ArmTask: a reference's rest_posture must be empty or of size n");
+  if (!(reference.wait_s >= 0.0)) throw std::invalid_argument("ArmTask: a reference's wait_s must be >= 0");
+}
+
+bool ArmTask::can_move_on() const {
+  return index_ + 1 < static_cast<int>(references_.size()) || (source_ != nullptr && !source_done_);
 }
 
 bool ArmTask::touching(std::span<const core::Contact> contacts) const {
@@ -89,10 +96,23 @@ bool ArmTask::touching(std::span<const core::Contact> contacts) const {
   });
 }
 
-void ArmTask::move_on(const Eigen::Vector3d& not_made, double t_s) {
-  if (index_ + 1 >= static_cast<int>(references_.size())) return;
+void ArmTask::move_on(const Eigen::Vector3d& not_made, double t_s, ReferenceEnd end) {
+  if (!can_move_on()) return;
   for (std::size_t later = index_ + 1; later < references_.size(); ++later)
     references_[later].T_world_palm.translation() -= not_made;
+  if (source_ != nullptr) source_->reference_ended(index_, end, t_s);
+  if (index_ + 1 >= static_cast<int>(references_.size())) {
+    // The source's references are planned where it wants them: they are not shifted.
+    std::vector<ArmReference> more = source_->next_references(t_s, last_T_world_palm_);
+    if (more.empty()) {
+      source_done_ = true;
+      return;
+    }
+    for (ArmReference& reference : more) {
+      check_reference(reference);
+      references_.push_back(std::move(reference));
+    }
+  }
   ++index_;
   segment_start_s_ = t_s;
   arrived_s_ = -1.0;
@@ -101,6 +121,7 @@ void ArmTask::move_on(const Eigen::Vector3d& not_made, double t_s) {
 }
 
 void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const core::Contact> contacts, double t_s) {
+  last_T_world_palm_ = T_world_palm;
   if (!started_) {
     started_ = true;
     T_world_commanded_ = T_world_palm;
@@ -126,7 +147,7 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
       // references stay where the scene put them: shifted as a touch shifts
       // them, every later stroke of Exp 1 would miss the object.
       if (!references_.empty() && ++retreats_here_ == guard_.options().retreats_to_abandon)
-        move_on(Eigen::Vector3d::Zero(), t_s);
+        move_on(Eigen::Vector3d::Zero(), t_s, ReferenceEnd::abandoned);
       else
         slow_for_m_ = 2.0 * guard_.last_retreat_m();
       break;
@@ -135,9 +156,9 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   }
   if (references_.empty()) return;
 
-  const auto has_next = [&] { return index_ + 1 < static_cast<int>(references_.size()); };
-  if (has_next() && touching(contacts))
-    move_on(references_[index_].T_world_palm.translation() - T_world_commanded_.translation(), t_s);
+  if (can_move_on() && touching(contacts))
+    move_on(references_[index_].T_world_palm.translation() - T_world_commanded_.translation(), t_s,
+            ReferenceEnd::touched);
   const Eigen::Isometry3d& target = references_[index_].T_world_palm;
   const Eigen::Vector3d to_target = target.translation() - T_world_commanded_.translation();
   const Eigen::Vector3d turn = rotation_error(target.linear(), T_world_commanded_.linear());
@@ -163,7 +184,8 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
       rotation_error(target.linear(), T_world_palm.linear()).norm() < options_.tolerance_rad;
   if (arrived && palm_there && arrived_s_ < 0.0) arrived_s_ = t_s;
   const bool waited = arrived_s_ >= 0.0 && t_s - arrived_s_ >= references_[index_].wait_s;
-  if (has_next() && (waited || t_s - segment_start_s_ > options_.timeout_s)) move_on(Eigen::Vector3d::Zero(), t_s);
+  if (can_move_on() && (waited || t_s - segment_start_s_ > options_.timeout_s))
+    move_on(Eigen::Vector3d::Zero(), t_s, waited ? ReferenceEnd::arrived : ReferenceEnd::timed_out);
 }
 
 void ArmTask::compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,

@@ -151,7 +151,8 @@ bool is_controller_name(std::string_view name) {
 }
 
 std::unique_ptr<Controller> make_controller(std::string_view name, const Parameters& parameters,
-                                            const HandArmLayout& layout, std::vector<ArmReference> references) {
+                                            const HandArmLayout& layout, std::vector<ArmReference> references,
+                                            ReferenceSource* source) {
   if (!is_controller_name(name))
     throw core::InputError(std::string(name), "unknown controller (controllers: " + controller_name_list() + ")");
   // Every controller reads the arm task's and the active controller's
@@ -165,7 +166,8 @@ std::unique_ptr<Controller> make_controller(std::string_view name, const Paramet
     throw core::InputError(std::string(name), "the controller needs reference frames for the arm (the scene's `references`)");
   if (layout.palm_link < 0) throw core::InputError(std::string(name), "the controller needs a palm link");
 
-  ArmTask arm_task(arm_options, std::move(references), layout.palm_link, layout.first_hand_dof, layout.rest_posture);
+  ArmTask arm_task(arm_options, std::move(references), layout.palm_link, layout.first_hand_dof, layout.rest_posture,
+                   source);
   if (name == "active") return std::make_unique<ActiveController>(active_options, layout, std::move(arm_task));
   const JointPdOptions gains =
       name == "low-compliance" ? JointPdOptions::low_compliance() : JointPdOptions::high_compliance();

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "palpate/sim/hand_layout.hpp"
@@ -95,6 +96,66 @@ TEST_F(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
   EXPECT_NEAR(p_after.z(), p_stop.z(), 1e-9);  // no further descent toward the unshifted 'aside'
   EXPECT_NEAR(p_after.x() - p_stop.x(), 0.02, 1e-6);
   EXPECT_NEAR(p_after.y(), p_stop.y(), 1e-9);
+}
+
+/// Gives `batches` references, one batch per call, then none; records what it hears.
+class ScriptedSource : public control::ReferenceSource {
+ public:
+  explicit ScriptedSource(std::vector<std::vector<control::ArmReference>> batches) : batches_(std::move(batches)) {}
+  void reference_ended(int index, control::ReferenceEnd end, double) override { ends.emplace_back(index, end); }
+  std::vector<control::ArmReference> next_references(double, const Eigen::Isometry3d&) override {
+    ++asked;
+    if (batches_.empty()) return {};
+    std::vector<control::ArmReference> batch = std::move(batches_.front());
+    batches_.erase(batches_.begin());
+    return batch;
+  }
+  std::vector<std::pair<int, control::ReferenceEnd>> ends;
+  int asked = 0;
+
+ private:
+  std::vector<std::vector<control::ArmReference>> batches_;
+};
+
+TEST_F(ArmTask, ASourceExtendsTheReferencesWhenTheLastEndsAndHearsHowEachEnded) {
+  const int finger = layout.tactile_surfaces[1].link;
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  control::ArmReference down = reference_at(start, {{finger}});
+  down.T_world_palm.translation().z() -= 0.1;
+  control::ArmReference aside = reference_at(start);
+  aside.T_world_palm.translation().x() += 0.002;
+  ScriptedSource source({{aside}});
+  control::ArmTaskOptions options;
+  options.timeout_s = 0.5;
+  control::ArmTask task(options, {down}, layout.palm_link, layout.first_hand_dof, q, &source);
+
+  Eigen::VectorXd tau(n);
+  Eigen::MatrixXd B(n, n);
+  double t_s = 0.0;
+  auto tick = [&](const std::vector<core::Contact>& contacts) {
+    task.compute(dynamics, contacts, t_s, tau, B);
+    t_s += 1e-3;
+  };
+  for (int i = 0; i < 100; ++i) tick({});
+  EXPECT_EQ(task.reference_index(), 0);
+  EXPECT_EQ(source.asked, 0);
+  // The only reference, touched, ends: without a source it would be held.
+  tick({contact_on(finger)});
+  ASSERT_EQ(task.reference_index(), 1);
+  ASSERT_EQ(source.ends.size(), 1u);
+  EXPECT_EQ(source.ends[0], std::make_pair(0, control::ReferenceEnd::touched));
+  // The source's reference is where the source put it: not shifted by the descent not made.
+  for (int i = 0; i < 400; ++i) tick({});
+  EXPECT_NEAR(task.commanded().translation().z(), start.translation().z(), 1e-9);
+  EXPECT_NEAR(task.commanded().translation().x(), start.translation().x() + 0.002, 1e-9);
+  // The palm (which no physics moves here) is within tolerance of it: it
+  // arrives; the source, asked again, has no more: the task holds and does
+  // not ask again.
+  for (int i = 0; i < 1000; ++i) tick({});
+  EXPECT_EQ(task.reference_index(), 1);
+  EXPECT_EQ(source.asked, 2);
+  ASSERT_EQ(source.ends.size(), 2u);
+  EXPECT_EQ(source.ends[1], std::make_pair(1, control::ReferenceEnd::arrived));
 }
 
 TEST_F(ArmTask, PostureTermPutsNoWrenchOnThePalm) {

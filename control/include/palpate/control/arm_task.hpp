@@ -13,7 +13,9 @@
 // touch (Exp 2: the hand descends into the cup until the fingers touch: the
 // later references are shifted by the part of this one's translation not
 // made), or be abandoned after the force guard's retreats (the later
-// references stay as they are).
+// references stay as they are). A ReferenceSource, when given, hears how
+// each reference ended and is asked for more when the last one is done, so
+// that a planner can choose the next touch from what the last one felt.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -72,7 +74,8 @@ struct ArmReference {
   /// not empty, the reference also ends once every group has a link in
   /// contact: the commanded frame stops where it is, and every later
   /// reference is shifted by the part of this one's translation not made.
-  /// The last reference never ends, so there it has no effect.
+  /// The last reference never ends without a ReferenceSource, so there it
+  /// has no effect.
   std::vector<std::vector<int>> until_touching;
   /// After arriving, how long the task waits here before it moves on, s
   /// (≥ 0); a wait ends early once every group of until_touching touches
@@ -85,13 +88,33 @@ struct ArmReference {
   Eigen::VectorXd rest_posture;
 };
 
+/// How a reference ended: its commanded frame arrived (and waited), the
+/// until_touching groups touched, its timeout passed, or the force guard's
+/// retreats abandoned it.
+enum class ReferenceEnd { arrived, touched, timed_out, abandoned };
+
+/// References supplied while the task runs (a touch planner). The task does
+/// not own it; it must outlive the task.
+class ReferenceSource {
+ public:
+  virtual ~ReferenceSource() = default;
+  /// Reference `index` (counting every reference the task has had) ended at t_s.
+  virtual void reference_ended(int index, ReferenceEnd end, double t_s) = 0;
+  /// The last reference is done (it ended, as just reported) at t_s with the
+  /// palm at T_world_palm: the references that follow. Empty: none ever
+  /// again; the task holds at the last one and asks no more.
+  virtual std::vector<ArmReference> next_references(double t_s, const Eigen::Isometry3d& T_world_palm) = 0;
+};
+
 class ArmTask {
  public:
   /// `palm_link` is the model link whose frame tracks the references (world
   /// frame T_world_palm each); the arm is joints [0, num_arm_dofs) and
-  /// `rest_posture` (size n) holds their rest positions.
+  /// `rest_posture` (size n) holds their rest positions. With a `source`,
+  /// the last reference ends like the others and the source's references
+  /// follow it (see ReferenceSource).
   ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> references, int palm_link,
-          int num_arm_dofs, const Eigen::VectorXd& rest_posture);
+          int num_arm_dofs, const Eigen::VectorXd& rest_posture, ReferenceSource* source = nullptr);
 
   /// Advances the commanded frame to time t_s (s; non-decreasing), given the
   /// contacts sensed at this tick, and writes
@@ -123,9 +146,14 @@ class ArmTask {
 
  private:
   void advance(const Eigen::Isometry3d& T_world_palm, std::span<const core::Contact> contacts, double t_s);
-  /// Ends the current reference, shifting the later ones by `not_made` (the
-  /// part of its translation not made when the object was met).
-  void move_on(const Eigen::Vector3d& not_made, double t_s);
+  /// Ends the current reference (`end` tells the source how), shifting the
+  /// later ones by `not_made` (the part of its translation not made when the
+  /// object was met); at the last, asks the source for more.
+  void move_on(const Eigen::Vector3d& not_made, double t_s, ReferenceEnd end);
+  /// Whether the current reference can end: it has a successor, or the source may give one.
+  [[nodiscard]] bool can_move_on() const;
+  /// Throws std::invalid_argument for a reference the task cannot track.
+  void check_reference(const ArmReference& reference) const;
   /// Whether every group of the current reference's until_touching has a link in `contacts`.
   [[nodiscard]] bool touching(std::span<const core::Contact> contacts) const;
 
@@ -134,10 +162,15 @@ class ArmTask {
   int palm_link_;
   int num_arm_dofs_;
   Eigen::VectorXd rest_posture_;
+  ReferenceSource* source_;
+  /// The source gave nothing when last asked: it is not asked again.
+  bool source_done_ = false;
 
   bool started_ = false;
   int index_ = 0;
   double last_t_s_ = 0.0;
+  /// The palm's pose at the last tick, for the source.
+  Eigen::Isometry3d last_T_world_palm_ = Eigen::Isometry3d::Identity();
   double segment_start_s_ = 0.0;
   /// When the commanded frame arrived at the current reference, s; −1 before.
   double arrived_s_ = -1.0;

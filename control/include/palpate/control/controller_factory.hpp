@@ -47,9 +47,11 @@ namespace palpate::control {
 /// Throws core::InputError for an unknown name (listing the known ones) or an
 /// arm without reference frames, and core::OptionError naming the parameter
 /// for an unknown parameter, a value that is not a number or one out of range.
+/// `source` (not owned; may be null) supplies the arm task's later references.
 [[nodiscard]] std::unique_ptr<Controller> make_controller(std::string_view name,
                                                           const std::map<std::string, std::string>& parameters,
                                                           const HandArmLayout& layout,
-                                                          std::vector<ArmReference> references);
+                                                          std::vector<ArmReference> references,
+                                                          ReferenceSource* source = nullptr);
 
 }  // namespace palpate::control
