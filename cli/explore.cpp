@@ -2,6 +2,7 @@
 // directory: tactile.pcd/.ply, timeseries.csv, trajectory.csv, links.json,
 // occupancy.bt, run.json.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "palpate/control/controller_factory.hpp"
 #include "palpate/experiment/exploration.hpp"
 #include "palpate/experiment/scene.hpp"
+#include "palpate/experiment/touch_strategy.hpp"
 
 namespace palpate::cli {
 
@@ -23,14 +25,25 @@ experiment::ExploreResult run_explore(const ExploreArguments& arguments) {
   settings.controller = arguments.controller;
   settings.seed = arguments.seed;
   settings.duration_s = arguments.duration_s;
+  settings.strategy = arguments.strategy;
+  settings.budget_s = arguments.budget_s;
   settings.occupancy = arguments.occupancy;
   settings.occupancy_options = arguments.occupancy_options;
   settings.progress_line = true;
   const experiment::ExploreResult result = experiment::explore(scene, arguments.out, settings);
   const experiment::RunRecord& info = result.info;
   const core::ContactStatistics& s = info.summary;
-  std::printf("run: %s (%s, controller %s, seed %llu)\n", result.run_dir.string().c_str(), info.status.c_str(),
-              info.controller.c_str(), static_cast<unsigned long long>(info.seed));
+  std::printf("run: %s (%s, controller %s, strategy %s, seed %llu)\n", result.run_dir.string().c_str(),
+              info.status.c_str(), info.controller.c_str(), info.strategy.c_str(),
+              static_cast<unsigned long long>(info.seed));
+  if (!info.approaches.empty()) {
+    const auto count = [&](const char* outcome) {
+      return std::count_if(info.approaches.begin(), info.approaches.end(),
+                           [&](const experiment::RunApproach& approach) { return approach.outcome == outcome; });
+    };
+    std::printf("  approaches: %zu (touched %td, no contact %td, unreachable %td, unfinished %td)\n",
+                info.approaches.size(), count("touched"), count("no_contact"), count("unreachable"), count("unfinished"));
+  }
   if (!info.error.empty()) std::printf("  %s\n", info.error.c_str());
   std::printf("  %.2f s simulated in %.2f s (real-time factor %.2f)\n", info.sim_s, info.wall_s,
               info.wall_s > 0 ? info.sim_s / info.wall_s : 0.0);
@@ -53,6 +66,12 @@ void add_explore_command(CLI::App& app) {
   command->add_option("--seed", arguments->seed, "Seed of the sensor noise instead of the scene's")
       ->check(whole_number());
   table.add("--duration", arguments->duration_s, "ExploreSettings::duration_s", "Simulated duration instead of the scene's, s");
+  std::string strategies;
+  for (const std::string& name : experiment::touch_strategy_names()) strategies += (strategies.empty() ? "" : "|") + name;
+  table.add("--strategy", arguments->strategy, "ExploreSettings::strategy",
+            "Exploration strategy instead of the scene's: " + strategies + " (next-best-touch is not built yet)");
+  table.add("--budget", arguments->budget_s, "ExploreSettings::budget_s",
+            "Exploration budget instead of the scene's (the run's simulated duration), s");
   command->add_option("--out", arguments->out, "Run directory to create (must not exist)")->required();
   command->add_flag("!--no-occupancy", arguments->occupancy, "Do not record the OctoMap occupancy (occupancy.bt)");
   table.add("--occupancy-resolution", arguments->occupancy_options.resolution_m, "OccupancyOptions::resolution_m",

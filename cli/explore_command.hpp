@@ -18,6 +18,8 @@ struct ExploreArguments {
   std::optional<std::string> controller;
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
+  std::optional<std::string> strategy;
+  std::optional<double> budget_s;
   bool occupancy = true;
   reconstruct::OccupancyOptions occupancy_options;
 };

@@ -14,6 +14,8 @@
 #include "palpate/core/time_series_recorder.hpp"
 #include "palpate/experiment/link_pose_recorder.hpp"
 #include "palpate/experiment/progress_line.hpp"
+#include "palpate/experiment/random_touch_planner.hpp"
+#include "palpate/experiment/touch_strategy.hpp"
 #include "palpate/sim/arm_ik.hpp"
 #include "palpate/sim/episode.hpp"
 #include "palpate/sim/hand_layout.hpp"
@@ -60,8 +62,14 @@ struct PreparedRun {
   sim::RobotModel robot;
   core::TriangleMesh object;
   Eigen::VectorXd q0;
+  /// The touch planner of a `random` run (the controller's arm task asks it
+  /// for references; it outlives the controller); null for `fixed`.
+  std::unique_ptr<RandomTouchPlanner> planner;
   std::unique_ptr<control::Controller> controller;
 };
+
+/// The scene's strategy: its exploration's, or "fixed" without one.
+std::string strategy_of(const Scene& scene) { return scene.exploration ? scene.exploration->strategy : "fixed"; }
 
 /// The scene with the settings' overrides; an error about an overridden
 /// value names the ExploreSettings field, not the scene's key.
@@ -75,6 +83,20 @@ Scene override_scene(const Scene& scene_in, const ExploreSettings& settings) {
     scene.controller = *settings.controller;
   }
   if (settings.seed) scene.seed = *settings.seed;
+  if (settings.strategy) {
+    const std::string problem = touch_strategy_problem(*settings.strategy);
+    core::require(problem.empty(), "ExploreSettings::strategy", problem);
+    if (!scene.exploration) scene.exploration.emplace();
+    scene.exploration->strategy = *settings.strategy;
+    core::require(scene.exploration->strategy == "fixed" || scene.exploration->region.has_value(),
+                  "ExploreSettings::strategy",
+                  "strategy '" + *settings.strategy + "' needs the scene's exploration.region");
+  }
+  if (settings.budget_s) {
+    core::require(!settings.duration_s, "ExploreSettings::budget_s", "give the budget or the duration, not both");
+    scene.duration_s = *settings.budget_s;
+    scene.written.add("EpisodeOptions::duration_s", "ExploreSettings::budget_s");
+  }
   if (settings.duration_s) {
     scene.duration_s = *settings.duration_s;
     scene.written.add("EpisodeOptions::duration_s", "ExploreSettings::duration_s");
@@ -85,9 +107,10 @@ Scene override_scene(const Scene& scene_in, const ExploreSettings& settings) {
 
 /// The scene's controller; an error about a parameter names its key and line.
 std::unique_ptr<control::Controller> make_scene_controller(const Scene& scene, const control::HandArmLayout& layout,
-                                                           std::vector<control::ArmReference> references) {
+                                                           std::vector<control::ArmReference> references,
+                                                           control::ReferenceSource* source) {
   try {
-    return control::make_controller(scene.controller, scene.controller_parameters, layout, std::move(references));
+    return control::make_controller(scene.controller, scene.controller_parameters, layout, std::move(references), source);
   } catch (const core::OptionError& error) {
     scene.written.rethrow(core::OptionError("controller.parameters." + error.name(), error.problem()));
   } catch (const core::InputError& error) {
@@ -110,9 +133,29 @@ PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
   Eigen::VectorXd& q0 = prepared.q0;
   q0 = initial_posture(scene, robot);
   control::HandArmLayout layout = sim::hand_arm_layout(robot, q0, world_options.time_step_s);
-  if (layout.first_hand_dof > 0 && !scene.references.empty()) {
+  const bool planned = strategy_of(scene) == "random";
+  std::vector<control::ArmReference> touches;
+  if (planned) {
+    if (layout.first_hand_dof == 0 || layout.palm_link < 0)
+      throw core::InputError(scene.file, "exploration.strategy: 'random' needs an arm and a palm");
+    std::vector<int> tactile_links;
+    for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
+    // The planner gets the region, the kinematics, the tactile links and the
+    // seed: no mesh, no scene.
+    prepared.planner = std::make_unique<RandomTouchPlanner>(
+        *scene.exploration->region,
+        TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q0},
+        std::move(tactile_links), scene.seed);
+    touches = prepared.planner->first_references();
+    if (touches.empty())
+      throw core::InputError(scene.file, "exploration.region: the arm reaches no approach drawn in the region");
+  }
+  const std::optional<Eigen::Isometry3d> T_world_start =
+      planned ? std::optional(touches.front().T_world_palm)
+              : scene.references.empty() ? std::nullopt : std::optional(scene.references.front().T_world_palm);
+  if (layout.first_hand_dof > 0 && T_world_start) {
     double position_error_m = 0.0, orientation_error_rad = 0.0;
-    q0 = sim::solve_arm_ik(robot, scene.T_world_base, layout.palm_link, scene.references.front().T_world_palm, q0,
+    q0 = sim::solve_arm_ik(robot, scene.T_world_base, layout.palm_link, *T_world_start, q0,
                       layout.first_hand_dof, &position_error_m, &orientation_error_rad);
     if (position_error_m > kReachPositionTolerance_m || orientation_error_rad > kReachOrientationTolerance_rad) {
       std::ostringstream text;
@@ -122,8 +165,8 @@ PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
     }
     layout.rest_posture = q0;
   }
-  std::vector<control::ArmReference> references = arm_references(scene, robot, layout);
-  prepared.controller = make_scene_controller(scene, layout, std::move(references));
+  std::vector<control::ArmReference> references = planned ? std::move(touches) : arm_references(scene, robot, layout);
+  prepared.controller = make_scene_controller(scene, layout, std::move(references), prepared.planner.get());
   return prepared;
 }
 
@@ -160,7 +203,9 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   }
   std::optional<ProgressLine> progress;
   if (settings.progress_line) {
-    progress.emplace(scene.duration_s);
+    const RandomTouchPlanner* planner = prepared.planner.get();
+    progress.emplace(scene.duration_s, planner ? std::function<int()>([planner] { return planner->touches(); })
+                                               : std::function<int()>());
     episode.add_recorder(*progress);
   }
   std::vector<std::unique_ptr<core::StepRecorder>> extra;
@@ -173,6 +218,7 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   // Absolute, so that the record is read the same from any directory.
   info.scene = std::filesystem::absolute(scene.file).lexically_normal().string();
   info.controller = scene.controller;
+  info.strategy = strategy_of(scene);
   info.seed = scene.seed;
   info.object_mesh = std::filesystem::absolute(scene.object_mesh).lexically_normal().string();
   info.T_world_object = scene.T_world_object;
@@ -192,6 +238,9 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
                                  : "";
     info.events.push_back({event.t_s, control::arm_event_name(event.kind), link, event.force_N});
   }
+  if (prepared.planner)
+    for (const Approach& approach : prepared.planner->approaches())
+      info.approaches.push_back({approach.t_s, approach.T_world_palm, approach.score, approach.outcome});
   run.commit(info);
   return {run.final_path(), info};
 }

@@ -3,11 +3,12 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <utility>
 
 namespace palpate::experiment {
 
-ProgressLine::ProgressLine(double duration_s)
-    : duration_s_(duration_s), terminal_(isatty(STDERR_FILENO) == 1), start_(Clock::now()), last_(start_) {}
+ProgressLine::ProgressLine(double duration_s, std::function<int()> touches)
+    : duration_s_(duration_s), touches_(std::move(touches)), terminal_(isatty(STDERR_FILENO) == 1), start_(Clock::now()), last_(start_) {}
 
 void ProgressLine::record(const core::StepRecord& step) {
   const Clock::time_point now = Clock::now();
@@ -22,8 +23,10 @@ void ProgressLine::finish() {
 
 void ProgressLine::print(double t_s, int contacts, Clock::time_point now) const {
   const double wall_s = std::chrono::duration<double>(now - start_).count();
-  std::fprintf(stderr, "%s%7.2f / %.2f s  contacts %2d  real-time factor %.2f%s", terminal_ ? "\r" : "", t_s,
-               duration_s_, contacts, wall_s > 0 ? t_s / wall_s : 0.0, terminal_ ? "" : "\n");
+  char touch[32] = "";
+  if (touches_) std::snprintf(touch, sizeof touch, "  touch %d", touches_());
+  std::fprintf(stderr, "%s%7.2f / %.2f s%s  contacts %2d  real-time factor %.2f%s", terminal_ ? "\r" : "", t_s,
+               duration_s_, touch, contacts, wall_s > 0 ? t_s / wall_s : 0.0, terminal_ ? "" : "\n");
   std::fflush(stderr);
 }
 

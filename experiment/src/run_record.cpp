@@ -87,6 +87,34 @@ class RecordReader {
     }
   }
 
+  /// The approaches, when there are any.
+  void approaches(RunRecord& record) const {
+    if (!root_.contains("approaches")) return;
+    const nlohmann::json& approaches = root_["approaches"];
+    if (!approaches.is_array()) throw core::InputError(file_, "approaches: expected a list");
+    for (std::size_t i = 0; i < approaches.size(); ++i) {
+      const std::string path = "approaches[" + std::to_string(i) + "]";
+      RunApproach approach;
+      approach.t_s = get<double>(approaches[i], "t_s", path + ".t_s");
+      const std::vector<double> xyz = get<std::vector<double>>(approaches[i], "xyz", path + ".xyz");
+      const std::vector<double> rpy = get<std::vector<double>>(approaches[i], "rpy", path + ".rpy");
+      if (xyz.size() != 3 || rpy.size() != 3) throw core::InputError(file_, path + ": xyz and rpy need 3 numbers each");
+      approach.T_world_palm.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+      approach.T_world_palm.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                                        Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                                        Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+                                           .toRotationMatrix();
+      const nlohmann::json score = get<nlohmann::json>(approaches[i], "score", path + ".score");
+      if (!score.is_null()) approach.score = get<double>(approaches[i], "score", path + ".score");
+      approach.outcome = get<std::string>(approaches[i], "outcome", path + ".outcome");
+      if (approach.outcome != "touched" && approach.outcome != "no_contact" && approach.outcome != "unreachable" &&
+          approach.outcome != "unfinished")
+        throw core::InputError(file_, path + ".outcome: expected touched, no_contact, unreachable or unfinished, got '" +
+                                          approach.outcome + "'");
+      record.approaches.push_back(std::move(approach));
+    }
+  }
+
   /// The object block, when there is one.
   void object(RunRecord& record) const {
     if (!root_.contains("object")) return;
@@ -118,6 +146,7 @@ void write_run_record(const std::filesystem::path& file, const RunRecord& record
   nlohmann::json run = {
       {"scene", record.scene},
       {"controller", record.controller},
+      {"strategy", record.strategy},
       {"seed", record.seed},
       {"palpate_version", versions.palpate},
       {"versions", {{"palpate", versions.palpate}, {"bullet", versions.bullet}, {"eigen", versions.eigen}}},
@@ -134,7 +163,16 @@ void write_run_record(const std::filesystem::path& file, const RunRecord& record
         {"max_force", to_json(record.summary.max_force_N)},
         {"mean_force", to_json(record.summary.mean_force_N)}}},
       {"events", nlohmann::json::array()},
+      {"approaches", nlohmann::json::array()},
   };
+  for (const RunApproach& approach : record.approaches) {
+    const nlohmann::json pose = to_json(approach.T_world_palm);
+    run["approaches"].push_back({{"t_s", approach.t_s},
+                                 {"xyz", pose["xyz"]},
+                                 {"rpy", pose["rpy"]},
+                                 {"score", approach.score ? nlohmann::json(*approach.score) : nlohmann::json(nullptr)},
+                                 {"outcome", approach.outcome}});
+  }
   for (const RunEvent& event : record.events)
     run["events"].push_back({{"t_s", event.t_s}, {"kind", event.kind}, {"link", event.link}, {"force_N", event.force_N}});
   core::write_file_atomically(file, [&](std::ostream& out) { out << run.dump(2) << '\n'; });
@@ -146,6 +184,7 @@ RunRecord read_run_record(const std::filesystem::path& file) {
   RunRecord record;
   record.scene = reader.get<std::string>("scene");
   record.controller = reader.get<std::string>("controller");
+  if (root.contains("strategy")) record.strategy = reader.get<std::string>("strategy");
   record.seed = reader.get<std::uint64_t>("seed");
   reader.object(record);
   record.status = reader.get<std::string>("status");
@@ -164,6 +203,7 @@ RunRecord read_run_record(const std::filesystem::path& file) {
   record.summary.max_force_N = reader.mean_std(summary, "max_force", "summary.max_force");
   record.summary.mean_force_N = reader.mean_std(summary, "mean_force", "summary.mean_force");
   reader.events(record);
+  reader.approaches(record);
   return record;
 }
 

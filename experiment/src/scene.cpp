@@ -12,6 +12,7 @@
 #include "palpate/sim/compose.hpp"
 #include "palpate/sim/urdf_loader.hpp"
 #include "palpate/core/text_file.hpp"
+#include "palpate/experiment/touch_strategy.hpp"
 #include "yaml_reader.hpp"
 
 namespace palpate::experiment {
@@ -62,12 +63,40 @@ void read_sensor(const Reader& r, const YAML::Node& sensor, Scene& scene) {
   setting("damping_N_s_m", "WorldOptions::skin_damping_N_s_m", scene.skin_damping_N_s_m);
 }
 
+/// The largest exploration budget, s (half an hour of simulated time).
+constexpr double kMaxBudget_s = 1800.0;
+
+void read_exploration(const Reader& r, const YAML::Node& exploration, Scene& scene) {
+  r.check_map(exploration, "exploration", {"strategy", "region", "budget_s"});
+  Scene::Exploration& read = scene.exploration.emplace();
+  const YAML::Node strategy = r.required(exploration, "exploration", "strategy");
+  read.strategy = r.text(strategy, "exploration.strategy");
+  if (const std::string problem = touch_strategy_problem(read.strategy); !problem.empty())
+    r.fail(strategy, "key 'exploration.strategy': " + problem);
+  if (const YAML::Node region = exploration["region"]) {
+    r.check_map(region, "exploration.region", {"center", "size"});
+    Scene::Region& box = read.region.emplace();
+    box.center_m = r.vector3(r.required(region, "exploration.region", "center"), "exploration.region.center");
+    const YAML::Node size = r.required(region, "exploration.region", "size");
+    box.size_m = r.vector3(size, "exploration.region.size");
+    if (!(box.size_m.array() > 0.0).all())
+      r.fail(size, "key 'exploration.region.size': every edge must be > 0 m, got [" + core::format_number(box.size_m.x()) +
+                       ", " + core::format_number(box.size_m.y()) + ", " + core::format_number(box.size_m.z()) + "]");
+  } else if (read.strategy != "fixed") {
+    r.fail(exploration, "missing key 'exploration.region' (strategy '" + read.strategy + "' draws its touches there)");
+  }
+  const YAML::Node budget = r.required(exploration, "exploration", "budget_s");
+  read_setting(r, budget, "exploration.budget_s", "EpisodeOptions::duration_s", scene.duration_s, scene);
+  if (!(scene.duration_s > 0.0 && scene.duration_s <= kMaxBudget_s))
+    r.fail(budget, "key 'exploration.budget_s': must be in (0, 1800] s, got " + core::format_number(scene.duration_s));
+}
+
 Scene read_scene(const YAML::Node& root, const Reader& r) {
   Scene scene;
   scene.file = r.source();
   scene.name = r.source().stem().string();
   r.check_map(root, "", {"name", "robot", "initial_posture", "hand_postures", "object", "sensor", "controller",
-                         "references", "duration_s", "seed", "friction"});
+                         "references", "exploration", "duration_s", "seed", "friction"});
   if (const YAML::Node name = root["name"]) scene.name = r.text(name, "name");
   read_robot(r, r.required(root, "", "robot"), scene);
   if (const YAML::Node posture = root["initial_posture"]) {
@@ -137,7 +166,15 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
       }
     }
   }
-  read_setting(r, r.required(root, "", "duration_s"), "duration_s", "EpisodeOptions::duration_s", scene.duration_s, scene);
+  if (const YAML::Node exploration = root["exploration"]) {
+    // One home for the run's duration: the budget.
+    if (const YAML::Node duration = root["duration_s"])
+      r.fail(duration, "key 'duration_s': with 'exploration' the run lasts its budget_s; give only that");
+    read_exploration(r, exploration, scene);
+  } else {
+    read_setting(r, r.required(root, "", "duration_s"), "duration_s", "EpisodeOptions::duration_s", scene.duration_s,
+                 scene);
+  }
   if (const YAML::Node seed = root["seed"]) scene.seed = r.count(seed, "seed");
   if (const YAML::Node friction = root["friction"])
     read_setting(r, friction, "friction", "WorldOptions::friction_coefficient", scene.friction_coefficient, scene);

@@ -53,6 +53,12 @@ TEST(RunDirectory, CommittedRecordReadsBackWithItsFiles) {
   record.summary.contacts = {3.5, 0.5};
   record.summary.max_force_N = {0.6, 0.1};
   record.events = {{1.5, "yield", "index_tip", 1.25}, {1.502, "retreat", "index_tip", 2.5}};
+  record.strategy = "random";
+  Eigen::Isometry3d palm_down = Eigen::Isometry3d::Identity();
+  palm_down.linear() = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(3.0, Eigen::Vector3d::UnitX()))
+                           .toRotationMatrix();
+  palm_down.translation() = Eigen::Vector3d(0.05, -0.02, 0.23);
+  record.approaches = {{0.0, palm_down, std::nullopt, "touched"}, {6.25, Eigen::Isometry3d::Identity(), 0.75, "unreachable"}};
   {
     RunDirectory run(dir / "run");
     std::ofstream(run.file("tactile.pcd")) << "cloud";
@@ -77,6 +83,14 @@ TEST(RunDirectory, CommittedRecordReadsBackWithItsFiles) {
   EXPECT_DOUBLE_EQ(read.summary.contacts.mean, 3.5);
   EXPECT_DOUBLE_EQ(read.summary.max_force_N.std, 0.1);
   EXPECT_EQ(read.events, record.events);
+  EXPECT_EQ(read.strategy, "random");
+  ASSERT_EQ(read.approaches.size(), 2u);
+  EXPECT_TRUE(read.approaches[0].T_world_palm.isApprox(palm_down, 1e-12));
+  EXPECT_FALSE(read.approaches[0].score);
+  EXPECT_EQ(read.approaches[0].outcome, "touched");
+  EXPECT_DOUBLE_EQ(read.approaches[1].t_s, 6.25);
+  EXPECT_EQ(read.approaches[1].score, 0.75);
+  EXPECT_EQ(read.approaches[1].outcome, "unreachable");
   // Computed by the writer, not copied from the record.
   EXPECT_DOUBLE_EQ(read.real_time_factor, 5.0);
   EXPECT_GT(read.peak_rss_mb, 0.0);

@@ -136,6 +136,59 @@ TEST(Scene, WrongTypeNamesFileLineAndKey) {
                "unknown key 'references[1].until'");
 }
 
+/// kScene with an exploration block (lines 23–26) instead of duration_s, and
+/// no references when `references` is false.
+std::string exploring(const std::string& strategy_line, const std::string& region_line, const std::string& budget_line,
+                      bool references = true) {
+  std::string text = edited("duration_s", "exploration:\n" + strategy_line + "\n" + region_line + "\n" + budget_line);
+  if (!references) {
+    const auto at = text.find("references:");
+    text.erase(at, text.find("exploration:") - at);
+  }
+  return text;
+}
+
+TEST(Scene, ReadsTheExplorationBlockWhoseBudgetIsTheDuration) {
+  const Scene scene = parse_scene(exploring("  strategy: random", "  region: {center: [0, 0, 0.06], size: [0.3, 0.2, 0.15]}",
+                                            "  budget_s: 120", false),
+                                  kSource);
+  ASSERT_TRUE(scene.exploration);
+  EXPECT_EQ(scene.exploration->strategy, "random");
+  ASSERT_TRUE(scene.exploration->region);
+  EXPECT_EQ(scene.exploration->region->center_m, Eigen::Vector3d(0, 0, 0.06));
+  EXPECT_EQ(scene.exploration->region->size_m, Eigen::Vector3d(0.3, 0.2, 0.15));
+  EXPECT_EQ(scene.duration_s, 120.0);
+  EXPECT_TRUE(scene.references.empty());
+
+  // fixed needs no region; without the block there is no exploration.
+  const Scene fixed = parse_scene(exploring("  strategy: fixed", "", "  budget_s: 5"), kSource);
+  EXPECT_FALSE(fixed.exploration->region);
+  EXPECT_EQ(fixed.references.size(), 2u);
+  EXPECT_FALSE(parse_scene(kScene, kSource).exploration);
+}
+
+TEST(Scene, BadExplorationNamesFileLineAndKey) {
+  const std::string region = "  region: {center: [0, 0, 0.06], size: [0.3, 0.3, 0.15]}";
+  expect_error(exploring("  strategy: spiral", region, "  budget_s: 10"), "24:",
+               "key 'exploration.strategy': unknown strategy 'spiral' (strategies: fixed, random)");
+  expect_error(exploring("  strategy: next-best-touch", region, "  budget_s: 10"), "24:",
+               "key 'exploration.strategy': strategy 'next-best-touch' is not built yet");
+  expect_error(exploring("  strategy: random", "  region: {center: [0, 0, 0.06], size: [0.3, 0, 0.15]}", "  budget_s: 10"),
+               "25:", "key 'exploration.region.size': every edge must be > 0 m, got [0.3, 0, 0.15]");
+  expect_error(exploring("  strategy: random", "  region: {center: [0, 0], size: [0.3, 0.3, 0.15]}", "  budget_s: 10"),
+               "25:", "key 'exploration.region.center': expected a list of 3 numbers");
+  expect_error(exploring("  strategy: random", "  region: {size: [0.3, 0.3, 0.15]}", "  budget_s: 10"), "25:",
+               "missing key 'exploration.region.center'");
+  expect_error(exploring("  strategy: random", "", "  budget_s: 10"), "24:", "missing key 'exploration.region'");
+  expect_error(exploring("  strategy: random", region, "  budget_s: 0"), "26:",
+               "key 'exploration.budget_s': must be in (0, 1800] s, got 0");
+  expect_error(exploring("  strategy: random", region, "  budget_s: 1801"), "26:",
+               "key 'exploration.budget_s': must be in (0, 1800] s, got 1801");
+  expect_error(exploring("  strategy: random", region, "  budget: 10"), "26:", "unknown key 'exploration.budget'");
+  expect_error(exploring("  strategy: random", region, "  budget_s: 10") + "duration_s: 10\n", "28:",
+               "key 'duration_s': with 'exploration' the run lasts its budget_s");
+}
+
 TEST(Scene, ReadsHandPosturesAndChecksTheReferencesThatNameThem) {
   const std::string with_posture =
       edited("object:", "hand_postures:\n  closed: {index_joint_0: -0.4}\nobject:");

@@ -8,7 +8,9 @@
 // is created, so bad input leaves nothing behind. With an arm and reference
 // frames, the arm's initial joint angles are refined by inverse kinematics
 // (from the scene's initial posture) so that the palm starts on the first
-// reference frame.
+// reference frame. With the `random` strategy the references are the
+// touches of a RandomTouchPlanner, planned as the run goes; run.json records
+// each approach drawn.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -37,6 +39,10 @@ struct ExploreSettings {
   std::optional<std::string> controller;
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
+  /// Override the scene's exploration strategy (touch_strategy.hpp) and its
+  /// budget, s (the run's duration: not given with duration_s).
+  std::optional<std::string> strategy;
+  std::optional<double> budget_s;
   /// The OctoMap occupancy of the hand's sweep (occupancy.bt).
   bool occupancy = true;
   reconstruct::OccupancyOptions occupancy_options;

@@ -29,10 +29,24 @@ struct RunEvent {
   bool operator==(const RunEvent&) const = default;
 };
 
+/// An approach a touch planner chose (random_touch_planner.hpp's Approach).
+struct RunApproach {
+  double t_s = 0.0;
+  /// The palm's frame above the approach point (world); run.json writes its xyz and rpy.
+  Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
+  /// null in run.json when the planner gives none (random).
+  std::optional<double> score;
+  /// "touched", "no_contact", "unreachable" or "unfinished".
+  std::string outcome;
+};
+
 struct RunRecord {
   /// The scene file (or the source name of a scene built in code), absolute.
   std::string scene;
   std::string controller;
+  /// The exploration strategy (touch_strategy.hpp); optional in run.json
+  /// (records before it: "fixed").
+  std::string strategy = "fixed";
   std::uint64_t seed = 0;
   /// The object explored: its mesh file (absolute; empty in a record that
   /// names none) and its pose in the world (an exported cloud is in world
@@ -51,6 +65,8 @@ struct RunRecord {
   /// The arm's force-guard events, in time order (optional in run.json:
   /// records before the guard have none).
   std::vector<RunEvent> events;
+  /// Every approach the planner drew, in order (optional in run.json; none with "fixed").
+  std::vector<RunApproach> approaches;
   /// Written by write_run_record (sim_s / wall_s, this process's peak RSS,
   /// the versions of palpate, Bullet and Eigen); filled in by read_run_record.
   double real_time_factor = 0.0;

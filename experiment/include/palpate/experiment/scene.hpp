@@ -37,7 +37,15 @@
 //                                  # optional; the reference ends early once a tactile
 //                                  #   link below each named link touches; later
 //                                  #   references shift by the distance not travelled
-//   duration_s: 35.0               # required; > 0
+//   duration_s: 35.0               # required without `exploration`, refused with it; > 0
+//   exploration:                   # optional; how the touches are chosen
+//     strategy: random             # required; fixed (the references), random, or
+//                                  #   next-best-touch (not built yet: refused)
+//     region: {center: [0, 0, 0.06], size: [0.3, 0.3, 0.15]}
+//                                  # required unless fixed; a world box (m) known to
+//                                  #   hold the object; sizes > 0
+//     budget_s: 120                # required; in (0, 1800]; the run's simulated duration
+//                                  # with it, `references` may be absent (random ignores them)
 //   seed: 1                        # optional; default 0; seeds the sensor noise and
 //                                  #   the object's placement noise
 //   friction: 0.4                  # optional; default 1; Coulomb coefficient of every
@@ -111,6 +119,20 @@ struct Scene {
     std::string hand_posture;
   };
   std::vector<Reference> references;
+  /// The world box known to hold the object: its center and edge lengths, m.
+  struct Region {
+    Eigen::Vector3d center_m = Eigen::Vector3d::Zero();
+    Eigen::Vector3d size_m = Eigen::Vector3d::Zero();
+  };
+  /// The `exploration` block; absent: the references, for duration_s.
+  struct Exploration {
+    /// A name of touch_strategy_names().
+    std::string strategy;
+    /// Required unless the strategy is "fixed".
+    std::optional<Region> region;
+  };
+  std::optional<Exploration> exploration;
+  /// The run's simulated duration, s: `duration_s`, or the exploration's `budget_s`.
   double duration_s = 0.0;
   std::uint64_t seed = 0;
   /// WorldOptions::friction_coefficient, skin_stiffness_N_m and skin_damping_N_s_m of the run.

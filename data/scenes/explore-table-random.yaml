@@ -1,0 +1,31 @@
+# Random touches on the Exp 1 table (issue 17's first part): the planner knows
+# only the region below, a box around the table's top, never the table. Each
+# touch comes down palm first at a random point of the region's top face
+# until a tactile link touches, strokes 3 cm at that height and lifts. The arm
+# is held stiff (as in Exp 2) and moves faster than Exp 1's strokes, so that
+# a touch takes a few seconds.
+name: explore-table-random
+robot:
+  arm: ../robots/lwr.urdf
+  hand: ../robots/allegro.urdf
+  mount_link: lwr_link_7
+  base: {xyz: [-0.5, 0, 0.35]}
+initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,
+  index_joint_1: 0.25, index_joint_2: 0.25, index_joint_3: 0.25,
+  middle_joint_1: 0.25, middle_joint_2: 0.25, middle_joint_3: 0.25,
+  ring_joint_1: 0.25, ring_joint_2: 0.25, ring_joint_3: 0.25, thumb_joint_0: 0.3}
+object: {mesh: ../objects/table-bump.ply, placement_noise: {xy_m: 0.005, yaw_rad: 0.035}}
+sensor:
+  tactile_links: [palm, index_link_1, index_link_2, index_link_3, index_tip, middle_link_1, middle_link_2,
+                  middle_link_3, middle_tip, ring_link_1, ring_link_2, ring_link_3, ring_tip]
+controller:
+  name: active
+  parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200,
+    arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.05, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 5}
+exploration:
+  strategy: random
+  # The table's top (z 0.05, 0.3 m square about the origin), less a margin.
+  region: {center: [0, 0, 0.05], size: [0.24, 0.24, 0.06]}
+  budget_s: 60
+seed: 1
+friction: 0.4
