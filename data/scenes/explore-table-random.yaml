@@ -1,7 +1,7 @@
 # Random touches on the Exp 1 table (issue 17's first part): the planner knows
 # only the region below, a box around the table's top, never the table. Each
 # touch comes down palm first at a random point of the region's top face
-# until a tactile link touches, strokes 3 cm at that height and lifts. The arm
+# until a tactile link touches, presses 3 cm further, strokes 5 cm and lifts. The arm
 # is held stiff (as in Exp 2) and moves faster than Exp 1's strokes, so that
 # a touch takes a few seconds.
 name: explore-table-random

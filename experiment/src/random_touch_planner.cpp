@@ -79,13 +79,16 @@ bool RandomTouchPlanner::plan_touch(double t_s, std::vector<control::ArmReferenc
     above.translation() = Eigen::Vector3d(x, y, above_z);
     Eigen::Isometry3d bottom = above;
     bottom.translation().z() = floor_z;
-    Eigen::Isometry3d stroke_end = bottom;
+    // Planned from the floor: the arm task shifts both up to the height touched.
+    Eigen::Isometry3d pressed = bottom;
+    pressed.translation().z() -= options_.press_m;
+    Eigen::Isometry3d stroke_end = pressed;
     stroke_end.translation() += options_.stroke_m * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
 
     Approach& approach = approaches_.emplace_back();
     approach.t_s = t_s;
     approach.T_world_palm = above;
-    if (!reachable(above) || !reachable(bottom) || !reachable(stroke_end)) {
+    if (!reachable(above) || !reachable(bottom) || !reachable(pressed) || !reachable(stroke_end)) {
       approach.outcome = "unreachable";
       continue;
     }
@@ -96,6 +99,7 @@ bool RandomTouchPlanner::plan_touch(double t_s, std::vector<control::ArmReferenc
     references.emplace_back(above);
     descent_index_ = references_given_ + static_cast<int>(references.size());
     references.emplace_back(bottom, std::vector<std::vector<int>>{tactile_links_});
+    references.emplace_back(pressed);
     references.emplace_back(stroke_end);
     return true;
   }

@@ -1,6 +1,6 @@
 // The random touch planner without any world or object (it is given none):
-// each touch is above, down until touching, a stroke, and (from the second on)
-// a lift; approaches lie over the region's top face, palm down, reachable;
+// each touch is above, down until touching, a press, a stroke, and (from the
+// second on) a lift; approaches lie over the region's top face, palm down, reachable;
 // the draws repeat for a seed; a region out of the arm's reach gives no touch.
 
 #include "palpate/experiment/random_touch_planner.hpp"
@@ -33,9 +33,9 @@ class RandomTouchPlannerTest : public ::testing::Test {
 TEST_F(RandomTouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionAndStrokesAtTheTouchedHeight) {
   RandomTouchPlanner touches = planner(1, region);
   const std::vector<control::ArmReference> first = touches.first_references();
-  ASSERT_EQ(first.size(), 3u);
+  ASSERT_EQ(first.size(), 4u);
   const Eigen::Vector3d above = first[0].T_world_palm.translation(), down = first[1].T_world_palm.translation(),
-                        stroke = first[2].T_world_palm.translation();
+                        pressed = first[2].T_world_palm.translation(), stroke = first[3].T_world_palm.translation();
   const Eigen::Vector3d low = region.center_m - region.size_m / 2, high = region.center_m + region.size_m / 2;
   EXPECT_GE(above.x(), low.x());
   EXPECT_LE(above.x(), high.x());
@@ -50,8 +50,12 @@ TEST_F(RandomTouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionAndStrokesAt
   EXPECT_NEAR(above.z() - down.z(), region.size_m.z() + TouchOptions{}.clearance_m, 1e-12);
   ASSERT_EQ(first[1].until_touching.size(), 1u);
   EXPECT_TRUE(first[2].until_touching.empty());
-  EXPECT_NEAR(stroke.z(), down.z(), 1e-12);
-  EXPECT_NEAR((stroke - down).norm(), TouchOptions{}.stroke_m, 1e-12);
+  EXPECT_TRUE(first[3].until_touching.empty());
+  // Planned below the floor: the arm task shifts the press and the stroke up to where the descent touched.
+  EXPECT_NEAR((pressed - down).head<2>().norm(), 0.0, 1e-12);
+  EXPECT_NEAR(down.z() - pressed.z(), TouchOptions{}.press_m, 1e-12);
+  EXPECT_NEAR(stroke.z(), pressed.z(), 1e-12);
+  EXPECT_NEAR((stroke - pressed).norm(), TouchOptions{}.stroke_m, 1e-12);
   ASSERT_EQ(touches.approaches().size(), 1u);
   EXPECT_EQ(touches.approaches()[0].outcome, "unfinished");
   EXPECT_EQ(touches.touches(), 1);
@@ -59,15 +63,17 @@ TEST_F(RandomTouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionAndStrokesAt
   // The descent (reference 1) touched; the next touch opens with a lift straight up.
   touches.reference_ended(1, control::ReferenceEnd::touched, 1.0);
   EXPECT_EQ(touches.approaches()[0].outcome, "touched");
-  Eigen::Isometry3d T_world_palm = first[2].T_world_palm;
+  Eigen::Isometry3d T_world_palm = first[3].T_world_palm;
   T_world_palm.translation().z() += 0.03;
   const std::vector<control::ArmReference> next = touches.next_references(2.0, T_world_palm);
-  ASSERT_EQ(next.size(), 4u);
+  ASSERT_EQ(next.size(), 5u);
   EXPECT_NEAR((next[0].T_world_palm.translation() - T_world_palm.translation()).head<2>().norm(), 0.0, 1e-12);
   EXPECT_NEAR(next[0].T_world_palm.translation().z(), above.z(), 1e-12);
   EXPECT_EQ(touches.touches(), 2);
-  // Its descent is reference 3 + 2 = 5; a descent that reached the floor touched nothing.
-  touches.reference_ended(5, control::ReferenceEnd::arrived, 3.0);
+  // Its descent is reference 4 + 2 = 6; a descent that reached the floor touched nothing.
+  touches.reference_ended(5, control::ReferenceEnd::touched, 3.0);
+  EXPECT_EQ(touches.approaches().back().outcome, "unfinished") << "the lift is not the descent";
+  touches.reference_ended(6, control::ReferenceEnd::arrived, 3.0);
   EXPECT_EQ(touches.approaches().back().outcome, "no_contact");
   EXPECT_DOUBLE_EQ(touches.approaches().back().t_s, 2.0);
 }

@@ -1,11 +1,13 @@
 #pragma once
 // The `random` touch strategy, and the touch every planner makes. A touch is
-// four arm references: above the approach point (the hand clear of the
+// five arm references: above the approach point (the hand clear of the
 // region's top; how far the hand reaches beyond the palm is measured from
-// its collision shapes at the seed posture), a descent along −z that ends at the first contact of any
-// tactile link (or with the hand's lowest point at the region's floor), a
-// stroke sideways at the height touched (the arm task shifts it there), and a
-// lift back above the region, which opens the next touch. The approach
+// its collision shapes at the seed posture), a descent along −z that ends at
+// the first contact of any tactile link (or with the hand's lowest point at
+// the region's floor), a press a little further down so that more links
+// meet the surface, a stroke sideways at that height (the arm task shifts
+// press and stroke to the height touched), and a lift back above the region,
+// which opens the next touch. The approach
 // points are drawn uniformly over the region's top face, palm down with a
 // random yaw, each checked reachable by the arm's inverse kinematics (an
 // unreachable draw is recorded and another drawn), from the run's seed.
@@ -32,8 +34,11 @@ struct TouchOptions {
   /// Height of the hand's lowest point above the region's top before and
   /// after each touch, m; > 0.
   double clearance_m = 0.02;
+  /// How far the palm goes on down after the first touch, so that more
+  /// links than the first reach the surface, m; ≥ 0.
+  double press_m = 0.03;
   /// Length of the stroke along the surface after the touch, m; ≥ 0.
-  double stroke_m = 0.03;
+  double stroke_m = 0.05;
   /// The palm's yaw about world z is drawn in [−max_yaw_rad, max_yaw_rad]; ≥ 0.
   double max_yaw_rad = 0.785;
   /// Draws per touch before the planner gives up (the arm then holds), > 0.
