@@ -5,6 +5,7 @@
 #include <numbers>
 #include <utility>
 
+#include "palpate/core/option_check.hpp"
 #include "palpate/sim/arm_ik.hpp"
 #include "palpate/sim/hand_layout.hpp"
 #include "palpate/sim/multibody_dynamics.hpp"
@@ -45,6 +46,14 @@ double hand_reach_m(const TouchKinematics& kinematics) {
 
 }  // namespace
 
+void TouchOptions::validate() const {
+  core::require_positive(clearance_m, "TouchOptions::clearance_m");
+  core::require_non_negative(press_m, "TouchOptions::press_m");
+  core::require_non_negative(stroke_m, "TouchOptions::stroke_m");
+  core::require_non_negative(max_yaw_rad, "TouchOptions::max_yaw_rad");
+  core::require_at_least(max_draws, 1, "TouchOptions::max_draws");
+}
+
 RandomTouchPlanner::RandomTouchPlanner(const Scene::Region& region, TouchKinematics kinematics,
                                        std::vector<int> tactile_links, std::uint64_t seed, const TouchOptions& options)
     : region_(region),
@@ -52,7 +61,9 @@ RandomTouchPlanner::RandomTouchPlanner(const Scene::Region& region, TouchKinemat
       hand_reach_m_(hand_reach_m(kinematics_)),
       tactile_links_(std::move(tactile_links)),
       options_(options),
-      generator_(touch_generator(seed)) {}
+      generator_(touch_generator(seed)) {
+  options_.validate();
+}
 
 bool RandomTouchPlanner::reachable(const Eigen::Isometry3d& T_world_palm) const {
   double position_error_m = 0.0, orientation_error_rad = 0.0;

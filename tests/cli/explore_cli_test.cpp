@@ -83,6 +83,28 @@ TEST_F(ExploreCli, RejectsAnUnknownControllerOnTheCommandLine) {
   EXPECT_EQ(result.err.find(file.string()), std::string::npos) << result.err;
 }
 
+// --strategy and --budget: each error names the flag, exits 2 and writes nothing.
+TEST_F(ExploreCli, RejectsBadStrategiesAndBudgetsOnTheCommandLine) {
+  const fs::path scene = fs::path(PALPATE_DATA_DIR) / "scenes/explore-table-random.yaml";
+  const fs::path run = dir_ / "run";
+  const auto explore = [&](const std::string& flags) {
+    return palpate::testing::run_palpate(
+        "explore " + palpate::testing::quoted(scene) + " " + flags + " --out " + palpate::testing::quoted(run), dir_);
+  };
+  palpate::testing::expect_rejected(explore("--strategy next-best-touch"),
+                                    "--strategy: strategy 'next-best-touch' is not built yet", run);
+  palpate::testing::expect_rejected(explore("--strategy spiral"), "--strategy: unknown strategy 'spiral'", run);
+  palpate::testing::expect_rejected(explore("--budget 0"), "--budget: must be in (0, 1800]", run);
+  palpate::testing::expect_rejected(explore("--budget 5 --duration 5"), "--budget: give the budget or the duration", run);
+
+  // A scene of references has no region to draw touches in.
+  const fs::path file = dir_ / "scene.yaml";
+  std::ofstream(file) << cup_scene("active", "", "index_link_0");
+  const auto result = palpate::testing::run_palpate(
+      "explore " + palpate::testing::quoted(file) + " --strategy random --out " + palpate::testing::quoted(run), dir_);
+  palpate::testing::expect_rejected(result, "--strategy: strategy 'random' needs the scene's exploration.region", run);
+}
+
 TEST_F(ExploreCli, RejectsParametersOutOfRange) {
   expect_rejected(cup_scene("active", "f_d: 0", "index_link_0"), "f_d");
   expect_rejected(cup_scene("low-compliance", "arm_stiffness_N_m: -5", "index_link_0"), "arm_stiffness_N_m");

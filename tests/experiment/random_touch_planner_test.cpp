@@ -9,6 +9,7 @@
 
 #include <filesystem>
 
+#include "palpate/core/option_check.hpp"
 #include "palpate/experiment/scene.hpp"
 #include "palpate/sim/hand_layout.hpp"
 
@@ -94,6 +95,22 @@ TEST_F(RandomTouchPlannerTest, ARegionOutOfReachGivesNoTouchAndRecordsEveryDrawU
   ASSERT_EQ(touches.approaches().size(), static_cast<std::size_t>(TouchOptions{}.max_draws));
   for (const Approach& approach : touches.approaches()) EXPECT_EQ(approach.outcome, "unreachable");
   EXPECT_EQ(touches.touches(), 0);
+}
+
+TEST_F(RandomTouchPlannerTest, BadOptionsNameTheirField) {
+  TouchOptions options;
+  options.stroke_m = -0.01;
+  EXPECT_THROW(
+      {
+        try {
+          RandomTouchPlanner(region, TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q},
+                             {}, 1, options);
+        } catch (const core::OptionError& error) {
+          EXPECT_EQ(error.name(), "TouchOptions::stroke_m");
+          throw;
+        }
+      },
+      core::OptionError);
 }
 
 }  // namespace

@@ -43,6 +43,9 @@ struct TouchOptions {
   double max_yaw_rad = 0.785;
   /// Draws per touch before the planner gives up (the arm then holds), > 0.
   int max_draws = 50;
+
+  /// Throws core::OptionError naming the bad field ("TouchOptions::stroke_m").
+  void validate() const;
 };
 
 /// One approach chosen, as run.json records it.
@@ -72,7 +75,8 @@ struct TouchKinematics {
 
 class RandomTouchPlanner final : public control::ReferenceSource {
  public:
-  /// `tactile_links`: the descent ends when any of them touches.
+  /// `tactile_links`: the descent ends when any of them touches. Throws what
+  /// options.validate() throws.
   RandomTouchPlanner(const Scene::Region& region, TouchKinematics kinematics, std::vector<int> tactile_links,
                      std::uint64_t seed, const TouchOptions& options = {});
 
