@@ -25,23 +25,47 @@ std::mt19937_64 touch_generator(std::uint64_t seed) {
   return std::mt19937_64(sequence);
 }
 
-/// The farthest corner of the hand's collision shapes' bounding boxes along
-/// the palm frame's +z, at posture q, m.
-double hand_reach_m(const TouchKinematics& kinematics) {
+/// At the seed posture, in the palm frame: how far the hand's collision
+/// shapes (their bounding boxes' corners) reach along +z, m, and the mean
+/// centre of the tactile shapes that reach within `press_m` of that: the
+/// links a touch presses onto a flat surface.
+struct HandExtent {
+  double reach_m = 0.0;
+  Eigen::Vector3d p_palm_pressed_center = Eigen::Vector3d::Zero();
+};
+
+HandExtent measure_hand(const TouchKinematics& kinematics, const std::vector<int>& tactile_links, double press_m) {
   sim::MultibodyDynamics dynamics(kinematics.robot, kinematics.T_world_base, Eigen::Vector3d::Zero());
   dynamics.set_state(kinematics.q_seed, Eigen::VectorXd::Zero(kinematics.q_seed.size()));
   const Eigen::Isometry3d T_palm_world = dynamics.link_pose(kinematics.palm_link).inverse();
-  double reach_m = 0.0;
+  struct Shape {
+    Eigen::Vector3d p_palm_center;
+    double reach_m;
+    bool tactile;
+  };
+  std::vector<Shape> shapes;
+  HandExtent extent;
   for (const geometry::LinkPrimitive& primitive : sim::hand_primitives(kinematics.robot)) {
     const Eigen::Isometry3d T_palm_shape = T_palm_world * dynamics.link_pose(primitive.link) * primitive.T_link_shape;
     const Eigen::Vector3d half = geometry::half_extents(primitive.shape);
+    Shape& shape = shapes.emplace_back(Shape{T_palm_shape.translation(), 0.0,
+                                             std::find(tactile_links.begin(), tactile_links.end(), primitive.link) !=
+                                                 tactile_links.end()});
     for (int corner = 0; corner < 8; ++corner) {
       const Eigen::Vector3d p_shape((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
                                     (corner & 4 ? 1 : -1) * half.z());
-      reach_m = std::max(reach_m, (T_palm_shape * p_shape).z());
+      shape.reach_m = std::max(shape.reach_m, (T_palm_shape * p_shape).z());
     }
+    extent.reach_m = std::max(extent.reach_m, shape.reach_m);
   }
-  return reach_m;
+  int pressed = 0;
+  for (const Shape& shape : shapes)
+    if (shape.tactile && shape.reach_m >= extent.reach_m - press_m) {
+      extent.p_palm_pressed_center += shape.p_palm_center;
+      ++pressed;
+    }
+  if (pressed > 0) extent.p_palm_pressed_center /= pressed;
+  return extent;
 }
 
 }  // namespace
@@ -58,11 +82,13 @@ RandomTouchPlanner::RandomTouchPlanner(const Scene::Region& region, TouchKinemat
                                        std::vector<int> tactile_links, std::uint64_t seed, const TouchOptions& options)
     : region_(region),
       kinematics_(std::move(kinematics)),
-      hand_reach_m_(hand_reach_m(kinematics_)),
       tactile_links_(std::move(tactile_links)),
       options_(options),
       generator_(touch_generator(seed)) {
   options_.validate();
+  const HandExtent extent = measure_hand(kinematics_, tactile_links_, options_.press_m);
+  hand_reach_m_ = extent.reach_m;
+  p_palm_hand_center_ = extent.p_palm_pressed_center;
 }
 
 bool RandomTouchPlanner::reachable(const Eigen::Isometry3d& T_world_palm) const {
@@ -87,7 +113,10 @@ bool RandomTouchPlanner::plan_touch(double t_s, std::vector<control::ArmReferenc
     above.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                       Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()))
                          .toRotationMatrix();
-    above.translation() = Eigen::Vector3d(x, y, above_z);
+    // The drawn point is where the links a touch presses come down, not the
+    // palm's origin: the bent fingers reach forward of it.
+    const Eigen::Vector3d center_offset = above.linear() * p_palm_hand_center_;
+    above.translation() = Eigen::Vector3d(x - center_offset.x(), y - center_offset.y(), above_z);
     Eigen::Isometry3d bottom = above;
     bottom.translation().z() = floor_z;
     // Planned from the floor: the arm task shifts both up to the height touched.

@@ -21,8 +21,10 @@ const std::filesystem::path kScene = std::filesystem::path(PALPATE_DATA_DIR) / "
 class RandomTouchPlannerTest : public ::testing::Test {
  protected:
   RandomTouchPlanner planner(std::uint64_t seed, const Scene::Region& region) const {
+    std::vector<int> tactile_links;
+    for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
     return RandomTouchPlanner(region, TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q},
-                              {layout.tactile_surfaces.front().link}, seed);
+                              tactile_links, seed);
   }
   Scene scene = load_scene(kScene);
   sim::RobotModel robot = build_scene_robot(scene);
@@ -38,10 +40,13 @@ TEST_F(RandomTouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionAndStrokesAt
   const Eigen::Vector3d above = first[0].T_world_palm.translation(), down = first[1].T_world_palm.translation(),
                         pressed = first[2].T_world_palm.translation(), stroke = first[3].T_world_palm.translation();
   const Eigen::Vector3d low = region.center_m - region.size_m / 2, high = region.center_m + region.size_m / 2;
-  EXPECT_GE(above.x(), low.x());
-  EXPECT_LE(above.x(), high.x());
-  EXPECT_GE(above.y(), low.y());
-  EXPECT_LE(above.y(), high.y());
+  // The fingers reach forward of the palm: the hand's centre, not the palm, is over the region.
+  EXPECT_GT(touches.p_palm_hand_center().head<2>().norm(), 0.03);
+  const Eigen::Vector3d hand_center = first[0].T_world_palm * touches.p_palm_hand_center();
+  EXPECT_GE(hand_center.x(), low.x());
+  EXPECT_LE(hand_center.x(), high.x());
+  EXPECT_GE(hand_center.y(), low.y());
+  EXPECT_LE(hand_center.y(), high.y());
   // The hand (about 14 cm beyond the palm, fingers bent) is clear of the region's top.
   EXPECT_GT(above.z() - high.z(), 0.12);
   EXPECT_LT(above.z() - high.z(), 0.2);
@@ -50,6 +55,7 @@ TEST_F(RandomTouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionAndStrokesAt
   EXPECT_NEAR((down - above).head<2>().norm(), 0.0, 1e-12);
   EXPECT_NEAR(above.z() - down.z(), region.size_m.z() + TouchOptions{}.clearance_m, 1e-12);
   ASSERT_EQ(first[1].until_touching.size(), 1u);
+  EXPECT_EQ(first[1].until_touching[0].size(), layout.tactile_surfaces.size()) << "any tactile link ends it";
   EXPECT_TRUE(first[2].until_touching.empty());
   EXPECT_TRUE(first[3].until_touching.empty());
   // Planned below the floor: the arm task shifts the press and the stroke up to where the descent touched.

@@ -7,9 +7,9 @@
 // the region's floor), a press a little further down so that more links
 // meet the surface, a stroke sideways at that height (the arm task shifts
 // press and stroke to the height touched), and a lift back above the region,
-// which opens the next touch. The approach
-// points are drawn uniformly over the region's top face, palm down with a
-// random yaw, each checked reachable by the arm's inverse kinematics (an
+// which opens the next touch. The approach points (where the links a touch
+// presses come down) are drawn uniformly over the region's top face, palm
+// down with a random yaw, each checked reachable by the arm's inverse kinematics (an
 // unreachable draw is recorded and another drawn), from the run's seed.
 //
 // The planner's inputs are the region, the robot's kinematics, its tactile
@@ -90,6 +90,11 @@ class RandomTouchPlanner final : public control::ReferenceSource {
   [[nodiscard]] const std::vector<Approach>& approaches() const { return approaches_; }
   /// Touches begun so far (reachable approaches).
   [[nodiscard]] int touches() const { return touches_; }
+  /// In the palm frame at the seed posture, m: the mean centre of the tactile
+  /// shapes that reach within press_m of the hand's lowest point (those a
+  /// touch presses onto a flat surface); a touch brings it down over the
+  /// point drawn.
+  [[nodiscard]] const Eigen::Vector3d& p_palm_hand_center() const { return p_palm_hand_center_; }
 
  private:
   /// Draws until a reachable approach (recording the unreachable ones) and
@@ -99,10 +104,11 @@ class RandomTouchPlanner final : public control::ReferenceSource {
 
   Scene::Region region_;
   TouchKinematics kinematics_;
-  /// How far the hand's collision shapes reach along the palm frame's +z
-  /// (down, palm down) at the seed posture, m.
-  double hand_reach_m_;
   std::vector<int> tactile_links_;
+  /// How far the hand's collision shapes reach along the palm frame's +z
+  /// (down, palm down) at the seed posture, m; and p_palm_hand_center().
+  double hand_reach_m_ = 0.0;
+  Eigen::Vector3d p_palm_hand_center_ = Eigen::Vector3d::Zero();
   TouchOptions options_;
   std::mt19937_64 generator_;
   std::vector<Approach> approaches_;
