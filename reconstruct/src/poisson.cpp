@@ -3,6 +3,7 @@
 
 #include "palpate/reconstruct/poisson.hpp"
 
+#include <CGAL/Random.h>
 #include <CGAL/exceptions.h>
 #include <CGAL/poisson_surface_reconstruction.h>
 #include <CGAL/property_map.h>
@@ -17,6 +18,12 @@
 #include "surface_trimming.hpp"
 
 namespace palpate::reconstruct {
+namespace {
+
+/// The seed of CGAL's default random generator for each reconstruction.
+constexpr unsigned int kCgalSeed = 1;
+
+}  // namespace
 
 void PoissonOptions::validate() const {
   core::require_at_least(spacing_neighbours, 1, "PoissonOptions::spacing_neighbours");
@@ -51,6 +58,9 @@ core::TriangleMesh reconstruct_poisson(const OrientedPoints& points, const Poiss
   const double spacing_m = average_spacing_m(points.points, options.spacing_neighbours);
   SurfaceMesh mesh;
   bool solved = false;
+  // CGAL's default random generator, which the reconstruction draws from, is
+  // seeded from the clock: the same cloud gave another surface each run.
+  CGAL::get_default_random() = CGAL::Random(kCgalSeed);
   try {
     solved = CGAL::poisson_surface_reconstruction_delaunay(
         input.begin(), input.end(), CGAL::First_of_pair_property_map<PointWithNormal>(),

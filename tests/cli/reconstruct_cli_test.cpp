@@ -4,10 +4,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "../support/cli_run.hpp"
 #include "../support/scratch_dir.hpp"
@@ -74,6 +77,19 @@ TEST_F(ReconstructCli, EveryMethodWritesAMeshThatEvaluateScores) {
     EXPECT_GE(json["fscore"]["0.005"]["f"].get<double>(), 0.9) << method;
     fs::remove(dir_ / file);
   }
+}
+
+TEST_F(ReconstructCli, PoissonGivesTheSameBytesInAnotherProcessLater) {
+  // CGAL's default random generator is seeded from the clock (in seconds):
+  // palpate reseeds it, so a run a second later writes the same mesh.
+  ASSERT_EQ(run("reconstruct " + path("cloud.ply") + " --method poisson --out " + path("first.ply")).exit_code, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
+  ASSERT_EQ(run("reconstruct " + path("cloud.ply") + " --method poisson --out " + path("second.ply")).exit_code, 0);
+  auto bytes = [](const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(bytes(dir_ / "first.ply"), bytes(dir_ / "second.ply"));
 }
 
 TEST_F(ReconstructCli, BadInputsExitTwoWithOneLineAndNoOutput) {
