@@ -86,7 +86,9 @@ Scene override_scene(const Scene& scene_in, const ExploreSettings& settings) {
   if (settings.strategy) {
     const std::string problem = touch_strategy_problem(*settings.strategy);
     core::require(problem.empty(), "ExploreSettings::strategy", problem);
-    if (!scene.exploration) scene.exploration.emplace();
+    // Assigned, not emplaced: clang does not see the nested type as
+    // default-constructible inside optional<> while Scene is incomplete.
+    if (!scene.exploration) scene.exploration = Scene::Exploration{};
     scene.exploration->strategy = *settings.strategy;
     core::require(scene.exploration->strategy == "fixed" || scene.exploration->region.has_value(),
                   "ExploreSettings::strategy",

@@ -68,14 +68,18 @@ constexpr double kMaxBudget_s = 1800.0;
 
 void read_exploration(const Reader& r, const YAML::Node& exploration, Scene& scene) {
   r.check_map(exploration, "exploration", {"strategy", "region", "budget_s"});
-  Scene::Exploration& read = scene.exploration.emplace();
+  scene.exploration = Scene::Exploration{};  // not emplace(): see the region below
+  Scene::Exploration& read = *scene.exploration;
   const YAML::Node strategy = r.required(exploration, "exploration", "strategy");
   read.strategy = r.text(strategy, "exploration.strategy");
   if (const std::string problem = touch_strategy_problem(read.strategy); !problem.empty())
     r.fail(strategy, "key 'exploration.strategy': " + problem);
   if (const YAML::Node region = exploration["region"]) {
     r.check_map(region, "exploration.region", {"center", "size"});
-    Scene::Region& box = read.region.emplace();
+    // Assigned, not emplaced: clang does not see the nested Region as
+    // default-constructible inside optional<> while Scene is incomplete.
+    read.region = Scene::Region{};
+    Scene::Region& box = *read.region;
     box.center_m = r.vector3(r.required(region, "exploration.region", "center"), "exploration.region.center");
     const YAML::Node size = r.required(region, "exploration.region", "size");
     box.size_m = r.vector3(size, "exploration.region.size");
