@@ -71,6 +71,17 @@ void release_temporary(const std::filesystem::path& path) {
   registry().erase(path);
 }
 
+TemporaryDirectory::TemporaryDirectory(const std::filesystem::path& prefix) : path_(temporary_path(prefix)) {
+  std::filesystem::create_directories(path_);
+  register_temporary(path_);
+}
+
+TemporaryDirectory::~TemporaryDirectory() {
+  std::error_code ignored;
+  std::filesystem::remove_all(path_, ignored);
+  release_temporary(path_);
+}
+
 void remove_registered_temporaries() {
   const std::lock_guard lock(registry_mutex());
   std::error_code ignored;

@@ -63,19 +63,9 @@ BrowserRun run_headless_browser(const std::filesystem::path& page, const std::st
                                 const std::optional<std::filesystem::path>& png, int width_px, int height_px) {
   const std::optional<std::filesystem::path> chromium = find_chromium();
   if (!chromium) throw std::runtime_error("no chromium to draw " + page.string() + " (install it: scripts/bootstrap)");
-  // The profile, the log and the picture's temporary sit in one scratch
-  // directory, removed however the call ends.
-  const std::filesystem::path scratch = core::temporary_path(std::filesystem::temp_directory_path() / "palpate-browser");
-  std::filesystem::create_directories(scratch);
-  core::register_temporary(scratch);
-  struct Cleanup {
-    std::filesystem::path dir;
-    ~Cleanup() {
-      std::error_code ec;
-      std::filesystem::remove_all(dir, ec);
-      core::release_temporary(dir);
-    }
-  } cleanup{scratch};
+  // The profile, the log and the picture's temporary sit in one scratch directory.
+  const core::TemporaryDirectory scratch_directory(std::filesystem::temp_directory_path() / "palpate-browser");
+  const std::filesystem::path& scratch = scratch_directory.path();
 
   const std::filesystem::path log = scratch / "browser.log", picture = scratch / "shot.png";
   std::vector<std::string> arguments = {kTimeout_s,

@@ -12,6 +12,7 @@
 #include "palpate/experiment/box_plots.hpp"
 #include "palpate/experiment/gnuplot.hpp"
 #include "palpate/experiment/run_view.hpp"
+#include "html_text.hpp"
 
 namespace palpate::experiment {
 namespace {
@@ -32,20 +33,6 @@ std::string exact(double value) {
   char buffer[32];
   const auto end = std::to_chars(buffer, buffer + sizeof(buffer), value).ptr;
   return std::string(buffer, end);
-}
-
-std::string html_text(const std::string& text) {
-  std::string escaped;
-  for (const char c : text) {
-    switch (c) {
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '&': escaped += "&amp;"; break;
-      case '"': escaped += "&quot;"; break;
-      default: escaped += c;
-    }
-  }
-  return escaped;
 }
 
 /// A relative URL of `path`: its bytes outside the unreserved ones %-escaped.
@@ -231,17 +218,8 @@ void write_html_report(std::span<const ReportedRun> runs, const std::filesystem:
   if (options.write_views)
     for (const ReportedRun& run : runs) views.push_back(run_view_html(run.dir, ViewOptions{}));
 
-  const std::filesystem::path scratch = core::temporary_path(out);
-  std::filesystem::create_directories(scratch);
-  core::register_temporary(scratch);
-  struct Cleanup {
-    std::filesystem::path dir;
-    ~Cleanup() {
-      std::error_code ec;
-      std::filesystem::remove_all(dir, ec);
-      core::release_temporary(dir);
-    }
-  } cleanup{scratch};
+  const core::TemporaryDirectory scratch_directory(out);
+  const std::filesystem::path& scratch = scratch_directory.path();
   const std::vector<ReportedRun> list(runs.begin(), runs.end());
   write_box_plots(list, scratch);
   const std::string series_script = write_series_figures(runs, scratch);

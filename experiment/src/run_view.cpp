@@ -16,6 +16,7 @@
 #include "palpate/experiment/link_trajectory.hpp"
 #include "palpate/experiment/run_record.hpp"
 #include "palpate/reconstruct/occupied_voxels.hpp"
+#include "html_text.hpp"
 #include "viewer_assets.hpp"
 
 namespace palpate::experiment {
@@ -131,20 +132,6 @@ nlohmann::json voxels_json(const std::vector<reconstruct::OccupiedVoxel>& voxels
     sizes.push_back(static_cast<float>(voxel.size_m));
   }
   return {{"count", voxels.size()}, {"centers", base64(centers)}, {"sizes", base64(sizes)}};
-}
-
-std::string html_text(const std::string& text) {
-  std::string escaped;
-  for (const char c : text) {
-    switch (c) {
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '&': escaped += "&amp;"; break;
-      case '"': escaped += "&quot;"; break;
-      default: escaped += c;
-    }
-  }
-  return escaped;
 }
 
 std::string fixed(double value, int digits) {

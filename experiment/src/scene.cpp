@@ -95,6 +95,15 @@ void read_exploration(const Reader& r, const YAML::Node& exploration, Scene& sce
     r.fail(budget, "key 'exploration.budget_s': must be in (0, 1800] s, got " + core::format_number(scene.duration_s));
 }
 
+/// A map of joint name to angle (rad) at `path`.
+std::map<std::string, double> read_joint_angles(const Reader& r, const YAML::Node& node, const std::string& path) {
+  if (!node.IsMap()) r.fail(node, "key '" + path + "': expected a map of joint name to angle");
+  std::map<std::string, double> angles_rad;
+  for (auto it = node.begin(); it != node.end(); ++it)
+    angles_rad[it->first.Scalar()] = r.number(it->second, path + "." + it->first.Scalar());
+  return angles_rad;
+}
+
 Scene read_scene(const YAML::Node& root, const Reader& r) {
   Scene scene;
   scene.file = r.source();
@@ -103,23 +112,13 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
                          "references", "exploration", "duration_s", "seed", "friction"});
   if (const YAML::Node name = root["name"]) scene.name = r.text(name, "name");
   read_robot(r, r.required(root, "", "robot"), scene);
-  if (const YAML::Node posture = root["initial_posture"]) {
-    if (!posture.IsMap()) r.fail(posture, "key 'initial_posture': expected a map of joint name to angle");
-    for (auto it = posture.begin(); it != posture.end(); ++it) {
-      const std::string joint = it->first.Scalar();
-      scene.initial_posture_rad[joint] = r.number(it->second, "initial_posture." + joint);
-    }
-  }
+  if (const YAML::Node posture = root["initial_posture"])
+    scene.initial_posture_rad = read_joint_angles(r, posture, "initial_posture");
   if (const YAML::Node postures = root["hand_postures"]) {
     if (!postures.IsMap()) r.fail(postures, "key 'hand_postures': expected a map of posture name to joint angles");
-    for (auto it = postures.begin(); it != postures.end(); ++it) {
-      const std::string name = it->first.Scalar();
-      const std::string path = "hand_postures." + name;
-      if (!it->second.IsMap()) r.fail(it->second, "key '" + path + "': expected a map of joint name to angle");
-      std::map<std::string, double>& posture = scene.hand_postures_rad[name];
-      for (auto joint = it->second.begin(); joint != it->second.end(); ++joint)
-        posture[joint->first.Scalar()] = r.number(joint->second, path + "." + joint->first.Scalar());
-    }
+    for (auto it = postures.begin(); it != postures.end(); ++it)
+      scene.hand_postures_rad[it->first.Scalar()] =
+          read_joint_angles(r, it->second, "hand_postures." + it->first.Scalar());
   }
   const YAML::Node object = r.required(root, "", "object");
   r.check_map(object, "object", {"mesh", "pose", "placement_noise"});

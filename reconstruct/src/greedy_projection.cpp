@@ -11,6 +11,7 @@
 
 #include "palpate/core/option_check.hpp"
 #include "palpate/core/input_error.hpp"
+#include "pcl_point_normals.hpp"
 
 namespace palpate::reconstruct {
 namespace {
@@ -38,13 +39,7 @@ core::TriangleMesh reconstruct_greedy_projection(const OrientedPoints& points,
                                               " points after preprocessing, got " + std::to_string(points.size()));
   }
   if (!points.has_normals()) throw core::InputError(points.source, "gp3 needs normals");
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
-  cloud->resize(static_cast<std::size_t>(points.size()));
-  for (Eigen::Index i = 0; i < points.size(); ++i) {
-    pcl::PointNormal& p = (*cloud)[static_cast<std::size_t>(i)];
-    p.getVector3fMap() = points.points.row(i).transpose().cast<float>();
-    p.getNormalVector3fMap() = points.normals.row(i).transpose().cast<float>();
-  }
+  const auto cloud = pcl_point_normals(points);
   const double radius_m = options.search_radius_m > 0.0
                               ? options.search_radius_m
                               : kRadiusSpacings * average_spacing_m(points.points, kSpacingNeighbours);

@@ -10,6 +10,7 @@
 
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/option_check.hpp"
+#include "pcl_point_normals.hpp"
 
 namespace palpate::reconstruct {
 
@@ -24,13 +25,7 @@ core::TriangleMesh reconstruct_pcl_poisson(const OrientedPoints& points, const P
   options.validate();
   if (points.size() < 4) throw core::InputError(points.source, "PCL poisson needs at least 4 points");
   if (!points.has_normals()) throw core::InputError(points.source, "PCL poisson needs normals");
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointNormal>>();
-  cloud->resize(static_cast<std::size_t>(points.size()));
-  for (Eigen::Index i = 0; i < points.size(); ++i) {
-    pcl::PointNormal& p = (*cloud)[static_cast<std::size_t>(i)];
-    p.getVector3fMap() = points.points.row(i).transpose().cast<float>();
-    p.getNormalVector3fMap() = points.normals.row(i).transpose().cast<float>();
-  }
+  const auto cloud = pcl_point_normals(points);
   pcl::Poisson<pcl::PointNormal> poisson;
   poisson.setDepth(options.depth);
   poisson.setSolverDivide(options.solver_divide);

@@ -21,6 +21,20 @@ namespace palpate::core {
 void register_temporary(const std::filesystem::path& path);
 void release_temporary(const std::filesystem::path& path);
 
+/// A scratch directory at temporary_path(prefix), registered while it lives
+/// and removed, with everything in it, however its scope ends.
+class TemporaryDirectory {
+ public:
+  explicit TemporaryDirectory(const std::filesystem::path& prefix);
+  ~TemporaryDirectory();
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 /// Removes every registered temporary. Safe to call from the one thread that
 /// handles signals while others run (it takes the registry's lock).
 void remove_registered_temporaries();
