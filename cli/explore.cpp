@@ -69,7 +69,7 @@ void add_explore_command(CLI::App& app) {
   std::string strategies;
   for (const std::string& name : experiment::touch_strategy_names()) strategies += (strategies.empty() ? "" : "|") + name;
   table.add("--strategy", arguments->strategy, "ExploreSettings::strategy",
-            "Exploration strategy instead of the scene's: " + strategies + " (next-best-touch is not built yet)");
+            "Exploration strategy instead of the scene's: " + strategies);
   table.add("--budget", arguments->budget_s, "ExploreSettings::budget_s",
             "Exploration budget instead of the scene's (the run's simulated duration), s");
   command->add_option("--out", arguments->out, "Run directory to create (must not exist)")->required();

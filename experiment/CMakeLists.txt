@@ -13,7 +13,8 @@ add_library(palpate_experiment
   src/link_pose_recorder.cpp
   src/exploration.cpp
   src/touch_strategy.cpp
-  src/random_touch_planner.cpp
+  src/revealed_voxels.cpp
+  src/touch_planner.cpp
   src/run_scoring.cpp
   src/experiment_table.cpp
   src/gnuplot.cpp

@@ -80,6 +80,8 @@ void ArmTask::check_reference(const ArmReference& reference) const {
   if (reference.rest_posture.size() != 0 && reference.rest_posture.size() != rest_posture_.size())
     throw std::invalid_argument("ArmTask: a reference's rest_posture must be empty or of size n");
   if (!(reference.wait_s >= 0.0)) throw std::invalid_argument("ArmTask: a reference's wait_s must be >= 0");
+  if (!(reference.speed_fraction > 0.0 && reference.speed_fraction <= 1.0))
+    throw std::invalid_argument("ArmTask: a reference's speed_fraction must be in (0, 1]");
 }
 
 bool ArmTask::can_move_on() const {
@@ -166,7 +168,8 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   if (!arrived && dt > 0.0) {
     // Both motions take the same time, so the frame moves on a straight line
     // while it turns about a fixed axis.
-    const double speed_fraction = slow_for_m_ > 0.0 ? guard_.options().resume_speed_fraction : 1.0;
+    const double speed_fraction = references_[index_].speed_fraction *
+                                  (slow_for_m_ > 0.0 ? guard_.options().resume_speed_fraction : 1.0);
     const double duration = std::max(to_target.norm() / options_.speed_m_s, turn.norm() / options_.angular_speed_rad_s) /
                             speed_fraction;
     const double fraction = std::min(1.0, dt / duration);

@@ -38,6 +38,15 @@ references:
   - {xyz: [-0.055, 0.177, 0.225], rpy: [2.54159265, 0, 0]}
   - {xyz: [-0.157, 0.075, 0.265], rpy: [3.14159265, -0.6, 0]}
   - {xyz: [-0.157, 0.075, 0.225], rpy: [3.14159265, -0.6, 0]}
+# For `palpate explore --strategy random|next-best-touch` (data/sweeps/autonomous.yaml):
+# the box known to hold the spheres (0.26 x 0.22 m, 0.195 m tall), the budget, and the
+# planner's arm, held stiff and faster than the references' strokes.
+exploration:
+  strategy: fixed
+  region: {center: [0.02, 0.015, 0.1], size: [0.28, 0.24, 0.2]}
+  budget_s: 120
+  parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200,
+    arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.05, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 10}
 duration_s: 50
 seed: 1
 friction: 0.4

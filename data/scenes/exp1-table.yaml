@@ -35,6 +35,15 @@ references:
   - {xyz: [0.08, -0.045, 0.155], rpy: [3.14159265, 0, 0]}
   - {xyz: [0.08, 0.04, 0.155], rpy: [3.14159265, 0, 0]}
   - {xyz: [-0.12, 0.04, 0.155], rpy: [3.14159265, 0, 0]}
+# For `palpate explore --strategy random|next-best-touch` (data/sweeps/autonomous.yaml):
+# the box known to hold the table (0.3 m square, top at z 0.05), the budget, and the
+# planner's arm, held stiff and faster than the references' strokes.
+exploration:
+  strategy: fixed
+  region: {center: [0, 0, 0.035], size: [0.32, 0.32, 0.07]}
+  budget_s: 120
+  parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200,
+    arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.05, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 10}
 duration_s: 35
 seed: 1
 friction: 0.4

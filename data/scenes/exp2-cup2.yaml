@@ -46,6 +46,14 @@ references:
   - {xyz: [-0.012, 0, 0.175], rpy: [3.14159265, 0, 0], until_touching: [index_link_0, middle_link_0, ring_link_0]}
   - {xyz: [0, -0.012, 0.175], rpy: [3.14159265, 0, 1.5707963]}
   - {xyz: [0, -0.012, 0.30], rpy: [3.14159265, 0, 1.5707963]}
+# For `palpate explore --strategy random|next-best-touch` (data/sweeps/autonomous.yaml):
+# the box known to hold the cup's opening (0.15 m) down to its inner bottom, the budget, and the
+# planner's arm, held stiff and faster than the references' strokes.
+exploration:
+  strategy: fixed
+  region: {center: [0, 0, 0.065], size: [0.15, 0.15, 0.115]}
+  budget_s: 120
+  parameters: {arm_speed_m_s: 0.05, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 10}
 duration_s: 30
 seed: 1
 # Smooth cup and skin (a contact's coefficient is 0.4 × 0.4): with more

@@ -22,6 +22,15 @@ references:
   - {xyz: [0.16, -0.05, 0.345], rpy: [3.14159265, 0, 1.5707963]}
   - {xyz: [0.16, -0.02, 0.345], rpy: [3.14159265, 0, 1.5707963]}
   - {xyz: [-0.12, -0.02, 0.345], rpy: [3.14159265, 0, 1.5707963]}
+# For `palpate explore --strategy random|next-best-touch` (data/sweeps/autonomous.yaml):
+# the box known to hold the mailbox (0.45 x 0.17 m, 0.27 m tall with its flag), the budget, and the
+# planner's arm, held stiff and faster than the references' strokes.
+exploration:
+  strategy: fixed
+  region: {center: [0, 0.01, 0.14], size: [0.47, 0.22, 0.28]}
+  budget_s: 120
+  parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200,
+    arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.05, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 10}
 duration_s: 35
 seed: 1
 friction: 0.4

@@ -14,7 +14,7 @@
 #include "palpate/core/time_series_recorder.hpp"
 #include "palpate/experiment/link_pose_recorder.hpp"
 #include "palpate/experiment/progress_line.hpp"
-#include "palpate/experiment/random_touch_planner.hpp"
+#include "palpate/experiment/touch_planner.hpp"
 #include "palpate/experiment/touch_strategy.hpp"
 #include "palpate/sim/arm_ik.hpp"
 #include "palpate/sim/episode.hpp"
@@ -62,9 +62,10 @@ struct PreparedRun {
   sim::RobotModel robot;
   core::TriangleMesh object;
   Eigen::VectorXd q0;
-  /// The touch planner of a `random` run (the controller's arm task asks it
-  /// for references; it outlives the controller); null for `fixed`.
-  std::unique_ptr<RandomTouchPlanner> planner;
+  /// The touch planner of a `random` or `next-best-touch` run (the
+  /// controller's arm task asks it for references, and it records every
+  /// step; it outlives the controller); null for `fixed`.
+  std::unique_ptr<TouchPlanner> planner;
   std::unique_ptr<control::Controller> controller;
 };
 
@@ -88,12 +89,34 @@ Scene override_scene(const Scene& scene_in, const ExploreSettings& settings) {
     core::require(problem.empty(), "ExploreSettings::strategy", problem);
     // Assigned, not emplaced: clang does not see the nested type as
     // default-constructible inside optional<> while Scene is incomplete.
-    if (!scene.exploration) scene.exploration = Scene::Exploration{};
-    scene.exploration->strategy = *settings.strategy;
-    core::require(scene.exploration->strategy == "fixed" || scene.exploration->region.has_value(),
-                  "ExploreSettings::strategy",
+    const bool was_fixed = strategy_of(scene) == "fixed";
+    if (!scene.exploration) {
+      scene.exploration = Scene::Exploration{};
+      scene.exploration->references_duration_s = scene.duration_s;
+    }
+    Scene::Exploration& exploration = *scene.exploration;
+    exploration.strategy = *settings.strategy;
+    const bool fixed = exploration.strategy == "fixed";
+    core::require(fixed || exploration.region.has_value(), "ExploreSettings::strategy",
                   "strategy '" + *settings.strategy + "' needs the scene's exploration.region");
+    // A planner explores for the budget, the references take their duration.
+    if (fixed && !was_fixed && exploration.references_duration_s) {
+      scene.duration_s = *exploration.references_duration_s;
+      scene.written.add("EpisodeOptions::duration_s", "duration_s", scene.file, 0);
+    } else if (!fixed && was_fixed && !settings.budget_s && !settings.duration_s) {
+      core::require(exploration.budget_s.has_value(), "ExploreSettings::strategy",
+                    "strategy '" + *settings.strategy + "' needs a budget (the scene's exploration.budget_s, or --budget)");
+      scene.duration_s = *exploration.budget_s;
+      scene.written.add("EpisodeOptions::duration_s", "exploration.budget_s", scene.file, exploration.budget_line);
+    }
+    core::require(!fixed || scene.duration_s > 0.0 || settings.duration_s, "ExploreSettings::strategy",
+                  "strategy 'fixed' needs the scene's duration_s");
   }
+  if (scene.exploration && scene.exploration->strategy != "fixed")
+    for (const auto& [key, parameter] : scene.exploration->planner_parameters) {
+      scene.controller_parameters[key] = parameter.value;
+      scene.written.add("controller.parameters." + key, "exploration.parameters." + key, scene.file, parameter.line);
+    }
   if (settings.budget_s) {
     core::require(!settings.duration_s, "ExploreSettings::budget_s", "give the budget or the duration, not both");
     scene.duration_s = *settings.budget_s;
@@ -135,17 +158,18 @@ PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
   Eigen::VectorXd& q0 = prepared.q0;
   q0 = initial_posture(scene, robot);
   control::HandArmLayout layout = sim::hand_arm_layout(robot, q0, world_options.time_step_s);
-  const bool planned = strategy_of(scene) == "random";
+  const std::string strategy = strategy_of(scene);
+  const bool planned = strategy != "fixed";
   std::vector<control::ArmReference> touches;
   if (planned) {
     if (layout.first_hand_dof == 0 || layout.palm_link < 0)
-      throw core::InputError(scene.file, "exploration.strategy: 'random' needs an arm and a palm");
+      throw core::InputError(scene.file, "exploration.strategy: '" + strategy + "' needs an arm and a palm");
     std::vector<int> tactile_links;
     for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
     // The planner gets the region, the kinematics, the tactile links and the
-    // seed: no mesh, no scene.
-    prepared.planner = std::make_unique<RandomTouchPlanner>(
-        *scene.exploration->region,
+    // seed, and records what the skin senses: no mesh, no scene.
+    prepared.planner = std::make_unique<TouchPlanner>(
+        strategy == "random" ? TouchChoice::random : TouchChoice::next_best, *scene.exploration->region,
         TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q0},
         std::move(tactile_links), scene.seed);
     touches = prepared.planner->first_references();
@@ -203,11 +227,15 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
     occupancy.emplace(sim::hand_primitives(robot), run.file("occupancy.bt"), settings.occupancy_options);
     episode.add_recorder(*occupancy);
   }
+  if (prepared.planner) episode.add_recorder(*prepared.planner);
   std::optional<ProgressLine> progress;
   if (settings.progress_line) {
-    const RandomTouchPlanner* planner = prepared.planner.get();
-    progress.emplace(scene.duration_s, planner ? std::function<int()>([planner] { return planner->touches(); })
-                                               : std::function<int()>());
+    const TouchPlanner* planner = prepared.planner.get();
+    progress.emplace(scene.duration_s,
+                     planner ? std::function<ProgressLine::Touches()>([planner] {
+                       return ProgressLine::Touches{planner->touches(), planner->occupied_m3()};
+                     })
+                             : std::function<ProgressLine::Touches()>());
     episode.add_recorder(*progress);
   }
   std::vector<std::unique_ptr<core::StepRecorder>> extra;

@@ -67,7 +67,7 @@ void read_sensor(const Reader& r, const YAML::Node& sensor, Scene& scene) {
 constexpr double kMaxBudget_s = 1800.0;
 
 void read_exploration(const Reader& r, const YAML::Node& exploration, Scene& scene) {
-  r.check_map(exploration, "exploration", {"strategy", "region", "budget_s"});
+  r.check_map(exploration, "exploration", {"strategy", "region", "budget_s", "parameters"});
   scene.exploration = Scene::Exploration{};  // not emplace(): see the region below
   Scene::Exploration& read = *scene.exploration;
   const YAML::Node strategy = r.required(exploration, "exploration", "strategy");
@@ -89,10 +89,24 @@ void read_exploration(const Reader& r, const YAML::Node& exploration, Scene& sce
   } else if (read.strategy != "fixed") {
     r.fail(exploration, "missing key 'exploration.region' (strategy '" + read.strategy + "' draws its touches there)");
   }
-  const YAML::Node budget = r.required(exploration, "exploration", "budget_s");
-  read_setting(r, budget, "exploration.budget_s", "EpisodeOptions::duration_s", scene.duration_s, scene);
-  if (!(scene.duration_s > 0.0 && scene.duration_s <= kMaxBudget_s))
-    r.fail(budget, "key 'exploration.budget_s': must be in (0, 1800] s, got " + core::format_number(scene.duration_s));
+  if (const YAML::Node parameters = exploration["parameters"]) {
+    if (!parameters.IsMap()) r.fail(parameters, "key 'exploration.parameters': expected a map");
+    for (auto it = parameters.begin(); it != parameters.end(); ++it) {
+      const std::string key = r.text(it->first, "exploration.parameters");
+      read.planner_parameters[key] = {r.text(it->second, "exploration.parameters." + key), r.line(it->first)};
+    }
+  }
+  const YAML::Node budget = exploration["budget_s"];
+  if (!budget) {
+    if (read.strategy != "fixed")
+      r.fail(exploration, "missing key 'exploration.budget_s' (strategy '" + read.strategy + "' explores for it)");
+    return;
+  }
+  const double budget_s = r.number(budget, "exploration.budget_s");
+  if (!(budget_s > 0.0 && budget_s <= kMaxBudget_s))
+    r.fail(budget, "key 'exploration.budget_s': must be in (0, 1800] s, got " + core::format_number(budget_s));
+  read.budget_s = budget_s;
+  read.budget_line = r.line(budget);
 }
 
 /// A map of joint name to angle (rad) at `path`.
@@ -169,11 +183,25 @@ Scene read_scene(const YAML::Node& root, const Reader& r) {
       }
     }
   }
+  const YAML::Node duration = root["duration_s"];
   if (const YAML::Node exploration = root["exploration"]) {
-    // One home for the run's duration: the budget.
-    if (const YAML::Node duration = root["duration_s"])
-      r.fail(duration, "key 'duration_s': with 'exploration' the run lasts its budget_s; give only that");
     read_exploration(r, exploration, scene);
+    Scene::Exploration& read = *scene.exploration;
+    if (duration) {
+      const double duration_s = r.number(duration, "duration_s");
+      if (!(duration_s > 0.0 && duration_s <= kMaxBudget_s))
+        r.fail(duration, "key 'duration_s': must be in (0, 1800], got " + core::format_number(duration_s));
+      read.references_duration_s = duration_s;
+    } else if (read.strategy == "fixed") {
+      r.fail(exploration, "missing key 'duration_s' (strategy 'fixed' tracks the references for it)");
+    }
+    // The run lasts the budget when a planner chooses the touches, the
+    // references' duration when they are the scene's.
+    if (read.strategy == "fixed")
+      read_setting(r, duration, "duration_s", "EpisodeOptions::duration_s", scene.duration_s, scene);
+    else
+      read_setting(r, exploration["budget_s"], "exploration.budget_s", "EpisodeOptions::duration_s", scene.duration_s,
+                   scene);
   } else {
     read_setting(r, r.required(root, "", "duration_s"), "duration_s", "EpisodeOptions::duration_s", scene.duration_s,
                  scene);

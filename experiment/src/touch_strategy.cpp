@@ -10,12 +10,9 @@ const std::vector<std::string>& touch_strategy_names() {
 }
 
 std::string touch_strategy_problem(std::string_view name) {
-  static constexpr const char* kBuilt = "strategies: fixed, random";
-  if (name == "next-best-touch") return "strategy 'next-best-touch' is not built yet (" + std::string(kBuilt) + ")";
   const auto& names = touch_strategy_names();
-  if (std::find(names.begin(), names.end(), name) == names.end())
-    return "unknown strategy '" + std::string(name) + "' (" + kBuilt + ")";
-  return "";
+  if (std::find(names.begin(), names.end(), name) != names.end()) return "";
+  return "unknown strategy '" + std::string(name) + "' (strategies: fixed, random, next-best-touch)";
 }
 
 }  // namespace palpate::experiment

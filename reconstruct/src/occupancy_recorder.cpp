@@ -189,6 +189,7 @@ void OccupancyRecorder::record(const core::StepRecord& step) {
 
 void OccupancyRecorder::finish() {
   Map& map = *map_;
+  if (map.out_path.empty()) return;
   map.tree.updateInnerOccupancy();
   map.tree.toMaxLikelihood();
   map.tree.prune();
@@ -204,6 +205,17 @@ void OccupancyRecorder::finish() {
 }
 
 OccupancyVolumes OccupancyRecorder::measure(const Eigen::AlignedBox3d& box) const { return measure_tree(map_->tree, box); }
+
+VoxelState OccupancyRecorder::state_at(const Eigen::Vector3d& p_world) const {
+  const octomap::OcTree& tree = map_->tree;
+  octomap::OcTreeKey key;
+  if (!tree.coordToKeyChecked(octomap::point3d(p_world.x(), p_world.y(), p_world.z()), key)) return VoxelState::unknown;
+  const octomap::OcTreeNode* node = tree.search(key);
+  if (node == nullptr) return VoxelState::unknown;
+  return tree.isNodeOccupied(node) ? VoxelState::occupied : VoxelState::free;
+}
+
+double OccupancyRecorder::resolution_m() const { return map_->tree.getResolution(); }
 
 long long OccupancyRecorder::markings() const { return map_->markings; }
 

@@ -91,8 +91,6 @@ TEST_F(ExploreCli, RejectsBadStrategiesAndBudgetsOnTheCommandLine) {
     return palpate::testing::run_palpate(
         "explore " + palpate::testing::quoted(scene) + " " + flags + " --out " + palpate::testing::quoted(run), dir_);
   };
-  palpate::testing::expect_rejected(explore("--strategy next-best-touch"),
-                                    "--strategy: strategy 'next-best-touch' is not built yet", run);
   palpate::testing::expect_rejected(explore("--strategy spiral"), "--strategy: unknown strategy 'spiral'", run);
   palpate::testing::expect_rejected(explore("--budget 0"), "--budget: must be in (0, 1800]", run);
   palpate::testing::expect_rejected(explore("--budget 5 --duration 5"), "--budget: give the budget or the duration", run);

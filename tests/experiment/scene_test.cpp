@@ -160,19 +160,31 @@ TEST(Scene, ReadsTheExplorationBlockWhoseBudgetIsTheDuration) {
   EXPECT_EQ(scene.duration_s, 120.0);
   EXPECT_TRUE(scene.references.empty());
 
-  // fixed needs no region; without the block there is no exploration.
-  const Scene fixed = parse_scene(exploring("  strategy: fixed", "", "  budget_s: 5"), kSource);
+  // fixed needs no region and runs the references for duration_s; the
+  // budget stays for a planner that may replace them.
+  const Scene fixed = parse_scene(exploring("  strategy: fixed", "", "  budget_s: 5") + "duration_s: 7\n", kSource);
   EXPECT_FALSE(fixed.exploration->region);
   EXPECT_EQ(fixed.references.size(), 2u);
+  EXPECT_EQ(fixed.duration_s, 7.0);
+  EXPECT_EQ(fixed.exploration->budget_s, 5.0);
+  EXPECT_EQ(fixed.exploration->references_duration_s, 7.0);
   EXPECT_FALSE(parse_scene(kScene, kSource).exploration);
+
+  // A planner's run lasts its budget; the references' duration is kept.
+  const Scene planned = parse_scene(
+      exploring("  strategy: next-best-touch", "  region: {center: [0, 0, 0.06], size: [0.3, 0.2, 0.15]}",
+                "  budget_s: 90") +
+          "duration_s: 7\n",
+      kSource);
+  EXPECT_EQ(planned.exploration->strategy, "next-best-touch");
+  EXPECT_EQ(planned.duration_s, 90.0);
+  EXPECT_EQ(planned.exploration->references_duration_s, 7.0);
 }
 
 TEST(Scene, BadExplorationNamesFileLineAndKey) {
   const std::string region = "  region: {center: [0, 0, 0.06], size: [0.3, 0.3, 0.15]}";
   expect_error(exploring("  strategy: spiral", region, "  budget_s: 10"), "24:",
-               "key 'exploration.strategy': unknown strategy 'spiral' (strategies: fixed, random)");
-  expect_error(exploring("  strategy: next-best-touch", region, "  budget_s: 10"), "24:",
-               "key 'exploration.strategy': strategy 'next-best-touch' is not built yet");
+               "key 'exploration.strategy': unknown strategy 'spiral' (strategies: fixed, random, next-best-touch)");
   expect_error(exploring("  strategy: random", "  region: {center: [0, 0, 0.06], size: [0.3, 0, 0.15]}", "  budget_s: 10"),
                "25:", "key 'exploration.region.size': every edge must be > 0 m, got [0.3, 0, 0.15]");
   expect_error(exploring("  strategy: random", "  region: {center: [0, 0], size: [0.3, 0.3, 0.15]}", "  budget_s: 10"),
@@ -185,8 +197,10 @@ TEST(Scene, BadExplorationNamesFileLineAndKey) {
   expect_error(exploring("  strategy: random", region, "  budget_s: 1801"), "26:",
                "key 'exploration.budget_s': must be in (0, 1800] s, got 1801");
   expect_error(exploring("  strategy: random", region, "  budget: 10"), "26:", "unknown key 'exploration.budget'");
-  expect_error(exploring("  strategy: random", region, "  budget_s: 10") + "duration_s: 10\n", "28:",
-               "key 'duration_s': with 'exploration' the run lasts its budget_s");
+  expect_error(exploring("  strategy: random", region, ""), "24:", "missing key 'exploration.budget_s'");
+  expect_error(exploring("  strategy: fixed", "", "  budget_s: 10"), "24:", "missing key 'duration_s' (strategy 'fixed'");
+  expect_error(exploring("  strategy: random", region, "  budget_s: 10") + "duration_s: 0\n", "28:",
+               "key 'duration_s': must be in (0, 1800], got 0");
 }
 
 TEST(Scene, ReadsHandPosturesAndChecksTheReferencesThatNameThem) {

@@ -86,6 +86,10 @@ struct ArmReference {
   /// The hand closes its finger row to enter an opening, say, and opens it
   /// inside.
   Eigen::VectorXd rest_posture;
+  /// The commanded frame travels to this reference at this fraction of the
+  /// task's speeds, in (0, 1]: a touch comes onto a surface slower than the
+  /// arm moves through free space.
+  double speed_fraction = 1.0;
 };
 
 /// How a reference ended: its commanded frame arrived (and waited), the

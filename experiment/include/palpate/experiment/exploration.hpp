@@ -8,9 +8,9 @@
 // is created, so bad input leaves nothing behind. With an arm and reference
 // frames, the arm's initial joint angles are refined by inverse kinematics
 // (from the scene's initial posture) so that the palm starts on the first
-// reference frame. With the `random` strategy the references are the
-// touches of a RandomTouchPlanner, planned as the run goes; run.json records
-// each approach drawn.
+// reference frame. With the `random` and `next-best-touch` strategies the
+// references are the touches of a TouchPlanner, planned as the run goes from
+// what the hand has felt; run.json records each approach drawn.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

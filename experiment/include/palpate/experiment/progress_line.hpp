@@ -1,7 +1,8 @@
 #pragma once
 // The live progress line of a run on stderr (simulated time, contacts now,
-// real-time factor, and the touch under way when a planner makes touches): rewritten in place on a terminal, one line every few
-// seconds in a pipe or a CI log.
+// real-time factor, and, when a planner makes touches, the touch under way
+// and the volume felt occupied so far): rewritten in place on a terminal, one
+// line every few seconds in a pipe or a CI log.
 
 #include <chrono>
 #include <functional>
@@ -12,8 +13,14 @@ namespace palpate::experiment {
 
 class ProgressLine final : public core::StepRecorder {
  public:
-  /// `touches`, when given, tells how many touches have begun.
-  explicit ProgressLine(double duration_s, std::function<int()> touches = {});
+  struct Touches {
+    /// Touches begun.
+    int begun = 0;
+    /// Volume of the planner's map felt occupied, m³.
+    double occupied_m3 = 0.0;
+  };
+  /// `touches`, when given, tells how the planner's touches stand.
+  explicit ProgressLine(double duration_s, std::function<Touches()> touches = {});
   void record(const core::StepRecord& step) override;
   void finish() override;
 
@@ -21,7 +28,7 @@ class ProgressLine final : public core::StepRecorder {
   using Clock = std::chrono::steady_clock;
   void print(double t_s, int contacts, Clock::time_point now) const;
   double duration_s_;
-  std::function<int()> touches_;
+  std::function<Touches()> touches_;
   bool terminal_;
   Clock::time_point start_, last_;
 };

@@ -29,7 +29,7 @@ struct RunEvent {
   bool operator==(const RunEvent&) const = default;
 };
 
-/// An approach a touch planner chose (random_touch_planner.hpp's Approach).
+/// An approach a touch planner chose (touch_planner.hpp's Approach).
 struct RunApproach {
   double t_s = 0.0;
   /// The palm's frame above the approach point (world); run.json writes its xyz and rpy.

@@ -37,15 +37,20 @@
 //                                  # optional; the reference ends early once a tactile
 //                                  #   link below each named link touches; later
 //                                  #   references shift by the distance not travelled
-//   duration_s: 35.0               # required without `exploration`, refused with it; > 0
+//   duration_s: 35.0               # > 0; how long the references are tracked: required
+//                                  #   without `exploration` and with strategy fixed
 //   exploration:                   # optional; how the touches are chosen
 //     strategy: random             # required; fixed (the references), random, or
-//                                  #   next-best-touch (not built yet: refused)
+//                                  #   next-best-touch (experiment/touch_planner.hpp)
 //     region: {center: [0, 0, 0.06], size: [0.3, 0.3, 0.15]}
 //                                  # required unless fixed; a world box (m) known to
 //                                  #   hold the object; sizes > 0
-//     budget_s: 120                # required; in (0, 1800]; the run's simulated duration
-//                                  # with it, `references` may be absent (random ignores them)
+//     budget_s: 120                # required unless fixed; in (0, 1800]; how long a
+//                                  #   planner explores (its run's simulated duration)
+//     parameters: {arm_speed_m_s: 0.05}
+//                                  # optional; controller parameters over
+//                                  #   controller.parameters when a planner runs
+//                                  # with it, `references` may be absent (planners ignore them)
 //   seed: 1                        # optional; default 0; seeds the sensor noise and
 //                                  #   the object's placement noise
 //   friction: 0.4                  # optional; default 1; Coulomb coefficient of every
@@ -130,6 +135,21 @@ struct Scene {
     std::string strategy;
     /// Required unless the strategy is "fixed".
     std::optional<Region> region;
+    /// How long a planner explores, s (`budget_s`); required unless the
+    /// strategy is "fixed". Its line in the scene file, for errors.
+    std::optional<double> budget_s;
+    int budget_line = 0;
+    /// How long the references are tracked, s (the top-level `duration_s`);
+    /// required when the strategy is "fixed".
+    std::optional<double> references_duration_s;
+    /// Controller parameters that replace or add to `controller.parameters`
+    /// when a planner chooses the touches (its arm speed, say), with their
+    /// lines in the scene file.
+    struct Parameter {
+      std::string value;
+      int line = 0;
+    };
+    std::map<std::string, Parameter> planner_parameters;
   };
   std::optional<Exploration> exploration;
   /// The run's simulated duration, s: `duration_s`, or the exploration's `budget_s`.

@@ -43,6 +43,10 @@ struct OccupancyVolumes {
   Eigen::AlignedBox3d occupied_bounds;
 };
 
+/// What the map says of a point: touched (occupied), swept by the hand (free),
+/// or neither.
+enum class VoxelState { unknown, free, occupied };
+
 /// A core::StepRecorder for the episode loop: per step it marks each contact's
 /// voxel occupied and, for every link volume that has moved enough since its
 /// last marking, the voxels whose centres lie inside it free (unless occupied).
@@ -52,7 +56,8 @@ struct OccupancyVolumes {
 /// update only for the voxels the shape newly covers (which allocates
 /// OctoMap nodes); give it the hand's links rather than the arm's. finish()
 /// writes `out_path` (OctoMap binary, .bt, maximum likelihood; octovis reads
-/// it) atomically.
+/// it) atomically; an empty `out_path` keeps the map in memory only (a
+/// planner's own map).
 class OccupancyRecorder final : public core::StepRecorder {
  public:
   /// Throws core::InputError for bad options and std::invalid_argument for a
@@ -68,6 +73,10 @@ class OccupancyRecorder final : public core::StepRecorder {
 
   /// Volumes of the map so far inside `box` (see measure_occupancy).
   [[nodiscard]] OccupancyVolumes measure(const Eigen::AlignedBox3d& box) const;
+  /// The state so far of the finest voxel that holds p_world.
+  [[nodiscard]] VoxelState state_at(const Eigen::Vector3d& p_world) const;
+  /// Edge of the finest voxels, m.
+  [[nodiscard]] double resolution_m() const;
   /// Free markings of link volumes so far (how often the sweep was paid for).
   [[nodiscard]] long long markings() const;
 

@@ -1,0 +1,37 @@
+#pragma once
+// How much unfelt surface a touch is expected to meet, from the occupancy the
+// hand has built so far: the touch is a bundle of rays (where its links come
+// down); each ray crosses voxels the hand has swept (free) until it meets one
+// it has felt (occupied: nothing new there) or one nobody knows (unknown: the
+// surface may be there, unfelt). The score is the number of distinct unknown
+// voxels the rays meet first, less those next to a felt voxel (the surface
+// there is most likely within a voxel of what was felt, so touching it again
+// adds little); a ray that leaves its segment through free voxels only meets
+// nothing.
+
+#include <Eigen/Core>
+#include <span>
+
+#include "palpate/reconstruct/occupancy.hpp"
+
+namespace palpate::experiment {
+
+/// A segment of a ray, world frame: origin + s · direction for s in [0, length_m].
+struct RaySegment {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  /// Unit.
+  Eigen::Vector3d direction = -Eigen::Vector3d::UnitZ();
+  double length_m = 0.0;
+};
+
+/// The distinct unknown voxels of `map`, none of whose 26 neighbours is
+/// occupied, that the rays meet first, each ray walked in steps of half the
+/// map's resolution.
+[[nodiscard]] int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<const RaySegment> rays);
+
+/// The part of the line origin + s · direction (unit direction) inside `box`
+/// as [s_in, s_out]; s_in > s_out when the line misses it.
+[[nodiscard]] std::pair<double, double> clip_line_to_box(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                                         const Eigen::AlignedBox3d& box);
+
+}  // namespace palpate::experiment

@@ -1,0 +1,189 @@
+#pragma once
+// The touch planners (`random`, `next-best-touch`) and the touch both make.
+//
+// An approach is a line into the region: a point drawn uniformly in the
+// region's box and a direction within max_tilt_rad of straight down (random
+// azimuth), the palm facing along it with a random yaw about it. Its touch
+// is five arm references: over the entry at the travel height, to the entry
+// (the hand's lowest point just outside the box, on the line), a descent
+// along the line (slower) that ends at the first contact of any tactile link
+// (or with the hand's lowest point at the box's far side), a press a little
+// further on (slower still) so that more links meet the surface, and a
+// stroke across the fingers (the arm task shifts press and stroke to where
+// the descent touched). When the arm task asks for more, a back-off along
+// the line out of the box and a rise to the travel height open the next
+// touch. The travel height keeps the whole hand clear of the region's top in
+// both touches' orientations and while it turns from one to the other
+// (measured from the hand's collision shapes at the seed posture). Every
+// pose of a touch is checked reachable by the arm's inverse kinematics, with
+// every arm joint clear of its limits; an unreachable approach is recorded
+// and another tried.
+//
+// `random` takes the first reachable draw. `next-best-touch` draws
+// `candidates` approaches and takes the reachable one that is expected to
+// meet the most unfelt surface per distance travelled: its links' rays
+// through the planner's own occupancy map (revealed_voxels.hpp), a map it
+// builds as a step recorder from the contacts sensed and the volumes the
+// hand's links sweep, at map_resolution_m.
+//
+// The planner's inputs are the region, the robot's kinematics, its tactile
+// links, the seed and (as a recorder) what the skin senses and where the
+// links are: it is given no mesh and no scene, so it cannot read the object
+// (only the physics does).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "palpate/control/arm_task.hpp"
+#include "palpate/core/step_recorder.hpp"
+#include "palpate/experiment/scene.hpp"
+#include "palpate/reconstruct/occupancy.hpp"
+#include "palpate/sim/robot_model.hpp"
+
+namespace palpate::experiment {
+
+struct TouchOptions {
+  /// Gap between the hand and the region's box before and after each touch, m; > 0.
+  double clearance_m = 0.02;
+  /// How far the palm goes on along the approach after the first touch, so
+  /// that more links than the first reach the surface, m; ≥ 0.
+  double press_m = 0.03;
+  /// Length of the stroke across the fingers after the touch, m; ≥ 0.
+  double stroke_m = 0.05;
+  /// The palm's yaw about the approach is drawn in [−max_yaw_rad, max_yaw_rad]; ≥ 0.
+  double max_yaw_rad = 0.785;
+  /// The approach's angle from straight down is drawn uniformly in
+  /// [0, max_tilt_rad]; in [0, 1.2].
+  double max_tilt_rad = 0.6;
+  /// Draws per touch before the planner gives up (the arm then holds), > 0.
+  int max_draws = 50;
+  /// next-best-touch: approaches drawn and scored per touch, in [1, max_draws].
+  int candidates = 40;
+  /// next-best-touch: voxel edge of the planner's occupancy map, m; in [0.002, 0.05].
+  double map_resolution_m = 0.01;
+  /// next-best-touch: a candidate's score is divided by 1 + (distance from
+  /// the palm to its entry) / travel_scale_m, so that of two equal
+  /// candidates the nearer wins; > 0.
+  double travel_scale_m = 0.3;
+  /// Fractions of the arm's speed for the descent and the press, in (0, 1]:
+  /// a link that meets the surface faster strikes it harder.
+  double descent_speed_fraction = 0.5;
+  double press_speed_fraction = 0.25;
+
+  /// Throws core::OptionError naming the bad field ("TouchOptions::stroke_m").
+  void validate() const;
+};
+
+/// One approach chosen, as run.json records it.
+struct Approach {
+  /// When it was chosen, s.
+  double t_s = 0.0;
+  /// The palm's frame at the approach's entry (world); its z axis is the
+  /// approach direction.
+  Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
+  /// next-best-touch's score of it (unknown voxels expected, over travel); none for random.
+  std::optional<double> score;
+  /// "touched" (the descent ended on contact), "no_contact" (it reached the
+  /// far side or timed out), "unreachable" (not executed), or "unfinished"
+  /// (the budget ended before the descent did).
+  std::string outcome;
+};
+
+/// The robot's kinematics as the planner may use them.
+struct TouchKinematics {
+  sim::RobotModel robot;
+  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
+  int palm_link = -1;
+  /// The arm is joints [0, num_arm_dofs).
+  int num_arm_dofs = 0;
+  /// Posture (size n) the inverse kinematics starts from, keeping its branch.
+  Eigen::VectorXd q_seed;
+};
+
+enum class TouchChoice { random, next_best };
+
+class TouchPlanner final : public control::ReferenceSource, public core::StepRecorder {
+ public:
+  /// `tactile_links`: the descent ends when any of them touches. Throws what
+  /// options.validate() throws.
+  TouchPlanner(TouchChoice choice, const Scene::Region& region, TouchKinematics kinematics,
+               std::vector<int> tactile_links, std::uint64_t seed, const TouchOptions& options = {});
+
+  /// The first touch's references (from the hand's start, t = 0); empty when
+  /// no draw was reachable.
+  [[nodiscard]] std::vector<control::ArmReference> first_references();
+  void reference_ended(int index, control::ReferenceEnd end, double t_s) override;
+  std::vector<control::ArmReference> next_references(double t_s, const Eigen::Isometry3d& T_world_palm) override;
+
+  /// Builds the planner's map from the step's contacts and link poses.
+  void record(const core::StepRecord& step) override;
+
+  /// Every approach drawn so far, in order.
+  [[nodiscard]] const std::vector<Approach>& approaches() const { return approaches_; }
+  /// Touches begun so far (reachable approaches).
+  [[nodiscard]] int touches() const { return touches_; }
+  /// Occupied volume of the planner's map inside the region so far, m³.
+  [[nodiscard]] double occupied_m3() const;
+  /// In the palm frame at the seed posture, m: the mean centre of the tactile
+  /// shapes that reach within press_m of the hand's lowest point (those a
+  /// touch presses onto a flat surface); a touch brings it along the approach line.
+  [[nodiscard]] const Eigen::Vector3d& p_palm_hand_center() const { return p_palm_hand_center_; }
+  /// The palm's height (world z) at which the hand, turning from palm
+  /// orientation R_from to R_to, stays clear of the region's top, m.
+  [[nodiscard]] double travel_z_m(const Eigen::Matrix3d& R_from, const Eigen::Matrix3d& R_to) const;
+
+ private:
+  /// One drawn approach and the palm poses of its touch.
+  struct Touch {
+    Eigen::Isometry3d over, entry, bottom, pressed, stroke_end;
+    Eigen::Vector3d direction;
+  };
+  /// A touch from the palm's current orientation R_from.
+  [[nodiscard]] Touch draw_touch(const Eigen::Matrix3d& R_from);
+  [[nodiscard]] double expected_gain(const Touch& touch) const;
+  /// Draws (and for next-best-touch scores) approaches, recording the
+  /// unreachable ones, and appends the chosen touch to `references`; false
+  /// when none was reachable.
+  bool plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm, std::vector<control::ArmReference>& references);
+  [[nodiscard]] bool reachable(const Eigen::Isometry3d& T_world_palm) const;
+  [[nodiscard]] bool reachable(const Touch& touch) const;
+  void begin_touch(const Touch& touch, std::vector<control::ArmReference>& references);
+
+  TouchChoice choice_;
+  Eigen::AlignedBox3d box_;
+  TouchKinematics kinematics_;
+  std::vector<int> tactile_links_;
+  /// The palm-frame point at the hand's lowest reach under the pressed
+  /// links' centre: the point a touch brings along its line.
+  Eigen::Vector3d p_palm_lead_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_palm_hand_center_ = Eigen::Vector3d::Zero();
+  /// Where the tactile shapes' centres lie across the palm (x, y), for the
+  /// rays of next-best-touch.
+  std::vector<Eigen::Vector2d> p_palm_ray_offsets_;
+  /// The corners of the hand's collision shapes' boxes in the palm frame at
+  /// the seed posture, and their largest distance from the palm's origin, m.
+  std::vector<Eigen::Vector3d> p_palm_corners_;
+  double hand_radius_m_ = 0.0;
+  /// The palm at the seed posture, where the first touch's travel starts.
+  Eigen::Isometry3d T_world_palm_start_ = Eigen::Isometry3d::Identity();
+  TouchOptions options_;
+  std::mt19937_64 generator_;
+  reconstruct::OccupancyRecorder map_;
+  std::vector<Approach> approaches_;
+  int touches_ = 0;
+  /// References handed to the arm task so far; the current touch's descent
+  /// (an index among them) and its approach (an index of approaches_).
+  int references_given_ = 0;
+  int descent_index_ = -1;
+  int approach_index_ = -1;
+  /// The current touch's approach direction and palm orientation, for its back-off.
+  Eigen::Vector3d direction_ = -Eigen::Vector3d::UnitZ();
+  Eigen::Matrix3d R_world_palm_ = Eigen::Matrix3d::Identity();
+};
+
+}  // namespace palpate::experiment

@@ -1,0 +1,65 @@
+#include "palpate/experiment/revealed_voxels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <tuple>
+#include <utility>
+
+namespace palpate::experiment {
+
+namespace {
+
+/// Whether one of the 26 voxels around p's is occupied.
+bool next_to_felt(const reconstruct::OccupancyRecorder& map, const Eigen::Vector3d& p) {
+  const double resolution_m = map.resolution_m();
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      for (int k = -1; k <= 1; ++k)
+        if ((i != 0 || j != 0 || k != 0) &&
+            map.state_at(p + resolution_m * Eigen::Vector3d(i, j, k)) == reconstruct::VoxelState::occupied)
+          return true;
+  return false;
+}
+
+}  // namespace
+
+int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<const RaySegment> rays) {
+  const double resolution_m = map.resolution_m();
+  const double step_m = resolution_m / 2.0;
+  std::set<std::tuple<long, long, long>> revealed;
+  for (const RaySegment& ray : rays) {
+    const int steps = static_cast<int>(std::floor(ray.length_m / step_m));
+    for (int k = 0; k <= steps; ++k) {
+      const Eigen::Vector3d p = ray.origin + (k * step_m) * ray.direction;
+      const reconstruct::VoxelState state = map.state_at(p);
+      if (state == reconstruct::VoxelState::free) continue;
+      if (state == reconstruct::VoxelState::unknown && !next_to_felt(map, p))
+        revealed.emplace(std::lround(std::floor(p.x() / resolution_m)), std::lround(std::floor(p.y() / resolution_m)),
+                         std::lround(std::floor(p.z() / resolution_m)));
+      break;
+    }
+  }
+  return static_cast<int>(revealed.size());
+}
+
+std::pair<double, double> clip_line_to_box(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                           const Eigen::AlignedBox3d& box) {
+  double s_in = -std::numeric_limits<double>::infinity();
+  double s_out = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 3; ++axis) {
+    if (direction[axis] == 0.0) {
+      if (origin[axis] < box.min()[axis] || origin[axis] > box.max()[axis]) return {1.0, 0.0};
+      continue;
+    }
+    double a = (box.min()[axis] - origin[axis]) / direction[axis];
+    double b = (box.max()[axis] - origin[axis]) / direction[axis];
+    if (a > b) std::swap(a, b);
+    s_in = std::max(s_in, a);
+    s_out = std::min(s_out, b);
+  }
+  return {s_in, s_out};
+}
+
+}  // namespace palpate::experiment

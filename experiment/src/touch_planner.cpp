@@ -1,0 +1,315 @@
+#include "palpate/experiment/touch_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <utility>
+
+#include "palpate/core/option_check.hpp"
+#include "palpate/experiment/revealed_voxels.hpp"
+#include "palpate/sim/arm_ik.hpp"
+#include "palpate/sim/hand_layout.hpp"
+#include "palpate/sim/multibody_dynamics.hpp"
+
+namespace palpate::experiment {
+namespace {
+
+/// A stream apart from the skin's and the object placement's.
+constexpr std::uint32_t kTouchStream = 0x70c4;
+/// The inverse kinematics' residual below which a pose is reachable (m, rad):
+/// the tolerance of the run's start on its first reference.
+constexpr double kReachPosition_m = 1e-3;
+constexpr double kReachOrientation_rad = 1e-2;
+/// A pose whose solution brings an arm joint this close to a limit is not
+/// reachable: a stroke's turn or the arm's drift along its redundancy would
+/// run the joint into the limit, and the palm would leave its frame, rad.
+constexpr double kReachLimitMargin_rad = 0.15;
+/// Stroke positions (fractions of stroke_m) at which next-best-touch casts its rays.
+constexpr double kStrokeSamples[] = {0.0, 0.5, 1.0};
+
+std::mt19937_64 touch_generator(std::uint64_t seed) {
+  std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), kTouchStream};
+  return std::mt19937_64(sequence);
+}
+
+/// At the seed posture, in the palm frame: how far the hand's collision
+/// shapes (their bounding boxes' corners) reach along +z and from the
+/// palm's origin, and where the tactile shapes lie: those that reach within
+/// `press_m` of the lowest (the links a touch presses onto a flat surface)
+/// give the hand's centre, all of them the rays.
+struct HandExtent {
+  double reach_m = 0.0;
+  double radius_m = 0.0;
+  Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Vector3d> p_palm_corners;
+  Eigen::Vector3d p_palm_pressed_center = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector2d> p_palm_tactile_centers;
+};
+
+HandExtent measure_hand(const TouchKinematics& kinematics, const std::vector<int>& tactile_links, double press_m) {
+  sim::MultibodyDynamics dynamics(kinematics.robot, kinematics.T_world_base, Eigen::Vector3d::Zero());
+  dynamics.set_state(kinematics.q_seed, Eigen::VectorXd::Zero(kinematics.q_seed.size()));
+  const Eigen::Isometry3d T_palm_world = dynamics.link_pose(kinematics.palm_link).inverse();
+  HandExtent extent;
+  extent.T_world_palm = dynamics.link_pose(kinematics.palm_link);
+  struct Shape {
+    Eigen::Vector3d p_palm_center;
+    double reach_m;
+    bool tactile;
+  };
+  std::vector<Shape> shapes;
+  for (const geometry::LinkPrimitive& primitive : sim::hand_primitives(kinematics.robot)) {
+    const Eigen::Isometry3d T_palm_shape = T_palm_world * dynamics.link_pose(primitive.link) * primitive.T_link_shape;
+    const Eigen::Vector3d half = geometry::half_extents(primitive.shape);
+    Shape& shape = shapes.emplace_back(Shape{T_palm_shape.translation(), 0.0,
+                                             std::find(tactile_links.begin(), tactile_links.end(), primitive.link) !=
+                                                 tactile_links.end()});
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d p_shape((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
+                                    (corner & 4 ? 1 : -1) * half.z());
+      const Eigen::Vector3d p_palm = T_palm_shape * p_shape;
+      extent.p_palm_corners.push_back(p_palm);
+      shape.reach_m = std::max(shape.reach_m, p_palm.z());
+      extent.radius_m = std::max(extent.radius_m, p_palm.norm());
+    }
+    extent.reach_m = std::max(extent.reach_m, shape.reach_m);
+  }
+  int pressed = 0;
+  for (const Shape& shape : shapes) {
+    if (!shape.tactile) continue;
+    extent.p_palm_tactile_centers.push_back(shape.p_palm_center.head<2>());
+    if (shape.reach_m >= extent.reach_m - press_m) {
+      extent.p_palm_pressed_center += shape.p_palm_center;
+      ++pressed;
+    }
+  }
+  if (pressed > 0) extent.p_palm_pressed_center /= pressed;
+  return extent;
+}
+
+/// The palm's orientation facing along `direction` (its z axis), with `yaw`
+/// about it from the orientation that turns palm-down (rpy [π, 0, 0]) onto
+/// it the shortest way.
+Eigen::Matrix3d palm_facing(const Eigen::Vector3d& direction, double yaw) {
+  const Eigen::Matrix3d palm_down =
+      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  return Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), direction).toRotationMatrix() * palm_down;
+}
+
+}  // namespace
+
+void TouchOptions::validate() const {
+  core::require_positive(clearance_m, "TouchOptions::clearance_m");
+  core::require_non_negative(press_m, "TouchOptions::press_m");
+  core::require_non_negative(stroke_m, "TouchOptions::stroke_m");
+  core::require_non_negative(max_yaw_rad, "TouchOptions::max_yaw_rad");
+  core::require_in_range(max_tilt_rad, 0.0, 1.2, "TouchOptions::max_tilt_rad");
+  core::require_at_least(max_draws, 1, "TouchOptions::max_draws");
+  core::require_at_least(candidates, 1, "TouchOptions::candidates");
+  core::require(candidates <= max_draws, "TouchOptions::candidates", "must be at most max_draws");
+  core::require_in_range(map_resolution_m, 0.002, 0.05, "TouchOptions::map_resolution_m");
+  core::require_positive(travel_scale_m, "TouchOptions::travel_scale_m");
+  core::require(descent_speed_fraction > 0.0 && descent_speed_fraction <= 1.0, "TouchOptions::descent_speed_fraction",
+                "must be in (0, 1], got " + core::format_number(descent_speed_fraction));
+  core::require(press_speed_fraction > 0.0 && press_speed_fraction <= 1.0, "TouchOptions::press_speed_fraction",
+                "must be in (0, 1], got " + core::format_number(press_speed_fraction));
+}
+
+namespace {
+
+reconstruct::OccupancyOptions map_options(const TouchOptions& options) {
+  options.validate();
+  reconstruct::OccupancyOptions map;
+  map.resolution_m = options.map_resolution_m;
+  return map;
+}
+
+}  // namespace
+
+TouchPlanner::TouchPlanner(TouchChoice choice, const Scene::Region& region, TouchKinematics kinematics,
+                           std::vector<int> tactile_links, std::uint64_t seed, const TouchOptions& options)
+    : choice_(choice),
+      box_(region.center_m - region.size_m / 2.0, region.center_m + region.size_m / 2.0),
+      kinematics_(std::move(kinematics)),
+      tactile_links_(std::move(tactile_links)),
+      options_(options),
+      generator_(touch_generator(seed)),
+      map_(sim::hand_primitives(kinematics_.robot), {}, map_options(options)) {
+  const HandExtent extent = measure_hand(kinematics_, tactile_links_, options_.press_m);
+  p_palm_hand_center_ = extent.p_palm_pressed_center;
+  p_palm_lead_ = Eigen::Vector3d(p_palm_hand_center_.x(), p_palm_hand_center_.y(), extent.reach_m);
+  p_palm_ray_offsets_ = extent.p_palm_tactile_centers;
+  T_world_palm_start_ = extent.T_world_palm;
+  p_palm_corners_ = extent.p_palm_corners;
+  hand_radius_m_ = extent.radius_m;
+}
+
+double TouchPlanner::travel_z_m(const Eigen::Matrix3d& R_from, const Eigen::Matrix3d& R_to) const {
+  double depth_m = 0.0;
+  for (const Eigen::Vector3d& p_palm : p_palm_corners_)
+    depth_m = std::max({depth_m, -(R_from * p_palm).z(), -(R_to * p_palm).z()});
+  // While turning by θ a point r from the palm's origin runs on an arc, at
+  // most r (1 − cos θ/2) deeper than the deeper of its ends.
+  const double turn_rad = Eigen::AngleAxisd(R_from.transpose() * R_to).angle();
+  return box_.max().z() + options_.clearance_m + depth_m + hand_radius_m_ * (1.0 - std::cos(turn_rad / 2.0));
+}
+
+void TouchPlanner::record(const core::StepRecord& step) { map_.record(step); }
+
+double TouchPlanner::occupied_m3() const { return map_.measure(box_).occupied_m3; }
+
+bool TouchPlanner::reachable(const Eigen::Isometry3d& T_world_palm) const {
+  double position_error_m = 0.0, orientation_error_rad = 0.0;
+  const Eigen::VectorXd q =
+      sim::solve_arm_ik(kinematics_.robot, kinematics_.T_world_base, kinematics_.palm_link, T_world_palm,
+                        kinematics_.q_seed, kinematics_.num_arm_dofs, &position_error_m, &orientation_error_rad);
+  if (position_error_m > kReachPosition_m || orientation_error_rad > kReachOrientation_rad) return false;
+  for (int d = 0; d < kinematics_.num_arm_dofs; ++d) {
+    const sim::JointInfo& joint = kinematics_.robot.dof_joint(d);
+    if (q[d] < joint.lower_rad + kReachLimitMargin_rad || q[d] > joint.upper_rad - kReachLimitMargin_rad) return false;
+  }
+  return true;
+}
+
+bool TouchPlanner::reachable(const Touch& touch) const {
+  return reachable(touch.over) && reachable(touch.entry) && reachable(touch.bottom) && reachable(touch.pressed) &&
+         reachable(touch.stroke_end);
+}
+
+TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Eigen::Vector3d size = box_.sizes();
+  const Eigen::Vector3d p_target = box_.min() + Eigen::Vector3d(unit(generator_), unit(generator_), unit(generator_)).cwiseProduct(size);
+  const double tilt = options_.max_tilt_rad * unit(generator_);
+  const double azimuth = 2.0 * std::numbers::pi * unit(generator_);
+  const double yaw = options_.max_yaw_rad * (2.0 * unit(generator_) - 1.0);
+  Touch touch;
+  touch.direction = Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), -std::cos(tilt));
+  const Eigen::Vector3d& a = touch.direction;
+  const Eigen::Matrix3d R = palm_facing(a, yaw);
+  const auto [s_in, s_out] = clip_line_to_box(p_target, a, box_);
+  // The lead point (under the pressed links) runs along the line: from just
+  // outside the box to its far side.
+  const auto palm_at = [&](const Eigen::Vector3d& p_lead) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = R;
+    T.translation() = p_lead - R * p_palm_lead_;
+    return T;
+  };
+  touch.entry = palm_at(p_target + (s_in - options_.clearance_m) * a);
+  touch.bottom = palm_at(p_target + s_out * a);
+  touch.over = touch.entry;
+  touch.over.translation().z() = std::max(travel_z_m(R_from, R), touch.entry.translation().z());
+  touch.pressed = touch.bottom;
+  touch.pressed.translation() += options_.press_m * a;
+  touch.stroke_end = touch.pressed;
+  touch.stroke_end.translation() += options_.stroke_m * R.col(1);
+  return touch;
+}
+
+double TouchPlanner::expected_gain(const Touch& touch) const {
+  const Eigen::Matrix3d& R = touch.entry.linear();
+  const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead_;
+  std::vector<RaySegment> rays;
+  rays.reserve(p_palm_ray_offsets_.size() * std::size(kStrokeSamples));
+  for (const double along : kStrokeSamples)
+    for (const Eigen::Vector2d& offset : p_palm_ray_offsets_) {
+      const Eigen::Vector3d across(offset.x() - p_palm_lead_.x(), offset.y() - p_palm_lead_.y(), 0.0);
+      const Eigen::Vector3d origin = lead_entry + R * across + along * options_.stroke_m * R.col(1);
+      // Only the box is scored: outside it nothing is known, and nothing sought.
+      const auto [s_in, s_out] = clip_line_to_box(origin, touch.direction, box_);
+      if (s_in < s_out) rays.push_back({origin + s_in * touch.direction, touch.direction, s_out - s_in});
+    }
+  return count_revealed_voxels(map_, rays);
+}
+
+void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmReference>& references) {
+  ++touches_;
+  direction_ = touch.direction;
+  R_world_palm_ = touch.entry.linear();
+  references.emplace_back(touch.over);
+  references.emplace_back(touch.entry);
+  descent_index_ = references_given_ + static_cast<int>(references.size());
+  // Planned to the far side: the arm task shifts press and stroke to where it touched.
+  references.emplace_back(touch.bottom, std::vector<std::vector<int>>{tactile_links_}).speed_fraction =
+      options_.descent_speed_fraction;
+  references.emplace_back(touch.pressed).speed_fraction = options_.press_speed_fraction;
+  references.emplace_back(touch.stroke_end);
+}
+
+bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
+                              std::vector<control::ArmReference>& references) {
+  if (choice_ == TouchChoice::random) {
+    for (int draw = 0; draw < options_.max_draws; ++draw) {
+      const Touch touch = draw_touch(T_world_palm.linear());
+      Approach& approach = approaches_.emplace_back(Approach{t_s, touch.entry, std::nullopt, "unreachable"});
+      if (!reachable(touch)) continue;
+      approach.outcome = "unfinished";
+      approach_index_ = static_cast<int>(approaches_.size()) - 1;
+      begin_touch(touch, references);
+      return true;
+    }
+    return false;
+  }
+  // next-best-touch: score every candidate, then try them best first (ties
+  // keep the draw order, so the choice repeats for a seed).
+  std::vector<Touch> candidates;
+  std::vector<double> scores;
+  for (int draw = 0; draw < options_.candidates; ++draw) {
+    candidates.push_back(draw_touch(T_world_palm.linear()));
+    const double travel_m = (candidates.back().entry.translation() - T_world_palm.translation()).norm();
+    scores.push_back(expected_gain(candidates.back()) / (1.0 + travel_m / options_.travel_scale_m));
+  }
+  std::vector<std::size_t> order(candidates.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
+  for (const std::size_t k : order) {
+    Approach& approach = approaches_.emplace_back(Approach{t_s, candidates[k].entry, scores[k], "unreachable"});
+    if (!reachable(candidates[k])) continue;
+    approach.outcome = "unfinished";
+    approach_index_ = static_cast<int>(approaches_.size()) - 1;
+    begin_touch(candidates[k], references);
+    return true;
+  }
+  return false;
+}
+
+std::vector<control::ArmReference> TouchPlanner::first_references() {
+  std::vector<control::ArmReference> references;
+  if (!plan_touch(0.0, T_world_palm_start_, references)) return {};
+  references_given_ += static_cast<int>(references.size());
+  return references;
+}
+
+void TouchPlanner::reference_ended(int index, control::ReferenceEnd end, double) {
+  if (index != descent_index_ || approach_index_ < 0) return;
+  // A descent the force guard abandoned had met the object too.
+  const bool touched = end == control::ReferenceEnd::touched || end == control::ReferenceEnd::abandoned;
+  approaches_[static_cast<std::size_t>(approach_index_)].outcome = touched ? "touched" : "no_contact";
+}
+
+std::vector<control::ArmReference> TouchPlanner::next_references(double t_s, const Eigen::Isometry3d& T_world_palm) {
+  // Back along the approach until the lead point is out of the box again,
+  // then up to the safe height.
+  Eigen::Isometry3d back = Eigen::Isometry3d::Identity();
+  back.linear() = R_world_palm_;
+  back.translation() = T_world_palm.translation();
+  const Eigen::Vector3d lead = back * p_palm_lead_;
+  const auto [s_in, s_out] = clip_line_to_box(lead, direction_, box_);
+  const double back_m = (s_in <= s_out && s_in < 0.0 ? -s_in : 0.0) + options_.clearance_m;
+  back.translation() -= back_m * direction_;
+  Eigen::Isometry3d up = back;
+  up.translation().z() = std::max(travel_z_m(R_world_palm_, R_world_palm_), back.translation().z());
+  std::vector<control::ArmReference> references{control::ArmReference(back), control::ArmReference(up)};
+  if (!plan_touch(t_s, up, references))
+    references.resize(2);
+  else  // up as high as the next touch's travel height, so that the hand turns only there
+    references[1].T_world_palm.translation().z() =
+        std::max(up.translation().z(), references[2].T_world_palm.translation().z());
+  references_given_ += static_cast<int>(references.size());
+  return references;
+}
+
+}  // namespace palpate::experiment

@@ -1,0 +1,87 @@
+// The expected surface of a bundle of rays, on a small occupancy map built by
+// hand: a ray through swept voxels that meets a felt one reveals nothing, one
+// that meets an unknown voxel reveals it, rays meeting the same voxel count
+// it once, and a ray that leaves through swept voxels only reveals nothing.
+
+#include "palpate/experiment/revealed_voxels.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace palpate::experiment {
+namespace {
+
+class RevealedVoxels : public ::testing::Test {
+ protected:
+  RevealedVoxels() : map_(volumes(), {}, options()) {
+    // A 2 cm column swept from z 0.10 down to z 0.02 at x = y = 0.005;
+    // the surface felt at its foot.
+    std::vector<Eigen::Isometry3d> T_world_link(1);
+    for (double z = 0.10; z >= 0.02; z -= 0.005) {
+      T_world_link[0] = Eigen::Translation3d(0.005, 0.005, z);
+      map_.record({z, {}, T_world_link, -1});
+    }
+    std::vector<core::Contact> felt(1);
+    felt[0].position = Eigen::Vector3d(0.005, 0.005, 0.005);
+    felt[0].link = 0;
+    map_.record({1.0, felt, T_world_link, -1});
+  }
+  static std::vector<geometry::LinkPrimitive> volumes() {
+    geometry::LinkPrimitive column;
+    column.link = 0;
+    column.shape = geometry::Box{Eigen::Vector3d(0.009, 0.009, 0.02)};
+    return {column};
+  }
+  static reconstruct::OccupancyOptions options() {
+    reconstruct::OccupancyOptions map;
+    map.resolution_m = 0.01;
+    return map;
+  }
+  static RaySegment down_from(double x, double y) { return {Eigen::Vector3d(x, y, 0.095), -Eigen::Vector3d::UnitZ(), 0.09}; }
+  reconstruct::OccupancyRecorder map_;
+};
+
+TEST_F(RevealedVoxels, AFeltSurfaceUnderSweptSpaceRevealsNothing) {
+  ASSERT_EQ(map_.state_at(Eigen::Vector3d(0.005, 0.005, 0.05)), reconstruct::VoxelState::free);
+  ASSERT_EQ(map_.state_at(Eigen::Vector3d(0.005, 0.005, 0.005)), reconstruct::VoxelState::occupied);
+  const RaySegment ray = down_from(0.005, 0.005);
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(&ray, 1)), 0);
+}
+
+TEST_F(RevealedVoxels, AnUnknownVoxelIsRevealedOnceHoweverManyRaysMeetIt) {
+  const std::vector<RaySegment> rays = {down_from(0.025, 0.005), down_from(0.026, 0.006), down_from(0.045, 0.005)};
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(rays.data(), 1)), 1);
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(rays.data(), 2)), 1) << "the same voxel at the top";
+  EXPECT_EQ(count_revealed_voxels(map_, rays), 2);
+}
+
+TEST_F(RevealedVoxels, AnUnknownVoxelNextToAFeltOneRevealsNothing) {
+  const RaySegment beside_the_felt{Eigen::Vector3d(0.015, 0.005, 0.012), -Eigen::Vector3d::UnitZ(), 0.01};
+  ASSERT_EQ(map_.state_at(beside_the_felt.origin), reconstruct::VoxelState::unknown);
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(&beside_the_felt, 1)), 0);
+  const RaySegment two_voxels_away{Eigen::Vector3d(0.025, 0.005, 0.012), -Eigen::Vector3d::UnitZ(), 0.01};
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(&two_voxels_away, 1)), 1);
+}
+
+TEST_F(RevealedVoxels, ARayThatLeavesThroughSweptSpaceRevealsNothing) {
+  const RaySegment short_ray{Eigen::Vector3d(0.005, 0.005, 0.095), -Eigen::Vector3d::UnitZ(), 0.06};
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(&short_ray, 1)), 0);
+}
+
+TEST(ClipLineToBox, GivesTheSegmentInsideAndMissesOutside) {
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 2));
+  const auto [s_in, s_out] = clip_line_to_box(Eigen::Vector3d(0, 0, 5), -Eigen::Vector3d::UnitZ(), box);
+  EXPECT_DOUBLE_EQ(s_in, 3.0);
+  EXPECT_DOUBLE_EQ(s_out, 5.0);
+  const Eigen::Vector3d slant = Eigen::Vector3d(1, 0, -1).normalized();
+  // In through x = -1 (z 1.5 there), out through z = 0 (x 0.5 there).
+  const auto [a, b] = clip_line_to_box(Eigen::Vector3d(-3, 0, 3.5), slant, box);
+  EXPECT_NEAR(a, 2.0 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(b, 3.5 * std::sqrt(2.0), 1e-12);
+  const auto [c, d] = clip_line_to_box(Eigen::Vector3d(5, 0, 5), -Eigen::Vector3d::UnitZ(), box);
+  EXPECT_GT(c, d);
+}
+
+}  // namespace
+}  // namespace palpate::experiment

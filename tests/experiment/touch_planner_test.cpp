@@ -1,0 +1,230 @@
+// The touch planners without any world or object (they are given none):
+// each touch is over, entry, along the approach until touching, a press, a
+// stroke, and (from the second on) a back-off and a rise; approaches run
+// into the region within the tilt allowed, reachable; the draws repeat for a
+// seed; a region out of the arm's reach gives no touch; next-best-touch goes
+// where its map holds no felt surface.
+
+#include "palpate/experiment/touch_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "palpate/core/option_check.hpp"
+#include "palpate/experiment/revealed_voxels.hpp"
+#include "palpate/experiment/scene.hpp"
+#include "palpate/sim/hand_layout.hpp"
+
+namespace palpate::experiment {
+namespace {
+
+const std::filesystem::path kScene = std::filesystem::path(PALPATE_DATA_DIR) / "scenes/explore-table-random.yaml";
+
+class TouchPlannerTest : public ::testing::Test {
+ protected:
+  TouchPlanner planner(TouchChoice choice, std::uint64_t seed, const Scene::Region& region,
+                       const TouchOptions& options = {}) const {
+    std::vector<int> tactile_links;
+    for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
+    return TouchPlanner(choice, region, TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q},
+                        tactile_links, seed, options);
+  }
+  Scene scene = load_scene(kScene);
+  sim::RobotModel robot = build_scene_robot(scene);
+  Eigen::VectorXd q = initial_posture(scene, robot);
+  control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
+  Scene::Region region = *scene.exploration->region;
+  Eigen::AlignedBox3d box{region.center_m - region.size_m / 2, region.center_m + region.size_m / 2};
+};
+
+TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionAndStrokesAtTheTouchedHeight) {
+  TouchOptions straight;
+  straight.max_tilt_rad = 0.0;
+  TouchPlanner touches = planner(TouchChoice::random, 1, region, straight);
+  const std::vector<control::ArmReference> first = touches.first_references();
+  ASSERT_EQ(first.size(), 5u);
+  const Eigen::Vector3d over = first[0].T_world_palm.translation(), entry = first[1].T_world_palm.translation(),
+                        down = first[2].T_world_palm.translation(), pressed = first[3].T_world_palm.translation(),
+                        stroke = first[4].T_world_palm.translation();
+  // The fingers reach forward of the palm: the hand's centre, not the palm, is over the region.
+  EXPECT_GT(touches.p_palm_hand_center().head<2>().norm(), 0.03);
+  const Eigen::Vector3d hand_center = first[1].T_world_palm * touches.p_palm_hand_center();
+  EXPECT_GE(hand_center.x(), box.min().x());
+  EXPECT_LE(hand_center.x(), box.max().x());
+  EXPECT_GE(hand_center.y(), box.min().y());
+  EXPECT_LE(hand_center.y(), box.max().y());
+  // Over at the safe height, the hand (about 14 cm beyond the palm, fingers
+  // bent) clear of the region's top at the entry.
+  const Eigen::Matrix3d& R = first[0].T_world_palm.linear();
+  EXPECT_GE(over.z(), touches.travel_z_m(R, R) - 1e-12);
+  EXPECT_NEAR((over - entry).head<2>().norm(), 0.0, 1e-12);
+  EXPECT_GT(entry.z() - box.max().z(), 0.12);
+  EXPECT_LT(entry.z() - box.max().z(), 0.2);
+  EXPECT_GE(over.z(), entry.z());
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(first[k].T_world_palm.linear().col(2).z(), -1.0, 1e-12) << "palm down";
+  // Straight down to the floor, ending on the first touch.
+  EXPECT_NEAR((down - entry).head<2>().norm(), 0.0, 1e-12);
+  EXPECT_NEAR(entry.z() - down.z(), region.size_m.z() + TouchOptions{}.clearance_m, 1e-12);
+  ASSERT_EQ(first[2].until_touching.size(), 1u);
+  EXPECT_EQ(first[2].until_touching[0].size(), layout.tactile_surfaces.size()) << "any tactile link ends it";
+  for (const int k : {0, 1, 3, 4}) EXPECT_TRUE(first[k].until_touching.empty());
+  // Planned below the floor: the arm task shifts the press and the stroke to where the descent touched.
+  EXPECT_NEAR((pressed - down).head<2>().norm(), 0.0, 1e-12);
+  EXPECT_NEAR(down.z() - pressed.z(), TouchOptions{}.press_m, 1e-12);
+  // The stroke goes across the fingers (the palm's y), level.
+  EXPECT_NEAR(stroke.z(), pressed.z(), 1e-12);
+  EXPECT_NEAR((stroke - pressed).norm(), TouchOptions{}.stroke_m, 1e-12);
+  EXPECT_NEAR(std::abs((stroke - pressed).normalized().dot(first[4].T_world_palm.linear().col(1))), 1.0, 1e-12);
+  ASSERT_EQ(touches.approaches().size(), 1u);
+  EXPECT_EQ(touches.approaches()[0].outcome, "unfinished");
+  EXPECT_FALSE(touches.approaches()[0].score) << "random scores nothing";
+  EXPECT_EQ(touches.touches(), 1);
+
+  // The descent (reference 2) touched; the next touch opens with a back-off out of the box and a rise.
+  touches.reference_ended(2, control::ReferenceEnd::touched, 1.0);
+  EXPECT_EQ(touches.approaches()[0].outcome, "touched");
+  Eigen::Isometry3d T_world_palm = first[4].T_world_palm;
+  T_world_palm.translation().z() = down.z() + 0.05;
+  const std::vector<control::ArmReference> next = touches.next_references(2.0, T_world_palm);
+  ASSERT_EQ(next.size(), 7u);
+  // Straight back up the line until the hand is as clear of the box as at the entry.
+  EXPECT_NEAR((next[0].T_world_palm.translation() - T_world_palm.translation()).head<2>().norm(), 0.0, 1e-12);
+  EXPECT_NEAR(next[0].T_world_palm.translation().z(), entry.z(), 1e-9);
+  // Up to the travel height of the turn to the next touch, then over to its entry at that height.
+  EXPECT_GE(next[1].T_world_palm.translation().z(),
+            touches.travel_z_m(next[1].T_world_palm.linear(), next[2].T_world_palm.linear()) - 1e-12);
+  EXPECT_NEAR(next[1].T_world_palm.translation().z(), next[2].T_world_palm.translation().z(), 1e-12);
+  EXPECT_NEAR(next[4].speed_fraction, TouchOptions{}.descent_speed_fraction, 0.0);
+  EXPECT_NEAR(next[5].speed_fraction, TouchOptions{}.press_speed_fraction, 0.0);
+  EXPECT_EQ(next[6].speed_fraction, 1.0);
+  EXPECT_EQ(touches.touches(), 2);
+  // Its descent is reference 5 + 2 + 2 = 9; a descent that reached the floor touched nothing.
+  touches.reference_ended(8, control::ReferenceEnd::arrived, 3.0);
+  EXPECT_EQ(touches.approaches().back().outcome, "unfinished") << "the entry is not the descent";
+  touches.reference_ended(9, control::ReferenceEnd::arrived, 3.0);
+  EXPECT_EQ(touches.approaches().back().outcome, "no_contact");
+  EXPECT_DOUBLE_EQ(touches.approaches().back().t_s, 2.0);
+}
+
+TEST_F(TouchPlannerTest, TiltedApproachesRunIntoTheRegionAlongThePalmNormal) {
+  TouchPlanner touches = planner(TouchChoice::random, 3, region);
+  std::vector<control::ArmReference> references = touches.first_references();
+  int tilted = 0;
+  for (int touch = 0; touch < 12; ++touch) {
+    ASSERT_GE(references.size(), 5u);
+    const std::size_t at = references.size() - 5;
+    const Eigen::Isometry3d& entry = references[at + 1].T_world_palm;
+    const Eigen::Isometry3d& bottom = references[at + 2].T_world_palm;
+    const Eigen::Vector3d direction = entry.linear().col(2);
+    EXPECT_LE(std::acos(std::clamp(-direction.z(), -1.0, 1.0)), TouchOptions{}.max_tilt_rad + 1e-9);
+    if (-direction.z() < std::cos(0.1)) ++tilted;
+    // The descent runs along the palm's normal, and its line crosses the region.
+    const Eigen::Vector3d along = bottom.translation() - entry.translation();
+    EXPECT_NEAR(along.normalized().dot(direction), 1.0, 1e-9);
+    const Eigen::Vector3d lead = entry * touches.p_palm_hand_center();
+    const auto [s_in, s_out] = clip_line_to_box(lead, direction, box);
+    EXPECT_LT(s_in, s_out) << "touch " << touch;
+    Eigen::Isometry3d at_end = references.back().T_world_palm;
+    references = touches.next_references(touch + 1.0, at_end);
+  }
+  EXPECT_GT(tilted, 3) << "most draws lean";
+}
+
+TEST_F(TouchPlannerTest, TheDrawsRepeatForASeedAndDifferAcrossSeeds) {
+  for (const TouchChoice choice : {TouchChoice::random, TouchChoice::next_best}) {
+    TouchPlanner a = planner(choice, 7, region), b = planner(choice, 7, region), c = planner(choice, 8, region);
+    const auto first_a = a.first_references(), first_b = b.first_references(), first_c = c.first_references();
+    ASSERT_FALSE(first_a.empty());
+    EXPECT_TRUE(first_a[1].T_world_palm.isApprox(first_b[1].T_world_palm, 0.0));
+    EXPECT_FALSE(first_a[1].T_world_palm.translation().isApprox(first_c[1].T_world_palm.translation(), 1e-6));
+  }
+}
+
+TEST_F(TouchPlannerTest, ARegionOutOfReachGivesNoTouchAndRecordsEveryDrawUnreachable) {
+  Scene::Region far = region;
+  far.center_m.x() += 3.0;
+  for (const TouchChoice choice : {TouchChoice::random, TouchChoice::next_best}) {
+    TouchPlanner touches = planner(choice, 1, far);
+    EXPECT_TRUE(touches.first_references().empty());
+    const int draws = choice == TouchChoice::random ? TouchOptions{}.max_draws : TouchOptions{}.candidates;
+    ASSERT_EQ(touches.approaches().size(), static_cast<std::size_t>(draws));
+    for (const Approach& approach : touches.approaches()) EXPECT_EQ(approach.outcome, "unreachable");
+    EXPECT_EQ(touches.touches(), 0);
+  }
+}
+
+/// Steps that sweep the hand's shapes through the part of `box` with x below
+/// `x_split` above `surface_z` (free), and touch the surface there (felt).
+void feel_half(TouchPlanner& planner, const sim::RobotModel& robot, const Eigen::AlignedBox3d& box, double x_split,
+               double surface_z) {
+  const std::vector<geometry::LinkPrimitive> shapes = sim::hand_primitives(robot);
+  std::vector<Eigen::Isometry3d> T_world_link(robot.links.size(), Eigen::Isometry3d::Identity());
+  std::vector<core::Contact> contacts(1);
+  contacts[0].link = shapes.front().link;
+  contacts[0].force_N = 0.5;
+  contacts[0].normal = Eigen::Vector3d::UnitZ();
+  constexpr double kStep_m = 0.004;
+  double t_s = 0.0;
+  for (double x = box.min().x(); x < x_split; x += kStep_m)
+    for (double y = box.min().y(); y <= box.max().y(); y += kStep_m) {
+      for (double z = surface_z + 0.008; z <= box.max().z() + 0.01; z += kStep_m) {
+        for (const geometry::LinkPrimitive& shape : shapes)
+          T_world_link[static_cast<std::size_t>(shape.link)] =
+              Eigen::Translation3d(x, y, z) * shape.T_link_shape.inverse();
+        planner.record({t_s += 1e-3, {}, T_world_link, -1});
+      }
+      contacts[0].position = Eigen::Vector3d(x, y, surface_z);
+      planner.record({t_s += 1e-3, contacts, T_world_link, -1});
+    }
+}
+
+TEST_F(TouchPlannerTest, NextBestTouchGoesWhereNoSurfaceHasBeenFelt) {
+  TouchPlanner touches = planner(TouchChoice::next_best, 1, region);
+  const double split = region.center_m.x();
+  const double surface_z = region.center_m.z();
+  feel_half(touches, robot, box, split, surface_z);
+  EXPECT_GT(touches.occupied_m3(), 0.0);
+  const std::vector<control::ArmReference> first = touches.first_references();
+  ASSERT_FALSE(first.empty());
+  const Approach& chosen = touches.approaches().back();
+  ASSERT_TRUE(chosen.score);
+  EXPECT_GT(*chosen.score, 0.0);
+  // The chosen approach's line meets the surface plane on the unfelt side.
+  const Eigen::Vector3d lead = first[1].T_world_palm * touches.p_palm_hand_center();
+  const Eigen::Vector3d direction = first[1].T_world_palm.linear().col(2);
+  const Eigen::Vector3d on_surface = lead + ((surface_z - lead.z()) / direction.z()) * direction;
+  EXPECT_GT(on_surface.x(), split);
+  // Every candidate scored worse than the chosen one, or was unreachable.
+  for (const Approach& approach : touches.approaches()) {
+    if (approach.outcome == "unreachable") {
+      EXPECT_GE(*approach.score, *chosen.score);
+    }
+  }
+}
+
+TEST_F(TouchPlannerTest, BadOptionsNameTheirField) {
+  const auto expect_field = [&](TouchOptions options, const std::string& field) {
+    try {
+      static_cast<void>(planner(TouchChoice::random, 1, region, options));
+      ADD_FAILURE() << field << " accepted";
+    } catch (const core::OptionError& error) {
+      EXPECT_EQ(error.name(), field);
+    }
+  };
+  TouchOptions options;
+  options.stroke_m = -0.01;
+  expect_field(options, "TouchOptions::stroke_m");
+  options = {};
+  options.max_tilt_rad = 1.5;
+  expect_field(options, "TouchOptions::max_tilt_rad");
+  options = {};
+  options.candidates = options.max_draws + 1;
+  expect_field(options, "TouchOptions::candidates");
+  options = {};
+  options.map_resolution_m = 0.001;
+  expect_field(options, "TouchOptions::map_resolution_m");
+}
+
+}  // namespace
+}  // namespace palpate::experiment
