@@ -98,6 +98,18 @@ Eigen::Matrix3d palm_facing(const Eigen::Vector3d& direction, double yaw) {
   return Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), direction).toRotationMatrix() * palm_down;
 }
 
+/// The stroke pulls the hand back against its fingers' direction (the palm's
+/// −x), so that the fingertips trail over the surface rather than dig in,
+/// along the surface felt: across `normal` (unit, out of the object; zero
+/// when nothing is felt, then across the palm's normal).
+Eigen::Vector3d stroke_direction(const Eigen::Matrix3d& R_world_palm, const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d back = -R_world_palm.col(0);
+  const Eigen::Vector3d across = normal.squaredNorm() > 0.0 ? normal : Eigen::Vector3d(R_world_palm.col(2));
+  const Eigen::Vector3d along = back - back.dot(across) * across;
+  // Palm and surface face each other: −x lies nearly in the surface.
+  return along.norm() > 0.3 ? along.normalized() : back;
+}
+
 }  // namespace
 
 void TouchOptions::validate() const {
@@ -156,7 +168,26 @@ double TouchPlanner::travel_z_m(const Eigen::Matrix3d& R_from, const Eigen::Matr
   return box_.max().z() + options_.clearance_m + depth_m + hand_radius_m_ * (1.0 - std::cos(turn_rad / 2.0));
 }
 
-void TouchPlanner::record(const core::StepRecord& step) { map_.record(step); }
+void TouchPlanner::record(const core::StepRecord& step) {
+  map_.record(step);
+  felt_normal_.setZero();
+  for (const core::Contact& contact : step.contacts) felt_normal_ += contact.force_N * contact.normal;
+  if (felt_normal_.squaredNorm() > 0.0) felt_normal_.normalize();
+}
+
+std::vector<control::ArmReference> TouchPlanner::stroke(const Eigen::Isometry3d& T_world_palm) {
+  stroke_pending_ = false;
+  if (felt_normal_.squaredNorm() == 0.0) return {};  // the press ended off the surface: nothing to stroke
+  Eigen::Isometry3d end = Eigen::Isometry3d::Identity();
+  end.linear() = R_world_palm_;
+  const Eigen::Vector3d direction = stroke_direction(R_world_palm_, felt_normal_);
+  // From where the press left the palm; shorter when the arm cannot reach the whole length.
+  for (const double fraction : {1.0, 0.5, 0.25}) {
+    end.translation() = T_world_palm.translation() + fraction * options_.stroke_m * direction;
+    if (reachable(end)) return {control::ArmReference(end)};
+  }
+  return {};
+}
 
 double TouchPlanner::occupied_m3() const { return map_.measure(box_).occupied_m3; }
 
@@ -205,7 +236,7 @@ TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
   touch.pressed = touch.bottom;
   touch.pressed.translation() += options_.press_m * a;
   touch.stroke_end = touch.pressed;
-  touch.stroke_end.translation() += options_.stroke_m * R.col(1);
+  touch.stroke_end.translation() += options_.stroke_m * stroke_direction(R, Eigen::Vector3d::Zero());
   return touch;
 }
 
@@ -217,7 +248,8 @@ double TouchPlanner::expected_gain(const Touch& touch) const {
   for (const double along : kStrokeSamples)
     for (const Eigen::Vector2d& offset : p_palm_ray_offsets_) {
       const Eigen::Vector3d across(offset.x() - p_palm_lead_.x(), offset.y() - p_palm_lead_.y(), 0.0);
-      const Eigen::Vector3d origin = lead_entry + R * across + along * options_.stroke_m * R.col(1);
+      const Eigen::Vector3d origin =
+          lead_entry + R * across + along * options_.stroke_m * stroke_direction(R, Eigen::Vector3d::Zero());
       // Only the box is scored: outside it nothing is known, and nothing sought.
       const auto [s_in, s_out] = clip_line_to_box(origin, touch.direction, box_);
       if (s_in < s_out) rays.push_back({origin + s_in * touch.direction, touch.direction, s_out - s_in});
@@ -232,11 +264,11 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
   references.emplace_back(touch.over);
   references.emplace_back(touch.entry);
   descent_index_ = references_given_ + static_cast<int>(references.size());
-  // Planned to the far side: the arm task shifts press and stroke to where it touched.
+  // Planned to the far side: the arm task shifts the press to where it touched.
   references.emplace_back(touch.bottom, std::vector<std::vector<int>>{tactile_links_}).speed_fraction =
       options_.descent_speed_fraction;
   references.emplace_back(touch.pressed).speed_fraction = options_.press_speed_fraction;
-  references.emplace_back(touch.stroke_end);
+  stroke_pending_ = true;
 }
 
 bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
@@ -291,6 +323,13 @@ void TouchPlanner::reference_ended(int index, control::ReferenceEnd end, double)
 }
 
 std::vector<control::ArmReference> TouchPlanner::next_references(double t_s, const Eigen::Isometry3d& T_world_palm) {
+  if (stroke_pending_) {
+    std::vector<control::ArmReference> references = stroke(T_world_palm);
+    if (!references.empty()) {
+      references_given_ += static_cast<int>(references.size());
+      return references;
+    }
+  }
   // Back along the approach until the lead point is out of the box again,
   // then up to the safe height.
   Eigen::Isometry3d back = Eigen::Isometry3d::Identity();

@@ -1,6 +1,7 @@
 // The touch planners without any world or object (they are given none):
 // each touch is over, entry, along the approach until touching, a press, a
-// stroke, and (from the second on) a back-off and a rise; approaches run
+// stroke along the surface felt, and (from the second on) a back-off and a
+// rise; approaches run
 // into the region within the tilt allowed, reachable; the draws repeat for a
 // seed; a region out of the arm's reach gives no touch; next-best-touch goes
 // where its map holds no felt surface.
@@ -38,15 +39,14 @@ class TouchPlannerTest : public ::testing::Test {
   Eigen::AlignedBox3d box{region.center_m - region.size_m / 2, region.center_m + region.size_m / 2};
 };
 
-TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionAndStrokesAtTheTouchedHeight) {
+TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesAlongTheSurfaceFelt) {
   TouchOptions straight;
   straight.max_tilt_rad = 0.0;
   TouchPlanner touches = planner(TouchChoice::random, 1, region, straight);
   const std::vector<control::ArmReference> first = touches.first_references();
-  ASSERT_EQ(first.size(), 5u);
+  ASSERT_EQ(first.size(), 4u);
   const Eigen::Vector3d over = first[0].T_world_palm.translation(), entry = first[1].T_world_palm.translation(),
-                        down = first[2].T_world_palm.translation(), pressed = first[3].T_world_palm.translation(),
-                        stroke = first[4].T_world_palm.translation();
+                        down = first[2].T_world_palm.translation(), pressed = first[3].T_world_palm.translation();
   // The fingers reach forward of the palm: the hand's centre, not the palm, is over the region.
   EXPECT_GT(touches.p_palm_hand_center().head<2>().norm(), 0.03);
   const Eigen::Vector3d hand_center = first[1].T_world_palm * touches.p_palm_hand_center();
@@ -54,40 +54,58 @@ TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionAndStrokesAtTheTou
   EXPECT_LE(hand_center.x(), box.max().x());
   EXPECT_GE(hand_center.y(), box.min().y());
   EXPECT_LE(hand_center.y(), box.max().y());
-  // Over at the safe height, the hand (about 14 cm beyond the palm, fingers
-  // bent) clear of the region's top at the entry.
+  // Over at the travel height, the hand (about 14 cm beyond the palm,
+  // fingers bent) clear of the region's top at the entry.
   const Eigen::Matrix3d& R = first[0].T_world_palm.linear();
   EXPECT_GE(over.z(), touches.travel_z_m(R, R) - 1e-12);
   EXPECT_NEAR((over - entry).head<2>().norm(), 0.0, 1e-12);
   EXPECT_GT(entry.z() - box.max().z(), 0.12);
   EXPECT_LT(entry.z() - box.max().z(), 0.2);
   EXPECT_GE(over.z(), entry.z());
-  for (int k = 0; k < 5; ++k) EXPECT_NEAR(first[k].T_world_palm.linear().col(2).z(), -1.0, 1e-12) << "palm down";
-  // Straight down to the floor, ending on the first touch.
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(first[k].T_world_palm.linear().col(2).z(), -1.0, 1e-12) << "palm down";
+  // Straight down to the floor, slower than the travel, ending on the first touch.
   EXPECT_NEAR((down - entry).head<2>().norm(), 0.0, 1e-12);
   EXPECT_NEAR(entry.z() - down.z(), region.size_m.z() + TouchOptions{}.clearance_m, 1e-12);
   ASSERT_EQ(first[2].until_touching.size(), 1u);
   EXPECT_EQ(first[2].until_touching[0].size(), layout.tactile_surfaces.size()) << "any tactile link ends it";
-  for (const int k : {0, 1, 3, 4}) EXPECT_TRUE(first[k].until_touching.empty());
-  // Planned below the floor: the arm task shifts the press and the stroke to where the descent touched.
+  for (const int k : {0, 1, 3}) EXPECT_TRUE(first[k].until_touching.empty());
+  EXPECT_EQ(first[0].speed_fraction, 1.0);
+  EXPECT_EQ(first[2].speed_fraction, TouchOptions{}.descent_speed_fraction);
+  EXPECT_EQ(first[3].speed_fraction, TouchOptions{}.press_speed_fraction);
+  // Planned below the floor: the arm task shifts the press to where the descent touched.
   EXPECT_NEAR((pressed - down).head<2>().norm(), 0.0, 1e-12);
   EXPECT_NEAR(down.z() - pressed.z(), TouchOptions{}.press_m, 1e-12);
-  // The stroke goes across the fingers (the palm's y), level.
-  EXPECT_NEAR(stroke.z(), pressed.z(), 1e-12);
-  EXPECT_NEAR((stroke - pressed).norm(), TouchOptions{}.stroke_m, 1e-12);
-  EXPECT_NEAR(std::abs((stroke - pressed).normalized().dot(first[4].T_world_palm.linear().col(1))), 1.0, 1e-12);
   ASSERT_EQ(touches.approaches().size(), 1u);
   EXPECT_EQ(touches.approaches()[0].outcome, "unfinished");
   EXPECT_FALSE(touches.approaches()[0].score) << "random scores nothing";
   EXPECT_EQ(touches.touches(), 1);
 
-  // The descent (reference 2) touched; the next touch opens with a back-off out of the box and a rise.
+  // The descent (reference 2) touched; the press ends on a surface felt
+  // sloping 0.3 rad about the palm's y: the stroke pulls the hand back
+  // (against its fingers, the palm's x) along that slope.
   touches.reference_ended(2, control::ReferenceEnd::touched, 1.0);
   EXPECT_EQ(touches.approaches()[0].outcome, "touched");
-  Eigen::Isometry3d T_world_palm = first[4].T_world_palm;
-  T_world_palm.translation().z() = down.z() + 0.05;
-  const std::vector<control::ArmReference> next = touches.next_references(2.0, T_world_palm);
-  ASSERT_EQ(next.size(), 7u);
+  const Eigen::Vector3d normal = Eigen::AngleAxisd(0.3, R.col(1)) * Eigen::Vector3d::UnitZ();
+  std::vector<core::Contact> felt(1);
+  felt[0].link = layout.tactile_surfaces.front().link;
+  felt[0].force_N = 0.5;
+  felt[0].normal = normal;
+  const std::vector<Eigen::Isometry3d> T_world_link(robot.links.size(), Eigen::Isometry3d::Identity());
+  touches.record({1.5, felt, T_world_link, -1});
+  Eigen::Isometry3d T_world_palm = first[3].T_world_palm;
+  T_world_palm.translation().z() = down.z() - 0.01;
+  const std::vector<control::ArmReference> stroke = touches.next_references(2.0, T_world_palm);
+  ASSERT_EQ(stroke.size(), 1u);
+  const Eigen::Vector3d along = stroke[0].T_world_palm.translation() - T_world_palm.translation();
+  EXPECT_NEAR(along.norm(), TouchOptions{}.stroke_m, 1e-12);
+  EXPECT_NEAR(along.dot(normal), 0.0, 1e-12) << "along the surface";
+  EXPECT_GT(along.normalized().dot(-R.col(0)), 0.9) << "the fingertips trail";
+  EXPECT_TRUE(stroke[0].T_world_palm.linear().isApprox(R, 1e-12));
+
+  // Then a back-off out of the box and a rise open the next touch.
+  T_world_palm.translation() = stroke[0].T_world_palm.translation();
+  const std::vector<control::ArmReference> next = touches.next_references(4.0, T_world_palm);
+  ASSERT_EQ(next.size(), 6u);
   // Straight back up the line until the hand is as clear of the box as at the entry.
   EXPECT_NEAR((next[0].T_world_palm.translation() - T_world_palm.translation()).head<2>().norm(), 0.0, 1e-12);
   EXPECT_NEAR(next[0].T_world_palm.translation().z(), entry.z(), 1e-9);
@@ -95,16 +113,16 @@ TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionAndStrokesAtTheTou
   EXPECT_GE(next[1].T_world_palm.translation().z(),
             touches.travel_z_m(next[1].T_world_palm.linear(), next[2].T_world_palm.linear()) - 1e-12);
   EXPECT_NEAR(next[1].T_world_palm.translation().z(), next[2].T_world_palm.translation().z(), 1e-12);
-  EXPECT_NEAR(next[4].speed_fraction, TouchOptions{}.descent_speed_fraction, 0.0);
-  EXPECT_NEAR(next[5].speed_fraction, TouchOptions{}.press_speed_fraction, 0.0);
-  EXPECT_EQ(next[6].speed_fraction, 1.0);
   EXPECT_EQ(touches.touches(), 2);
-  // Its descent is reference 5 + 2 + 2 = 9; a descent that reached the floor touched nothing.
-  touches.reference_ended(8, control::ReferenceEnd::arrived, 3.0);
+  // Its descent is reference 4 + 1 + 2 + 2 = 9; a descent that reached the floor touched nothing.
+  touches.reference_ended(8, control::ReferenceEnd::arrived, 5.0);
   EXPECT_EQ(touches.approaches().back().outcome, "unfinished") << "the entry is not the descent";
-  touches.reference_ended(9, control::ReferenceEnd::arrived, 3.0);
+  touches.reference_ended(9, control::ReferenceEnd::arrived, 5.0);
   EXPECT_EQ(touches.approaches().back().outcome, "no_contact");
-  EXPECT_DOUBLE_EQ(touches.approaches().back().t_s, 2.0);
+  EXPECT_DOUBLE_EQ(touches.approaches().back().t_s, 4.0);
+  // A press that ends with nothing felt has no stroke: the next touch follows.
+  touches.record({5.5, {}, T_world_link, -1});
+  EXPECT_EQ(touches.next_references(6.0, next[5].T_world_palm).size(), 6u);
 }
 
 TEST_F(TouchPlannerTest, TiltedApproachesRunIntoTheRegionAlongThePalmNormal) {
@@ -112,8 +130,8 @@ TEST_F(TouchPlannerTest, TiltedApproachesRunIntoTheRegionAlongThePalmNormal) {
   std::vector<control::ArmReference> references = touches.first_references();
   int tilted = 0;
   for (int touch = 0; touch < 12; ++touch) {
-    ASSERT_GE(references.size(), 5u);
-    const std::size_t at = references.size() - 5;
+    ASSERT_GE(references.size(), 4u);
+    const std::size_t at = references.size() - 4;
     const Eigen::Isometry3d& entry = references[at + 1].T_world_palm;
     const Eigen::Isometry3d& bottom = references[at + 2].T_world_palm;
     const Eigen::Vector3d direction = entry.linear().col(2);

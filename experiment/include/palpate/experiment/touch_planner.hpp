@@ -8,11 +8,12 @@
 // (the hand's lowest point just outside the box, on the line), a descent
 // along the line (slower) that ends at the first contact of any tactile link
 // (or with the hand's lowest point at the box's far side), a press a little
-// further on (slower still) so that more links meet the surface, and a
-// stroke across the fingers (the arm task shifts press and stroke to where
-// the descent touched). When the arm task asks for more, a back-off along
-// the line out of the box and a rise to the travel height open the next
-// touch. The travel height keeps the whole hand clear of the region's top in
+// further on (slower still, shifted by the arm task to where the descent
+// touched) so that more links meet the surface, and, planned when the press
+// ends, a stroke that pulls the hand back against its fingers along the
+// surface felt (across the contacts' force-weighted mean normal). When the
+// arm task asks for more, a back-off along the line out of the box and a
+// rise to the travel height open the next touch. The travel height keeps the whole hand clear of the region's top in
 // both touches' orientations and while it turns from one to the other
 // (measured from the hand's collision shapes at the seed posture). Every
 // pose of a touch is checked reachable by the arm's inverse kinematics, with
@@ -53,8 +54,8 @@ struct TouchOptions {
   /// How far the palm goes on along the approach after the first touch, so
   /// that more links than the first reach the surface, m; ≥ 0.
   double press_m = 0.03;
-  /// Length of the stroke across the fingers after the touch, m; ≥ 0.
-  double stroke_m = 0.05;
+  /// Length of the stroke along the surface after the press, m; ≥ 0.
+  double stroke_m = 0.12;
   /// The palm's yaw about the approach is drawn in [−max_yaw_rad, max_yaw_rad]; ≥ 0.
   double max_yaw_rad = 0.785;
   /// The approach's angle from straight down is drawn uniformly in
@@ -153,6 +154,9 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   [[nodiscard]] bool reachable(const Eigen::Isometry3d& T_world_palm) const;
   [[nodiscard]] bool reachable(const Touch& touch) const;
   void begin_touch(const Touch& touch, std::vector<control::ArmReference>& references);
+  /// The stroke from T_world_palm; empty when the last step felt nothing or
+  /// no part of it is reachable.
+  [[nodiscard]] std::vector<control::ArmReference> stroke(const Eigen::Isometry3d& T_world_palm);
 
   TouchChoice choice_;
   Eigen::AlignedBox3d box_;
@@ -184,6 +188,10 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// The current touch's approach direction and palm orientation, for its back-off.
   Eigen::Vector3d direction_ = -Eigen::Vector3d::UnitZ();
   Eigen::Matrix3d R_world_palm_ = Eigen::Matrix3d::Identity();
+  /// The press has ended (or will) and the stroke is still to be planned.
+  bool stroke_pending_ = false;
+  /// Force-weighted mean normal of the last step's contacts; zero without.
+  Eigen::Vector3d felt_normal_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace palpate::experiment
