@@ -53,7 +53,7 @@ exploration:
   strategy: fixed
   region: {center: [0, 0, 0.065], size: [0.15, 0.15, 0.115]}
   budget_s: 120
-  parameters: {arm_speed_m_s: 0.05, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 10}
+  parameters: {arm_speed_m_s: 0.1, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 15}
 duration_s: 30
 seed: 1
 # Smooth cup and skin (a contact's coefficient is 0.4 × 0.4): with more

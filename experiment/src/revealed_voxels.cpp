@@ -44,6 +44,16 @@ int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<c
   return static_cast<int>(revealed.size());
 }
 
+double free_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray, const Eigen::AlignedBox3d& known_box) {
+  const double step_m = map.resolution_m() / 2.0;
+  double s_m = 0.0;
+  for (; s_m < ray.length_m; s_m += step_m) {
+    const Eigen::Vector3d p = ray.origin + s_m * ray.direction;
+    if (known_box.contains(p) && map.state_at(p) != reconstruct::VoxelState::free) break;
+  }
+  return std::min(s_m, ray.length_m);
+}
+
 std::pair<double, double> clip_line_to_box(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                            const Eigen::AlignedBox3d& box) {
   double s_in = -std::numeric_limits<double>::infinity();

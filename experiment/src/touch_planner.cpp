@@ -127,6 +127,8 @@ void TouchOptions::validate() const {
                 "must be in (0, 1], got " + core::format_number(descent_speed_fraction));
   core::require(press_speed_fraction > 0.0 && press_speed_fraction <= 1.0, "TouchOptions::press_speed_fraction",
                 "must be in (0, 1], got " + core::format_number(press_speed_fraction));
+  core::require(stroke_speed_fraction > 0.0 && stroke_speed_fraction <= 1.0, "TouchOptions::stroke_speed_fraction",
+                "must be in (0, 1], got " + core::format_number(stroke_speed_fraction));
 }
 
 namespace {
@@ -184,7 +186,11 @@ std::vector<control::ArmReference> TouchPlanner::stroke(const Eigen::Isometry3d&
   // From where the press left the palm; shorter when the arm cannot reach the whole length.
   for (const double fraction : {1.0, 0.5, 0.25}) {
     end.translation() = T_world_palm.translation() + fraction * options_.stroke_m * direction;
-    if (reachable(end)) return {control::ArmReference(end)};
+    if (reachable(end)) {
+      control::ArmReference reference(end);
+      reference.speed_fraction = options_.stroke_speed_fraction;
+      return {reference};
+    }
   }
   return {};
 }
@@ -257,12 +263,32 @@ double TouchPlanner::expected_gain(const Touch& touch) const {
   return count_revealed_voxels(map_, rays);
 }
 
+double TouchPlanner::free_descent_m(const Touch& touch) const {
+  const Eigen::Matrix3d& R = touch.entry.linear();
+  const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead_;
+  const double length_m = (touch.bottom * p_palm_lead_ - lead_entry).norm();
+  double free_m = length_m;
+  for (const Eigen::Vector2d& offset : p_palm_ray_offsets_) {
+    const Eigen::Vector3d across(offset.x() - p_palm_lead_.x(), offset.y() - p_palm_lead_.y(), 0.0);
+    free_m = std::min(free_m, free_run_m(map_, {lead_entry + R * across, touch.direction, length_m}, box_));
+  }
+  return free_m;
+}
+
 void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmReference>& references) {
   ++touches_;
   direction_ = touch.direction;
   R_world_palm_ = touch.entry.linear();
   references.emplace_back(touch.over);
   references.emplace_back(touch.entry);
+  // At full speed through what the hand has already swept free, to a voxel
+  // short of the first place the object may be; slower from there.
+  const double full_speed_m = std::max(0.0, free_descent_m(touch) - 2.0 * map_.resolution_m());
+  if (full_speed_m > 0.0) {
+    Eigen::Isometry3d swept = touch.entry;
+    swept.translation() += full_speed_m * touch.direction;
+    references.emplace_back(swept, std::vector<std::vector<int>>{tactile_links_});
+  }
   descent_index_ = references_given_ + static_cast<int>(references.size());
   // Planned to the far side: the arm task shifts the press to where it touched.
   references.emplace_back(touch.bottom, std::vector<std::vector<int>>{tactile_links_}).speed_fraction =

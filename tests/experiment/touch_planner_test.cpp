@@ -90,7 +90,9 @@ TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesA
   felt[0].link = layout.tactile_surfaces.front().link;
   felt[0].force_N = 0.5;
   felt[0].normal = normal;
-  const std::vector<Eigen::Isometry3d> T_world_link(robot.links.size(), Eigen::Isometry3d::Identity());
+  // The links far from the region: these steps sweep none of it.
+  const std::vector<Eigen::Isometry3d> T_world_link(robot.links.size(),
+                                                    Eigen::Isometry3d(Eigen::Translation3d(10.0, 10.0, 10.0)));
   touches.record({1.5, felt, T_world_link, -1});
   Eigen::Isometry3d T_world_palm = first[3].T_world_palm;
   T_world_palm.translation().z() = down.z() - 0.01;
@@ -219,6 +221,25 @@ TEST_F(TouchPlannerTest, NextBestTouchGoesWhereNoSurfaceHasBeenFelt) {
       EXPECT_GE(*approach.score, *chosen.score);
     }
   }
+}
+
+TEST_F(TouchPlannerTest, ADescentThroughSweptSpaceRunsAtFullSpeedToAVoxelAboveTheFeltSurface) {
+  TouchOptions straight;
+  straight.max_tilt_rad = 0.0;
+  TouchPlanner touches = planner(TouchChoice::random, 1, region, straight);
+  const double surface_z = region.center_m.z();
+  feel_half(touches, robot, box, box.max().x() + 0.01, surface_z);
+  const std::vector<control::ArmReference> first = touches.first_references();
+  ASSERT_EQ(first.size(), 5u);
+  EXPECT_EQ(first[2].speed_fraction, 1.0);
+  EXPECT_FALSE(first[2].until_touching.empty()) << "a touch there still ends it";
+  EXPECT_EQ(first[3].speed_fraction, TouchOptions{}.descent_speed_fraction);
+  EXPECT_FALSE(first[3].until_touching.empty());
+  const double lead_drop_m = first[1].T_world_palm.translation().z() - first[2].T_world_palm.translation().z();
+  EXPECT_GT(lead_drop_m, 0.0);
+  // The hand's lowest point stops above the felt surface.
+  const double entry_lowest_z = box.max().z() + TouchOptions{}.clearance_m;
+  EXPECT_GT(entry_lowest_z - lead_drop_m, surface_z);
 }
 
 TEST_F(TouchPlannerTest, BadOptionsNameTheirField) {

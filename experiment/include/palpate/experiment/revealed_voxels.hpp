@@ -29,6 +29,12 @@ struct RaySegment {
 /// map's resolution.
 [[nodiscard]] int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<const RaySegment> rays);
 
+/// How far along the ray (in steps of half the map's resolution, at most
+/// ray.length_m) every point is known free or outside `known_box` (nothing
+/// of the object lies outside the region), m.
+[[nodiscard]] double free_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray,
+                                const Eigen::AlignedBox3d& known_box);
+
 /// The part of the line origin + s · direction (unit direction) inside `box`
 /// as [s_in, s_out]; s_in > s_out when the line misses it.
 [[nodiscard]] std::pair<double, double> clip_line_to_box(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,

@@ -6,7 +6,9 @@
 // azimuth), the palm facing along it with a random yaw about it. Its touch
 // is five arm references: over the entry at the travel height, to the entry
 // (the hand's lowest point just outside the box, on the line), a descent
-// along the line (slower) that ends at the first contact of any tactile link
+// along the line (at full speed through what the hand has swept free, slower
+// from a voxel before the first place its links may meet the object: the
+// planner's map) that ends at the first contact of any tactile link
 // (or with the hand's lowest point at the box's far side), a press a little
 // further on (slower still, shifted by the arm task to where the descent
 // touched) so that more links meet the surface, and, planned when the press
@@ -71,10 +73,12 @@ struct TouchOptions {
   /// the palm to its entry) / travel_scale_m, so that of two equal
   /// candidates the nearer wins; > 0.
   double travel_scale_m = 0.3;
-  /// Fractions of the arm's speed for the descent and the press, in (0, 1]:
-  /// a link that meets the surface faster strikes it harder.
-  double descent_speed_fraction = 0.5;
+  /// Fractions of the arm's speed (its travel speed) for the descent where
+  /// the object may be, the press and the stroke, in (0, 1]: a link that
+  /// meets the surface faster strikes it harder.
+  double descent_speed_fraction = 0.25;
   double press_speed_fraction = 0.25;
+  double stroke_speed_fraction = 0.5;
 
   /// Throws core::OptionError naming the bad field ("TouchOptions::stroke_m").
   void validate() const;
@@ -147,6 +151,9 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// A touch from the palm's current orientation R_from.
   [[nodiscard]] Touch draw_touch(const Eigen::Matrix3d& R_from);
   [[nodiscard]] double expected_gain(const Touch& touch) const;
+  /// How far the touch's links can come down its line from the entry through
+  /// space known free, m.
+  [[nodiscard]] double free_descent_m(const Touch& touch) const;
   /// Draws (and for next-best-touch scores) approaches, recording the
   /// unreachable ones, and appends the chosen touch to `references`; false
   /// when none was reachable.
