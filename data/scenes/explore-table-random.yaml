@@ -1,9 +1,10 @@
-# Random touches on the Exp 1 table (issue 17's first part): the planner knows
-# only the region below, a box around the table's top, never the table. Each
-# touch comes down palm first at a random point of the region's top face
-# until a tactile link touches, presses 3 cm further, strokes 5 cm and lifts. The arm
-# is held stiff (as in Exp 2) and moves faster than Exp 1's strokes, so that
-# a touch takes a few seconds.
+# Random touches on the Exp 1 table: the planner knows only the region below,
+# a box around the table's top, never the table. Each touch comes along a
+# random line into the region until a tactile link touches, presses 3 cm
+# further, strokes along the surface felt and backs off
+# (experiment/touch_planner.hpp); `--strategy next-best-touch` chooses the
+# lines from what the hand has felt. The arm is held stiff (as in Exp 2) and
+# travels faster than Exp 1's strokes, so that a touch takes a few seconds.
 name: explore-table-random
 robot:
   arm: ../robots/lwr.urdf

@@ -25,6 +25,8 @@ constexpr double kReachOrientation_rad = 1e-2;
 /// reachable: a stroke's turn or the arm's drift along its redundancy would
 /// run the joint into the limit, and the palm would leave its frame, rad.
 constexpr double kReachLimitMargin_rad = 0.15;
+/// The least a reachable descent goes into the region's box, m.
+constexpr double kLeastDescentIntoBox_m = 0.03;
 /// Stroke positions (fractions of stroke_m) at which next-best-touch casts its rays.
 constexpr double kStrokeSamples[] = {0.0, 0.5, 1.0};
 
@@ -210,9 +212,34 @@ bool TouchPlanner::reachable(const Eigen::Isometry3d& T_world_palm) const {
   return true;
 }
 
-bool TouchPlanner::reachable(const Touch& touch) const {
-  return reachable(touch.over) && reachable(touch.entry) && reachable(touch.bottom) && reachable(touch.pressed) &&
-         reachable(touch.stroke_end);
+bool TouchPlanner::make_reachable(Touch& touch) const {
+  if (!reachable(touch.over) || !reachable(touch.entry)) return false;
+  // The descent ends where the arm can still follow the line, if not at the
+  // box's far side (a cup's bottom, beyond the wrist's reach); it must enter
+  // the box by some centimetres.
+  const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead_;
+  const auto [s_in, s_out] = clip_line_to_box(lead_entry, touch.direction, box_);
+  const double least_m = std::max(0.0, s_in) + kLeastDescentIntoBox_m;
+  double s_reached = (touch.bottom.translation() - touch.entry.translation()).norm();
+  if (s_reached < least_m) return false;
+  const auto palm_after = [&](double s_m) {
+    Eigen::Isometry3d T = touch.entry;
+    T.translation() += s_m * touch.direction;
+    return T;
+  };
+  if (!reachable(touch.bottom)) {
+    double low = least_m, high = s_reached;
+    if (!reachable(palm_after(low))) return false;
+    for (int halving = 0; halving < 6; ++halving) {
+      const double middle = (low + high) / 2.0;
+      (reachable(palm_after(middle)) ? low : high) = middle;
+    }
+    s_reached = low;
+    touch.bottom = palm_after(s_reached);
+  }
+  touch.pressed = palm_after(s_reached + options_.press_m);
+  if (!reachable(touch.pressed)) touch.pressed = touch.bottom;
+  return true;
 }
 
 TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
@@ -241,8 +268,6 @@ TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
   touch.over.translation().z() = std::max(travel_z_m(R_from, R), touch.entry.translation().z());
   touch.pressed = touch.bottom;
   touch.pressed.translation() += options_.press_m * a;
-  touch.stroke_end = touch.pressed;
-  touch.stroke_end.translation() += options_.stroke_m * stroke_direction(R, Eigen::Vector3d::Zero());
   return touch;
 }
 
@@ -303,10 +328,11 @@ bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
     for (int draw = 0; draw < options_.max_draws; ++draw) {
       const Touch touch = draw_touch(T_world_palm.linear());
       Approach& approach = approaches_.emplace_back(Approach{t_s, touch.entry, std::nullopt, "unreachable"});
-      if (!reachable(touch)) continue;
+      Touch touch_reached = touch;
+      if (!make_reachable(touch_reached)) continue;
       approach.outcome = "unfinished";
       approach_index_ = static_cast<int>(approaches_.size()) - 1;
-      begin_touch(touch, references);
+      begin_touch(touch_reached, references);
       return true;
     }
     return false;
@@ -325,7 +351,7 @@ bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
   for (const std::size_t k : order) {
     Approach& approach = approaches_.emplace_back(Approach{t_s, candidates[k].entry, scores[k], "unreachable"});
-    if (!reachable(candidates[k])) continue;
+    if (!make_reachable(candidates[k])) continue;
     approach.outcome = "unfinished";
     approach_index_ = static_cast<int>(approaches_.size()) - 1;
     begin_touch(candidates[k], references);

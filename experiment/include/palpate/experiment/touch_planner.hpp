@@ -19,8 +19,10 @@
 // both touches' orientations and while it turns from one to the other
 // (measured from the hand's collision shapes at the seed posture). Every
 // pose of a touch is checked reachable by the arm's inverse kinematics, with
-// every arm joint clear of its limits; an unreachable approach is recorded
-// and another tried.
+// every arm joint clear of its limits: the descent and the press end early
+// where the arm cannot follow the line further (a cup's bottom), the stroke
+// is shortened, and an approach whose entry or first centimetres in the box
+// are out of reach is recorded unreachable and another tried.
 //
 // `random` takes the first reachable draw. `next-best-touch` draws
 // `candidates` approaches and takes the reachable one that is expected to
@@ -145,7 +147,7 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
  private:
   /// One drawn approach and the palm poses of its touch.
   struct Touch {
-    Eigen::Isometry3d over, entry, bottom, pressed, stroke_end;
+    Eigen::Isometry3d over, entry, bottom, pressed;
     Eigen::Vector3d direction;
   };
   /// A touch from the palm's current orientation R_from.
@@ -159,7 +161,9 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// when none was reachable.
   bool plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm, std::vector<control::ArmReference>& references);
   [[nodiscard]] bool reachable(const Eigen::Isometry3d& T_world_palm) const;
-  [[nodiscard]] bool reachable(const Touch& touch) const;
+  /// Whether the arm reaches the touch's poses, ending its descent (and
+  /// press) early on the line where the arm cannot follow it further.
+  [[nodiscard]] bool make_reachable(Touch& touch) const;
   void begin_touch(const Touch& touch, std::vector<control::ArmReference>& references);
   /// The stroke from T_world_palm; empty when the last step felt nothing or
   /// no part of it is reachable.
