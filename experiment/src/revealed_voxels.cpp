@@ -6,6 +6,7 @@
 #include <set>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 namespace palpate::experiment {
 
@@ -25,22 +26,38 @@ bool next_to_felt(const reconstruct::OccupancyRecorder& map, const Eigen::Vector
 
 }  // namespace
 
-int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<const RaySegment> rays) {
+int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<const RaySegment> rays,
+                          const Eigen::AlignedBox3d& known_box, double beyond_felt_m) {
   const double resolution_m = map.resolution_m();
   const double step_m = resolution_m / 2.0;
-  std::set<std::tuple<long, long, long>> revealed;
+  // Each ray's first voxel that is not free: where, how far along, and what.
+  struct FirstMet {
+    Eigen::Vector3d p;
+    double s_m;
+    reconstruct::VoxelState state;
+  };
+  std::vector<FirstMet> met;
+  met.reserve(rays.size());
+  double stop_m = std::numeric_limits<double>::infinity();
   for (const RaySegment& ray : rays) {
     const int steps = static_cast<int>(std::floor(ray.length_m / step_m));
     for (int k = 0; k <= steps; ++k) {
       const Eigen::Vector3d p = ray.origin + (k * step_m) * ray.direction;
+      if (!known_box.contains(p)) continue;
       const reconstruct::VoxelState state = map.state_at(p);
       if (state == reconstruct::VoxelState::free) continue;
-      if (state == reconstruct::VoxelState::unknown && !next_to_felt(map, p))
-        revealed.emplace(std::lround(std::floor(p.x() / resolution_m)), std::lround(std::floor(p.y() / resolution_m)),
-                         std::lround(std::floor(p.z() / resolution_m)));
+      met.push_back({p, k * step_m, state});
+      if (state == reconstruct::VoxelState::occupied) stop_m = std::min(stop_m, k * step_m);
       break;
     }
   }
+  std::set<std::tuple<long, long, long>> revealed;
+  for (const FirstMet& first : met)
+    if (first.state == reconstruct::VoxelState::unknown && first.s_m <= stop_m + beyond_felt_m &&
+        !next_to_felt(map, first.p))
+      revealed.emplace(std::lround(std::floor(first.p.x() / resolution_m)),
+                       std::lround(std::floor(first.p.y() / resolution_m)),
+                       std::lround(std::floor(first.p.z() / resolution_m)));
   return static_cast<int>(revealed.size());
 }
 

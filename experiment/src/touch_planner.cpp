@@ -281,11 +281,12 @@ double TouchPlanner::expected_gain(const Touch& touch) const {
       const Eigen::Vector3d across(offset.x() - p_palm_lead_.x(), offset.y() - p_palm_lead_.y(), 0.0);
       const Eigen::Vector3d origin =
           lead_entry + R * across + along * options_.stroke_m * stroke_direction(R, Eigen::Vector3d::Zero());
-      // Only the box is scored: outside it nothing is known, and nothing sought.
+      // From the entry's plane, so that the rays' distances compare, to where they leave the box.
       const auto [s_in, s_out] = clip_line_to_box(origin, touch.direction, box_);
-      if (s_in < s_out) rays.push_back({origin + s_in * touch.direction, touch.direction, s_out - s_in});
+      if (s_in < s_out && s_out > 0.0) rays.push_back({origin, touch.direction, s_out});
     }
-  return count_revealed_voxels(map_, rays);
+  // Past the first contact the hand goes on by the press (and a voxel).
+  return count_revealed_voxels(map_, rays, box_, options_.press_m + map_.resolution_m());
 }
 
 double TouchPlanner::free_descent_m(const Touch& touch) const {

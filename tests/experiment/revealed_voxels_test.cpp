@@ -1,7 +1,9 @@
 // The expected surface of a bundle of rays, on a small occupancy map built by
 // hand: a ray through swept voxels that meets a felt one reveals nothing, one
-// that meets an unknown voxel reveals it, rays meeting the same voxel count
-// it once, and a ray that leaves through swept voxels only reveals nothing.
+// that meets an unknown voxel reveals it (unless a felt one is next to it),
+// rays meeting the same voxel count it once, an unknown voxel far beyond the
+// felt surface another ray meets is out of the touch's reach, and a ray that
+// leaves through swept voxels only reveals nothing.
 
 #include "palpate/experiment/revealed_voxels.hpp"
 
@@ -11,6 +13,9 @@
 
 namespace palpate::experiment {
 namespace {
+
+constexpr double kBeyond_m = 0.03;
+const Eigen::AlignedBox3d kEverywhere(Eigen::Vector3d::Constant(-1.0), Eigen::Vector3d::Constant(1.0));
 
 class RevealedVoxels : public ::testing::Test {
  protected:
@@ -46,27 +51,54 @@ TEST_F(RevealedVoxels, AFeltSurfaceUnderSweptSpaceRevealsNothing) {
   ASSERT_EQ(map_.state_at(Eigen::Vector3d(0.005, 0.005, 0.05)), reconstruct::VoxelState::free);
   ASSERT_EQ(map_.state_at(Eigen::Vector3d(0.005, 0.005, 0.005)), reconstruct::VoxelState::occupied);
   const RaySegment ray = down_from(0.005, 0.005);
-  EXPECT_EQ(count_revealed_voxels(map_, std::span(&ray, 1)), 0);
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(&ray, 1), kEverywhere, kBeyond_m), 0);
 }
 
 TEST_F(RevealedVoxels, AnUnknownVoxelIsRevealedOnceHoweverManyRaysMeetIt) {
   const std::vector<RaySegment> rays = {down_from(0.025, 0.005), down_from(0.026, 0.006), down_from(0.045, 0.005)};
-  EXPECT_EQ(count_revealed_voxels(map_, std::span(rays.data(), 1)), 1);
-  EXPECT_EQ(count_revealed_voxels(map_, std::span(rays.data(), 2)), 1) << "the same voxel at the top";
-  EXPECT_EQ(count_revealed_voxels(map_, rays), 2);
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(rays.data(), 1), kEverywhere, kBeyond_m), 1);
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(rays.data(), 2), kEverywhere, kBeyond_m), 1) << "the same voxel at the top";
+  EXPECT_EQ(count_revealed_voxels(map_, rays, kEverywhere, kBeyond_m), 2);
 }
 
 TEST_F(RevealedVoxels, AnUnknownVoxelNextToAFeltOneRevealsNothing) {
   const RaySegment beside_the_felt{Eigen::Vector3d(0.015, 0.005, 0.012), -Eigen::Vector3d::UnitZ(), 0.01};
   ASSERT_EQ(map_.state_at(beside_the_felt.origin), reconstruct::VoxelState::unknown);
-  EXPECT_EQ(count_revealed_voxels(map_, std::span(&beside_the_felt, 1)), 0);
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(&beside_the_felt, 1), kEverywhere, kBeyond_m), 0);
   const RaySegment two_voxels_away{Eigen::Vector3d(0.025, 0.005, 0.012), -Eigen::Vector3d::UnitZ(), 0.01};
-  EXPECT_EQ(count_revealed_voxels(map_, std::span(&two_voxels_away, 1)), 1);
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(&two_voxels_away, 1), kEverywhere, kBeyond_m), 1);
+}
+
+TEST(RevealedVoxelsOfOneTouch, UnknownVoxelsFarBeyondWhereAnotherRayMeetsAFeltOneAreOutOfReach) {
+  // A column swept free from z 0.01 up (unknown below it), and beside it a
+  // surface felt high, at z 0.095: a touch whose rays meet both stops on the
+  // high surface, 9 cm before the column's foot.
+  geometry::LinkPrimitive column;
+  column.link = 0;
+  column.shape = geometry::Box{Eigen::Vector3d(0.009, 0.009, 0.02)};
+  reconstruct::OccupancyOptions options;
+  options.resolution_m = 0.01;
+  reconstruct::OccupancyRecorder map({column}, {}, options);
+  std::vector<Eigen::Isometry3d> T_world_link(1);
+  for (double z = 0.10; z >= 0.02; z -= 0.005) {
+    T_world_link[0] = Eigen::Translation3d(0.065, 0.005, z);
+    map.record({z, {}, T_world_link, -1});
+  }
+  std::vector<core::Contact> felt(1);
+  felt[0].position = Eigen::Vector3d(0.025, 0.005, 0.095);
+  map.record({1.0, felt, T_world_link, -1});
+
+  const RaySegment deep{Eigen::Vector3d(0.065, 0.005, 0.0999), -Eigen::Vector3d::UnitZ(), 0.099};
+  const RaySegment high{Eigen::Vector3d(0.025, 0.005, 0.0999), -Eigen::Vector3d::UnitZ(), 0.099};
+  ASSERT_EQ(count_revealed_voxels(map, std::span(&deep, 1), kEverywhere, kBeyond_m), 1) << "alone it reaches the foot";
+  const std::vector<RaySegment> both = {deep, high};
+  EXPECT_EQ(count_revealed_voxels(map, both, kEverywhere, kBeyond_m), 0);
+  EXPECT_EQ(count_revealed_voxels(map, both, kEverywhere, 0.1), 1) << "unless the touch presses on that far";
 }
 
 TEST_F(RevealedVoxels, ARayThatLeavesThroughSweptSpaceRevealsNothing) {
   const RaySegment short_ray{Eigen::Vector3d(0.005, 0.005, 0.095), -Eigen::Vector3d::UnitZ(), 0.06};
-  EXPECT_EQ(count_revealed_voxels(map_, std::span(&short_ray, 1)), 0);
+  EXPECT_EQ(count_revealed_voxels(map_, std::span(&short_ray, 1), kEverywhere, kBeyond_m), 0);
 }
 
 TEST(ClipLineToBox, GivesTheSegmentInsideAndMissesOutside) {

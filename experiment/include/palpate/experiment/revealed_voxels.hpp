@@ -6,8 +6,10 @@
 // surface may be there, unfelt). The score is the number of distinct unknown
 // voxels the rays meet first, less those next to a felt voxel (the surface
 // there is most likely within a voxel of what was felt, so touching it again
-// adds little); a ray that leaves its segment through free voxels only meets
-// nothing.
+// adds little), and less those the touch cannot reach: a touch stops at its
+// first contact, so where one of its rays meets a felt voxel the others get
+// only a little further (a hand on a cup's rim does not feel its inside). A
+// ray that leaves its segment through free voxels only meets nothing.
 
 #include <Eigen/Core>
 #include <span>
@@ -25,9 +27,14 @@ struct RaySegment {
 };
 
 /// The distinct unknown voxels of `map`, none of whose 26 neighbours is
-/// occupied, that the rays meet first, each ray walked in steps of half the
-/// map's resolution.
-[[nodiscard]] int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<const RaySegment> rays);
+/// occupied, that the rays meet first no further along them than
+/// `beyond_felt_m` past the nearest occupied voxel any ray meets first (all,
+/// when none does). Each ray is walked in steps of half the map's resolution
+/// from its origin (give the rays of one touch origins on one plane across
+/// them, so that their distances compare), passing points outside
+/// `known_box` (the region: nothing of the object lies outside it) as free.
+[[nodiscard]] int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<const RaySegment> rays,
+                                        const Eigen::AlignedBox3d& known_box, double beyond_felt_m);
 
 /// How far along the ray (in steps of half the map's resolution, at most
 /// ray.length_m) every point is known free or outside `known_box` (nothing
