@@ -3,3 +3,7 @@ description: "Exp 3 mailbox: body 0.450 m long (x) and 0.170 m wide (y), flat wa
 units: m
 mesh: mailbox.ply
 frame: z up, origin at the centre of the base on the ground plane (z = 0 is the lowest point), metres
+regions:
+  exposed:
+    mesh: mailbox.exposed.ply
+    description: the surface without the 8448 faces it stands on (every corner within 1e-6 m of z = 0, normal pointing down)

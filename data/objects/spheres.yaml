@@ -3,3 +3,7 @@ description: "Exp 1 shape: the union of 5 overlapping spheres of different radii
 units: m
 mesh: spheres.ply
 frame: z up, origin at the centre of the base on the ground plane (z = 0 is the lowest point), metres
+regions:
+  exposed:
+    mesh: spheres.exposed.ply
+    description: "the whole surface: no face lies on the ground (the object stands on a point or an edge)"

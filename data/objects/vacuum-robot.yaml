@@ -3,3 +3,7 @@ description: "Exp 3 vacuum-cleaning robot (iRobot-Create-like): a disk 0.340 m i
 units: m
 mesh: vacuum-robot.ply
 frame: z up, origin at the centre of the base on the ground plane (z = 0 is the lowest point), metres
+regions:
+  exposed:
+    mesh: vacuum-robot.exposed.ply
+    description: the surface without the 9552 faces it stands on (every corner within 1e-6 m of z = 0, normal pointing down)

@@ -228,6 +228,7 @@ GeneratedObject build_cup(const CupParams& params, const std::string& name) {
   }
   object.description = describe(params);
   object.region_descriptions["inside"] = "inner wall and inner bottom (not the rim top, not the outside)";
+  add_exposed_region(object);
   return object;
 }
 

@@ -1,8 +1,33 @@
 #include "palpate/objects/generated_object.hpp"
 
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "palpate/core/mesh_io.hpp"
 
 namespace palpate::objects {
+
+void add_exposed_region(GeneratedObject& object) {
+  const core::TriangleMesh& mesh = object.truth.mesh;
+  std::vector<int> kept;
+  for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0));
+    const Eigen::Vector3d b = mesh.vertices.row(mesh.faces(f, 1));
+    const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(f, 2));
+    const bool on_ground = std::abs(a.z()) <= kGroundTolerance_m && std::abs(b.z()) <= kGroundTolerance_m &&
+                           std::abs(c.z()) <= kGroundTolerance_m;
+    const bool facing_down = (b - a).cross(c - a).z() < 0.0;
+    if (!(on_ground && facing_down)) kept.push_back(static_cast<int>(f));
+  }
+  const Eigen::Index removed = mesh.num_faces() - static_cast<Eigen::Index>(kept.size());
+  object.truth.regions[core::kExposedRegion] =
+      core::submesh(mesh, Eigen::Map<const Eigen::VectorXi>(kept.data(), static_cast<Eigen::Index>(kept.size())));
+  object.region_descriptions[core::kExposedRegion] =
+      removed == 0 ? std::string("the whole surface: no face lies on the ground (the object stands on a point or an edge)")
+                   : "the surface without the " + std::to_string(removed) +
+                         " faces it stands on (every corner within 1e-6 m of z = 0, normal pointing down)";
+}
 
 void round_to_float(core::TriangleMesh& mesh) {
   mesh.vertices = mesh.vertices.cast<float>().cast<double>();

@@ -110,6 +110,7 @@ GeneratedObject build_mailbox(const MailboxParams& params) {
   object.truth.mesh = geometry::remesh_isotropic(geometry::mesh_union({body_mesh(params), pivot, arm, plate}), remesh);
   round_to_float(object.truth.mesh);
   object.description = describe(params);
+  add_exposed_region(object);
   return object;
 }
 

@@ -58,6 +58,7 @@ GeneratedObject build_sphere_union(const SphereUnionParams& params) {
   mesh.vertices.col(2).array() -= mesh.vertices.col(2).minCoeff();
   round_to_float(mesh);
   object.description = describe(params);
+  add_exposed_region(object);
   return object;
 }
 

@@ -158,6 +158,7 @@ GeneratedObject build_table_bump(const TableBumpParams& params) {
   object.truth.bump = truth;
   object.description = describe(params);
   object.region_descriptions["top"] = "the top face of the table, bump included";
+  add_exposed_region(object);
   return object;
 }
 

@@ -79,6 +79,7 @@ GeneratedObject build_vacuum_robot(const VacuumRobotParams& params) {
   object.truth.mesh = geometry::remesh_isotropic(geometry::mesh_difference(body, pocket), remesh);
   round_to_float(object.truth.mesh);
   object.description = describe(params);
+  add_exposed_region(object);
   return object;
 }
 

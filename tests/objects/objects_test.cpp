@@ -92,11 +92,12 @@ TEST_P(CommittedObject, LoadsAsAWatertightSolidInOnePieceOnTheGround) {
   EXPECT_EQ(object.mesh.vertices.col(2).minCoeff(), 0.0);
 }
 
-/// The regions the thesis' experiments score, besides `all`.
+/// The regions the thesis' experiments score, besides `all`, and `exposed`,
+/// which every object has.
 std::set<std::string> expected_regions(const std::string& name) {
-  if (name == "table-bump") return {"top"};
-  if (name.rfind("cup", 0) == 0 || name.rfind("mug", 0) == 0) return {"inside"};
-  return {};
+  if (name == "table-bump") return {"top", "exposed"};
+  if (name.rfind("cup", 0) == 0 || name.rfind("mug", 0) == 0) return {"inside", "exposed"};
+  return {"exposed"};
 }
 
 TEST_P(CommittedObject, RegionsAreNonEmptySetsOfTheObjectsFaces) {
@@ -108,7 +109,11 @@ TEST_P(CommittedObject, RegionsAreNonEmptySetsOfTheObjectsFaces) {
   for (Eigen::Index f = 0; f < object.mesh.num_faces(); ++f) object_faces.insert(face_key(object.mesh, f));
   for (const auto& [name, region] : object.regions) {
     EXPECT_GT(region.num_faces(), 0) << name;
-    EXPECT_LT(region.num_faces(), object.mesh.num_faces()) << name;
+    // `exposed` is the whole surface of an object that stands on a point (the spheres).
+    if (name != "exposed") {
+      EXPECT_LT(region.num_faces(), object.mesh.num_faces()) << name;
+    }
+    EXPECT_LE(region.num_faces(), object.mesh.num_faces()) << name;
     std::size_t foreign = 0;
     for (Eigen::Index f = 0; f < region.num_faces(); ++f) foreign += object_faces.count(face_key(region, f)) == 0;
     EXPECT_EQ(foreign, 0u) << "faces of region " << name << " that the object does not have";

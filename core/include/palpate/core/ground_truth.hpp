@@ -35,6 +35,10 @@ struct BumpTruth {
   double height_m = 0.0;
 };
 
+/// The region every object of data/objects/ has: its surface without the
+/// faces it stands on (objects::add_exposed_region makes it).
+inline constexpr const char* kExposedRegion = "exposed";
+
 struct GroundTruthObject {
   std::string name;
   std::filesystem::path source;  ///< the YAML, or the mesh when loaded from a bare mesh

@@ -52,8 +52,8 @@ struct CupParams {
 /// mesh's `inside` vertices lie on.
 [[nodiscard]] double cup_inner_radius_at(const CupParams& params, double z_m);
 
-/// The cup, with region `inside` (inner wall and inner bottom: not the rim,
-/// not the outside). `name` is the object's name (cup1…cup4).
+/// The cup, with regions `inside` (inner wall and inner bottom: not the rim,
+/// not the outside) and `exposed` (add_exposed_region: all but the base). `name` is the object's name (cup1…cup4).
 [[nodiscard]] GeneratedObject build_cup(const CupParams& params, const std::string& name);
 
 }  // namespace palpate::objects

@@ -26,6 +26,21 @@ struct GeneratedObject {
 inline constexpr const char* kObjectFrame =
     "z up, origin at the centre of the base on the ground plane (z = 0 is the lowest point), metres";
 
+/// How far from the ground plane (m) a face's corners may be for it to count
+/// as a face the object stands on. A corner a generator put on z = 0 is there
+/// exactly, or within the remeshing's projection error (about 1e-10 m); 1 µm
+/// is far below any edge of the catalog's meshes (a millimetre and more), so
+/// a face of a wall rising from the ground never has all three corners within it.
+inline constexpr double kGroundTolerance_m = 1e-6;
+
+/// Adds the region core::kExposedRegion to `object` (truth.regions and
+/// region_descriptions), from the faces of truth.mesh: every face but those
+/// with all three corners within kGroundTolerance_m of z = 0 and a normal
+/// pointing down (the object frame puts z = 0 at the lowest point). An
+/// object that touches the ground at a point or along an edge keeps every
+/// face. Call it once truth.mesh is final (rounded to float).
+void add_exposed_region(GeneratedObject& object);
+
 /// Rounds every vertex coordinate to the nearest float (in place), so that a
 /// mesh survives the trip through a PLY file bit for bit.
 void round_to_float(core::TriangleMesh& mesh);

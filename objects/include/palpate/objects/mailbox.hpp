@@ -33,7 +33,8 @@ struct MailboxParams {
 };
 
 /// Body, pivot, arm and plate fused by boolean union, then remeshed
-/// isotropically keeping the sharp edges; region `all` only.
+/// isotropically keeping the sharp edges; region `exposed`
+/// (add_exposed_region: all but the bottom).
 /// Named `mailbox`.
 [[nodiscard]] GeneratedObject build_mailbox(const MailboxParams& params);
 

@@ -32,8 +32,8 @@ struct SphereUnionParams {
   void validate() const;
 };
 
-/// The fused spheres (boolean union, then isotropic remeshing), region `all`
-/// only. Named `spheres`.
+/// The fused spheres (boolean union, then isotropic remeshing), region `exposed`
+/// (add_exposed_region: every face, the union touching the ground at a point). Named `spheres`.
 [[nodiscard]] GeneratedObject build_sphere_union(const SphereUnionParams& params);
 
 }  // namespace palpate::objects

@@ -34,7 +34,8 @@ struct TableBumpParams {
   void validate() const;
 };
 
-/// The table, region `top` (the top face with the bump) and the bump truth
+/// The table, regions `top` (the top face with the bump) and
+/// `exposed` (add_exposed_region: all but the bottom face), and the bump truth
 /// (centre on the top plane, radius, height, normal +z). The bump's apex is a
 /// vertex. Named `table-bump`.
 [[nodiscard]] GeneratedObject build_table_bump(const TableBumpParams& params);

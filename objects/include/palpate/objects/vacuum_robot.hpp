@@ -29,7 +29,8 @@ struct VacuumRobotParams {
 };
 
 /// The robot body minus the pocket (boolean difference, then isotropic
-/// remeshing keeping the sharp edges), region `all` only.
+/// remeshing keeping the sharp edges), region `exposed`
+/// (add_exposed_region: all but the bottom).
 /// Named `vacuum-robot`.
 [[nodiscard]] GeneratedObject build_vacuum_robot(const VacuumRobotParams& params);
 
