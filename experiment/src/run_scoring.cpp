@@ -9,6 +9,12 @@
 
 namespace palpate::experiment {
 
+std::string scored_region(const core::GroundTruthObject& truth) {
+  for (const auto& [name, region] : truth.regions)
+    if (name != core::kExposedRegion) return name;
+  return truth.regions.count(core::kExposedRegion) ? std::string(core::kExposedRegion) : std::string("all");
+}
+
 std::optional<RunScores> score_run(const std::filesystem::path& run_dir, std::string* why_not) {
   const auto decline = [why_not](const std::string& reason) -> std::optional<RunScores> {
     if (why_not) *why_not = reason;
@@ -32,7 +38,7 @@ std::optional<RunScores> score_run(const std::filesystem::path& run_dir, std::st
   const core::GroundTruthObject truth = core::placed(core::load_ground_truth(yaml), record.T_world_object);
   RunScores scores;
   scores.ground_truth = yaml;
-  scores.region = truth.regions.empty() ? std::string("all") : truth.regions.begin()->first;
+  scores.region = scored_region(truth);
   evaluate::EvaluationOptions options;
   options.region = scores.region;
   scores.metrics = evaluate::evaluate_metrics(truth, cloud, nullptr, options);

@@ -91,5 +91,24 @@ TEST(RunScoring, LeavesARunWithoutGroundTruthOrContactsAlone) {
   EXPECT_FALSE(read_reported_run(empty).coverage_5mm);
 }
 
+/// An object with regions of these names (their meshes do not matter here).
+core::GroundTruthObject object_with_regions(const std::vector<std::string>& names) {
+  core::GroundTruthObject object;
+  for (const std::string& name : names) object.regions[name] = core::TriangleMesh{};
+  return object;
+}
+
+TEST(RunScoring, PrefersTheObjectsOwnRegionThenExposedThenAll) {
+  // `exposed` sorts before `inside` and `top`: name order alone would pick it.
+  EXPECT_EQ(scored_region(object_with_regions({"exposed", "inside"})), "inside");
+  EXPECT_EQ(scored_region(object_with_regions({"exposed", "top"})), "top");
+  EXPECT_EQ(scored_region(object_with_regions({"exposed", "rim", "inside"})), "inside");  // first in name order
+  EXPECT_EQ(scored_region(object_with_regions({"exposed"})), "exposed");
+  EXPECT_EQ(scored_region(object_with_regions({})), "all");
+  // The committed objects: the cups keep `inside`, the objects without one of their own score `exposed`.
+  EXPECT_EQ(scored_region(core::load_ground_truth(kData / "objects/cup1.yaml")), "inside");
+  EXPECT_EQ(scored_region(core::load_ground_truth(kData / "objects/mailbox.yaml")), "exposed");
+}
+
 }  // namespace
 }  // namespace palpate::experiment

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "palpate/core/ground_truth.hpp"
 #include "palpate/evaluate/bump.hpp"
 #include "palpate/evaluate/metrics_report.hpp"
 
@@ -21,10 +22,15 @@ struct RunScores {
   std::optional<evaluate::BumpReport> bump;
 };
 
+/// The region score_run scores `truth` on: the object's own region, any but
+/// `exposed` (the cups' `inside`, the table's `top`; the first in name order
+/// if it has several), else `exposed` (its surface without the faces it
+/// stands on), else `all` (an object without regions, a bare mesh).
+[[nodiscard]] std::string scored_region(const core::GroundTruthObject& truth);
+
 /// Scores RUN (its run.json and tactile.pcd) against the metadata YAML beside
 /// its object's mesh (MESH with the extension .yaml, as data/objects/ holds
-/// them), on that object's first region in name order (the cups' `inside`,
-/// the table's `top`) or on `all` when it has none, and writes RUN/metrics.json
+/// them), on scored_region of that object, and writes RUN/metrics.json
 /// and, for an object with a bump, RUN/bump.json (atomically). Absent, with
 /// nothing written and the reason in `why_not`, when run.json names no
 /// object, no YAML is beside its mesh, or the run sensed no contact. Throws
