@@ -1,4 +1,4 @@
-// palpate sweep: every scene × controller × seed of a sweep file, resumable,
+// palpate sweep: every scene × controller × strategy × seed of a sweep file, resumable,
 // on one machine or under MPI (experiment::run_sweep), then the report.
 
 #include <memory>
@@ -14,17 +14,19 @@ void add_sweep_command(CLI::App& app) {
   auto arguments = std::make_shared<experiment::SweepOptions>();
   CLI::App* command = app.add_subcommand(
       "sweep",
-      "Run every scene × controller × seed of a sweep file (data/sweeps/) into OUT/<scene>-<controller>-seed<N>, "
+      "Run every scene × controller × strategy × seed of a sweep file (data/sweeps/) into "
+      "OUT/<scene>-<controller>[-<strategy>]-seed<N>, "
       "keeping runs already there, then write OUT/report.md, OUT/runs.csv and OUT/plots/ (palpate report's tables "
       "and box plots)");
   OptionTable table(command);
-  command->add_option("SWEEP", arguments->sweep, "Sweep file (YAML: scenes, controllers, seeds, duration_s)")
+  command->add_option("SWEEP", arguments->sweep, "Sweep file (YAML: scenes, controllers, strategies, seeds, duration_s, budget_s)")
       ->required();
   command->add_option("--out", arguments->out, "Output directory of the runs and the report")->required();
   table.add("--jobs", arguments->jobs, "SweepOptions::jobs", "Runs at once, each a process")->capture_default_str();
   command->add_flag("--score", arguments->score,
                     "Also score each run (palpate evaluate, and palpate bump for an object with a bump) against "
-                    "the ground-truth YAML beside its object's mesh, on its first region: RUN/metrics.json, "
+                    "the ground-truth YAML beside its object's mesh, on its own region (the cups' inside, the table's top), else "
+                    "its exposed surface: RUN/metrics.json, "
                     "RUN/bump.json, and their columns in the report");
   command->add_flag("--mpi", arguments->mpi,
                     "Share the runs among the processes of an MPI job (mpirun -np N palpate sweep … --mpi): "

@@ -60,12 +60,16 @@ pid_t start_explore(const std::filesystem::path& program, const SweepRun& run, c
                     const fs::path& log) {
   std::vector<std::string> arguments = {"explore", run.scene.string(), "--controller", run.controller,
                                         "--seed",  std::to_string(run.seed), "--out",      run_dir.string()};
-  if (run.duration_s) {
-    std::ostringstream duration;
-    duration.precision(17);
-    duration << *run.duration_s;
-    arguments.insert(arguments.end(), {"--duration", duration.str()});
-  }
+  const auto add_seconds = [&](const char* flag, const std::optional<double>& seconds) {
+    if (!seconds) return;
+    std::ostringstream text;
+    text.precision(17);
+    text << *seconds;
+    arguments.insert(arguments.end(), {flag, text.str()});
+  };
+  add_seconds("--duration", run.duration_s);
+  add_seconds("--budget", run.budget_s);
+  if (run.strategy) arguments.insert(arguments.end(), {"--strategy", *run.strategy});
   // A log left by an earlier sweep's child is unlinked, not truncated: a
   // child still writing it then writes to a file nobody reads.
   std::error_code ec;

@@ -1,0 +1,24 @@
+# Exploring without hand-written references (issue 17): every shipped object
+# of the thesis' experiments with its scene's fixed references, with random
+# touches and with next-best touches in the scene's exploration region, each
+# seed setting the object down anew. The fixed runs last their scene's
+# duration_s (30-50 s), the planned ones the budget; --score scores each on
+# its object's region (the cups' inside, the table's top, the others' exposed
+# surface), and the report compares the strategies' coverage over time.
+#   palpate sweep data/sweeps/autonomous.yaml --out runs/autonomous --jobs 2 --score
+# 72 runs, 6600 s simulated (5760 s of them planned): at a real-time factor
+# of about 5 with --jobs 2, some 11 minutes of simulation, and a few seconds
+# of scoring per run.
+scenes:
+  - ../scenes/exp1-table.yaml
+  - ../scenes/exp1-spheres.yaml
+  - ../scenes/exp2-cup1.yaml
+  - ../scenes/exp2-cup2.yaml
+  - ../scenes/exp2-cup3.yaml
+  - ../scenes/exp2-cup4.yaml
+  - ../scenes/exp3-vacuum-hand1.yaml
+  - ../scenes/exp3-mailbox-hand1.yaml
+controllers: [active]
+strategies: [fixed, random, next-best-touch]
+seeds: [1, 2, 3]
+budget_s: 120

@@ -1,0 +1,2 @@
+scenes: [a.yaml]
+strategies: [spiral]
