@@ -1,6 +1,7 @@
 // palpate report: the tables of a set of exploration runs, like the thesis'
-// Table 4.3 (a column per controller, pooled over its runs) and a row per run;
-// their box plots (--plots) and one HTML page of all of it (--html).
+// Table 4.3 (a column per controller, pooled over its runs), a row per run,
+// and the coverage of each object per strategy; their box plots (--plots) and
+// one HTML page of all of it (--html).
 
 #include <filesystem>
 #include <iostream>
@@ -30,7 +31,7 @@ struct ReportArguments {
 void run_report(const ReportArguments& arguments) {
   // Every run is read before anything is written.
   std::vector<experiment::ReportedRun> runs;
-  for (const std::filesystem::path& dir : arguments.runs) {
+  for (const std::filesystem::path& dir : experiment::run_directories(arguments.runs)) {
     if (!std::filesystem::is_directory(dir)) throw core::InputError(dir, "not a run directory");
     runs.push_back(experiment::read_reported_run(dir));
   }
@@ -71,7 +72,9 @@ void add_report_command(CLI::App& app) {
       "report",
       "Tables of exploration runs like the thesis' Table 4.3: contacts, max and mean force per controller "
       "(pooled over its runs) and per run, from each run directory's run.json and timeseries.csv");
-  command->add_option("RUN_DIR", arguments->runs, "Run directories written by palpate explore")->required();
+  command->add_option("RUN_DIR", arguments->runs,
+                      "Run directories written by palpate explore, or a sweep's output directory (its runs)")
+      ->required();
   command->add_option("--out", arguments->out, "Also write the tables (Markdown) to this file");
   command->add_option("--csv", arguments->csv, "Write one CSV row per run, full precision, to this file");
   command->add_option("--plots", arguments->plots,

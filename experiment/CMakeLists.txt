@@ -18,6 +18,7 @@ add_library(palpate_experiment
   src/experiment_table.cpp
   src/gnuplot.cpp
   src/box_plots.cpp
+  src/coverage_comparison.cpp
   src/run_view.cpp
   src/headless_browser.cpp
   src/run_figures.cpp

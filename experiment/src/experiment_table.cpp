@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "json_file.hpp"
+#include "palpate/experiment/coverage_comparison.hpp"
 #include "palpate/core/input_error.hpp"
 
 namespace palpate::experiment {
@@ -129,6 +130,7 @@ ReportedRun read_reported_run(const std::filesystem::path& dir) {
   record.dir = dir;
   record.record = read_run_record(dir / "run.json");
   record.scene = std::filesystem::path(record.record.scene).stem().string();
+  record.object = std::filesystem::path(record.record.object_mesh).stem().string();
   const std::vector<core::TimeSeriesRow> rows = core::read_time_series_csv(dir / "timeseries.csv");
   record.statistics = core::contact_statistics(rows);
   std::vector<double> contacts, max_force;
@@ -159,20 +161,22 @@ core::MeanStd pooled(const core::MeanStd& a, long long n_a, const core::MeanStd&
 
 namespace {
 
-/// Pools `runs` by (scene of the pool, controller); `scene_of` gives a run's
-/// pool scene (empty to pool across scenes).
-template <class SceneOf>
-std::vector<ControllerPool> pool_runs(std::span<const ReportedRun> runs, SceneOf scene_of) {
+/// Pools `runs` by (scene, controller, strategy of the pool); with
+/// `per_scene` false every scene and strategy is pooled (the pools' scene and
+/// strategy empty).
+std::vector<ControllerPool> pool_runs(std::span<const ReportedRun> runs, bool per_scene) {
   std::vector<ControllerPool> pools;
   for (const ReportedRun& run : runs) {
-    const std::string scene = scene_of(run);
+    const std::string scene = per_scene ? run.scene : std::string();
+    const std::string strategy = per_scene ? run.record.strategy : std::string();
     auto pool = std::find_if(pools.begin(), pools.end(), [&](const ControllerPool& p) {
-      return p.scene == scene && p.controller == run.record.controller;
+      return p.scene == scene && p.controller == run.record.controller && p.strategy == strategy;
     });
     if (pool == pools.end()) {
       ControllerPool fresh;
       fresh.scene = scene;
       fresh.controller = run.record.controller;
+      fresh.strategy = strategy;
       pools.push_back(fresh);
       pool = pools.end() - 1;
     }
@@ -211,25 +215,29 @@ int count_events(const RunRecord& record, std::string_view kind) {
 }
 
 std::vector<ControllerPool> pool_by_controller(std::span<const ReportedRun> runs) {
-  return pool_runs(runs, [](const ReportedRun&) { return std::string(); });
+  return pool_runs(runs, false);
 }
 
 std::vector<ControllerPool> pool_by_scene_and_controller(std::span<const ReportedRun> runs) {
-  return pool_runs(runs, [](const ReportedRun& run) { return run.scene; });
+  return pool_runs(runs, true);
 }
 
 std::string runs_markdown(std::span<const ReportedRun> runs) {
   const bool coverage = std::any_of(runs.begin(), runs.end(), [](const ReportedRun& r) { return r.coverage_5mm.has_value(); });
   const bool bump = std::any_of(runs.begin(), runs.end(), [](const ReportedRun& r) { return r.bump_hit.has_value(); });
+  const bool strategies =
+      std::any_of(runs.begin(), runs.end(), [](const ReportedRun& r) { return r.record.strategy != "fixed"; });
   std::ostringstream out;
-  out << "| scene | controller | seed | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) "
+  out << "| scene | controller |" << (strategies ? " strategy |" : "")
+      << " seed | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) "
          "| guard: yields / retreats | real-time factor | status |"
       << (coverage ? " coverage@5mm |" : "") << (bump ? " bump center error |" : "")
-      << "\n|---|---|---|---|---|---|---|---|---|---|---|"
+      << "\n|---|---|---|---|---|---|---|---|---|---|---|" << (strategies ? "---|" : "")
       << (coverage ? "---|" : "") << (bump ? "---|" : "") << "\n";
   for (const ReportedRun& run : runs) {
     const core::ContactStatistics& s = run.statistics;
-    out << "| " << run.scene << " | " << run.record.controller << " | " << run.record.seed << " | " << s.steps_in_contact << " | "
+    out << "| " << run.scene << " | " << run.record.controller << " | "
+        << (strategies ? run.record.strategy + " | " : "") << run.record.seed << " | " << s.steps_in_contact << " | "
         << mean_std(s.contacts) << " | " << mean_std(s.max_force_N) << " | " << mean_std(s.mean_force_N) << " | "
         << fixed(run.peak_force_N, 2) << " | " << count_events(run.record, "yield") << " / "
         << count_events(run.record, "retreat") << " | " << fixed(run.record.real_time_factor, 2) << " | "
@@ -275,14 +283,19 @@ std::string controllers_markdown(std::span<const ControllerPool> pools) {
 std::string scenes_markdown(std::span<const ControllerPool> pools) {
   const bool coverage = std::any_of(pools.begin(), pools.end(), [](const ControllerPool& p) { return p.scored > 0; });
   const bool bump = std::any_of(pools.begin(), pools.end(), [](const ControllerPool& p) { return p.bumps > 0; });
+  const bool strategies =
+      std::any_of(pools.begin(), pools.end(), [](const ControllerPool& p) { return p.strategy != "fixed"; });
   std::ostringstream out;
-  out << "| scene | controller | runs | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) "
+  out << "| scene | controller |" << (strategies ? " strategy |" : "")
+      << " runs | steps in contact | contacts | max force (N) | mean force (N) | peak force (N) "
          "| guard: yields / retreats |"
       << (coverage ? " coverage@5mm (%) |" : "") << (bump ? " bump: hits, center error (mm) |" : "")
-      << "\n|---|---|---|---|---|---|---|---|---|" << (coverage ? "---|" : "") << (bump ? "---|" : "") << "\n";
+      << "\n|---|---|---|---|---|---|---|---|---|" << (strategies ? "---|" : "") << (coverage ? "---|" : "")
+      << (bump ? "---|" : "") << "\n";
   for (const ControllerPool& pool : pools) {
     const core::ContactStatistics& s = pool.statistics;
-    out << "| " << pool.scene << " | " << pool.controller << " | " << pool.runs << " | " << s.steps_in_contact
+    out << "| " << pool.scene << " | " << pool.controller << " | " << (strategies ? pool.strategy + " | " : "")
+        << pool.runs << " | " << s.steps_in_contact
         << " | " << mean_std(s.contacts) << " | " << mean_std(s.max_force_N) << " | " << mean_std(s.mean_force_N)
         << " | " << fixed(pool.peak_force_N, 2) << " | " << pool.yields << " / " << pool.retreats << " |";
     if (coverage)
@@ -307,17 +320,43 @@ std::string report_markdown(std::span<const ReportedRun> runs) {
                      controllers_markdown(pool_by_controller(runs));
   const std::vector<ControllerPool> scenes = pool_by_scene_and_controller(runs);
   if (std::any_of(scenes.begin(), scenes.end(), [](const ControllerPool& p) { return p.runs > 1; })) {
-    text += "\nPer scene and controller (its seeds pooled; peak: the highest max force of any step):\n\n" +
+    text += "\nPer scene and controller (its seeds pooled, each strategy apart; peak: the highest max force of any step):\n\n" +
             scenes_markdown(scenes);
   }
+  const std::vector<ObjectCoverage> coverage = coverage_by_object_and_strategy(runs);
+  if (!coverage.empty()) {
+    text += "\nCoverage per object and strategy (mean ± std over the runs; at the time the object's fixed-strategy "
+            "runs end, and at each run's end):\n\n" +
+            coverage_markdown(coverage);
+  }
   return text + "\nPer run:\n\n" + runs_markdown(runs);
+}
+
+std::vector<std::filesystem::path> run_directories(std::span<const std::filesystem::path> paths) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> dirs;
+  for (const fs::path& path : paths) {
+    std::error_code ec;
+    std::vector<fs::path> runs;
+    if (fs::is_directory(path, ec) && !fs::exists(path / "run.json", ec)) {
+      for (const fs::directory_entry& entry : fs::directory_iterator(path, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.find(".tmp-") == std::string::npos && entry.is_directory(ec) && fs::exists(entry.path() / "run.json", ec))
+          runs.push_back(entry.path());
+      }
+    }
+    std::sort(runs.begin(), runs.end());
+    if (runs.empty()) runs.push_back(path);
+    dirs.insert(dirs.end(), runs.begin(), runs.end());
+  }
+  return dirs;
 }
 
 std::string runs_csv(std::span<const ReportedRun> runs) {
   std::ostringstream out;
   out << "dir,scene,controller,seed,status,steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,"
          "mean_force_mean,mean_force_std,peak_force,sim_s,real_time_factor,coverage_5mm,bump_hit,bump_center_error,"
-         "yields,retreats\n";
+         "yields,retreats,strategy\n";
   for (const ReportedRun& run : runs) {
     const core::ContactStatistics& s = run.statistics;
     out << csv_field(run.dir.string()) << ',' << csv_field(run.scene) << ',' << csv_field(run.record.controller) << ','
@@ -328,7 +367,7 @@ std::string runs_csv(std::span<const ReportedRun> runs) {
         << (run.coverage_5mm ? exact(*run.coverage_5mm) : "") << ','
         << (run.bump_hit ? (*run.bump_hit ? "1" : "0") : "") << ','
         << (run.bump_center_error_m ? exact(*run.bump_center_error_m) : "") << ',' << count_events(run.record, "yield")
-        << ',' << count_events(run.record, "retreat") << '\n';
+        << ',' << count_events(run.record, "retreat") << ',' << csv_field(run.record.strategy) << '\n';
   }
   return out.str();
 }

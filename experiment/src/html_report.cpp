@@ -10,6 +10,7 @@
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/temporary_paths.hpp"
 #include "palpate/experiment/box_plots.hpp"
+#include "palpate/experiment/coverage_comparison.hpp"
 #include "palpate/experiment/gnuplot.hpp"
 #include "palpate/experiment/run_view.hpp"
 #include "html_text.hpp"
@@ -165,11 +166,63 @@ std::string write_series_figures(std::span<const ReportedRun> runs, const std::f
   return script.str();
 }
 
+std::string strategy_colour(const std::string& strategy, std::size_t index) {
+  if (strategy == "fixed") return "#1f77b4";
+  if (strategy == "random") return "#ff7f0e";
+  if (strategy == "next-best-touch") return "#2ca02c";
+  static const char* const kOthers[] = {"#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
+  return kOthers[index % std::size(kOthers)];
+}
+
+std::string object_title(const ObjectCoverage& object) {
+  return (object.object.empty() ? std::string("(no object)") : object.object) + " (" + object.region + ")";
+}
+
+/// The data files and the script of the coverage plots per object: one
+/// curve per strategy (the mean over its runs, the band between their lowest
+/// and highest), and a dashed line where the object's fixed runs end.
+/// Outputs coverage-object-<i>.svg.
+std::string write_object_coverage_figures(std::span<const ObjectCoverage> objects, const std::filesystem::path& dir) {
+  std::ostringstream script;
+  script << "if (!exists(\"suffix\")) suffix = ''\n"
+         << "set terminal svg size " << kSeriesWidth_px << ",320 dynamic font 'sans,10' background '#ffffff'\n"
+         << "set xlabel 't (s)'\nset ylabel 'coverage (%)'\nset border 3\nset xtics nomirror\nset ytics nomirror\n"
+         << "set grid ytics lc rgb '#e4e4e4'\nset xrange [0:*]\nset yrange [0:*]\nset key top left font ',9' noenhanced\n";
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const ObjectCoverage& object = objects[i];
+    script << "set output 'coverage-object-" << i << ".svg'.suffix\nset title "
+           << gnuplot_string(object_title(object) + ", coverage at " + exact(1e3 * object.delta_m) + " mm") << " noenhanced\n";
+    if (object.fixed_end_s)
+      script << "set arrow 1 from " << exact(*object.fixed_end_s) << ", graph 0 to " << exact(*object.fixed_end_s)
+             << ", graph 1 nohead dt 2 lc rgb '#888888'\n";
+    script << "plot ";
+    for (std::size_t k = 0; k < object.strategies.size(); ++k) {
+      const StrategyCoverage& group = object.strategies[k];
+      const std::string data = "coverage-object-" + std::to_string(i) + "-" + std::to_string(k) + ".dat";
+      core::write_file_atomically(dir / data, [&](std::ostream& out) {
+        out << "# t_s mean low high (coverage fractions over the runs)\n";
+        for (std::size_t j = 0; j < group.t_s.size(); ++j)
+          out << exact(group.t_s[j]) << ' ' << exact(group.mean[j]) << ' ' << exact(group.low[j]) << ' '
+              << exact(group.high[j]) << '\n';
+      });
+      const std::string colour = strategy_colour(group.strategy, k);
+      const std::string title =
+          group.strategy + " (" + std::to_string(group.runs.size()) + " run" + (group.runs.size() == 1 ? "" : "s") + ")";
+      script << (k ? ", \\\n  " : "") << '\'' << data << "' using 1:($3*100):($4*100) with filledcurves fc rgb '"
+             << colour << "' fs transparent solid 0.18 noborder notitle, '' using 1:($2*100) with lines lw 2 lc rgb '"
+             << colour << "' title " << gnuplot_string(title);
+    }
+    script << "\nunset arrow 1\n";
+  }
+  return script.str();
+}
+
 }  // namespace
 
 std::string html_report_page(std::span<const ReportedRun> runs, const std::filesystem::path& views_dir,
                              const std::string& contacts_svg, const std::string& max_force_svg,
-                             std::span<const std::string> series_svgs, const std::string& coverage_svg) {
+                             std::span<const std::string> series_svgs, const std::string& coverage_svg,
+                             std::span<const std::string> object_coverage_svgs) {
   std::ostringstream out;
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       << "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'; img-src "
@@ -206,6 +259,18 @@ std::string html_report_page(std::span<const ReportedRun> runs, const std::files
            "style=\"max-width:760px\">"
         << coverage_svg << "</div>\n";
   }
+  const std::vector<ObjectCoverage> objects = coverage_by_object_and_strategy(runs);
+  if (!objects.empty() && !object_coverage_svgs.empty()) {
+    out << "<h2>Coverage over time per object and strategy</h2>\n<p class=\"caption\">Per object, one curve per "
+           "strategy: the mean over its runs (seeds) of the coverage at each whole second, and the band between the "
+           "lowest and the highest; the dashed line marks when the object's fixed-strategy runs end. The table "
+           "\"Coverage per object and strategy\" above gives the values there and at the runs' end.</p>\n"
+           "<div class=\"figures\">\n";
+    for (std::size_t i = 0; i < objects.size() && i < object_coverage_svgs.size(); ++i)
+      out << "<div class=\"figure\" style=\"width:" << kSeriesWidth_px << "px\">" << object_coverage_svgs[i]
+          << "<div class=\"caption\">" << html_text(object_title(objects[i])) << "</div></div>\n";
+    out << "</div>\n";
+  }
   out << "</body>\n</html>\n";
   return out.str();
 }
@@ -230,14 +295,24 @@ void write_html_report(std::span<const ReportedRun> runs, const std::filesystem:
   if (coverage) outputs.push_back("coverage.svg");
   run_gnuplot(scratch, "series.gp", outputs);
 
-  std::vector<std::string> series;
+  const std::vector<ObjectCoverage> objects = coverage_by_object_and_strategy(runs);
+  std::vector<std::string> object_outputs;
+  if (!objects.empty()) {
+    const std::string coverage_script = write_object_coverage_figures(objects, scratch);
+    core::write_file_atomically(scratch / "coverage.gp", [&](std::ostream& stream) { stream << coverage_script; });
+    for (std::size_t i = 0; i < objects.size(); ++i) object_outputs.push_back("coverage-object-" + std::to_string(i) + ".svg");
+    run_gnuplot(scratch, "coverage.gp", object_outputs);
+  }
+
+  std::vector<std::string> series, object_coverage;
   for (std::size_t i = 0; i < runs.size(); ++i) series.push_back(inline_svg(scratch / outputs[i]));
+  for (const std::string& output : object_outputs) object_coverage.push_back(inline_svg(scratch / output));
   for (std::size_t i = 0; i < views.size(); ++i)
     core::write_file_atomically(runs[i].dir / "view.html", [&](std::ostream& stream) { stream << views[i]; });
   const std::string page =
       html_report_page(runs, std::filesystem::absolute(out).lexically_normal().parent_path(),
                        inline_svg(scratch / "contacts.svg"), inline_svg(scratch / "max_force.svg"), series,
-                       coverage ? inline_svg(scratch / "coverage.svg") : std::string());
+                       coverage ? inline_svg(scratch / "coverage.svg") : std::string(), object_coverage);
   core::write_file_atomically(out, [&](std::ostream& stream) { stream << page; });
 }
 

@@ -18,6 +18,7 @@
 #include "palpate/core/temporary_paths.hpp"
 #include "palpate/experiment/box_plots.hpp"
 #include "palpate/experiment/child_process.hpp"
+#include "palpate/experiment/coverage_comparison.hpp"
 #include "palpate/experiment/experiment_table.hpp"
 #include "palpate/experiment/html_report.hpp"
 #include "palpate/experiment/mpi_world.hpp"
@@ -198,7 +199,10 @@ void run_sweep(const SweepOptions& arguments) {
     write_box_plots(records, arguments.out / "plots");
     write_html_report(records, arguments.out / "report.html");
   }
-  std::cout << "\n" << controllers_markdown(pool_by_controller(records)) << "\nwrote "
+  std::cout << "\n" << controllers_markdown(pool_by_controller(records));
+  const std::vector<ObjectCoverage> coverage = coverage_by_object_and_strategy(records);
+  if (!coverage.empty()) std::cout << "\n" << coverage_markdown(coverage);
+  std::cout << "\nwrote "
             << (arguments.out / "report.md").string() << ", " << (arguments.out / "runs.csv").string() << ", "
             << (arguments.out / "report.html").string() << " and " << (arguments.out / "plots").string() << "/\n";
   if (total_failed > 0) {

@@ -59,8 +59,8 @@ TEST(ReportCli, PrintsAndWritesTheTables) {
   EXPECT_NE(palpate::testing::read_text(dir / "plots" / "contacts.svg").find("<svg"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "plots" / "contacts.svg.tmp"));
   const std::string csv = palpate::testing::read_text(dir / "runs.csv");
-  EXPECT_NE(csv.find(",exp2-cup1,active,1,completed,100,5,0,0.5,0,0.5,0,0.5,1,6.5,,,,2,1\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",exp2-cup1,low-compliance,1,completed,300,2,0,0.25,0,0.25,0,0.25,1,6.5,,,,0,0\n"),
+  EXPECT_NE(csv.find(",exp2-cup1,active,1,completed,100,5,0,0.5,0,0.5,0,0.5,1,6.5,,,,2,1,fixed\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",exp2-cup1,low-compliance,1,completed,300,2,0,0.25,0,0.25,0,0.25,1,6.5,,,,0,0,fixed\n"),
             std::string::npos)
       << csv;
   EXPECT_NE(result.out.find("| Guard: yields / retreats | 2 / 1 | 0 / 0 |"), std::string::npos) << result.out;

@@ -58,6 +58,8 @@ struct ReportedRun {
   RunRecord record;
   /// The scene file's stem ("exp2-cup1").
   std::string scene;
+  /// The object's mesh stem ("cup1"; empty when run.json names no object).
+  std::string object;
   /// Recomputed from timeseries.csv, the per-step record.
   core::ContactStatistics statistics;
   /// Distributions over the steps with a contact (the thesis' Figure 4.14).
@@ -91,15 +93,21 @@ struct ReportedRun {
 /// malformed time series.
 [[nodiscard]] ReportedRun read_reported_run(const std::filesystem::path& dir);
 
-/// Runs pooled: statistics over the union of their steps with a contact (not
-/// the mean of the runs' means).
+/// The run directories `paths` name, for palpate report: a path that holds
+/// a run.json is one; a path that does not, but has subdirectories that do (a
+/// sweep's output directory), stands for those, in name order (temporaries
+/// of runs under way left out); any other path is kept as it is, for
+/// read_reported_run to name what is missing.
+[[nodiscard]] std::vector<std::filesystem::path> run_directories(std::span<const std::filesystem::path> paths);
+
 /// How many of the record's events are of `kind` ("yield", "retreat").
 [[nodiscard]] int count_events(const RunRecord& record, std::string_view kind);
 
 struct ControllerPool {
-  /// Empty when the pool spans scenes (pool_by_controller).
+  /// Empty when the pool spans scenes and strategies (pool_by_controller).
   std::string scene;
   std::string controller;
+  std::string strategy;
   int runs = 0;
   core::ContactStatistics statistics;
   /// The highest peak_force_N of the runs, N.
@@ -121,30 +129,33 @@ struct ControllerPool {
 /// One pool per controller, across scenes, in the order the controllers
 /// first appear in `runs`.
 [[nodiscard]] std::vector<ControllerPool> pool_by_controller(std::span<const ReportedRun> runs);
-/// One pool per scene and controller (a scene's seeds pooled), in the order
-/// they first appear in `runs`.
+/// One pool per scene, controller and strategy (a scene's seeds pooled), in
+/// the order they first appear in `runs`.
 [[nodiscard]] std::vector<ControllerPool> pool_by_scene_and_controller(std::span<const ReportedRun> runs);
 
 /// Mean and population std of the union of two samples of n_a and n_b values.
 [[nodiscard]] core::MeanStd pooled(const core::MeanStd& a, long long n_a, const core::MeanStd& b, long long n_b);
 
-/// Markdown: one row per run (scene, controller, seed, steps in contact, the
-/// three statistics, real-time factor, status).
+/// Markdown: one row per run (scene, controller, strategy when some run's is
+/// not `fixed`, seed, steps in contact, the three statistics, real-time
+/// factor, status).
 [[nodiscard]] std::string runs_markdown(std::span<const ReportedRun> runs);
 /// Markdown, Table 4.3's layout: a column per controller, a row per statistic.
 [[nodiscard]] std::string controllers_markdown(std::span<const ControllerPool> pools);
 /// Markdown: one row per pool of pool_by_scene_and_controller (scene,
-/// controller, runs, steps in contact, the three statistics, peak force).
+/// controller, strategy when some pool's is not `fixed`, runs, steps in
+/// contact, the three statistics, peak force).
 [[nodiscard]] std::string scenes_markdown(std::span<const ControllerPool> pools);
 /// The tables under headings: what palpate report prints and sweep writes.
 /// The per-scene table appears when some scene and controller has more than
-/// one run (seeds).
+/// one run (seeds); the coverage per object and strategy
+/// (coverage_comparison.hpp) when some run has a coverage curve.
 [[nodiscard]] std::string report_markdown(std::span<const ReportedRun> runs);
 /// CSV, one row per run, full precision: dir,scene,controller,seed,status,
 /// steps_in_contact,contacts_mean,contacts_std,max_force_mean,max_force_std,
 /// mean_force_mean,mean_force_std,peak_force,sim_s,real_time_factor,
-/// coverage_5mm,bump_hit,bump_center_error (the last three empty when the
-/// run has no metrics.json / bump.json).
+/// coverage_5mm,bump_hit,bump_center_error (these three empty when the
+/// run has no metrics.json / bump.json),yields,retreats,strategy.
 [[nodiscard]] std::string runs_csv(std::span<const ReportedRun> runs);
 
 }  // namespace palpate::experiment

@@ -4,8 +4,9 @@
 // 4.3 block, per scene and controller with coverage and the bump's error, per
 // run), the box plots pooled per scene and controller (box_plots.hpp), each
 // run's contacts and forces over time, the coverage over time of the scored
-// runs, and a link to each run's view (palpate view). Figures are drawn by
-// gnuplot as SVG and inlined.
+// runs, a plot per object of its coverage over time with a curve per
+// strategy (coverage_comparison.hpp), and a link to each run's view (palpate
+// view). Figures are drawn by gnuplot as SVG and inlined.
 
 #include <filesystem>
 #include <span>
@@ -31,10 +32,13 @@ void write_html_report(std::span<const ReportedRun> runs, const std::filesystem:
                        const HtmlReportOptions& options = {});
 
 /// The page's HTML for `runs` with the given inline SVG figures (box plots,
-/// one per run over time, coverage): what write_html_report writes, apart
-/// from drawing. `views_dir` is the directory the view links are relative to.
+/// one per run over time, coverage, one per object of
+/// coverage_by_object_and_strategy(runs) in its order): what
+/// write_html_report writes, apart from drawing. `views_dir` is the
+/// directory the view links are relative to.
 [[nodiscard]] std::string html_report_page(std::span<const ReportedRun> runs, const std::filesystem::path& views_dir,
                                            const std::string& contacts_svg, const std::string& max_force_svg,
-                                           std::span<const std::string> series_svgs, const std::string& coverage_svg);
+                                           std::span<const std::string> series_svgs, const std::string& coverage_svg,
+                                           std::span<const std::string> object_coverage_svgs);
 
 }  // namespace palpate::experiment

@@ -1,8 +1,8 @@
 #pragma once
-// Running a sweep: every scene × controller × seed of a sweep file, each as
+// Running a sweep: every scene × controller × strategy × seed of a sweep file, each as
 // its own `palpate explore` process (up to `jobs` at once) into OUT/NAME,
-// then OUT/report.md, OUT/runs.csv and OUT/plots/ (palpate report's tables
-// and box plots of them all).
+// then OUT/report.md, OUT/runs.csv, OUT/report.html and OUT/plots/ (palpate
+// report's tables, page and box plots of them all).
 //
 // A run whose directory already holds a run.json is kept, so an interrupted
 // sweep resumes where it stopped. With `mpi`, under mpirun, process r of N
