@@ -78,6 +78,17 @@ TEST(ReportCli, PlotsIntoADirectoryRelativeToTheWorkingDirectory) {
   EXPECT_FALSE(fs::exists(dir / "plots" / ".gnuplot.log"));
 }
 
+TEST(ReportCli, ReadsTheRunsOfASweepsOutputDirectory) {
+  const fs::path dir = palpate::testing::fresh_dir("report_cli_sweep");
+  write_run(dir / "sweep" / "a", "active", 100, 5, 0.5);
+  write_run(dir / "sweep" / "b", "low-compliance", 300, 2, 0.25);
+  fs::create_directories(dir / "sweep" / "plots");
+  const auto result = palpate::testing::run_palpate("report " + quoted(dir / "sweep"), dir);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("| | active | low-compliance |"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("| runs / steps in contact | 1 / 100 | 1 / 300 |"), std::string::npos) << result.out;
+}
+
 TEST(ReportCli, RejectsARunWithoutItsRecordAndWritesNothing) {
   const fs::path dir = palpate::testing::fresh_dir("report_cli_bad");
   write_run(dir / "a", "active", 10, 1, 0.5);

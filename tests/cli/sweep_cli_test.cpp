@@ -1,6 +1,7 @@
 // `palpate sweep` run as a user would: two short scenes, two controllers, two
 // processes at once; a second call keeps what is there; a bad sweep file is
-// one error line, exit code 2, and no output directory.
+// one error line, exit code 2, and no output directory; each strategy of a
+// sweep runs as it should.
 
 #include <gtest/gtest.h>
 
@@ -85,6 +86,33 @@ TEST(SweepCli, RejectsABadSweepAndMakesNoOutput) {
   result = palpate::testing::run_palpate(
       "sweep " + quoted(dir / "sweep.yaml") + " --out " + quoted(out) + " --jobs 0", dir);
   palpate::testing::expect_rejected(result, "--jobs", out);
+
+  // A planned strategy needs the scene's exploration region.
+  std::ofstream(dir / "sweep.yaml") << "scenes: [near.yaml]\nstrategies:\n  - fixed\n  - random\n";
+  result = palpate::testing::run_palpate("sweep " + quoted(dir / "sweep.yaml") + " --out " + quoted(out), dir);
+  palpate::testing::expect_rejected(result, (dir / "sweep.yaml").string() + ":4: strategy 'random' needs an exploration region", out);
+}
+
+TEST(SweepCli, RunsEachStrategyForItsDurationOrBudget) {
+  const fs::path dir = palpate::testing::fresh_dir("sweep_cli_strategies");
+  std::string scene = short_scene(-0.012);
+  scene.replace(scene.find("duration_s: 0.2\n"), 16,
+                "exploration:\n  strategy: fixed\n  region: {center: [0, 0, 0.06], size: [0.2, 0.2, 0.12]}\n"
+                "  budget_s: 0.2\n");
+  std::ofstream(dir / "near.yaml") << scene;
+  std::ofstream(dir / "sweep.yaml") << "scenes: [near.yaml]\nstrategies: [fixed, random]\nduration_s: 0.1\nbudget_s: 0.3\n";
+  const fs::path out = dir / "runs";
+  auto result = palpate::testing::run_palpate(
+      "sweep " + quoted(dir / "sweep.yaml") + " --out " + quoted(out) + " --jobs 2", dir);
+  ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
+  const std::string fixed = palpate::testing::read_text(out / "near-active-fixed-seed0" / "run.json");
+  EXPECT_NE(fixed.find("\"strategy\": \"fixed\""), std::string::npos) << fixed;
+  EXPECT_NE(fixed.find("\"sim_s\": 0.1"), std::string::npos) << fixed;
+  const std::string random = palpate::testing::read_text(out / "near-active-random-seed0" / "run.json");
+  EXPECT_NE(random.find("\"strategy\": \"random\""), std::string::npos) << random;
+  EXPECT_NE(random.find("\"sim_s\": 0.3"), std::string::npos) << random;
+  // The report's tables tell the strategies apart.
+  EXPECT_NE(palpate::testing::read_text(out / "report.md").find("| near | active | random | 0 |"), std::string::npos);
 }
 
 }  // namespace

@@ -191,5 +191,19 @@ TEST(ExperimentTable, ARunDirectoryWithoutItsRecordIsNamed) {
   EXPECT_THROW(static_cast<void>(read_reported_run(dir / "broken")), core::InputError);
 }
 
+TEST(ExperimentTable, ASweepsOutputDirectoryStandsForItsRuns) {
+  const fs::path dir = palpate::testing::fresh_dir("experiment_table_sweep");
+  const std::vector<core::TimeSeriesRow> rows{{0.0, 1, 0.5, 0.5, 0}};
+  for (const char* run : {"b-run", "a-run"}) write_run(dir / "sweep" / run, "active", rows);
+  fs::create_directories(dir / "sweep" / "plots");                        // no run.json: not a run
+  write_run(dir / "sweep" / "c-run.tmp-host-1-0", "active", rows);         // a run under way
+  write_run(dir / "single", "active", rows);
+  fs::create_directories(dir / "empty");
+  const std::vector<fs::path> given{dir / "single", dir / "sweep", dir / "empty", dir / "missing"};
+  const std::vector<fs::path> expected{dir / "single", dir / "sweep" / "a-run", dir / "sweep" / "b-run", dir / "empty",
+                                       dir / "missing"};
+  EXPECT_EQ(run_directories(given), expected);
+}
+
 }  // namespace
 }  // namespace palpate::experiment
