@@ -6,7 +6,7 @@ frame: z up, origin at the centre of the base on the ground plane (z = 0 is the 
 regions:
   exposed:
     mesh: cup-120.exposed.ply
-    description: the surface without the 128 faces it stands on (every corner within 1e-6 m of z = 0, normal pointing down)
+    description: the surface without the 128 faces it stands on (every corner within 1 micrometre of z = 0, normal pointing down)
   inside:
     mesh: cup-120.inside.ply
     description: inner wall and inner bottom (not the rim top, not the outside)

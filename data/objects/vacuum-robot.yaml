@@ -6,4 +6,4 @@ frame: z up, origin at the centre of the base on the ground plane (z = 0 is the 
 regions:
   exposed:
     mesh: vacuum-robot.exposed.ply
-    description: the surface without the 9552 faces it stands on (every corner within 1e-6 m of z = 0, normal pointing down)
+    description: the surface without the 9552 faces it stands on (every corner within 1 micrometre of z = 0, normal pointing down)

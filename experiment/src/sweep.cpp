@@ -86,7 +86,7 @@ std::vector<SweepRun> sweep_runs(const Sweep& sweep) {
     }
     for (const std::string& controller : controllers) {
       for (const std::optional<Sweep::Strategy>& strategy : strategies) {
-        const std::string& strategy_name =
+        const std::string strategy_name =
             strategy ? strategy->name : (scene.exploration ? scene.exploration->strategy : std::string("fixed"));
         const bool planned = strategy_name != "fixed";
         // The seed changes none of what explore checks.

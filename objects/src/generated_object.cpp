@@ -1,6 +1,7 @@
 #include "palpate/objects/generated_object.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,10 +24,14 @@ void add_exposed_region(GeneratedObject& object) {
   const Eigen::Index removed = mesh.num_faces() - static_cast<Eigen::Index>(kept.size());
   object.truth.regions[core::kExposedRegion] =
       core::submesh(mesh, Eigen::Map<const Eigen::VectorXi>(kept.data(), static_cast<Eigen::Index>(kept.size())));
-  object.region_descriptions[core::kExposedRegion] =
-      removed == 0 ? std::string("the whole surface: no face lies on the ground (the object stands on a point or an edge)")
-                   : "the surface without the " + std::to_string(removed) +
-                         " faces it stands on (every corner within 1e-6 m of z = 0, normal pointing down)";
+  std::ostringstream description;
+  if (removed == 0) {
+    description << "the whole surface: no face lies on the ground (the object stands on a point or an edge)";
+  } else {
+    description << "the surface without the " << removed << " faces it stands on (every corner within "
+                << kGroundTolerance_m * 1e6 << " micrometre of z = 0, normal pointing down)";
+  }
+  object.region_descriptions[core::kExposedRegion] = description.str();
 }
 
 void round_to_float(core::TriangleMesh& mesh) {

@@ -7,6 +7,7 @@
 // fixed-strategy runs end and at its runs' own end. palpate report prints
 // the table (coverage_markdown); its --html page draws a plot per object.
 
+#include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
@@ -53,8 +54,8 @@ struct ObjectCoverage {
   /// The curves' δ (metrics.json's coverage_over_time_delta; score_run's is
   /// 5 mm), m, of the group's first run.
   double delta_m = 0.0;
-  /// When the object's fixed-strategy runs end: the latest sim_s among them, s;
-  /// absent without one.
+  /// When the object's fixed-strategy runs end: the latest sim_s among those
+  /// scored, s; absent without one.
   std::optional<double> fixed_end_s;
   /// In the order of touch_strategy_names(), then any other in the order of `runs`.
   std::vector<StrategyCoverage> strategies;
@@ -68,7 +69,7 @@ struct ObjectCoverage {
 /// Markdown, a row per object and strategy: object, region, strategy, runs,
 /// when the object's fixed runs end (s) and the coverage then (%), the
 /// runs' mean end (s) and the coverage then (%), each coverage mean ± std over
-/// the runs. Empty for no objects.
+/// the runs, the header naming the first object's δ. Empty for no objects.
 [[nodiscard]] std::string coverage_markdown(std::span<const ObjectCoverage> objects);
 
 }  // namespace palpate::experiment
