@@ -97,7 +97,8 @@ std::string inline_svg(const std::filesystem::path& file) {
 }
 
 std::string run_title(const ReportedRun& run) {
-  return run.scene + ", " + run.record.controller + ", seed " + std::to_string(run.record.seed);
+  const std::string strategy = run.record.strategy == "fixed" ? std::string() : ", " + run.record.strategy;
+  return run.scene + ", " + run.record.controller + strategy + ", seed " + std::to_string(run.record.seed);
 }
 
 /// The data files and the script of the figures over time: a figure per run

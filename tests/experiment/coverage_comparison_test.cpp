@@ -215,6 +215,8 @@ TEST(CoverageComparison, TheHtmlPageDrawsAPlotPerObject) {
   EXPECT_NE(drawn.find("random (2 runs)", drawn_section), std::string::npos);
   EXPECT_NE(drawn.find("fixed (2 runs)", drawn_section), std::string::npos);
   EXPECT_NE(drawn.find("random (1 run)", drawn_section), std::string::npos);
+  // The runs' own figures name a planned run's strategy.
+  EXPECT_NE(drawn.find("table-bump-scene, active, random, seed 2"), std::string::npos);
 }
 
 }  // namespace

@@ -6,12 +6,12 @@
 //   scenes: [exp2-cup1.yaml, …]   required; files relative to the sweep file
 //   controllers: [active, …]      optional; default: each scene's own
 //   strategies: [fixed, random]   optional; default: each scene's own; names of
-//                                 #   touch_strategy_names() that can run
+//                                   touch_strategy_names() that can run
 //   seeds: [1, 2, …]              optional; default: each scene's own
 //   duration_s: 30                optional; the `fixed` runs' duration, s;
-//                                 #   default: each scene's own
+//                                   default: each scene's own
 //   budget_s: 120                 optional; the planned runs' (any strategy but
-//                                 #   `fixed`) budget, s; default: each scene's own
+//                                   `fixed`) budget, s; default: each scene's own
 //
 // A `fixed` run tracks the scene's references for its duration; a planned
 // run needs the scene's exploration.region and ignores its references.
