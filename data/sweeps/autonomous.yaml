@@ -7,7 +7,7 @@
 # surface), and the report compares the strategies' coverage over time.
 #   palpate sweep data/sweeps/autonomous.yaml --out runs/autonomous --jobs 2 --score
 # 72 runs, 6600 s simulated (5760 s of them planned): some 11 minutes with
-# --jobs 2 at a real-time factor of 5, 20-25 minutes at the 2-3 of a shared
+# --jobs 2 at a real-time factor of 5, 20-45 minutes at the 1.2-5 of a shared
 # machine (docs/NOTES.md), and a few seconds of scoring per run.
 scenes:
   - ../scenes/exp1-table.yaml
