@@ -18,6 +18,7 @@
 #include "palpate/core/temporary_paths.hpp"
 #include "palpate/experiment/box_plots.hpp"
 #include "palpate/experiment/child_process.hpp"
+#include "palpate/experiment/coverage_comparison.hpp"
 #include "palpate/experiment/experiment_table.hpp"
 #include "palpate/experiment/html_report.hpp"
 #include "palpate/experiment/mpi_world.hpp"
@@ -60,12 +61,16 @@ pid_t start_explore(const std::filesystem::path& program, const SweepRun& run, c
                     const fs::path& log) {
   std::vector<std::string> arguments = {"explore", run.scene.string(), "--controller", run.controller,
                                         "--seed",  std::to_string(run.seed), "--out",      run_dir.string()};
-  if (run.duration_s) {
-    std::ostringstream duration;
-    duration.precision(17);
-    duration << *run.duration_s;
-    arguments.insert(arguments.end(), {"--duration", duration.str()});
-  }
+  const auto add_seconds = [&](const char* flag, const std::optional<double>& seconds) {
+    if (!seconds) return;
+    std::ostringstream text;
+    text.precision(17);
+    text << *seconds;
+    arguments.insert(arguments.end(), {flag, text.str()});
+  };
+  add_seconds("--duration", run.duration_s);
+  add_seconds("--budget", run.budget_s);
+  if (run.strategy) arguments.insert(arguments.end(), {"--strategy", *run.strategy});
   // A log left by an earlier sweep's child is unlinked, not truncated: a
   // child still writing it then writes to a file nobody reads.
   std::error_code ec;
@@ -194,7 +199,10 @@ void run_sweep(const SweepOptions& arguments) {
     write_box_plots(records, arguments.out / "plots");
     write_html_report(records, arguments.out / "report.html");
   }
-  std::cout << "\n" << controllers_markdown(pool_by_controller(records)) << "\nwrote "
+  std::cout << "\n" << controllers_markdown(pool_by_controller(records));
+  const std::vector<ObjectCoverage> coverage = coverage_by_object_and_strategy(records);
+  if (!coverage.empty()) std::cout << "\n" << coverage_markdown(coverage);
+  std::cout << "\nwrote "
             << (arguments.out / "report.md").string() << ", " << (arguments.out / "runs.csv").string() << ", "
             << (arguments.out / "report.html").string() << " and " << (arguments.out / "plots").string() << "/\n";
   if (total_failed > 0) {
