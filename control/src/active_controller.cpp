@@ -34,6 +34,7 @@ void ActiveControllerOptions::validate() const {
   core::require_non_negative(limit_margin_rad, "ActiveControllerOptions::limit_margin_rad");
   core::require_non_negative(lower_limit_margin_rad, "ActiveControllerOptions::lower_limit_margin_rad");
   core::require_non_negative(limit_stiffness_N_m_rad, "ActiveControllerOptions::limit_stiffness_N_m_rad");
+  core::require_non_negative(limit_damping_N_m_s_rad, "ActiveControllerOptions::limit_damping_N_m_s_rad");
   core::require_non_negative(damping, "ActiveControllerOptions::damping");
 }
 
@@ -81,7 +82,7 @@ void ActiveController::compute(const Dynamics& dynamics, std::span<const core::C
   x_.setZero();
   B_.setZero();
   approach_free_links(dynamics, contacts);
-  hold_posture(dynamics, contacts.empty());
+  hold_posture(dynamics, contacts.empty(), rows);
   project_and_integrate(dynamics, rows, tau_N_m);
 }
 
@@ -152,7 +153,7 @@ void ActiveController::approach_free_links(const Dynamics& dynamics, std::span<c
   }
 }
 
-void ActiveController::hold_posture(const Dynamics& dynamics, bool free) {
+void ActiveController::hold_posture(const Dynamics& dynamics, bool free, int rows) {
   const Eigen::VectorXd& q = dynamics.q();
   const Eigen::VectorXd& rest = arm_task_.rest_posture();
   const double posture_stiffness =
@@ -171,6 +172,15 @@ void ActiveController::hold_posture(const Dynamics& dynamics, bool free) {
     const double above_lower = q[d] - dynamics.q_lower()[d], below_upper = dynamics.q_upper()[d] - q[d];
     if (above_lower < lower_margin) x_[i] += options_.limit_stiffness_N_m_rad * (lower_margin - above_lower);
     if (below_upper < upper_margin) x_[i] -= options_.limit_stiffness_N_m_rad * (upper_margin - below_upper);
+    // While a contact holds the joint, the projection keeps the spring off
+    // that contact and the joint may stay deep in its margin; once no contact
+    // row moves it (the contact went, or none was there) the loaded spring
+    // would throw the link back at the surface within a step or two, and a
+    // tip whose contact flickers would hammer the surface. Damped (implicitly,
+    // with the other velocity terms), it leaves the margin at a bounded speed.
+    // A joint a contact moves keeps its compliance.
+    const bool in_margin = above_lower < lower_margin || below_upper < upper_margin;
+    if (in_margin && J_rows_.block(0, d, rows, 1).isZero(0.0)) B_(i, i) += options_.limit_damping_N_m_s_rad;
     B_(i, i) += options_.posture_damping_N_m_s_rad;
   }
 }

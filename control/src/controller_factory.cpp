@@ -125,6 +125,8 @@ ActiveControllerOptions read_active(ParameterReader& read) {
               options.lower_limit_margin_rad);
   read.number("limit_stiffness_N_m_rad", "ActiveControllerOptions::limit_stiffness_N_m_rad",
               options.limit_stiffness_N_m_rad);
+  read.number("limit_damping_N_m_s_rad", "ActiveControllerOptions::limit_damping_N_m_s_rad",
+              options.limit_damping_N_m_s_rad);
   read.flag("tangential_rows", options.tangential_rows);
   read.number("damping", "ActiveControllerOptions::damping", options.damping);
   read.flag("arm_held", options.arm_held);

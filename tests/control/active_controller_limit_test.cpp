@@ -4,6 +4,12 @@
 // the push. Measured as what doubling the approach gain adds to the joint's
 // torque, on the arm + hand at rest, with a contact on another finger (only
 // the two fingertips tactile).
+//
+// A joint deep in its limit margin that no contact moves leaves the margin at
+// a bounded speed: the avoidance's spring and damping cancel at
+// stiffness · depth / damping, so a spring loaded while a contact held the
+// joint does not fling the link when the contact goes. A joint a contact
+// moves is not damped.
 
 #include <gtest/gtest.h>
 
@@ -45,6 +51,27 @@ class ActiveControllerLimit : public ::testing::Test {
     Eigen::Matrix3Xd J(3, n);
     dynamics.point_jacobian(surface.link, p, J);
     return J.col(joint).dot(v);
+  }
+
+  /// The controller's torques with `o` for one contact, at the dynamics' state.
+  Eigen::VectorXd torques(const control::ActiveControllerOptions& o, const core::Contact& contact) {
+    Eigen::VectorXd tau(n);
+    control::ArmTask arm_task(control::ArmTaskOptions{}, {{dynamics.link_pose(layout.palm_link), {}}},
+                              layout.palm_link, layout.first_hand_dof, layout.rest_posture);
+    control::ActiveController controller(o, layout, arm_task);
+    controller.compute(dynamics, std::span(&contact, 1), 0.0, tau);
+    return tau;
+  }
+
+  /// A contact with a wall below the centre of tactile surface `s`.
+  core::Contact contact_below(int s) const {
+    const geometry::LinkPrimitive& surface = layout.tactile_surfaces[s];
+    core::Contact contact;
+    contact.link = surface.link;
+    contact.position = dynamics.link_pose(surface.link) * surface.T_link_shape.translation();
+    contact.normal = Eigen::Vector3d::UnitZ();
+    contact.force_N = 0.5;
+    return contact;
   }
 
   /// What doubling the approach gain adds to `joint`'s torque.
@@ -117,6 +144,40 @@ TEST_F(ActiveControllerLimit, AFreeLinkOnItsJointLimitIsNotPushedFurtherIn) {
   const double push_on = push(contact);
   ASSERT_EQ(push_on > 0.0, toward_upper) << "on the limit it would still push further in";
   EXPECT_LT(std::abs(added_torque(contact)), 1e-6 * std::abs(options.approach_gain_N_s_m * push_on));
+}
+
+TEST_F(ActiveControllerLimit, AFreeJointDeepInItsMarginLeavesItAtABoundedSpeed) {
+  ASSERT_GE(joint, 0);
+  // Vanishing control period: the torques are x − B q̇ as they are, undamped
+  // by the implicit step. Only the middle tip touches: the index finger is free.
+  layout = sim::hand_arm_layout(robot, q, 1e-12);
+  const double depth = 0.25;  // rad inside the upper margin
+  Eigen::VectorXd q_deep = q;
+  q_deep[joint] = dynamics.q_upper()[joint] - (options.limit_margin_rad - depth);
+  const double bounded_speed = options.limit_stiffness_N_m_rad * depth / options.limit_damping_N_m_s_rad;
+  ASSERT_GT(options.limit_damping_N_m_s_rad, 0.0);
+  control::ActiveControllerOptions no_avoidance = options;
+  no_avoidance.limit_stiffness_N_m_rad = 0.0;
+  no_avoidance.limit_damping_N_m_s_rad = 0.0;
+
+  // At rest the spring pushes the joint out of the margin with its full torque.
+  Eigen::VectorXd qdot = Eigen::VectorXd::Zero(n);
+  dynamics.set_state(q_deep, qdot);
+  const core::Contact on_middle = contact_below(touched_surface);
+  const double spring = torques(options, on_middle)[joint] - torques(no_avoidance, on_middle)[joint];
+  EXPECT_NEAR(spring, -options.limit_stiffness_N_m_rad * depth, 1e-9);
+
+  // Leaving the margin at the bounded speed, the avoidance pushes no more.
+  qdot[joint] = -bounded_speed;
+  dynamics.set_state(q_deep, qdot);
+  EXPECT_NEAR(torques(options, on_middle)[joint] - torques(no_avoidance, on_middle)[joint], 0.0, 1e-9);
+
+  // With the index tip in contact the joint moves a contact row: it keeps its
+  // compliance, whatever the limit damping.
+  control::ActiveControllerOptions undamped = options;
+  undamped.limit_damping_N_m_s_rad = 0.0;
+  const core::Contact on_index = contact_below(free_surface);
+  EXPECT_NEAR(torques(options, on_index)[joint], torques(undamped, on_index)[joint], 1e-9);
 }
 
 }  // namespace

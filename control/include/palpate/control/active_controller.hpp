@@ -60,6 +60,11 @@ struct ActiveControllerOptions {
   /// contact forces above f_d (docs/NOTES.md).
   double limit_margin_rad = 0.3;
   double limit_stiffness_N_m_rad = 1.0;
+  /// Damping of a hand joint inside its limit margin that no contact row moves,
+  /// N·m·s/rad (≥ 0): the spring drives it out at most at stiffness · depth / this,
+  /// so a joint that a contact held deep in its margin does not fling its link
+  /// back at the surface when the contact goes (docs/NOTES.md).
+  double limit_damping_N_m_s_rad = 1.0;
   /// The margin at lower limits, rad (≥ 0): for the flexion joints, the
   /// extension limit, which a distal phalanx lying flat on a wall needs to
   /// approach.
@@ -94,8 +99,9 @@ class ActiveController final : public Controller {
   int constrain_contacts(const Dynamics& dynamics, std::span<const core::Contact> contacts);
   /// Each free tactile link's approach toward the surface (eq. 4.4.1) into x_ and B_.
   void approach_free_links(const Dynamics& dynamics, std::span<const core::Contact> contacts);
-  /// The hand's posture and joint-limit avoidance into x_ and B_ (`free`: no contact yet).
-  void hold_posture(const Dynamics& dynamics, bool free);
+  /// The hand's posture and joint-limit avoidance into x_ and B_ (`free`: no
+  /// contact yet), given the first `rows` rows of J_rows_.
+  void hold_posture(const Dynamics& dynamics, bool free, int rows);
   /// The task torques projected into the contacts' null space and integrated
   /// implicitly with their damping, plus gravity and the contact forces.
   void project_and_integrate(const Dynamics& dynamics, int rows, Eigen::Ref<Eigen::VectorXd> tau_N_m);

@@ -19,7 +19,8 @@
 //   active only: f_d, approach_speed_m_s, approach_gain_N_s_m,
 //     distal_fraction, posture_stiffness_N_m_rad, posture_damping_N_m_s_rad,
 //     free_posture_stiffness_N_m_rad,
-//     limit_margin_rad, lower_limit_margin_rad, limit_stiffness_N_m_rad, tangential_rows, damping,
+//     limit_margin_rad, lower_limit_margin_rad, limit_stiffness_N_m_rad,
+//     limit_damping_N_m_s_rad, tangential_rows, damping,
 //     arm_held
 // A scene may carry the parameters of several controllers (Exp 2 chooses
 // the controller on the command line); each reads its own.
