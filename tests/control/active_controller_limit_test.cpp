@@ -156,6 +156,8 @@ TEST_F(ActiveControllerLimit, AFreeJointDeepInItsMarginLeavesItAtABoundedSpeed) 
   q_deep[joint] = dynamics.q_upper()[joint] - (options.limit_margin_rad - depth);
   const double bounded_speed = options.limit_stiffness_N_m_rad * depth / options.limit_damping_N_m_s_rad;
   ASSERT_GT(options.limit_damping_N_m_s_rad, 0.0);
+  // Round-off of the projection (and of the vanishing implicit step).
+  const double tolerance_N_m = 1e-6 * options.limit_stiffness_N_m_rad * depth;
   control::ActiveControllerOptions no_avoidance = options;
   no_avoidance.limit_stiffness_N_m_rad = 0.0;
   no_avoidance.limit_damping_N_m_s_rad = 0.0;
@@ -165,19 +167,19 @@ TEST_F(ActiveControllerLimit, AFreeJointDeepInItsMarginLeavesItAtABoundedSpeed) 
   dynamics.set_state(q_deep, qdot);
   const core::Contact on_middle = contact_below(touched_surface);
   const double spring = torques(options, on_middle)[joint] - torques(no_avoidance, on_middle)[joint];
-  EXPECT_NEAR(spring, -options.limit_stiffness_N_m_rad * depth, 1e-9);
+  EXPECT_NEAR(spring, -options.limit_stiffness_N_m_rad * depth, tolerance_N_m);
 
   // Leaving the margin at the bounded speed, the avoidance pushes no more.
   qdot[joint] = -bounded_speed;
   dynamics.set_state(q_deep, qdot);
-  EXPECT_NEAR(torques(options, on_middle)[joint] - torques(no_avoidance, on_middle)[joint], 0.0, 1e-9);
+  EXPECT_NEAR(torques(options, on_middle)[joint] - torques(no_avoidance, on_middle)[joint], 0.0, tolerance_N_m);
 
   // With the index tip in contact the joint moves a contact row: it keeps its
   // compliance, whatever the limit damping.
   control::ActiveControllerOptions undamped = options;
   undamped.limit_damping_N_m_s_rad = 0.0;
   const core::Contact on_index = contact_below(free_surface);
-  EXPECT_NEAR(torques(options, on_index)[joint], torques(undamped, on_index)[joint], 1e-9);
+  EXPECT_NEAR(torques(options, on_index)[joint], torques(undamped, on_index)[joint], tolerance_N_m);
 }
 
 }  // namespace
