@@ -178,9 +178,12 @@ void ActiveController::hold_posture(const Dynamics& dynamics, bool free, int row
     // would throw the link back at the surface within a step or two, and a
     // tip whose contact flickers would hammer the surface. Damped (implicitly,
     // with the other velocity terms), it leaves the margin at a bounded speed.
-    // A joint a contact moves keeps its compliance.
+    // A joint a contact moves keeps its compliance; and with no contact at all
+    // (before the first touch, after a retreat) nothing is damped, so that the
+    // hand carried onto a surface meets it with yielding fingers.
     const bool in_margin = above_lower < lower_margin || below_upper < upper_margin;
-    if (in_margin && J_rows_.block(0, d, rows, 1).isZero(0.0)) B_(i, i) += options_.limit_damping_N_m_s_rad;
+    if (rows > 0 && in_margin && J_rows_.block(0, d, rows, 1).isZero(0.0))
+      B_(i, i) += options_.limit_damping_N_m_s_rad;
     B_(i, i) += options_.posture_damping_N_m_s_rad;
   }
 }

@@ -5,11 +5,11 @@
 // torque, on the arm + hand at rest, with a contact on another finger (only
 // the two fingertips tactile).
 //
-// A joint deep in its limit margin that no contact moves leaves the margin at
-// a bounded speed: the avoidance's spring and damping cancel at
-// stiffness · depth / damping, so a spring loaded while a contact held the
-// joint does not fling the link when the contact goes. A joint a contact
-// moves is not damped.
+// A joint deep in its limit margin that no contact moves, while some contact
+// exists, leaves the margin at a bounded speed: the avoidance's spring and
+// damping cancel at stiffness · depth / damping, so a spring loaded while a
+// contact held the joint does not fling the link when the contact goes. A
+// joint a contact moves is not damped, nor is any joint with no contact at all.
 
 #include <gtest/gtest.h>
 
@@ -180,6 +180,16 @@ TEST_F(ActiveControllerLimit, AFreeJointDeepInItsMarginLeavesItAtABoundedSpeed) 
   undamped.limit_damping_N_m_s_rad = 0.0;
   const core::Contact on_index = contact_below(free_surface);
   EXPECT_NEAR(torques(options, on_index)[joint], torques(undamped, on_index)[joint], tolerance_N_m);
+
+  // With no contact at all (the hand carried onto a surface) nothing is damped.
+  Eigen::VectorXd tau_damped(n), tau_undamped(n);
+  for (auto [o, tau] : {std::pair{&options, &tau_damped}, std::pair{&undamped, &tau_undamped}}) {
+    control::ArmTask arm_task(control::ArmTaskOptions{}, {{dynamics.link_pose(layout.palm_link), {}}},
+                              layout.palm_link, layout.first_hand_dof, layout.rest_posture);
+    control::ActiveController controller(*o, layout, arm_task);
+    controller.compute(dynamics, {}, 0.0, *tau);
+  }
+  EXPECT_NEAR(tau_damped[joint], tau_undamped[joint], tolerance_N_m);
 }
 
 }  // namespace

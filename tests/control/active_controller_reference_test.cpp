@@ -92,6 +92,10 @@ Eigen::VectorXd reference_torque(const control::ActiveControllerOptions& options
       x[d] += options.limit_stiffness_N_m_rad * (options.lower_limit_margin_rad - above_lower);
     if (below_upper < options.limit_margin_rad)
       x[d] -= options.limit_stiffness_N_m_rad * (options.limit_margin_rad - below_upper);
+    // Inside the margin, a joint that no contact row moves is damped while
+    // some contact exists.
+    const bool in_margin = above_lower < options.lower_limit_margin_rad || below_upper < options.limit_margin_rad;
+    if (!contacts.empty() && in_margin && J_C.col(d).isZero(0.0)) B(d, d) += options.limit_damping_N_m_s_rad;
     B(d, d) += options.posture_damping_N_m_s_rad;
   }
 

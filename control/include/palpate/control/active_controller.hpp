@@ -60,10 +60,10 @@ struct ActiveControllerOptions {
   /// contact forces above f_d (docs/NOTES.md).
   double limit_margin_rad = 0.3;
   double limit_stiffness_N_m_rad = 1.0;
-  /// Damping of a hand joint inside its limit margin that no contact row moves,
-  /// N·m·s/rad (≥ 0): the spring drives it out at most at stiffness · depth / this,
-  /// so a joint that a contact held deep in its margin does not fling its link
-  /// back at the surface when the contact goes (docs/NOTES.md).
+  /// Damping of a hand joint inside its limit margin that no contact row moves
+  /// while some contact exists, N·m·s/rad (≥ 0): the spring drives it out at most
+  /// at stiffness · depth / this, so a joint that a contact held deep in its margin
+  /// does not fling its link back at the surface when the contact goes (docs/NOTES.md).
   double limit_damping_N_m_s_rad = 1.0;
   /// The margin at lower limits, rad (≥ 0): for the flexion joints, the
   /// extension limit, which a distal phalanx lying flat on a wall needs to
