@@ -42,6 +42,8 @@ TEST(ControllerFactory, RejectsBadNamesParametersAndMissingReferences) {
   EXPECT_THAT(error_of("active", {{"approach_gain_N_s_m", "-1"}}), HasSubstr("approach_gain_N_s_m: must be > 0"));
   EXPECT_THAT(error_of("low-compliance", {{"arm_stiffness_N_m", "-5"}}), HasSubstr("arm_stiffness_N_m: must be > 0"));
   EXPECT_THAT(error_of("active", {{"arm_held", "2"}}), HasSubstr("arm_held: must be 0 or 1"));
+  EXPECT_THAT(error_of("active", {{"limit_damping_N_m_s_rad", "-1"}}),
+              HasSubstr("limit_damping_N_m_s_rad: must be >= 0"));
   EXPECT_THAT(error_of("active", {{"arm_force_limit_N", "-1"}}), HasSubstr("arm_force_limit_N: must be >= 0"));
   EXPECT_THAT(error_of("high-compliance", {{"arm_force_admittance_m_s_N", "0"}}),
               HasSubstr("arm_force_admittance_m_s_N: must be > 0"));
