@@ -11,6 +11,7 @@ add_library(palpate_experiment
   src/progress_line.cpp
   src/link_trajectory.cpp
   src/link_pose_recorder.cpp
+  src/taxel_layout_file.cpp
   src/exploration.cpp
   src/touch_strategy.cpp
   src/random_touch_planner.cpp

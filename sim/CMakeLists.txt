@@ -11,6 +11,7 @@ add_library(palpate_sim
   src/multibody_dynamics.cpp
   src/world.cpp
   src/tactile_skin.cpp
+  src/taxel_layout.cpp
   src/episode.cpp
   src/hand_layout.cpp
   src/arm_ik.cpp

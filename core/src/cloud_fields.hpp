@@ -16,14 +16,15 @@ namespace palpate::core::detail {
 
 static_assert(std::endian::native == std::endian::little, "cloud I/O assumes a little-endian machine");
 
-enum class SampleField { x, y, z, normal_x, normal_y, normal_z, force, t, link };
+enum class SampleField { x, y, z, normal_x, normal_y, normal_z, force, t, link, taxel };
 
 /// Maps a field name used by palpate, PCL, CloudCompare or MeshLab to a
 /// sample member; nullopt for fields palpate ignores (rgb, curvature, …).
 std::optional<SampleField> sample_field_named(const std::string& name);
 
 /// Stores value into the member `field` of `sample`. Throws InputError naming
-/// `path` and the point for a link that is not a whole number in int's range.
+/// `path` and the point for a link or taxel that is not a whole number in
+/// int32's range.
 void set_sample_field(TactileSample& sample, SampleField field, double value, const std::filesystem::path& path,
                       std::size_t point);
 
@@ -35,7 +36,7 @@ double decode_scalar(const unsigned char* bytes, ScalarKind kind, int size, bool
 /// The header fields that were present, for TactileCloud::has_*.
 struct PresentFields {
   bool x = false, y = false, z = false;
-  bool normal = false, force = false, t = false, link = false;
+  bool normal = false, force = false, t = false, link = false, taxel = false;
   void mark(SampleField field);
   /// Throws InputError naming `file` when x, y or z is missing.
   void apply_to(TactileCloud& cloud, const std::string& file) const;

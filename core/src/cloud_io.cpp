@@ -24,8 +24,21 @@ std::optional<SampleField> sample_field_named(const std::string& name) {
   if (name == "force") return SampleField::force;
   if (name == "t" || name == "time" || name == "timestamp") return SampleField::t;
   if (name == "link") return SampleField::link;
+  if (name == "taxel") return SampleField::taxel;
   return std::nullopt;
 }
+
+namespace {
+
+std::int32_t whole_number(double value, const char* field, const std::filesystem::path& path, std::size_t point) {
+  if (!(value >= std::numeric_limits<std::int32_t>::min() && value <= std::numeric_limits<std::int32_t>::max()) ||
+      value != std::floor(value))
+    throw InputError(path, "point " + std::to_string(point) + ": " + field + " " + format_number(value) +
+                               " is not a whole number in int's range");
+  return static_cast<std::int32_t>(value);
+}
+
+}  // namespace
 
 void set_sample_field(TactileSample& sample, SampleField field, double value, const std::filesystem::path& path,
                       std::size_t point) {
@@ -38,13 +51,8 @@ void set_sample_field(TactileSample& sample, SampleField field, double value, co
     case SampleField::normal_z: sample.normal.z() = value; break;
     case SampleField::force: sample.force_N = value; break;
     case SampleField::t: sample.t_s = value; break;
-    case SampleField::link:
-      if (!(value >= std::numeric_limits<std::int32_t>::min() && value <= std::numeric_limits<std::int32_t>::max()) ||
-          value != std::floor(value))
-        throw InputError(path, "point " + std::to_string(point) + ": link " + format_number(value) +
-                                   " is not a whole number in int's range");
-      sample.link = static_cast<std::int32_t>(value);
-      break;
+    case SampleField::link: sample.link = whole_number(value, "link", path, point); break;
+    case SampleField::taxel: sample.taxel = whole_number(value, "taxel", path, point); break;
   }
 }
 
@@ -88,6 +96,7 @@ void PresentFields::mark(SampleField field) {
     case SampleField::force: force = true; break;
     case SampleField::t: t = true; break;
     case SampleField::link: link = true; break;
+    case SampleField::taxel: taxel = true; break;
   }
 }
 
@@ -97,6 +106,7 @@ void PresentFields::apply_to(TactileCloud& cloud, const std::string& file) const
   cloud.has_force = force;
   cloud.has_time = t;
   cloud.has_link = link;
+  cloud.has_taxel = taxel;
 }
 
 }  // namespace detail

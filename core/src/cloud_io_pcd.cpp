@@ -254,7 +254,7 @@ void write_pcd(const TactileCloud& cloud, std::ostream& out) {
   out << "# .PCD v0.7 - Point Cloud Data file format (palpate tactile cloud)\n"
          "VERSION 0.7\nFIELDS";
   for (const char* name : detail::kPcdFieldNames) out << ' ' << name;
-  out << "\nSIZE 4 4 4 4 4 4 4 4 4\nTYPE F F F F F F F F I\nCOUNT 1 1 1 1 1 1 1 1 1\n"
+  out << "\nSIZE 4 4 4 4 4 4 4 4 4 4\nTYPE F F F F F F F F I I\nCOUNT 1 1 1 1 1 1 1 1 1 1\n"
       << "WIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA binary\n";
   for (const TactileSample& sample : cloud.samples) {
     const detail::SampleRecord record = detail::to_record(sample);

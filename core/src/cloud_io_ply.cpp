@@ -53,10 +53,9 @@ TactileCloud read_ply_cloud(const std::filesystem::path& path) {
 void write_ply_cloud(const TactileCloud& cloud, std::ostream& out) {
   out << "ply\nformat binary_little_endian 1.0\ncomment palpate tactile cloud (m, N, s)\n"
       << "element vertex " << cloud.size() << "\n";
-  for (std::size_t i = 0; i + 1 < detail::kPlyFieldNames.size(); ++i) {
-    out << "property float " << detail::kPlyFieldNames[i] << "\n";
-  }
-  out << "property int link\nend_header\n";
+  for (std::size_t i = 0; i < detail::kPlyFieldNames.size(); ++i)
+    out << "property " << (i < detail::kFloatFields ? "float " : "int ") << detail::kPlyFieldNames[i] << "\n";
+  out << "end_header\n";
   for (const TactileSample& sample : cloud.samples) {
     const detail::SampleRecord record = detail::to_record(sample);
     out.write(reinterpret_cast<const char*>(&record), sizeof record);

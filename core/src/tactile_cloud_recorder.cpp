@@ -7,6 +7,10 @@ namespace palpate::core {
 TactileCloudRecorder::TactileCloudRecorder(std::vector<std::filesystem::path> outputs) : outputs_(std::move(outputs)) {}
 
 void TactileCloudRecorder::record(const StepRecord& step) {
+  if (step.taxel_skin) {
+    cloud_.samples.insert(cloud_.samples.end(), step.taxel_samples.begin(), step.taxel_samples.end());
+    return;
+  }
   for (const Contact& contact : step.contacts)
     cloud_.samples.push_back(TactileSample{contact.position, contact.normal, contact.force_N, step.t_s, contact.link});
 }

@@ -15,6 +15,7 @@
 #include "palpate/experiment/link_pose_recorder.hpp"
 #include "palpate/experiment/progress_line.hpp"
 #include "palpate/experiment/random_touch_planner.hpp"
+#include "palpate/experiment/taxel_layout_file.hpp"
 #include "palpate/experiment/touch_strategy.hpp"
 #include "palpate/sim/arm_ik.hpp"
 #include "palpate/sim/episode.hpp"
@@ -188,8 +189,10 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
   world.set_state(q0, Eigen::VectorXd::Zero(robot.num_dofs()));
   sim::MultibodyDynamics dynamics(robot, scene.T_world_base, world_options.gravity_m_s2);
   sim::TactileSkin skin(robot, scene.sensor, world_options.time_step_s, scene.seed);
+  skin.set_object(prepared.object, scene.T_world_object);
 
   RunDirectory run(out_dir);
+  if (skin.has_taxels()) write_taxel_layout(run.file("taxels.json"), robot, scene.sensor, skin.taxels());
   core::TactileCloudRecorder cloud({run.file("tactile.pcd"), run.file("tactile.ply")});
   core::TimeSeriesRecorder series(run.file("timeseries.csv"));
   sim::Episode episode(robot, world, dynamics, skin, *prepared.controller);

@@ -46,7 +46,7 @@ void read_robot(const Reader& r, const YAML::Node& robot, Scene& scene) {
 void read_sensor(const Reader& r, const YAML::Node& sensor, Scene& scene) {
   r.check_map(sensor, "sensor",
               {"tactile_links", "force_threshold_N", "position_noise_m", "normal_noise", "force_noise_N", "stiffness_N_m",
-               "damping_N_s_m"});
+               "damping_N_s_m", "taxel_pitch_m", "taxel_faces", "taxel_compression_m", "taxel_min_move_m"});
   if (const YAML::Node links = sensor["tactile_links"]) {
     if (!links.IsSequence()) r.fail(links, "key 'sensor.tactile_links': expected a list of link names");
     for (const YAML::Node& link : links) scene.tactile_links.push_back(r.text(link, "sensor.tactile_links"));
@@ -61,6 +61,19 @@ void read_sensor(const Reader& r, const YAML::Node& sensor, Scene& scene) {
   setting("force_noise_N", "SensorModel::force_noise_N", model.force_noise_N);
   setting("stiffness_N_m", "WorldOptions::skin_stiffness_N_m", scene.skin_stiffness_N_m);
   setting("damping_N_s_m", "WorldOptions::skin_damping_N_s_m", scene.skin_damping_N_s_m);
+  setting("taxel_pitch_m", "SensorModel::taxel_pitch_m", model.taxel_pitch_m);
+  setting("taxel_compression_m", "SensorModel::taxel_compression_m", model.taxel_compression_m);
+  setting("taxel_min_move_m", "SensorModel::taxel_min_move_m", model.taxel_min_move_m);
+  if (const YAML::Node faces = sensor["taxel_faces"]) {
+    const std::string name = r.text(faces, "sensor.taxel_faces");
+    if (name == sim::taxel_faces_name(sim::TaxelFaces::palm)) {
+      model.taxel_faces = sim::TaxelFaces::palm;
+    } else if (name == sim::taxel_faces_name(sim::TaxelFaces::all)) {
+      model.taxel_faces = sim::TaxelFaces::all;
+    } else {
+      r.fail(faces, "key 'sensor.taxel_faces': expected palm or all, got '" + name + "'");
+    }
+  }
 }
 
 /// The largest exploration budget, s (half an hour of simulated time).

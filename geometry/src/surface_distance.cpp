@@ -65,6 +65,8 @@ struct SurfaceDistanceTree::Tree {
   std::vector<Triangle> triangles;
   /// mesh face index of triangles[i]
   std::vector<int> face_of_triangle;
+  /// index into triangles of mesh face f, −1 for a face without area
+  std::vector<int> triangle_of_face;
   AabbTree aabb;
 
   /// Calls visit(row, query, closest point, triangle index) for each query
@@ -92,10 +94,12 @@ struct SurfaceDistanceTree::Tree {
 SurfaceDistanceTree::SurfaceDistanceTree(const core::TriangleMesh& mesh) : tree_(std::make_unique<Tree>()) {
   tree_->triangles.reserve(static_cast<std::size_t>(mesh.num_faces()));
   tree_->face_of_triangle.reserve(static_cast<std::size_t>(mesh.num_faces()));
+  tree_->triangle_of_face.assign(static_cast<std::size_t>(mesh.num_faces()), -1);
   for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
     const Triangle triangle(to_point(mesh.vertices, mesh.faces(f, 0)), to_point(mesh.vertices, mesh.faces(f, 1)),
                             to_point(mesh.vertices, mesh.faces(f, 2)));
     if (triangle.is_degenerate()) continue;
+    tree_->triangle_of_face[static_cast<std::size_t>(f)] = static_cast<int>(tree_->triangles.size());
     tree_->triangles.push_back(triangle);
     tree_->face_of_triangle.push_back(static_cast<int>(f));
   }
@@ -127,6 +131,23 @@ ClosestSurfacePoints SurfaceDistanceTree::closest(const Eigen::MatrixX3d& points
     result.distances[i] = std::sqrt(CGAL::squared_distance(query, closest));
     result.faces[i] = tree_->face_of_triangle[t];
   });
+  return result;
+}
+
+SurfacePoint SurfaceDistanceTree::closest_point(const Eigen::Vector3d& point, int hint_face) const {
+  const Point query(point.x(), point.y(), point.z());
+  const int hint_triangle = hint_face >= 0 && hint_face < static_cast<int>(tree_->triangle_of_face.size())
+                                ? tree_->triangle_of_face[static_cast<std::size_t>(hint_face)]
+                                : -1;
+  // Without a hint, the first triangle's projection serves: exact all the
+  // same, only slower to bound the search.
+  const TriangleIterator seed = tree_->triangles.cbegin() + std::max(hint_triangle, 0);
+  const AabbTree::Point_and_primitive_id hint{Kernel::Construct_projected_point_3()(*seed, query), seed};
+  const AabbTree::Point_and_primitive_id found = tree_->aabb.closest_point_and_primitive(query, hint);
+  SurfacePoint result;
+  result.point = Eigen::Vector3d(found.first.x(), found.first.y(), found.first.z());
+  result.face = tree_->face_of_triangle[static_cast<std::size_t>(found.second - tree_->triangles.cbegin())];
+  result.distance_m = std::sqrt(CGAL::squared_distance(query, found.first));
   return result;
 }
 

@@ -55,6 +55,10 @@ void Episode::sense() {
   t_s_ = world_.time_s();
   contacts_ = skin_.sense(world_);
   dynamics_.set_state(world_.q(), world_.qdot());
+  // The poses of the state sensed at t_s_, for the taxels and the recorders.
+  for (int link = 0; link < static_cast<int>(T_world_link_.size()); ++link)
+    T_world_link_[link] = dynamics_.link_pose(link);
+  taxel_samples_ = skin_.sense_taxels(T_world_link_, t_s_);
 }
 
 void Episode::control() { controller_.compute(dynamics_, contacts_, t_s_, tau_N_m_); }
@@ -77,10 +81,8 @@ void Episode::integrate() {
 }
 
 void Episode::record() {
-  // The poses of the state sensed at t_s_ (dynamics_ still holds it).
-  for (int link = 0; link < static_cast<int>(T_world_link_.size()); ++link)
-    T_world_link_[link] = dynamics_.link_pose(link);
-  const core::StepRecord step{t_s_, contacts_, T_world_link_, controller_.reference_index()};
+  const core::StepRecord step{t_s_, contacts_, T_world_link_, controller_.reference_index(), skin_.has_taxels(),
+                              taxel_samples_};
   for (core::StepRecorder* recorder : recorders_) recorder->record(step);
 }
 

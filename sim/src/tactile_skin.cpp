@@ -2,17 +2,46 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "palpate/core/option_check.hpp"
+#include "palpate/geometry/surface_distance.hpp"
 
 namespace palpate::sim {
+namespace {
+
+/// A taxel whose normal is within about 78° of facing the link's contact
+/// normal may be pressed by the surface there; the others are not queried.
+/// Looser than kFacingCos, since the surface's normal varies under a link.
+constexpr double kQueryFacingCos = 0.2;
+/// A pressed taxel faces the surface it senses within 60°.
+constexpr double kFacingCos = 0.5;
+
+const Eigen::Vector3d kNotRecorded = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+
+}  // namespace
+
 void SensorModel::validate() const {
   core::require_non_negative(force_threshold_N, "SensorModel::force_threshold_N");
   core::require_non_negative(position_noise_m, "SensorModel::position_noise_m");
   core::require_non_negative(normal_noise, "SensorModel::normal_noise");
   core::require_non_negative(force_noise_N, "SensorModel::force_noise_N");
+  if (taxel_pitch_m != 0.0) core::require_in_range(taxel_pitch_m, 0.001, 0.02, "SensorModel::taxel_pitch_m");
+  core::require(taxel_faces == TaxelFaces::palm || taxel_faces == TaxelFaces::all, "SensorModel::taxel_faces",
+                "must be palm or all");
+  core::require_in_range(taxel_compression_m, 0.0001, 0.01, "SensorModel::taxel_compression_m");
+  core::require_in_range(taxel_min_move_m, 0.0, 0.1, "SensorModel::taxel_min_move_m");
 }
+
+/// The object's surface as the taxels query it, in the object's frame.
+struct TactileSkin::ObjectSurface {
+  geometry::SurfaceDistanceTree tree;
+  /// Unit normal of each mesh face (zero for a face without area), object frame.
+  std::vector<Eigen::Vector3d> face_normals;
+  Eigen::Isometry3d T_world_object;
+  Eigen::Isometry3d T_object_world;
+};
 
 TactileSkin::TactileSkin(const RobotModel& model, const SensorModel& sensor, double time_step_s, std::uint64_t seed)
     : sensor_(sensor), time_step_s_(time_step_s), random_(seed) {
@@ -21,6 +50,45 @@ TactileSkin::TactileSkin(const RobotModel& model, const SensorModel& sensor, dou
   for (const LinkInfo& link : model.links) tactile_.push_back(link.tactile);
   sums_.resize(model.links.size());
   contacts_.reserve(model.links.size());
+  if (sensor_.taxel_pitch_m > 0.0) {
+    const TaxelLayoutOptions layout{.pitch_m = sensor_.taxel_pitch_m, .faces = sensor_.taxel_faces};
+    first_taxel_.push_back(0);
+    for (int link = 0; link < model.num_links(); ++link) {
+      if (model.links[link].tactile) {
+        const std::vector<Taxel> of_link = taxel_layout(link_primitives(model, link), layout);
+        taxels_.insert(taxels_.end(), of_link.begin(), of_link.end());
+      }
+      first_taxel_.push_back(static_cast<int>(taxels_.size()));
+    }
+    const std::size_t n = taxels_.size();
+    taxel_face_.assign(n, -1);
+    taxel_last_world_.assign(n, kNotRecorded);
+    link_last_world_.assign(model.links.size(), kNotRecorded);
+    taxel_force_N_.assign(n, 0.0);
+    taxel_weight_m_.assign(n, 0.0);
+    taxel_point_object_.assign(n, Eigen::Vector3d::Zero());
+    taxel_normal_object_.assign(n, Eigen::Vector3d::Zero());
+    samples_.reserve(n + model.links.size());
+  }
+}
+
+TactileSkin::~TactileSkin() = default;
+TactileSkin::TactileSkin(TactileSkin&&) noexcept = default;
+TactileSkin& TactileSkin::operator=(TactileSkin&&) noexcept = default;
+
+void TactileSkin::set_object(const core::TriangleMesh& mesh, const Eigen::Isometry3d& T_world_object) {
+  if (!has_taxels()) return;
+  std::vector<Eigen::Vector3d> normals(static_cast<std::size_t>(mesh.num_faces()), Eigen::Vector3d::Zero());
+  for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
+    const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0)).transpose();
+    const Eigen::Vector3d b = mesh.vertices.row(mesh.faces(f, 1)).transpose();
+    const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(f, 2)).transpose();
+    const Eigen::Vector3d normal = (b - a).cross(c - a);
+    if (normal.norm() > 0.0) normals[static_cast<std::size_t>(f)] = normal.normalized();
+  }
+  object_ = std::make_unique<ObjectSurface>(
+      ObjectSurface{geometry::SurfaceDistanceTree(mesh), std::move(normals), T_world_object, T_world_object.inverse()});
+  std::fill(taxel_face_.begin(), taxel_face_.end(), -1);
 }
 
 std::span<const core::Contact> TactileSkin::sense(const World& world) {
@@ -61,6 +129,82 @@ std::span<const core::Contact> TactileSkin::sense(std::span<const LinkContactPoi
     if (contact.force_N >= sensor_.force_threshold_N) contacts_.push_back(contact);
   }
   return contacts_;
+}
+
+std::span<const core::TactileSample> TactileSkin::sense_taxels(std::span<const Eigen::Isometry3d> T_world_link,
+                                                                double t_s) {
+  samples_.clear();
+  if (!has_taxels()) return samples_;
+  if (!object_) throw std::logic_error("TactileSkin::sense_taxels: the skin has taxels but no object (set_object)");
+  std::fill(taxel_force_N_.begin(), taxel_force_N_.end(), 0.0);
+  const double compression_m = sensor_.taxel_compression_m;
+  const ObjectSurface& object = *object_;
+  for (const core::Contact& contact : contacts_) {
+    const int link = contact.link;
+    const int first = first_taxel_[static_cast<std::size_t>(link)];
+    const int last = first_taxel_[static_cast<std::size_t>(link) + 1];
+    const Eigen::Isometry3d T_object_link = object.T_object_world * T_world_link[static_cast<std::size_t>(link)];
+    const Eigen::Vector3d contact_normal_object = object.T_object_world.linear() * contact.normal;
+    double weight_sum_m = 0.0;
+    int hint = -1;
+    for (int t = first; t < last; ++t) {
+      taxel_weight_m_[t] = 0.0;
+      const Taxel& taxel = taxels_[static_cast<std::size_t>(t)];
+      const Eigen::Vector3d n_object = T_object_link.linear() * taxel.n_link;
+      if (n_object.dot(contact_normal_object) > -kQueryFacingCos) continue;
+      const Eigen::Vector3d p_object = T_object_link * taxel.p_link;
+      if (taxel_face_[t] >= 0) hint = taxel_face_[t];
+      const geometry::SurfacePoint closest = object.tree.closest_point(p_object, hint);
+      hint = taxel_face_[t] = closest.face;
+      if (closest.distance_m > 2.0 * compression_m) continue;
+      const Eigen::Vector3d& face_normal = object.face_normals[static_cast<std::size_t>(closest.face)];
+      if (n_object.dot(face_normal) > -kFacingCos) continue;
+      // The surface along the taxel's normal: the closest point must lie
+      // (nearly) straight under the taxel, not beside it past an edge.
+      const Eigen::Vector3d offset = p_object - closest.point;
+      const double gap_m = offset.dot(face_normal);
+      if (gap_m > compression_m || gap_m < -compression_m) continue;
+      const double lateral_m = (offset - gap_m * face_normal).norm();
+      if (lateral_m > 0.5 * std::abs(gap_m) + 0.1 * compression_m) continue;
+      taxel_weight_m_[t] = compression_m - gap_m;
+      taxel_point_object_[t] = closest.point;
+      taxel_normal_object_[t] = face_normal;
+      weight_sum_m += taxel_weight_m_[t];
+    }
+    if (weight_sum_m <= 0.0) {
+      if (moved_enough(contact.position, link_last_world_[static_cast<std::size_t>(link)]))
+        samples_.push_back(core::TactileSample{contact.position, contact.normal, contact.force_N, t_s, link, -1});
+      continue;
+    }
+    for (int t = first; t < last; ++t) {
+      if (taxel_weight_m_[t] <= 0.0) continue;
+      taxel_force_N_[t] = contact.force_N * taxel_weight_m_[t] / weight_sum_m;
+      const Eigen::Vector3d p_world = object.T_world_object * taxel_point_object_[t];
+      if (!moved_enough(p_world, taxel_last_world_[static_cast<std::size_t>(t)])) continue;
+      core::TactileSample sample{p_world, object.T_world_object.linear() * taxel_normal_object_[t], taxel_force_N_[t],
+                                 t_s, link, t};
+      add_sample_noise(sample);
+      samples_.push_back(sample);
+    }
+  }
+  return samples_;
+}
+
+bool TactileSkin::moved_enough(const Eigen::Vector3d& p_world, Eigen::Vector3d& last_world) const {
+  if (last_world.allFinite() && (p_world - last_world).norm() < sensor_.taxel_min_move_m) return false;
+  last_world = p_world;
+  return true;
+}
+
+void TactileSkin::add_sample_noise(core::TactileSample& sample) {
+  // As add_noise: draws only for the terms in use, in a fixed order.
+  if (sensor_.position_noise_m > 0.0)
+    for (int axis = 0; axis < 3; ++axis) sample.position[axis] += sensor_.position_noise_m * standard_normal_(random_);
+  if (sensor_.normal_noise > 0.0) {
+    Eigen::Vector3d noisy = sample.normal;
+    for (int axis = 0; axis < 3; ++axis) noisy[axis] += sensor_.normal_noise * standard_normal_(random_);
+    if (noisy.norm() > 0.0) sample.normal = noisy.normalized();
+  }
 }
 
 void TactileSkin::add_noise(core::Contact& contact) {

@@ -2,7 +2,7 @@
 // Tactile clouds as PCD (.pcd) and PLY (.ply), chosen by extension.
 //
 // Written: PCD binary with the fields x y z normal_x normal_y normal_z force
-// t link (float32 ×8, int32 link), and PLY binary little endian with the same
+// t link taxel (float32 ×8, int32 link and taxel), and PLY binary little endian with the same
 // fields, the normals named nx ny nz as MeshLab and CloudCompare expect (PCL
 // reads them as normal_x…).
 // Read: also clouds from other tools: ASCII or binary (PCD binary_compressed

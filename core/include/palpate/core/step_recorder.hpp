@@ -7,6 +7,7 @@
 #include <span>
 
 #include "palpate/core/contact.hpp"
+#include "palpate/core/tactile_cloud.hpp"
 
 namespace palpate::core {
 
@@ -21,6 +22,13 @@ struct StepRecord {
   std::span<const Eigen::Isometry3d> T_world_link;
   /// Index of the reference frame the controller tracks at t_s; −1 for none.
   int reference_index = -1;
+  /// Whether the skin is a grid of taxels: then `taxel_samples` is what the
+  /// cloud records, and `contacts` stays what the controller and the
+  /// per-link statistics see.
+  bool taxel_skin = false;
+  /// With a taxel skin, the samples sensed at t_s (t_s set), in link and
+  /// taxel order; empty otherwise.
+  std::span<const TactileSample> taxel_samples;
 };
 
 class StepRecorder {

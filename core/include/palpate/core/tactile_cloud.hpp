@@ -1,5 +1,6 @@
 #pragma once
-// What the tactile skin senses, one sample per link in contact per step.
+// What the tactile skin senses: a sample per link in contact per step, or,
+// with a taxel skin, per pressed taxel that has moved since its last sample.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -19,6 +20,9 @@ struct TactileSample {
   double t_s = 0.0;
   /// Index of the tactile link that sensed it; -1 when unknown.
   std::int32_t link = -1;
+  /// Index of the taxel that sensed it in the skin's layout (taxels.json);
+  /// -1 for a link's one merged sample or when unknown.
+  std::int32_t taxel = -1;
 };
 
 struct TactileCloud {
@@ -29,6 +33,7 @@ struct TactileCloud {
   bool has_force = true;
   bool has_time = true;
   bool has_link = true;
+  bool has_taxel = true;
 
   [[nodiscard]] std::size_t size() const { return samples.size(); }
   [[nodiscard]] bool empty() const { return samples.empty(); }

@@ -1,6 +1,7 @@
 #pragma once
-// A StepRecorder that keeps every sensed contact as a TactileSample and, at
-// finish(), writes the cloud to the files it was given (write_cloud: .pcd/.ply).
+// A StepRecorder that keeps every sensed contact as a TactileSample (or, with
+// a taxel skin, every taxel sample of the step) and, at finish(), writes the
+// cloud to the files it was given (write_cloud: .pcd/.ply).
 
 #include <filesystem>
 #include <vector>
@@ -19,8 +20,9 @@ class TactileCloudRecorder final : public StepRecorder {
   /// Reserves a sample per step to come (contacts per step are not known
   /// ahead; beyond that the samples grow geometrically).
   void begin(long long steps) override;
-  /// Appends one sample per contact (t_s from the step). Allocation is
-  /// amortized: reserve() for a run of known length.
+  /// Appends one sample per contact (t_s from the step), or the step's taxel
+  /// samples when StepRecord::taxel_skin is set. Allocation is amortized:
+  /// reserve() for a run of known length.
   void record(const StepRecord& step) override;
   void finish() override;
 

@@ -28,6 +28,11 @@
 //     force_noise_N: 0.0
 //     stiffness_N_m: 1.0e5         # the skin's compliance (WorldOptions::skin_*):
 //     damping_N_s_m: 200           #   0 stiffness makes the contacts rigid
+//     taxel_pitch_m: 0.004         # optional; default 0 (one merged point per link);
+//                                  #   0 or in [0.001, 0.02]: taxel grids, the cloud's samples
+//     taxel_faces: palm            # optional; palm (default) or all
+//     taxel_compression_m: 0.001   # optional; in [0.0001, 0.01]
+//     taxel_min_move_m: 0.001      # optional; in [0, 0.1]
 //   controller:                    # required
 //     name: active                 # required
 //     parameters: {f_d: 0.5}       # optional; free-form scalars, read by the controller

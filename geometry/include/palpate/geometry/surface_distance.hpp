@@ -16,6 +16,16 @@ struct ClosestSurfacePoints {
   Eigen::VectorXi faces;
 };
 
+/// The closest point of the surface to one query.
+struct SurfacePoint {
+  /// The closest point, the mesh's frame, m.
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  /// Index into mesh.faces of the face holding it.
+  int face = -1;
+  /// Distance from the query to `point`, m, ≥ 0.
+  double distance_m = 0.0;
+};
+
 class SurfaceDistanceTree {
  public:
   /// Builds the tree over the faces of `mesh` (vertices in metres; copied).
@@ -36,6 +46,12 @@ class SurfaceDistanceTree {
 
   /// Same, with the face each closest point lies on.
   [[nodiscard]] ClosestSurfacePoints closest(const Eigen::MatrixX3d& points) const;
+
+  /// The closest point to `point` (finite, the mesh's frame, m). `hint_face`
+  /// (a face index a previous answer returned, or −1 for none) seeds the
+  /// search: a face near the answer makes it fast, any face leaves it exact.
+  /// Allocates nothing, so a control loop may call it.
+  [[nodiscard]] SurfacePoint closest_point(const Eigen::Vector3d& point, int hint_face = -1) const;
 
  private:
   struct Tree;

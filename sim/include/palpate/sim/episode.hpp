@@ -1,11 +1,13 @@
 #pragma once
 // The episode loop (MuJoCo-style named stages). Each fixed time step is
 //   sense     skin reads the contacts of the step just taken; the controller's
-//             dynamics model is set to the world's q, q̇
+//             dynamics model is set to the world's q, q̇; with taxels, the
+//             skin samples the surface under the links in contact
 //   control   the controller computes τ
 //   actuate   τ is checked (non-finite → divergence); the world clamps it
 //   integrate one world step; a non-finite or runaway joint → divergence
-//   record    every recorder gets (t, contacts, link poses, reference index)
+//   record    every recorder gets (t, contacts, link poses, reference index,
+//             taxel samples)
 // single-threaded and deterministic: equal inputs give equal records. t, the
 // contacts and the poses of one record all belong to the state at the start
 // of the step.
@@ -83,8 +85,10 @@ class Episode {
   std::span<const core::Contact> contacts_;
   /// Written by control, read by actuate and integrate: τ, size n, N·m.
   Eigen::VectorXd tau_N_m_;
-  /// Written by record: T_world_link per model link at t_s_.
+  /// Written by sense: T_world_link per model link at t_s_.
   std::vector<Eigen::Isometry3d> T_world_link_;
+  /// Written by sense: the skin's taxel samples (its buffer; empty without taxels).
+  std::span<const core::TactileSample> taxel_samples_;
 };
 
 }  // namespace palpate::sim

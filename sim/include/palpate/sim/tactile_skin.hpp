@@ -8,15 +8,32 @@
 // samples lie on the object's surface), the impulse-weighted mean normal
 // renormalized (out of the object), and the summed normal force
 // (Σ impulse / time step). The sensor model then adds its noise and drops
-// contacts below its force threshold.
+// contacts below its force threshold. These per-link contacts are what the
+// controller reads, with or without taxels.
+//
+// With taxels (SensorModel::taxel_pitch_m > 0), each tactile link also
+// carries a grid of taxels (taxel_layout.hpp), and the skin samples the
+// object's surface under them for the cloud: for each link in contact (only
+// those, so that the queries stay few), each taxel facing the contact finds
+// the object's surface along its normal (the closest point of the object's
+// mesh, geometry::SurfaceDistanceTree); a taxel within the skin's
+// compression of it is pressed, and the link's force is shared among its
+// pressed taxels in proportion to their compression, so that they add up to
+// the link's force. Why: Bullet keeps a handful of manifold points per link,
+// so a link's contact is one point, while the skin under a phalanx presses a
+// patch of the surface.
 
 #include <cstdint>
+#include <memory>
 #include <random>
 #include <span>
 #include <vector>
 
 #include "palpate/core/contact.hpp"
+#include "palpate/core/tactile_cloud.hpp"
+#include "palpate/core/triangle_mesh.hpp"
 #include "palpate/sim/robot_model.hpp"
+#include "palpate/sim/taxel_layout.hpp"
 #include "palpate/sim/world.hpp"
 
 namespace palpate::sim {
@@ -34,6 +51,21 @@ struct SensorModel {
   /// noisy force is clamped at 0.
   double force_noise_N = 0.0;
 
+  /// Spacing of the taxels on each tactile link, m: 0 for none (the cloud
+  /// records each link's merged contact), otherwise in [0.001, 0.02].
+  double taxel_pitch_m = 0.0;
+  /// Which faces of the links carry taxels.
+  TaxelFaces taxel_faces = TaxelFaces::palm;
+  /// How far the skin over a taxel gives, m, in [0.0001, 0.01]: a taxel is
+  /// pressed while the object's surface lies within this distance of it
+  /// along its normal, and its share of the link's force grows with how much
+  /// of that it uses.
+  double taxel_compression_m = 0.001;
+  /// A pressed taxel's sample is recorded once the point it senses has moved
+  /// this far from its last recorded one, m, in [0, 0.1] (0: every step); so
+  /// a taxel resting on the object adds no samples.
+  double taxel_min_move_m = 0.001;
+
   /// Throws core::OptionError naming the bad field ("Struct::field").
   void validate() const;
 };
@@ -43,7 +75,14 @@ class TactileSkin {
   /// The links with LinkInfo::tactile set in `model` are sensed; `seed` seeds
   /// the noise (std::mt19937_64), so equal seeds give equal samples.
   /// `time_step_s` converts impulses to forces.
+  /// With taxels, the layout is taxel_layout() of each tactile link's
+  /// primitives (link_primitives) at the sensor's pitch and faces.
   TactileSkin(const RobotModel& model, const SensorModel& sensor, double time_step_s, std::uint64_t seed);
+  ~TactileSkin();
+  TactileSkin(TactileSkin&&) noexcept;
+  TactileSkin& operator=(TactileSkin&&) noexcept;
+  TactileSkin(const TactileSkin&) = delete;
+  TactileSkin& operator=(const TactileSkin&) = delete;
 
   /// Senses the contacts of the step `world` just took. The span, in link
   /// order, stays valid until the next call. Allocates nothing once its
@@ -58,6 +97,35 @@ class TactileSkin {
   [[nodiscard]] std::span<const core::Contact> contacts() const { return contacts_; }
   [[nodiscard]] const SensorModel& sensor() const { return sensor_; }
 
+  /// Whether the skin has taxels (SensorModel::taxel_pitch_m > 0).
+  [[nodiscard]] bool has_taxels() const { return !taxels_.empty(); }
+  /// The taxels of every tactile link, in link order (empty without taxels);
+  /// a taxel's index here is TactileSample::taxel.
+  [[nodiscard]] const std::vector<Taxel>& taxels() const { return taxels_; }
+
+  /// The object the taxels sense: its mesh (its own frame, m; copied into a
+  /// distance tree) placed at T_world_object, as given to World::add_static_mesh.
+  /// Does nothing without taxels. Throws std::invalid_argument for a mesh
+  /// without a face of nonzero area.
+  void set_object(const core::TriangleMesh& mesh, const Eigen::Isometry3d& T_world_object);
+
+  /// The taxel samples for the contacts of the last sense() call, the links
+  /// posed at T_world_link (indexed by model link, the state those contacts
+  /// belong to) at time t_s: one per pressed taxel whose point moved at
+  /// least SensorModel::taxel_min_move_m since its last sample, in link and
+  /// taxel order, with position and normal noise drawn per sample. A link in
+  /// contact none of whose taxels is pressed (it touches with a face without
+  /// taxels) gives its merged contact instead, taxel −1, under the same
+  /// move rule. Empty without taxels. The span stays valid until the next
+  /// call; allocates nothing once its buffers have grown. Throws
+  /// std::logic_error when the skin has taxels but no object.
+  std::span<const core::TactileSample> sense_taxels(std::span<const Eigen::Isometry3d> T_world_link, double t_s);
+
+  /// Per taxel, its force at the last sense_taxels call, N (0 when not
+  /// pressed), whether or not a sample was recorded for it; the pressed
+  /// taxels of a link add up to the link's contact force.
+  [[nodiscard]] std::span<const double> taxel_forces() const { return taxel_force_N_; }
+
  private:
   /// Per link: the sums the merge needs.
   struct LinkSum {
@@ -71,6 +139,12 @@ class TactileSkin {
   };
 
   void add_noise(core::Contact& contact);
+  /// Whether `p_world` is at least taxel_min_move_m from `last_world`
+  /// (non-finite: nothing recorded yet), and if so makes it the last.
+  bool moved_enough(const Eigen::Vector3d& p_world, Eigen::Vector3d& last_world) const;
+  void add_sample_noise(core::TactileSample& sample);
+
+  struct ObjectSurface;
 
   SensorModel sensor_;
   double time_step_s_;
@@ -81,6 +155,24 @@ class TactileSkin {
   std::vector<LinkContactPoint> points_;
   std::vector<LinkSum> sums_;
   std::vector<core::Contact> contacts_;
+
+  // Taxels (all empty without them).
+  std::vector<Taxel> taxels_;
+  /// taxels_[first_taxel_[link] .. first_taxel_[link + 1]) belong to link; size num links + 1.
+  std::vector<int> first_taxel_;
+  std::unique_ptr<ObjectSurface> object_;
+  /// Per taxel: the object face of its last closest point (a hint for the next search), −1 before any.
+  std::vector<int> taxel_face_;
+  /// Per taxel: where its last recorded sample lies, world frame, m (NaN before any).
+  std::vector<Eigen::Vector3d> taxel_last_world_;
+  /// Per link: the same for its merged contact recorded in place of taxels.
+  std::vector<Eigen::Vector3d> link_last_world_;
+  /// Scratch per taxel for one step: force share (N), compression weight (m), surface point and normal (object frame).
+  std::vector<double> taxel_force_N_;
+  std::vector<double> taxel_weight_m_;
+  std::vector<Eigen::Vector3d> taxel_point_object_;
+  std::vector<Eigen::Vector3d> taxel_normal_object_;
+  std::vector<core::TactileSample> samples_;
 };
 
 }  // namespace palpate::sim
