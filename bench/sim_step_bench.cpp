@@ -170,12 +170,14 @@ enum class Press {
 /// its bottom 15 mm beyond the fingertips and its rim across the palm, its
 /// palm-side wall 2 mm (none: 20 mm; ledge: 0 mm) off the tips; for ledge,
 /// the ledge on that wall.
+/// With taxel_pitch_m > 0 the skin has taxels (SensorModel::taxel_pitch_m)
+/// sensing the cup (not the ledge).
 struct CupScene {
-  CupScene(Press press, int cells, bool merge_coplanar_faces = true)
+  CupScene(Press press, int cells, bool merge_coplanar_faces = true, double taxel_pitch_m = 0.0)
       : robot(arm_with_hand()),
         world(robot, Eigen::Isometry3d::Identity(), WorldOptions{.merge_coplanar_faces = merge_coplanar_faces}),
         dynamics(robot, Eigen::Isometry3d::Identity(), WorldOptions{}.gravity_m_s2),
-        skin(robot, SensorModel{}, WorldOptions{}.time_step_s, 1) {
+        skin(robot, SensorModel{.taxel_pitch_m = taxel_pitch_m}, WorldOptions{}.time_step_s, 1) {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());
     q[7 + 12] = 0.9;  // thumb rotated in
     world.set_state(q, Eigen::VectorXd::Zero(robot.num_dofs()));
@@ -188,9 +190,11 @@ struct CupScene {
     // Box frame: the palm frame turned half a turn about x, so that its z
     // (out of the cup's bottom) points back along the fingers.
     const double rim_m = 0.03, bottom_m = 0.1475 + 0.015;  // palm z of the rim and the bottom
-    world.add_static_mesh(open_box_inside(Eigen::Vector3d(wall_x - 0.14, -0.07, -bottom_m),
-                                          Eigen::Vector3d(wall_x, 0.07, rim_m), cells),
-                          T_world_palm * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX()));
+    const core::TriangleMesh cup =
+        open_box_inside(Eigen::Vector3d(wall_x - 0.14, -0.07, -bottom_m), Eigen::Vector3d(wall_x, 0.07, rim_m), cells);
+    const Eigen::Isometry3d T_world_cup = T_world_palm * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitX());
+    world.add_static_mesh(cup, T_world_cup);
+    skin.set_object(cup, T_world_cup);
     std::vector<Push> pushes;
     if (press == Press::ledge) {
       // Face flush with the phalanges' pads, stepped back to the tips' pads
@@ -237,9 +241,26 @@ void run_steps(benchmark::State& state, Press press) {
   state.counters["contacts"] = static_cast<double>(contacts) / static_cast<double>(steps);
 }
 
+/// The same with taxels at the second argument's pitch (mm); the "pressed"
+/// counter is the mean number of pressed taxels per step.
+void run_steps_with_taxels(benchmark::State& state, Press press) {
+  CupScene scene(press, static_cast<int>(state.range(0)), true, 1e-3 * static_cast<double>(state.range(1)));
+  scene.series.reserve(2000 + 20'000'000);
+  long long contacts = 0, pressed = 0, steps = 0;
+  for (auto _ : state) {
+    scene.episode->step();
+    contacts += static_cast<long long>(scene.episode->contacts().size());
+    for (const double force_N : scene.skin.taxel_forces()) pressed += force_N > 0.0;
+    ++steps;
+  }
+  state.counters["contacts"] = static_cast<double>(contacts) / static_cast<double>(steps);
+  state.counters["pressed"] = static_cast<double>(pressed) / static_cast<double>(steps);
+}
+
 void BM_EpisodeStepInCupNoContact(benchmark::State& state) { run_steps(state, Press::none); }
 void BM_EpisodeStepInCupSixLinks(benchmark::State& state) { run_steps(state, Press::six); }
 void BM_EpisodeStepInCupLedge(benchmark::State& state) { run_steps(state, Press::ledge); }
+void BM_EpisodeStepInCupSixLinksTaxels(benchmark::State& state) { run_steps_with_taxels(state, Press::six); }
 
 /// The skin stage alone (manifold read-out and merge) on the pressed scene.
 void BM_SkinSenseInCupSixLinks(benchmark::State& state) {
@@ -247,6 +268,23 @@ void BM_SkinSenseInCupSixLinks(benchmark::State& state) {
   std::size_t contacts = 0;
   for (auto _ : state) contacts = scene.skin.sense(scene.world).size();
   state.counters["contacts"] = static_cast<double>(contacts);
+}
+
+/// The taxel stage alone (TactileSkin::sense_taxels) on the pressed scene,
+/// taxels at the argument's pitch (mm): the cost a taxel skin adds to a step.
+void BM_TaxelSenseInCupSixLinks(benchmark::State& state) {
+  CupScene scene(Press::six, 16, true, 1e-3 * static_cast<double>(state.range(0)));
+  std::vector<Eigen::Isometry3d> T_world_link(scene.robot.links.size());
+  for (int link = 0; link < scene.robot.num_links(); ++link) T_world_link[link] = scene.dynamics.link_pose(link);
+  scene.skin.sense(scene.world);
+  long long pressed = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(scene.skin.sense_taxels(T_world_link, 0.0).data());
+  }
+  for (const double force_N : scene.skin.taxel_forces()) pressed += force_N > 0.0;
+  state.counters["contacts"] = static_cast<double>(scene.skin.contacts().size());
+  state.counters["pressed"] = static_cast<double>(pressed);
+  state.counters["taxels"] = static_cast<double>(scene.skin.taxels().size());
 }
 
 /// A 60 s episode of the scene with the most contacts (ledge, 48 cells) with
@@ -271,6 +309,8 @@ BENCHMARK(BM_EpisodeStepInCupNoContact)->Args({16, 1})->Args({48, 1})->Args({48,
 BENCHMARK(BM_EpisodeStepInCupSixLinks)->Args({16, 1})->Args({48, 1})->Args({48, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EpisodeStepInCupLedge)->Args({16, 1})->Args({48, 1})->Args({48, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinSenseInCupSixLinks)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EpisodeStepInCupSixLinksTaxels)->Args({16, 4})->Args({48, 4})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TaxelSenseInCupSixLinks)->Arg(4)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Episode60sPeakMemory)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

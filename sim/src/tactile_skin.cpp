@@ -27,7 +27,8 @@ void SensorModel::validate() const {
   core::require_non_negative(position_noise_m, "SensorModel::position_noise_m");
   core::require_non_negative(normal_noise, "SensorModel::normal_noise");
   core::require_non_negative(force_noise_N, "SensorModel::force_noise_N");
-  if (taxel_pitch_m != 0.0) core::require_in_range(taxel_pitch_m, 0.001, 0.02, "SensorModel::taxel_pitch_m");
+  core::require(taxel_pitch_m == 0.0 || (taxel_pitch_m >= 0.001 && taxel_pitch_m <= 0.02), "SensorModel::taxel_pitch_m",
+                "must be 0 (no taxels) or in [0.001, 0.02], got " + core::format_number(taxel_pitch_m));
   core::require(taxel_faces == TaxelFaces::palm || taxel_faces == TaxelFaces::all, "SensorModel::taxel_faces",
                 "must be palm or all");
   core::require_in_range(taxel_compression_m, 0.0001, 0.01, "SensorModel::taxel_compression_m");

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "palpate/core/cloud_io.hpp"
 #include "palpate/experiment/object_placement.hpp"
 #include "support/arm_hand_scene.hpp"
 #include "support/cli_run.hpp"
@@ -135,6 +136,40 @@ TEST_F(ExploreCli, RunJsonRecordsTheObjectPoseAndTheVersions) {
   EXPECT_GE(info["versions"]["bullet"].get<int>(), 300);
   EXPECT_EQ(info["versions"]["palpate"], info["palpate_version"]);
   EXPECT_FALSE(info["versions"]["eigen"].get<std::string>().empty());
+}
+
+TEST_F(ExploreCli, ATaxelSkinRecordsItsLayoutAndTaxelSamplesTheSameInEveryRun) {
+  std::string scene = cup_scene("active", "", "index_link_0, middle_link_0, ring_link_0");
+  scene += "sensor: {taxel_pitch_m: 0.004}\n";
+  const fs::path file = dir_ / "scene.yaml";
+  std::ofstream(file) << scene;
+  std::string clouds[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path run = dir_ / ("run" + std::to_string(k));
+    const auto result = palpate::testing::run_palpate(
+        "explore " + palpate::testing::quoted(file) + " --out " + palpate::testing::quoted(run), dir_);
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    clouds[k] = palpate::testing::read_text(run / "tactile.ply");
+  }
+  EXPECT_EQ(clouds[0], clouds[1]);
+
+  const nlohmann::json layout = nlohmann::json::parse(palpate::testing::read_text(dir_ / "run0" / "taxels.json"));
+  EXPECT_EQ(layout["pitch_m"].get<double>(), 0.004);
+  EXPECT_EQ(layout["faces"], "palm");
+  const nlohmann::json& taxels = layout["taxels"];
+  ASSERT_GT(taxels.size(), 100u);
+  const palpate::core::TactileCloud cloud = palpate::core::read_cloud(dir_ / "run0" / "tactile.ply");
+  ASSERT_TRUE(cloud.has_taxel);
+  int from_taxels = 0;
+  for (const palpate::core::TactileSample& sample : cloud.samples) {
+    ASSERT_GE(sample.taxel, -1);
+    ASSERT_LT(sample.taxel, static_cast<int>(taxels.size()));
+    if (sample.taxel < 0) continue;
+    ++from_taxels;
+    EXPECT_EQ(taxels[static_cast<std::size_t>(sample.taxel)]["link"].get<int>(), sample.link);
+  }
+  // The fingers meet the cup's wall within the 2 s.
+  EXPECT_GT(from_taxels, 0);
 }
 
 TEST_F(ExploreCli, RunJsonRecordsThePlacementDrawnForItsSeed) {

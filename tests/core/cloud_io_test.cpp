@@ -25,6 +25,8 @@ TactileCloud random_cloud(std::size_t n, unsigned seed) {
     s.force_N = 0.5 + uniform(rng);
     s.t_s = 1e-3 * static_cast<double>(i);
     s.link = static_cast<std::int32_t>(i % 16);
+    // Every third sample from a link's merged contact (taxel −1).
+    s.taxel = i % 3 == 0 ? -1 : static_cast<std::int32_t>(i % 700);
     cloud.samples.push_back(s);
   }
   return cloud;
@@ -39,6 +41,7 @@ void expect_same_samples(const TactileCloud& a, const TactileCloud& b) {
     EXPECT_NEAR(a.samples[i].force_N, b.samples[i].force_N, 1e-6) << i;
     EXPECT_NEAR(a.samples[i].t_s, b.samples[i].t_s, 1e-6) << i;
     EXPECT_EQ(a.samples[i].link, b.samples[i].link) << i;
+    EXPECT_EQ(a.samples[i].taxel, b.samples[i].taxel) << i;
   }
 }
 
@@ -49,7 +52,7 @@ TEST_P(CloudRoundTrip, KeepsEveryField) {
   const TactileCloud cloud = random_cloud(1000, 7);
   write_cloud(cloud, dir / ("c" + GetParam()));
   const TactileCloud loaded = read_cloud(dir / ("c" + GetParam()));
-  EXPECT_TRUE(loaded.has_normals && loaded.has_force && loaded.has_time && loaded.has_link);
+  EXPECT_TRUE(loaded.has_normals && loaded.has_force && loaded.has_time && loaded.has_link && loaded.has_taxel);
   expect_same_samples(cloud, loaded);
 }
 
@@ -82,7 +85,7 @@ TEST(CloudIo, PlyHeaderUsesTheNamesMeshLabAndCloudCompareRead) {
   EXPECT_NE(header.find("element vertex 2\n"), std::string::npos);
   EXPECT_NE(header.find("property float x\nproperty float y\nproperty float z\n"
                         "property float nx\nproperty float ny\nproperty float nz\n"
-                        "property float force\nproperty float t\nproperty int link\n"),
+                        "property float force\nproperty float t\nproperty int link\nproperty int taxel\n"),
             std::string::npos)
       << header;
 }
@@ -96,9 +99,41 @@ TEST(CloudIo, AsciiPcdWithOnlyXyzGetsDefaults) {
   ASSERT_EQ(cloud.size(), 2u);
   EXPECT_FALSE(cloud.has_normals);
   EXPECT_FALSE(cloud.has_time);
+  EXPECT_FALSE(cloud.has_taxel);
   EXPECT_TRUE(cloud.samples[1].position.isApprox(Eigen::Vector3d(-1, -2, -3)));
   EXPECT_EQ(cloud.samples[1].normal, Eigen::Vector3d::Zero());
   EXPECT_EQ(cloud.samples[1].link, -1);
+  EXPECT_EQ(cloud.samples[1].taxel, -1);
+}
+
+TEST(CloudIo, CloudsWrittenBeforeTheTaxelFieldReadWithoutIt) {
+  // palpate's record before taxels: x y z normal_x normal_y normal_z force t link.
+  const auto dir = fresh_dir("cloud_no_taxel");
+  std::ofstream(dir / "old.pcd") << "VERSION 0.7\nFIELDS x y z normal_x normal_y normal_z force t link\n"
+                                    "SIZE 4 4 4 4 4 4 4 4 4\nTYPE F F F F F F F F I\nCOUNT 1 1 1 1 1 1 1 1 1\n"
+                                    "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n0.1 0.2 0.3 0 0 1 0.5 0.25 7\n";
+  std::ofstream(dir / "old.ply") << "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                    "property float z\nproperty int link\nend_header\n0.1 0.2 0.3 7\n";
+  for (const char* name : {"old.pcd", "old.ply"}) {
+    const TactileCloud cloud = read_cloud(dir / name);
+    ASSERT_EQ(cloud.size(), 1u) << name;
+    EXPECT_TRUE(cloud.has_link) << name;
+    EXPECT_FALSE(cloud.has_taxel) << name;
+    EXPECT_EQ(cloud.samples[0].link, 7) << name;
+    EXPECT_EQ(cloud.samples[0].taxel, -1) << name;
+  }
+}
+
+TEST(CloudIo, ATaxelThatIsNotAWholeNumberIsRefused) {
+  const auto dir = fresh_dir("cloud_bad_taxel");
+  std::ofstream(dir / "bad.ply") << "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                                    "property float z\nproperty float taxel\nend_header\n0.1 0.2 0.3 2.5\n";
+  try {
+    static_cast<void>(read_cloud(dir / "bad.ply"));
+    ADD_FAILURE() << "read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("taxel 2.5 is not a whole number"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CloudIo, BinaryPcdWithDoublesAndArrayField) {

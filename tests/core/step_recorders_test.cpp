@@ -149,5 +149,24 @@ TEST(TactileCloudRecorder, KeepsEveryContactWithItsTimeAndWritesReadableClouds) 
   }
 }
 
+TEST(TactileCloudRecorder, WithATaxelSkinKeepsTheTaxelSamplesNotTheContacts) {
+  const fs::path dir = palpate::testing::fresh_test_dir();
+  TactileCloudRecorder recorder({dir / "cloud.ply"});
+  const std::vector<Contact> one = {contact(4, 0.6)};
+  const std::vector<TactileSample> taxels = {
+      TactileSample{Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d::UnitZ(), 0.2, 0.5, 4, 17},
+      TactileSample{Eigen::Vector3d(0.2, 0, 0), Eigen::Vector3d::UnitZ(), 0.4, 0.5, 4, 18}};
+  recorder.record(StepRecord{0.5, one, {}, 0, true, taxels});
+  // A step of a taxel skin with nothing that moved records nothing.
+  recorder.record(StepRecord{0.501, one, {}, 0, true, {}});
+  recorder.finish();
+  const TactileCloud cloud = read_cloud(dir / "cloud.ply");
+  ASSERT_EQ(cloud.size(), 2u);
+  EXPECT_EQ(cloud.samples[0].taxel, 17);
+  EXPECT_EQ(cloud.samples[1].taxel, 18);
+  EXPECT_NEAR(cloud.samples[1].force_N, 0.4, 1e-6);
+  EXPECT_EQ(cloud.samples[1].link, 4);
+}
+
 }  // namespace
 }  // namespace palpate::core

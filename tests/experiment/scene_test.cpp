@@ -116,6 +116,27 @@ TEST(Scene, ReadsTheSkinsCompliance) {
   EXPECT_EQ(rigid.skin_damping_N_s_m, 50.0);
 }
 
+TEST(Scene, ReadsTheTaxelSkin) {
+  const Scene plain = parse_scene(edited("  force_noise_N", "  force_noise_N: 0.01"), kSource);
+  EXPECT_EQ(plain.sensor.taxel_pitch_m, 0.0);
+  const Scene taxels = parse_scene(edited("  force_noise_N", "  taxel_pitch_m: 0.004\n  taxel_faces: all\n"
+                                                             "  taxel_compression_m: 0.002\n  taxel_min_move_m: 0"),
+                                   kSource);
+  EXPECT_EQ(taxels.sensor.taxel_pitch_m, 0.004);
+  EXPECT_EQ(taxels.sensor.taxel_faces, sim::TaxelFaces::all);
+  EXPECT_EQ(taxels.sensor.taxel_compression_m, 0.002);
+  EXPECT_EQ(taxels.sensor.taxel_min_move_m, 0.0);
+  expect_error(edited("  force_noise_N", "  taxel_pitch_m: 0.0005"), "16:",
+               "key 'sensor.taxel_pitch_m': must be 0 (no taxels) or in [0.001, 0.02], got 0.0005");
+  expect_error(edited("  force_noise_N", "  taxel_pitch_m: -1"), "16:", "key 'sensor.taxel_pitch_m': must be 0");
+  expect_error(edited("  force_noise_N", "  taxel_faces: back"), "16:",
+               "key 'sensor.taxel_faces': expected palm or all, got 'back'");
+  expect_error(edited("  force_noise_N", "  taxel_compression_m: 0"), "16:",
+               "key 'sensor.taxel_compression_m': must be in [0.0001, 0.01], got 0");
+  expect_error(edited("  force_noise_N", "  taxel_min_move_m: 0.5"), "16:",
+               "key 'sensor.taxel_min_move_m': must be in [0, 0.1], got 0.5");
+}
+
 TEST(Scene, UnknownKeyNamesFileLineAndKey) {
   expect_error(edited("  force_noise_N", "  force_noice_N: 0.01"), "16:", "unknown key 'sensor.force_noice_N'");
   expect_error(edited("seed: 42", "sed: 42"), "24:", "unknown key 'sed'");

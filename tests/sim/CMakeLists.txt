@@ -5,6 +5,8 @@ palpate_test(world_test.cpp palpate_sim)
 palpate_test(world_hold_press_test.cpp palpate_sim)
 palpate_test(tactile_skin_test.cpp palpate_sim)
 palpate_test(tactile_skin_sliding_test.cpp palpate_sim)
+palpate_test(taxel_layout_test.cpp palpate_sim)
+palpate_test(taxel_skin_test.cpp palpate_sim)
 palpate_test(episode_test.cpp palpate_sim)
 # White-box: sim/'s private Bullet kernels.
 palpate_test(arm_ik_test.cpp palpate_sim)
