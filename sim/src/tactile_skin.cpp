@@ -17,6 +17,18 @@ namespace {
 constexpr double kQueryFacingCos = 0.2;
 /// A pressed taxel faces the surface it senses within 60°.
 constexpr double kFacingCos = 0.5;
+/// Taxels farther than this plus the compression from the plane of the
+/// link's contact are not queried, m. The object's surface under one link
+/// leaves that plane by less (a concave cup wall of 70 mm radius by 3 mm at
+/// 20 mm from the contact), and a far taxel's query is the slow kind: the
+/// tree is searched out to its distance.
+constexpr double kQueryPlaneMargin_m = 0.005;
+/// A taxel that moved less than this since its last query keeps that
+/// query's face, m: the distance query is most of the taxels' cost, and a
+/// pressed link moves a few µm a step. Its closest point slides in the
+/// face's plane meanwhile, so the gap stays exact on a flat face and a
+/// sample lies at most this far from where a new query would put it.
+constexpr double kRequery_m = 1e-4;
 
 const Eigen::Vector3d kNotRecorded = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 
@@ -62,9 +74,10 @@ TactileSkin::TactileSkin(const RobotModel& model, const SensorModel& sensor, dou
       first_taxel_.push_back(static_cast<int>(taxels_.size()));
     }
     const std::size_t n = taxels_.size();
-    taxel_face_.assign(n, -1);
+    taxel_query_.assign(n, TaxelQuery{});
     taxel_last_world_.assign(n, kNotRecorded);
     link_last_world_.assign(model.links.size(), kNotRecorded);
+    link_face_.assign(model.links.size(), -1);
     taxel_force_N_.assign(n, 0.0);
     taxel_weight_m_.assign(n, 0.0);
     taxel_point_object_.assign(n, Eigen::Vector3d::Zero());
@@ -89,7 +102,8 @@ void TactileSkin::set_object(const core::TriangleMesh& mesh, const Eigen::Isomet
   }
   object_ = std::make_unique<ObjectSurface>(
       ObjectSurface{geometry::SurfaceDistanceTree(mesh), std::move(normals), T_world_object, T_world_object.inverse()});
-  std::fill(taxel_face_.begin(), taxel_face_.end(), -1);
+  std::fill(taxel_query_.begin(), taxel_query_.end(), TaxelQuery{});
+  std::fill(link_face_.begin(), link_face_.end(), -1);
 }
 
 std::span<const core::Contact> TactileSkin::sense(const World& world) {
@@ -146,29 +160,43 @@ std::span<const core::TactileSample> TactileSkin::sense_taxels(std::span<const E
     const int last = first_taxel_[static_cast<std::size_t>(link) + 1];
     const Eigen::Isometry3d T_object_link = object.T_object_world * T_world_link[static_cast<std::size_t>(link)];
     const Eigen::Vector3d contact_normal_object = object.T_object_world.linear() * contact.normal;
+    const Eigen::Vector3d contact_point_object = object.T_object_world * contact.position;
     double weight_sum_m = 0.0;
-    int hint = -1;
+    // The search starts from a face near the link: the last one its taxels
+    // found, or, for a link new to the object, the one under its contact.
+    int& hint = link_face_[static_cast<std::size_t>(link)];
+    if (hint < 0) hint = object.tree.closest_point(contact_point_object).face;
     for (int t = first; t < last; ++t) {
       taxel_weight_m_[t] = 0.0;
       const Taxel& taxel = taxels_[static_cast<std::size_t>(t)];
       const Eigen::Vector3d n_object = T_object_link.linear() * taxel.n_link;
       if (n_object.dot(contact_normal_object) > -kQueryFacingCos) continue;
       const Eigen::Vector3d p_object = T_object_link * taxel.p_link;
-      if (taxel_face_[t] >= 0) hint = taxel_face_[t];
-      const geometry::SurfacePoint closest = object.tree.closest_point(p_object, hint);
-      hint = taxel_face_[t] = closest.face;
-      if (closest.distance_m > 2.0 * compression_m) continue;
-      const Eigen::Vector3d& face_normal = object.face_normals[static_cast<std::size_t>(closest.face)];
+      if (std::abs((p_object - contact_point_object).dot(contact_normal_object)) > compression_m + kQueryPlaneMargin_m)
+        continue;
+      TaxelQuery& query = taxel_query_[static_cast<std::size_t>(t)];
+      if (!(query.face >= 0 && (p_object - query.p_object).squaredNorm() < kRequery_m * kRequery_m)) {
+        if (query.face >= 0) hint = query.face;
+        const geometry::SurfacePoint closest = object.tree.closest_point(p_object, hint);
+        query = TaxelQuery{p_object, closest.point, closest.face};
+      }
+      hint = query.face;
+      const Eigen::Vector3d& face_normal = object.face_normals[static_cast<std::size_t>(query.face)];
+      // Within kRequery_m of its query the surface is taken as the query's
+      // face plane: the closest point moves with the taxel along it.
+      const Eigen::Vector3d moved = p_object - query.p_object;
+      const Eigen::Vector3d point = query.point + moved - moved.dot(face_normal) * face_normal;
+      const Eigen::Vector3d offset = p_object - point;
+      if (offset.squaredNorm() > 4.0 * compression_m * compression_m) continue;
       if (n_object.dot(face_normal) > -kFacingCos) continue;
       // The surface along the taxel's normal: the closest point must lie
       // (nearly) straight under the taxel, not beside it past an edge.
-      const Eigen::Vector3d offset = p_object - closest.point;
       const double gap_m = offset.dot(face_normal);
       if (gap_m > compression_m || gap_m < -compression_m) continue;
       const double lateral_m = (offset - gap_m * face_normal).norm();
       if (lateral_m > 0.5 * std::abs(gap_m) + 0.1 * compression_m) continue;
       taxel_weight_m_[t] = compression_m - gap_m;
-      taxel_point_object_[t] = closest.point;
+      taxel_point_object_[t] = point;
       taxel_normal_object_[t] = face_normal;
       weight_sum_m += taxel_weight_m_[t];
     }

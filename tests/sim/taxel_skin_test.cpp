@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "palpate/geometry/surface_distance.hpp"
 #include "palpate/sim/multibody_dynamics.hpp"
 #include "palpate/sim/tactile_skin.hpp"
 #include "palpate/sim/urdf_loader.hpp"
@@ -168,6 +169,53 @@ TEST(TaxelSkin, SamplesLieOnThePlaneAndRepeatOnlyWhenATaxelMoves) {
     T_world_link[1].translation().x() = base_pose().translation().x() + 0.0003 * (k + 1);
   }
   EXPECT_EQ(samples_per_step, (std::vector<int>{35, 0, 0, 0, 35, 0, 0, 0, 35}));
+}
+
+TEST(TaxelSkin, SamplesStayOnACurvedSurfaceAsThePadSlidesSlowlyOverIt) {
+  // The pad's palm face rolled slowly over the top of a ball of 5 cm
+  // (a faceted mesh), 20 µm a step for 1000 steps: every sample lies on the
+  // mesh, however many steps reuse a taxel's last query: a reused query
+  // slides its point along its face's plane for less than 0.1 mm, and the
+  // facets (2.7 mm) bend by 0.05 rad, so within 10 µm.
+  const RobotModel model = pad_on_lever();
+  const double radius_m = 0.05;
+  const core::TriangleMesh ball = testing::icosphere(radius_m, 4);
+  TactileSkin skin(model, SensorModel{.taxel_pitch_m = kPitch_m, .taxel_min_move_m = 0.0}, 1e-3, 1);
+  skin.set_object(ball, Eigen::Isometry3d::Identity());
+  const geometry::SurfaceDistanceTree tree(ball);
+  std::vector<Eigen::Isometry3d> T_world_link(2, Eigen::Isometry3d::Identity());
+  double worst_m = 0.0;
+  std::size_t samples = 0;
+  for (int k = 0; k < 1000; ++k) {
+    // The pad's centre on the ball at polar angle θ (about y), its palm side
+    // (link +x) toward the centre, 5 µm into the mesh's facets' hull.
+    const double theta_rad = -0.2 + 0.4 * k / 1000.0;
+    const Eigen::Vector3d out(std::sin(theta_rad), 0.0, std::cos(theta_rad));
+    Eigen::Isometry3d T_world_pad = Eigen::Isometry3d::Identity();
+    T_world_pad.linear().col(0) = -out;
+    T_world_pad.linear().col(1) = Eigen::Vector3d::UnitY();
+    T_world_pad.linear().col(2) = (-out).cross(Eigen::Vector3d::UnitY());
+    T_world_pad.translation() = (radius_m + 0.5 * kPadSize_m.x() - 5e-6) * out;
+    // The link frame sits 1 m behind the pad along its z.
+    T_world_link[1] = T_world_pad * Eigen::Translation3d(0, 0, -1.0);
+    LinkContactPoint point;
+    point.link = 1;
+    point.object = 0;
+    point.p_object_world = radius_m * out;
+    point.normal_world = out;
+    point.distance_m = -5e-6;
+    point.impulse_N_s = 0.5e-3;
+    skin.sense(std::vector<LinkContactPoint>{point});
+    for (const core::TactileSample& sample : skin.sense_taxels(T_world_link, 0.001 * k)) {
+      ++samples;
+      Eigen::MatrixX3d at(1, 3);
+      at.row(0) = sample.position.transpose();
+      worst_m = std::max(worst_m, tree.distances(at)[0]);
+    }
+  }
+  std::printf("%zu samples, the farthest %.3g m off the mesh\n", samples, worst_m);
+  EXPECT_GT(samples, 1000u);
+  EXPECT_LT(worst_m, 1e-5);
 }
 
 TEST(TaxelSkin, AContactNoTaxelSeesGivesTheLinksMergedSample) {

@@ -161,8 +161,18 @@ class TactileSkin {
   /// taxels_[first_taxel_[link] .. first_taxel_[link + 1]) belong to link; size num links + 1.
   std::vector<int> first_taxel_;
   std::unique_ptr<ObjectSurface> object_;
-  /// Per taxel: the object face of its last closest point (a hint for the next search), −1 before any.
-  std::vector<int> taxel_face_;
+  /// A taxel's last distance query, object frame.
+  struct TaxelQuery {
+    /// Where the taxel was, m.
+    Eigen::Vector3d p_object = Eigen::Vector3d::Zero();
+    /// Its closest point on the object then, m.
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    /// The face holding it; −1 before any query.
+    int face = -1;
+  };
+  std::vector<TaxelQuery> taxel_query_;
+  /// Per link: the object face its taxels found last, −1 before any.
+  std::vector<int> link_face_;
   /// Per taxel: where its last recorded sample lies, world frame, m (NaN before any).
   std::vector<Eigen::Vector3d> taxel_last_world_;
   /// Per link: the same for its merged contact recorded in place of taxels.
