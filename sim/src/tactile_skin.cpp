@@ -50,7 +50,7 @@ void SensorModel::validate() const {
 /// The object's surface as the taxels query it, in the object's frame.
 struct TactileSkin::ObjectSurface {
   geometry::SurfaceDistanceTree tree;
-  /// Unit normal of each mesh face (zero for a face without area), object frame.
+  /// Unit normal of each mesh face by its winding (zero for a face without area), object frame.
   std::vector<Eigen::Vector3d> face_normals;
   Eigen::Isometry3d T_world_object;
   Eigen::Isometry3d T_object_world;
@@ -181,7 +181,10 @@ std::span<const core::TactileSample> TactileSkin::sense_taxels(std::span<const E
         query = TaxelQuery{p_object, closest.point, closest.face};
       }
       hint = query.face;
-      const Eigen::Vector3d& face_normal = object.face_normals[static_cast<std::size_t>(query.face)];
+      // Out of the object on the side the link is: the contact's normal
+      // (Bullet's) tells, so a mesh wound either way senses alike.
+      const Eigen::Vector3d& wound_normal = object.face_normals[static_cast<std::size_t>(query.face)];
+      const Eigen::Vector3d face_normal = wound_normal.dot(contact_normal_object) < 0.0 ? -wound_normal : wound_normal;
       // Within kRequery_m of its query the surface is taken as the query's
       // face plane: the closest point moves with the taxel along it.
       const Eigen::Vector3d moved = p_object - query.p_object;

@@ -218,6 +218,28 @@ TEST(TaxelSkin, SamplesStayOnACurvedSurfaceAsThePadSlidesSlowlyOverIt) {
   EXPECT_LT(worst_m, 1e-5);
 }
 
+TEST(TaxelSkin, AMeshWoundTheOtherWaySensesAlike) {
+  // The plane's faces turned over (normals −z): the link's contact, from
+  // above, says which side is out.
+  const RobotModel model = pad_on_lever();
+  core::TriangleMesh plane = testing::flat_square(0.2, 4);
+  plane.faces.col(1).swap(plane.faces.col(2));
+  TactileSkin skin(model, SensorModel{.taxel_pitch_m = kPitch_m}, 1e-3, 1);
+  skin.set_object(plane, Eigen::Isometry3d::Identity());
+  std::vector<Eigen::Isometry3d> T_world_link(2, Eigen::Isometry3d::Identity());
+  T_world_link[1].linear() = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  T_world_link[1].translation() = Eigen::Vector3d(-1.0, 0.0, 0.002 - 5e-6);
+  LinkContactPoint point;
+  point.link = 1;
+  point.object = 0;
+  point.distance_m = -5e-6;
+  point.impulse_N_s = 0.5e-3;
+  skin.sense(std::vector<LinkContactPoint>{point});
+  const auto samples = skin.sense_taxels(T_world_link, 0.0);
+  ASSERT_EQ(samples.size(), 35u);
+  for (const core::TactileSample& sample : samples) EXPECT_TRUE(sample.normal.isApprox(Eigen::Vector3d::UnitZ()));
+}
+
 TEST(TaxelSkin, AContactNoTaxelSeesGivesTheLinksMergedSample) {
   // The pad's back (its −x face, no taxels with palm faces) on the plane.
   const RobotModel model = pad_on_lever();

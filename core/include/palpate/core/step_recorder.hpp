@@ -28,7 +28,7 @@ struct StepRecord {
   bool taxel_skin = false;
   /// With a taxel skin, the samples sensed at t_s (t_s set), in link and
   /// taxel order; empty otherwise.
-  std::span<const TactileSample> taxel_samples;
+  std::span<const TactileSample> taxel_samples{};
 };
 
 class StepRecorder {
