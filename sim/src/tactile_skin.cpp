@@ -215,7 +215,7 @@ std::span<const core::TactileSample> TactileSkin::sense_taxels(std::span<const E
       if (!moved_enough(p_world, taxel_last_world_[static_cast<std::size_t>(t)])) continue;
       core::TactileSample sample{p_world, object.T_world_object.linear() * taxel_normal_object_[t], taxel_force_N_[t],
                                  t_s, link, t};
-      add_sample_noise(sample);
+      add_position_and_normal_noise(sample.position, sample.normal);
       samples_.push_back(sample);
     }
   }
@@ -228,29 +228,22 @@ bool TactileSkin::moved_enough(const Eigen::Vector3d& p_world, Eigen::Vector3d& 
   return true;
 }
 
-void TactileSkin::add_sample_noise(core::TactileSample& sample) {
-  // As add_noise: draws only for the terms in use, in a fixed order.
-  if (sensor_.position_noise_m > 0.0)
-    for (int axis = 0; axis < 3; ++axis) sample.position[axis] += sensor_.position_noise_m * standard_normal_(random_);
-  if (sensor_.normal_noise > 0.0) {
-    Eigen::Vector3d noisy = sample.normal;
-    for (int axis = 0; axis < 3; ++axis) noisy[axis] += sensor_.normal_noise * standard_normal_(random_);
-    if (noisy.norm() > 0.0) sample.normal = noisy.normalized();
-  }
+void TactileSkin::add_noise(core::Contact& contact) {
+  add_position_and_normal_noise(contact.position, contact.normal);
+  if (sensor_.force_noise_N > 0.0)
+    contact.force_N = std::max(0.0, contact.force_N + sensor_.force_noise_N * standard_normal_(random_));
 }
 
-void TactileSkin::add_noise(core::Contact& contact) {
+void TactileSkin::add_position_and_normal_noise(Eigen::Vector3d& position, Eigen::Vector3d& normal) {
   // Draws happen only for the noise terms in use, in a fixed order, so a
   // noiseless sensor is exact and equal seeds give equal samples.
   if (sensor_.position_noise_m > 0.0)
-    for (int axis = 0; axis < 3; ++axis) contact.position[axis] += sensor_.position_noise_m * standard_normal_(random_);
+    for (int axis = 0; axis < 3; ++axis) position[axis] += sensor_.position_noise_m * standard_normal_(random_);
   if (sensor_.normal_noise > 0.0) {
-    Eigen::Vector3d noisy = contact.normal;
+    Eigen::Vector3d noisy = normal;
     for (int axis = 0; axis < 3; ++axis) noisy[axis] += sensor_.normal_noise * standard_normal_(random_);
-    if (noisy.norm() > 0.0) contact.normal = noisy.normalized();
+    if (noisy.norm() > 0.0) normal = noisy.normalized();
   }
-  if (sensor_.force_noise_N > 0.0)
-    contact.force_N = std::max(0.0, contact.force_N + sensor_.force_noise_N * standard_normal_(random_));
 }
 
 }  // namespace palpate::sim

@@ -139,15 +139,21 @@ TEST_F(ExploreCli, RunJsonRecordsTheObjectPoseAndTheVersions) {
 }
 
 TEST_F(ExploreCli, ATaxelSkinRecordsItsLayoutAndTaxelSamplesTheSameInEveryRun) {
-  std::string scene = cup_scene("active", "", "index_link_0, middle_link_0, ring_link_0");
-  scene += "sensor: {taxel_pitch_m: 0.004}\n";
+  // Exp 2 on cup4 with taxels and noise, up to 0.7 s after the fingertips meet the
+  // wall (2.8 s): the same seed gives the same cloud.
+  std::string scene = palpate::testing::read_text(fs::path(PALPATE_DATA_DIR) / "scenes/exp2-cup4.yaml");
+  for (std::size_t at = scene.find("../"); at != std::string::npos; at = scene.find("../", at))
+    scene.replace(at, 3, std::string(PALPATE_DATA_DIR) + "/");
+  scene += "sensor: {taxel_pitch_m: 0.004, position_noise_m: 0.0005, normal_noise: 0.01}\n";
   const fs::path file = dir_ / "scene.yaml";
   std::ofstream(file) << scene;
   std::string clouds[2];
   for (int k = 0; k < 2; ++k) {
     const fs::path run = dir_ / ("run" + std::to_string(k));
-    const auto result = palpate::testing::run_palpate(
-        "explore " + palpate::testing::quoted(file) + " --out " + palpate::testing::quoted(run), dir_);
+    const auto result = palpate::testing::run_palpate("explore " + palpate::testing::quoted(file) +
+                                                          " --duration 3.5 --no-occupancy --out " +
+                                                          palpate::testing::quoted(run),
+                                                      dir_);
     ASSERT_EQ(result.exit_code, 0) << result.err;
     clouds[k] = palpate::testing::read_text(run / "tactile.ply");
   }
@@ -168,7 +174,6 @@ TEST_F(ExploreCli, ATaxelSkinRecordsItsLayoutAndTaxelSamplesTheSameInEveryRun) {
     ++from_taxels;
     EXPECT_EQ(taxels[static_cast<std::size_t>(sample.taxel)]["link"].get<int>(), sample.link);
   }
-  // The fingers meet the cup's wall within the 2 s.
   EXPECT_GT(from_taxels, 0);
 }
 

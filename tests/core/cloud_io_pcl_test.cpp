@@ -42,7 +42,8 @@ TEST(CloudIoPcl, PclReadsWhatPalpateWrites) {
     ASSERT_EQ(status, 0) << ext;
     std::vector<std::string> names;
     for (const auto& field : blob.fields) names.push_back(field.name);
-    EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "z", "normal_x", "normal_y", "normal_z", "force", "t", "link"}))
+    EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "z", "normal_x", "normal_y", "normal_z", "force", "t", "link",
+                                               "taxel"}))
         << ext;
     pcl::fromPCLPointCloud2(blob, loaded);
     ASSERT_EQ(loaded.size(), cloud.size()) << ext;

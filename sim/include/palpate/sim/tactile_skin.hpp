@@ -142,7 +142,7 @@ class TactileSkin {
   /// Whether `p_world` is at least taxel_min_move_m from `last_world`
   /// (non-finite: nothing recorded yet), and if so makes it the last.
   bool moved_enough(const Eigen::Vector3d& p_world, Eigen::Vector3d& last_world) const;
-  void add_sample_noise(core::TactileSample& sample);
+  void add_position_and_normal_noise(Eigen::Vector3d& position, Eigen::Vector3d& normal);
 
   struct ObjectSurface;
 
