@@ -14,11 +14,13 @@ add_library(palpate_experiment
   src/taxel_layout_file.cpp
   src/exploration.cpp
   src/touch_strategy.cpp
-  src/random_touch_planner.cpp
+  src/revealed_voxels.cpp
+  src/touch_planner.cpp
   src/run_scoring.cpp
   src/experiment_table.cpp
   src/gnuplot.cpp
   src/box_plots.cpp
+  src/coverage_comparison.cpp
   src/run_view.cpp
   src/headless_browser.cpp
   src/run_figures.cpp

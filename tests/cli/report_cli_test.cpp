@@ -59,8 +59,8 @@ TEST(ReportCli, PrintsAndWritesTheTables) {
   EXPECT_NE(palpate::testing::read_text(dir / "plots" / "contacts.svg").find("<svg"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "plots" / "contacts.svg.tmp"));
   const std::string csv = palpate::testing::read_text(dir / "runs.csv");
-  EXPECT_NE(csv.find(",exp2-cup1,active,1,completed,100,5,0,0.5,0,0.5,0,0.5,1,6.5,,,,2,1\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",exp2-cup1,low-compliance,1,completed,300,2,0,0.25,0,0.25,0,0.25,1,6.5,,,,0,0\n"),
+  EXPECT_NE(csv.find(",exp2-cup1,active,1,completed,100,5,0,0.5,0,0.5,0,0.5,1,6.5,,,,2,1,fixed\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",exp2-cup1,low-compliance,1,completed,300,2,0,0.25,0,0.25,0,0.25,1,6.5,,,,0,0,fixed\n"),
             std::string::npos)
       << csv;
   EXPECT_NE(result.out.find("| Guard: yields / retreats | 2 / 1 | 0 / 0 |"), std::string::npos) << result.out;
@@ -76,6 +76,17 @@ TEST(ReportCli, PlotsIntoADirectoryRelativeToTheWorkingDirectory) {
   EXPECT_EQ(result.err, "");
   for (const char* file : {"contacts.svg", "max_force.svg"}) EXPECT_TRUE(fs::exists(dir / "plots" / file)) << file;
   EXPECT_FALSE(fs::exists(dir / "plots" / ".gnuplot.log"));
+}
+
+TEST(ReportCli, ReadsTheRunsOfASweepsOutputDirectory) {
+  const fs::path dir = palpate::testing::fresh_dir("report_cli_sweep");
+  write_run(dir / "sweep" / "a", "active", 100, 5, 0.5);
+  write_run(dir / "sweep" / "b", "low-compliance", 300, 2, 0.25);
+  fs::create_directories(dir / "sweep" / "plots");
+  const auto result = palpate::testing::run_palpate("report " + quoted(dir / "sweep"), dir);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("| | active | low-compliance |"), std::string::npos) << result.out;
+  EXPECT_NE(result.out.find("| runs / steps in contact | 1 / 100 | 1 / 300 |"), std::string::npos) << result.out;
 }
 
 TEST(ReportCli, RejectsARunWithoutItsRecordAndWritesNothing) {
