@@ -75,16 +75,20 @@ TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesA
   // Planned below the floor: the arm task shifts the press to where the descent touched.
   EXPECT_NEAR((pressed - down).head<2>().norm(), 0.0, 1e-12);
   EXPECT_NEAR(down.z() - pressed.z(), TouchOptions{}.press_m, 1e-12);
-  ASSERT_EQ(touches.approaches().size(), 1u);
-  EXPECT_EQ(touches.approaches()[0].outcome, "unfinished");
-  EXPECT_FALSE(touches.approaches()[0].score) << "random scores nothing";
+  // Draws the arm cannot reach come first, if any (how many depends on the
+  // inverse kinematics' round-off), then the touch made.
+  ASSERT_GE(touches.approaches().size(), 1u);
+  const std::size_t made = touches.approaches().size() - 1;
+  for (std::size_t k = 0; k < made; ++k) EXPECT_EQ(touches.approaches()[k].outcome, "unreachable");
+  EXPECT_EQ(touches.approaches()[made].outcome, "unfinished");
+  EXPECT_FALSE(touches.approaches()[made].score) << "random scores nothing";
   EXPECT_EQ(touches.touches(), 1);
 
   // The descent (reference 2) touched; the press ends on a surface felt
   // sloping 0.3 rad about the palm's y: the stroke pulls the hand back
   // (against its fingers, the palm's x) along that slope.
   touches.reference_ended(2, control::ReferenceEnd::touched, 1.0);
-  EXPECT_EQ(touches.approaches()[0].outcome, "touched");
+  EXPECT_EQ(touches.approaches()[made].outcome, "touched");
   const Eigen::Vector3d normal = Eigen::AngleAxisd(0.3, R.col(1)) * Eigen::Vector3d::UnitZ();
   std::vector<core::Contact> felt(1);
   felt[0].link = layout.tactile_surfaces.front().link;
