@@ -271,9 +271,7 @@ ExploreResult explore(const Scene& scene_in, const std::filesystem::path& out_di
                                  : "";
     info.events.push_back({event.t_s, control::arm_event_name(event.kind), link, event.force_N});
   }
-  if (prepared.planner)
-    for (const Approach& approach : prepared.planner->approaches())
-      info.approaches.push_back({approach.t_s, approach.T_world_palm, approach.score, approach.outcome});
+  if (prepared.planner) info.approaches = prepared.planner->approaches();
   run.commit(info);
   return {run.final_path(), info};
 }

@@ -29,10 +29,11 @@ struct RunEvent {
   bool operator==(const RunEvent&) const = default;
 };
 
-/// An approach a touch planner chose (touch_planner.hpp's Approach).
+/// An approach a touch planner drew (touch_planner.hpp).
 struct RunApproach {
+  /// When it was drawn, s.
   double t_s = 0.0;
-  /// The palm's frame above the approach point (world); run.json writes its xyz and rpy.
+  /// The palm's frame at the approach's entry (world); run.json writes its xyz and rpy.
   Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
   /// null in run.json when the planner gives none (random).
   std::optional<double> score;

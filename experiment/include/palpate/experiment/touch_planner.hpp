@@ -46,6 +46,7 @@
 
 #include "palpate/control/arm_task.hpp"
 #include "palpate/core/step_recorder.hpp"
+#include "palpate/experiment/run_record.hpp"
 #include "palpate/experiment/scene.hpp"
 #include "palpate/reconstruct/occupancy.hpp"
 #include "palpate/sim/robot_model.hpp"
@@ -86,20 +87,13 @@ struct TouchOptions {
   void validate() const;
 };
 
-/// One approach chosen, as run.json records it.
-struct Approach {
-  /// When it was chosen, s.
-  double t_s = 0.0;
-  /// The palm's frame at the approach's entry (world); its z axis is the
-  /// approach direction.
-  Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
-  /// next-best-touch's score of it (unknown voxels expected, over travel); none for random.
-  std::optional<double> score;
-  /// "touched" (the descent ended on contact), "no_contact" (it reached the
-  /// far side or timed out), "unreachable" (not executed), or "unfinished"
-  /// (the budget ended before the descent did).
-  std::string outcome;
-};
+/// Each approach drawn is recorded as run.json records it (RunApproach):
+/// T_world_palm is the palm at the entry, its z axis the approach direction;
+/// the score is next-best-touch's (unknown voxels expected, over travel),
+/// none for random; the outcome "touched" (the descent ended on contact),
+/// "no_contact" (it reached the far side or timed out), "unreachable" (not
+/// executed) or "unfinished" (the budget ended before the descent did).
+using Approach = RunApproach;
 
 /// The robot's kinematics as the planner may use them.
 struct TouchKinematics {
