@@ -3,6 +3,7 @@ add_library(palpate_core
   src/input_file.cpp
   src/yaml_keys.cpp
   src/option_check.cpp
+  src/utf8_text.cpp
   src/temporary_paths.cpp
   src/atomic_file.cpp
   src/triangle_mesh.cpp

@@ -15,6 +15,7 @@
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/mesh_io.hpp"
 #include "palpate/core/text_file.hpp"
+#include "palpate/core/utf8_text.hpp"
 
 namespace palpate::sim {
 namespace {
@@ -339,6 +340,7 @@ class UrdfConverter {
 }  // namespace
 
 RobotModel parse_urdf(const std::string& urdf_xml, const std::filesystem::path& source) {
+  core::require_utf8_text(urdf_xml, source);
   XmlExtras extras = read_xml_extras(urdf_xml, source);
   const urdf::ModelInterfaceSharedPtr urdf = parse_with_urdfdom(urdf_xml, source);
   return UrdfConverter(*urdf, std::move(extras), source).convert();

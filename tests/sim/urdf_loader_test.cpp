@@ -45,6 +45,13 @@ TEST(UrdfLoader, MalformedXmlNamesFileAndLine) {
   EXPECT_THAT(message, AllOf(HasSubstr(file.string()), HasSubstr("XML error"), HasSubstr(":3:")));
 }
 
+TEST(UrdfLoader, InvalidUtf8IsRefusedBeforeTheXmlParser) {
+  // TinyXML reads past the end of the text on a truncated sequence.
+  std::filesystem::path file;
+  const std::string message = load_error("<robot name=\"r\">\n  <link name=\"a\xF0\xFF\"/>\n</robot>\n", &file);
+  EXPECT_THAT(message, AllOf(HasSubstr(file.string() + ":2:"), HasSubstr("not valid UTF-8")));
+}
+
 TEST(UrdfLoader, NoRobotElement) {
   EXPECT_THAT(load_error("<model/>"), HasSubstr("no <robot> element"));
 }
