@@ -14,6 +14,7 @@ add_library(palpate_experiment
   src/taxel_layout_file.cpp
   src/exploration.cpp
   src/touch_strategy.cpp
+  src/touch_options.cpp
   src/revealed_voxels.cpp
   src/touch_planner.cpp
   src/run_scoring.cpp

@@ -172,7 +172,7 @@ PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
     prepared.planner = std::make_unique<TouchPlanner>(
         strategy == "random" ? TouchChoice::random : TouchChoice::next_best, *scene.exploration->region,
         TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q0},
-        std::move(tactile_links), scene.seed);
+        std::move(tactile_links), scene.seed, scene.exploration->touch);
     touches = prepared.planner->first_references();
     if (touches.empty())
       throw core::InputError(scene.file, "exploration.region: the arm reaches no approach drawn in the region");

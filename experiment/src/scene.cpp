@@ -79,8 +79,41 @@ void read_sensor(const Reader& r, const YAML::Node& sensor, Scene& scene) {
 /// The largest exploration budget, s (half an hour of simulated time).
 constexpr double kMaxBudget_s = 1800.0;
 
+void read_touch(const Reader& r, const YAML::Node& touch, TouchOptions& options, Scene& scene) {
+  r.check_map(touch, "exploration.touch",
+              {"clearance_m", "press_m", "stroke_m", "max_yaw_rad", "max_tilt_rad", "max_draws", "candidates",
+               "map_resolution_m", "travel_scale_m", "descent_speed_fraction", "press_speed_fraction",
+               "stroke_speed_fraction"});
+  const auto number = [&](const char* key, double& value) {
+    if (const YAML::Node v = touch[key])
+      read_setting(r, v, std::string("exploration.touch.") + key, (std::string("TouchOptions::") + key).c_str(), value,
+                   scene);
+  };
+  const auto count = [&](const char* key, int& value) {
+    if (const YAML::Node v = touch[key]) {
+      const std::string path = std::string("exploration.touch.") + key;
+      const std::uint64_t read = r.count(v, path);
+      if (read > 100000) r.fail(v, "key '" + path + "': at most 100000, got " + v.Scalar());
+      value = static_cast<int>(read);
+      scene.written.add(std::string("TouchOptions::") + key, path, r.source(), r.line(v));
+    }
+  };
+  number("clearance_m", options.clearance_m);
+  number("press_m", options.press_m);
+  number("stroke_m", options.stroke_m);
+  number("max_yaw_rad", options.max_yaw_rad);
+  number("max_tilt_rad", options.max_tilt_rad);
+  count("max_draws", options.max_draws);
+  count("candidates", options.candidates);
+  number("map_resolution_m", options.map_resolution_m);
+  number("travel_scale_m", options.travel_scale_m);
+  number("descent_speed_fraction", options.descent_speed_fraction);
+  number("press_speed_fraction", options.press_speed_fraction);
+  number("stroke_speed_fraction", options.stroke_speed_fraction);
+}
+
 void read_exploration(const Reader& r, const YAML::Node& exploration, Scene& scene) {
-  r.check_map(exploration, "exploration", {"strategy", "region", "budget_s", "parameters"});
+  r.check_map(exploration, "exploration", {"strategy", "region", "budget_s", "parameters", "touch"});
   scene.exploration = Scene::Exploration{};  // not emplace(): see the region below
   Scene::Exploration& read = *scene.exploration;
   const YAML::Node strategy = r.required(exploration, "exploration", "strategy");
@@ -109,6 +142,7 @@ void read_exploration(const Reader& r, const YAML::Node& exploration, Scene& sce
       read.planner_parameters[key] = {r.text(it->second, "exploration.parameters." + key), r.line(it->first)};
     }
   }
+  if (const YAML::Node touch = exploration["touch"]) read_touch(r, touch, read.touch, scene);
   const YAML::Node budget = exploration["budget_s"];
   if (!budget) {
     if (read.strategy != "fixed")
@@ -242,6 +276,7 @@ void validate_scene_settings(const Scene& scene) {
     scene.object_placement_noise.validate();
     scene_world_options(scene).validate();
     sim::EpisodeOptions{.duration_s = scene.duration_s}.validate();
+    if (scene.exploration) scene.exploration->touch.validate();
   });
 }
 

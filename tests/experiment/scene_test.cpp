@@ -224,6 +224,30 @@ TEST(Scene, BadExplorationNamesFileLineAndKey) {
                "key 'duration_s': must be in (0, 1800], got 0");
 }
 
+TEST(Scene, ReadsTheTouchAndNamesItsBadKeys) {
+  const std::string region = "  region: {center: [0, 0, 0.06], size: [0.3, 0.3, 0.15]}";
+  const auto with_touch = [&](const std::string& touch) {
+    return exploring("  strategy: next-best-touch", region, "  budget_s: 10\n  touch: " + touch);
+  };
+  const Scene scene = parse_scene(with_touch("{press_m: 0.05, stroke_m: 0, candidates: 12, max_tilt_rad: 0.3}"), kSource);
+  const TouchOptions& touch = scene.exploration->touch;
+  EXPECT_EQ(touch.press_m, 0.05);
+  EXPECT_EQ(touch.stroke_m, 0.0);
+  EXPECT_EQ(touch.candidates, 12);
+  EXPECT_EQ(touch.max_tilt_rad, 0.3);
+  EXPECT_EQ(touch.clearance_m, TouchOptions{}.clearance_m);  // unwritten keys keep the defaults
+  EXPECT_EQ(parse_scene(exploring("  strategy: random", region, "  budget_s: 10"), kSource).exploration->touch.press_m,
+            TouchOptions{}.press_m);
+
+  expect_error(with_touch("{press: 0.05}"), "27:", "unknown key 'exploration.touch.press'");
+  expect_error(with_touch("{press_m: -0.01}"), "27:", "exploration.touch.press_m");
+  expect_error(with_touch("{max_tilt_rad: 2}"), "27:", "exploration.touch.max_tilt_rad");
+  expect_error(with_touch("{candidates: 2.5}"), "27:", "key 'exploration.touch.candidates': expected a non-negative integer");
+  expect_error(with_touch("{candidates: 60}"), "27:", "exploration.touch.candidates");  // more than max_draws
+  expect_error(with_touch("{stroke_speed_fraction: 0}"), "27:", "exploration.touch.stroke_speed_fraction");
+  expect_error(with_touch("[1, 2]"), "27:", "key 'exploration.touch': expected a map");
+}
+
 TEST(Scene, ReadsHandPosturesAndChecksTheReferencesThatNameThem) {
   const std::string with_posture =
       edited("object:", "hand_postures:\n  closed: {index_joint_0: -0.4}\nobject:");

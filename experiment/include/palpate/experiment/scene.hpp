@@ -55,6 +55,13 @@
 //     parameters: {arm_speed_m_s: 0.05}
 //                                  # optional; controller parameters over
 //                                  #   controller.parameters when a planner runs
+//     touch: {press_m: 0.03, stroke_m: 0.12}
+//                                  # optional; the planners' touch (TouchOptions in
+//                                  #   experiment/touch_options.hpp, one key per field:
+//                                  #   clearance_m, press_m, stroke_m, max_yaw_rad,
+//                                  #   max_tilt_rad, max_draws, candidates,
+//                                  #   map_resolution_m, travel_scale_m and the
+//                                  #   descent/press/stroke_speed_fraction)
 //                                  # with it, `references` may be absent (planners ignore them)
 //   seed: 1                        # optional; default 0; seeds the sensor noise and
 //                                  #   the object's placement noise
@@ -81,6 +88,7 @@
 
 #include "palpate/core/option_check.hpp"
 #include "palpate/experiment/object_placement.hpp"
+#include "palpate/experiment/touch_options.hpp"
 #include "palpate/sim/robot_model.hpp"
 #include "palpate/sim/tactile_skin.hpp"
 #include "palpate/sim/world.hpp"
@@ -155,6 +163,8 @@ struct Scene {
       int line = 0;
     };
     std::map<std::string, Parameter> planner_parameters;
+    /// The planners' touch (`touch`).
+    TouchOptions touch;
   };
   std::optional<Exploration> exploration;
   /// The run's simulated duration, s: `duration_s`, or the exploration's `budget_s`.

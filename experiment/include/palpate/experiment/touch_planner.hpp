@@ -48,44 +48,11 @@
 #include "palpate/core/step_recorder.hpp"
 #include "palpate/experiment/run_record.hpp"
 #include "palpate/experiment/scene.hpp"
+#include "palpate/experiment/touch_options.hpp"
 #include "palpate/reconstruct/occupancy.hpp"
 #include "palpate/sim/robot_model.hpp"
 
 namespace palpate::experiment {
-
-struct TouchOptions {
-  /// Gap between the hand and the region's box before and after each touch, m; > 0.
-  double clearance_m = 0.02;
-  /// How far the palm goes on along the approach after the first touch, so
-  /// that more links than the first reach the surface, m; ≥ 0.
-  double press_m = 0.03;
-  /// Length of the stroke along the surface after the press, m; ≥ 0.
-  double stroke_m = 0.12;
-  /// The palm's yaw about the approach is drawn in [−max_yaw_rad, max_yaw_rad]; ≥ 0.
-  double max_yaw_rad = 0.785;
-  /// The approach's angle from straight down is drawn uniformly in
-  /// [0, max_tilt_rad]; in [0, 1.2].
-  double max_tilt_rad = 0.6;
-  /// Draws per touch before the planner gives up (the arm then holds), > 0.
-  int max_draws = 50;
-  /// next-best-touch: approaches drawn and scored per touch, in [1, max_draws].
-  int candidates = 40;
-  /// next-best-touch: voxel edge of the planner's occupancy map, m; in [0.002, 0.05].
-  double map_resolution_m = 0.01;
-  /// next-best-touch: a candidate's score is divided by 1 + (distance from
-  /// the palm to its entry) / travel_scale_m, so that of two equal
-  /// candidates the nearer wins; > 0.
-  double travel_scale_m = 0.3;
-  /// Fractions of the arm's speed (its travel speed) for the descent where
-  /// the object may be, the press and the stroke, in (0, 1]: a link that
-  /// meets the surface faster strikes it harder.
-  double descent_speed_fraction = 0.25;
-  double press_speed_fraction = 0.25;
-  double stroke_speed_fraction = 0.5;
-
-  /// Throws core::OptionError naming the bad field ("TouchOptions::stroke_m").
-  void validate() const;
-};
 
 /// Each approach drawn is recorded as run.json records it (RunApproach):
 /// T_world_palm is the palm at the entry, its z axis the approach direction;
