@@ -26,7 +26,9 @@ constexpr double kReachOrientation_rad = 1e-2;
 constexpr double kReachLimitMargin_rad = 0.15;
 /// The least a reachable descent goes into the region's box, m.
 constexpr double kLeastDescentIntoBox_m = 0.03;
-/// Stroke positions (fractions of stroke_m) at which next-best-touch casts its rays.
+/// A stroke shorter than this is not made: the press is the touch, m.
+constexpr double kLeastStroke_m = 0.01;
+/// Stroke positions (fractions of its length) at which next-best-touch casts its rays.
 constexpr double kStrokeSamples[] = {0.0, 0.5, 1.0};
 
 std::mt19937_64 touch_generator(std::uint64_t seed) {
@@ -161,9 +163,12 @@ std::vector<control::ArmReference> TouchPlanner::stroke(const Eigen::Isometry3d&
   Eigen::Isometry3d end = Eigen::Isometry3d::Identity();
   end.linear() = R_world_palm_;
   const Eigen::Vector3d direction = stroke_direction(R_world_palm_, felt_normal_);
-  // From where the press left the palm; shorter when the arm cannot reach the whole length.
+  // From where the press left the palm, until the pressed links leave the
+  // region (nothing to feel beyond it); shorter when the arm cannot reach the whole length.
+  const double length_m = stroke_length_m(T_world_palm * p_palm_lead_, direction);
+  if (length_m < kLeastStroke_m) return {};
   for (const double fraction : {1.0, 0.5, 0.25}) {
-    end.translation() = T_world_palm.translation() + fraction * options_.stroke_m * direction;
+    end.translation() = T_world_palm.translation() + fraction * length_m * direction;
     if (reachable(end)) {
       control::ArmReference reference(end);
       reference.speed_fraction = options_.stroke_speed_fraction;
@@ -247,16 +252,32 @@ TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
   return touch;
 }
 
+double TouchPlanner::stroke_length_m(const Eigen::Vector3d& p_lead, const Eigen::Vector3d& direction) const {
+  // Over the region's footprint, whatever the height: a press may end a
+  // little below the box (on the floor the object stands on) and a stroke
+  // follows the surface felt up or down.
+  constexpr double kUnbounded_m = 1e3;
+  Eigen::AlignedBox3d footprint = box_;
+  footprint.min().z() = -kUnbounded_m;
+  footprint.max().z() = kUnbounded_m;
+  const auto [s_in, s_out] = clip_line_to_box(p_lead, direction, footprint);
+  return s_in <= 0.0 ? std::clamp(s_out, 0.0, options_.stroke_m) : 0.0;
+}
+
 double TouchPlanner::expected_gain(const Touch& touch) const {
   const Eigen::Matrix3d& R = touch.entry.linear();
   const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead_;
+  // The stroke as it would run from where the line enters the box (the
+  // surface felt is not known yet: across the palm's normal).
+  const Eigen::Vector3d stroke_along = stroke_direction(R, Eigen::Vector3d::Zero());
+  const auto [line_in, line_out] = clip_line_to_box(lead_entry, touch.direction, box_);
+  const double stroke_m = stroke_length_m(lead_entry + std::max(0.0, line_in) * touch.direction, stroke_along);
   std::vector<RaySegment> rays;
   rays.reserve(p_palm_ray_offsets_.size() * std::size(kStrokeSamples));
   for (const double along : kStrokeSamples)
     for (const Eigen::Vector2d& offset : p_palm_ray_offsets_) {
       const Eigen::Vector3d across(offset.x() - p_palm_lead_.x(), offset.y() - p_palm_lead_.y(), 0.0);
-      const Eigen::Vector3d origin =
-          lead_entry + R * across + along * options_.stroke_m * stroke_direction(R, Eigen::Vector3d::Zero());
+      const Eigen::Vector3d origin = lead_entry + R * across + along * stroke_m * stroke_along;
       // From the entry's plane, so that the rays' distances compare, to where they leave the box.
       const auto [s_in, s_out] = clip_line_to_box(origin, touch.direction, box_);
       if (s_in < s_out && s_out > 0.0) rays.push_back({origin, touch.direction, s_out});

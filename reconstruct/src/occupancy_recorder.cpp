@@ -160,10 +160,11 @@ OccupancyRecorder::~OccupancyRecorder() = default;
 
 void OccupancyRecorder::record(const core::StepRecord& step) {
   Map& map = *map_;
-  for (const core::Contact& contact : step.contacts) {
-    const Eigen::Vector3d& p = contact.position;
+  const auto mark_occupied = [&](const Eigen::Vector3d& p) {
     map.tree.setNodeValue(octomap::point3d(p.x(), p.y(), p.z()), map.occupied_log_odds, /*lazy_eval=*/true);
-  }
+  };
+  for (const core::Contact& contact : step.contacts) mark_occupied(contact.position);
+  for (const core::TactileSample& sample : step.taxel_samples) mark_occupied(sample.position);
   const double remark_m = map.options.remark_voxels * map.options.resolution_m;
   for (TrackedVolume& tracked : map.volumes) {
     const auto link = static_cast<std::size_t>(tracked.volume.link);

@@ -103,7 +103,15 @@ TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesA
   const std::vector<control::ArmReference> stroke = touches.next_references(2.0, T_world_palm);
   ASSERT_EQ(stroke.size(), 1u);
   const Eigen::Vector3d along = stroke[0].T_world_palm.translation() - T_world_palm.translation();
-  EXPECT_NEAR(along.norm(), TouchOptions{}.stroke_m, 1e-12);
+  // Until the hand's centre leaves the region (the stroke is shorter than
+  // stroke_m across this box), from where the press left it.
+  EXPECT_LT(along.norm(), TouchOptions{}.stroke_m);
+  EXPECT_GT(along.norm(), 0.05);
+  const Eigen::Vector3d center_end = stroke[0].T_world_palm * touches.p_palm_hand_center();
+  const Eigen::Vector2d to_min = center_end.head<2>() - box.min().head<2>();
+  const Eigen::Vector2d to_max = box.max().head<2>() - center_end.head<2>();
+  EXPECT_GE(std::min(to_min.minCoeff(), to_max.minCoeff()), -1e-9) << "still over the region";
+  EXPECT_LT(std::min(to_min.minCoeff(), to_max.minCoeff()), 0.02) << "at its edge";
   EXPECT_NEAR(along.dot(normal), 0.0, 1e-12) << "along the surface";
   EXPECT_GT(along.normalized().dot(-R.col(0)), 0.9) << "the fingertips trail";
   EXPECT_TRUE(stroke[0].T_world_palm.linear().isApprox(R, 1e-12));

@@ -153,6 +153,32 @@ TEST(OccupancyRecorder, RotationInPlaceIsMotion) {
   fs::remove_all(dir);
 }
 
+TEST(OccupancyRecorder, ATaxelSkinMarksEverySampleOfThePatch) {
+  // One link in contact: its merged contact and a 3 × 1 row of taxel samples
+  // 4 mm apart on the surface beside it, each in a voxel of its own.
+  OccupancyRecorder recorder({Sweep::cube()}, "");
+  std::vector<Eigen::Isometry3d> T_world_link(2, Eigen::Isometry3d::Identity());
+  T_world_link[1].translation() = Eigen::Vector3d(0.5, 0.5, 0.5);  // the cube far from the patch
+  const std::vector<core::Contact> contacts = {contact_at({0.0001, 0.0001, 0.0001})};
+  std::vector<core::TactileSample> samples(3);
+  for (int i = 0; i < 3; ++i) {
+    samples[i].position = Eigen::Vector3d(0.0041 + 0.004 * i, 0.0001, 0.0001);
+    samples[i].link = 1;
+    samples[i].taxel = i;
+  }
+  core::StepRecord record;
+  record.contacts = contacts;
+  record.T_world_link = T_world_link;
+  record.taxel_skin = true;
+  record.taxel_samples = samples;
+  recorder.record(record);
+  for (const core::TactileSample& sample : samples) EXPECT_EQ(recorder.state_at(sample.position), VoxelState::occupied);
+  EXPECT_EQ(recorder.state_at(contacts[0].position), VoxelState::occupied);
+  EXPECT_EQ(recorder.state_at({0.0021, 0.0001, 0.0001}), VoxelState::unknown);  // between two taxels
+  const Eigen::AlignedBox3d around(Eigen::Vector3d(-0.01, -0.01, -0.01), Eigen::Vector3d(0.02, 0.01, 0.01));
+  EXPECT_NEAR(recorder.measure(around).occupied_m3, 4 * kVoxel_m3, kVolumeTolerance_m3);
+}
+
 TEST(OccupancyRecorder, RejectsBadVolumesAndOptions) {
   geometry::LinkPrimitive flat;
   flat.link = 0;

@@ -10,7 +10,8 @@ struct TouchOptions {
   /// How far the palm goes on along the approach after the first touch, so
   /// that more links than the first reach the surface, m; ≥ 0.
   double press_m = 0.03;
-  /// Length of the stroke along the surface after the press, m; ≥ 0.
+  /// The stroke along the surface after the press runs until the pressed
+  /// links leave the region's box, at most this far, m; ≥ 0.
   double stroke_m = 0.12;
   /// The palm's yaw about the approach is drawn in [−max_yaw_rad, max_yaw_rad]; ≥ 0.
   double max_yaw_rad = 0.785;

@@ -113,6 +113,11 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   };
   /// A touch from the palm's current orientation R_from.
   [[nodiscard]] Touch draw_touch(const Eigen::Matrix3d& R_from);
+  /// How far a stroke from the pressed links' lead point `p_lead` runs
+  /// along `direction` (unit): until that point leaves the region's
+  /// footprint (its box without top or bottom), at most stroke_m; 0 when it
+  /// starts outside.
+  [[nodiscard]] double stroke_length_m(const Eigen::Vector3d& p_lead, const Eigen::Vector3d& direction) const;
   [[nodiscard]] double expected_gain(const Touch& touch) const;
   /// How far the touch's links can come down its line from the entry through
   /// space known free, m.

@@ -48,7 +48,8 @@ struct OccupancyVolumes {
 enum class VoxelState { unknown, free, occupied };
 
 /// A core::StepRecorder for the episode loop: per step it marks each contact's
-/// voxel occupied and, for every link volume that has moved enough since its
+/// voxel occupied (with a taxel skin, each taxel sample's too: the patch each
+/// link presses, as the cloud records it) and, for every link volume that has moved enough since its
 /// last marking, the voxels whose centres lie inside it free (unless occupied).
 /// Cost per marking: a containment test per voxel that the shape's own box
 /// covers, along the world bounding box's voxel columns (for a box shape,
