@@ -36,13 +36,18 @@ constexpr double kReachOrientationTolerance_rad = 1e-2;
 /// name resolved to the tactile links at or below it.
 std::vector<control::ArmReference> arm_references(const Scene& scene, const sim::RobotModel& robot,
                                                   const control::HandArmLayout& layout) {
+  // Every posture, also one no reference names: a mistake in it is the
+  // scene's, whether or not this run uses it.
+  for (const auto& [name, posture] : scene.hand_postures_rad)
+    (void)hand_posture(scene, robot, name, layout.rest_posture, layout.first_hand_dof);
   std::vector<control::ArmReference> references;
   for (std::size_t i = 0; i < scene.references.size(); ++i) {
     control::ArmReference& reference = references.emplace_back();
     reference.T_world_palm = scene.references[i].T_world_palm;
     reference.wait_s = scene.references[i].wait_s;
     if (!scene.references[i].hand_posture.empty())
-      reference.rest_posture = hand_posture(scene, robot, scene.references[i].hand_posture, layout.rest_posture);
+      reference.rest_posture = hand_posture(scene, robot, scene.references[i].hand_posture, layout.rest_posture,
+                                           layout.first_hand_dof);
     for (const std::string& name : scene.references[i].until_touching) {
       const std::string key = "references[" + std::to_string(i) + "].until_touching";
       const std::optional<int> root = robot.find_link(name);

@@ -311,12 +311,14 @@ namespace {
 
 /// Sets q's joints named in `posture`, each checked against its range; `key` names the map in errors.
 void set_named_joints(const Scene& scene, const sim::RobotModel& robot, const std::map<std::string, double>& posture,
-                      const std::string& key, Eigen::VectorXd& q) {
+                      const std::string& key, Eigen::VectorXd& q, int first_allowed_dof = 0) {
   for (const auto& [name, value] : posture) {
     int dof = -1;
     for (int d = 0; d < robot.num_dofs(); ++d)
       if (robot.dof_joint(d).name == name) dof = d;
     if (dof < 0) throw core::InputError(scene.file, key + ": '" + name + "' is not a revolute joint of " + robot.source);
+    if (dof < first_allowed_dof)
+      throw core::InputError(scene.file, key + ": '" + name + "' is a joint of the arm; a hand posture sets the hand's joints");
     const sim::JointInfo& joint = robot.dof_joint(dof);
     if (!(value >= joint.lower_rad && value <= joint.upper_rad))
       throw core::InputError(scene.file, key + "." + name + ": " + core::format_number(value) +
@@ -329,12 +331,12 @@ void set_named_joints(const Scene& scene, const sim::RobotModel& robot, const st
 }  // namespace
 
 Eigen::VectorXd hand_posture(const Scene& scene, const sim::RobotModel& robot, const std::string& name,
-                             const Eigen::VectorXd& q_rest) {
+                             const Eigen::VectorXd& q_rest, int first_hand_dof) {
   const auto posture = scene.hand_postures_rad.find(name);
   if (posture == scene.hand_postures_rad.end())
     throw core::InputError(scene.file, "hand_postures: no posture '" + name + "'");
   Eigen::VectorXd q = q_rest;
-  set_named_joints(scene, robot, posture->second, "hand_postures." + name, q);
+  set_named_joints(scene, robot, posture->second, "hand_postures." + name, q, first_hand_dof);
   return q;
 }
 

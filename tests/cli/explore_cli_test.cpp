@@ -114,6 +114,19 @@ TEST_F(ExploreCli, RejectsUntilTouchingLinksThatAreNotThere) {
   expect_rejected(cup_scene("active", "", "index_link_0, sixth_finger"), "no link 'sixth_finger'");
 }
 
+// Every hand posture is checked, also one no reference uses.
+TEST_F(ExploreCli, RejectsHandPosturesThatMoveTheArmOrNameNoJoint) {
+  const auto with_postures = [](const std::string& postures) {
+    std::string scene = cup_scene("active", "", "index_link_0");
+    scene.insert(scene.find("object:"), "hand_postures:\n" + postures);
+    return scene;
+  };
+  expect_rejected(with_postures("  closed: {index_joint_0: -0.3}\n  bent: {lwr_a4: 1.0}\n"),
+                  "hand_postures.bent: 'lwr_a4' is a joint of the arm");
+  expect_rejected(with_postures("  closed: {index_joint_9: -0.3}\n"),
+                  "hand_postures.closed: 'index_joint_9' is not a revolute joint");
+}
+
 TEST_F(ExploreCli, RunJsonRecordsTheObjectPoseAndTheVersions) {
   const fs::path file = write_scene_with_object(
       "{mesh: " + std::string(PALPATE_DATA_DIR) + "/objects/../objects/cup1.ply, pose: {xyz: [0.01, -0.02, 0], "

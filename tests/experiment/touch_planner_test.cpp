@@ -42,6 +42,7 @@ class TouchPlannerTest : public ::testing::Test {
 TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesAlongTheSurfaceFelt) {
   TouchOptions straight;
   straight.max_tilt_rad = 0.0;
+  straight.stroke_m = 0.5;  // longer than the region: the region ends the stroke
   TouchPlanner touches = planner(TouchChoice::random, 1, region, straight);
   const std::vector<control::ArmReference> first = touches.first_references();
   ASSERT_EQ(first.size(), 4u);
@@ -103,9 +104,8 @@ TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesA
   const std::vector<control::ArmReference> stroke = touches.next_references(2.0, T_world_palm);
   ASSERT_EQ(stroke.size(), 1u);
   const Eigen::Vector3d along = stroke[0].T_world_palm.translation() - T_world_palm.translation();
-  // Until the hand's centre leaves the region (the stroke is shorter than
-  // stroke_m across this box), from where the press left it.
-  EXPECT_LT(along.norm(), TouchOptions{}.stroke_m);
+  // Until the hand's centre leaves the region, from where the press left it.
+  EXPECT_LT(along.norm(), straight.stroke_m);
   EXPECT_GT(along.norm(), 0.05);
   const Eigen::Vector3d center_end = stroke[0].T_world_palm * touches.p_palm_hand_center();
   const Eigen::Vector2d to_min = center_end.head<2>() - box.min().head<2>();

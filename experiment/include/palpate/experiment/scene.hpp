@@ -207,8 +207,9 @@ void validate_scene_settings(const Scene& scene);
 
 /// `q_rest` (size robot.num_dofs()) with the joints of the scene's hand
 /// posture `name` set. Throws core::InputError for an unknown posture, a
-/// joint that is not a revolute joint of `robot`, or an angle outside its range.
+/// joint that is not a revolute joint of `robot` or is one of the arm's
+/// (DOFs below `first_hand_dof`), or an angle outside its range.
 [[nodiscard]] Eigen::VectorXd hand_posture(const Scene& scene, const sim::RobotModel& robot, const std::string& name,
-                                           const Eigen::VectorXd& q_rest);
+                                           const Eigen::VectorXd& q_rest, int first_hand_dof);
 
 }  // namespace palpate::experiment
