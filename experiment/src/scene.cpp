@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <utility>
+#include <vector>
 
 #include "palpate/core/input_error.hpp"
 #include "palpate/core/option_check.hpp"
@@ -79,37 +81,43 @@ void read_sensor(const Reader& r, const YAML::Node& sensor, Scene& scene) {
 /// The largest exploration budget, s (half an hour of simulated time).
 constexpr double kMaxBudget_s = 1800.0;
 
+/// The keys of `exploration.touch`, each the TouchOptions field of its name.
+constexpr std::pair<const char*, double TouchOptions::*> kTouchNumbers[] = {
+    {"clearance_m", &TouchOptions::clearance_m},
+    {"press_m", &TouchOptions::press_m},
+    {"stroke_m", &TouchOptions::stroke_m},
+    {"max_yaw_rad", &TouchOptions::max_yaw_rad},
+    {"max_tilt_rad", &TouchOptions::max_tilt_rad},
+    {"map_resolution_m", &TouchOptions::map_resolution_m},
+    {"travel_scale_m", &TouchOptions::travel_scale_m},
+    {"descent_speed_fraction", &TouchOptions::descent_speed_fraction},
+    {"press_speed_fraction", &TouchOptions::press_speed_fraction},
+    {"stroke_speed_fraction", &TouchOptions::stroke_speed_fraction},
+};
+constexpr std::pair<const char*, int TouchOptions::*> kTouchCounts[] = {
+    {"max_draws", &TouchOptions::max_draws},
+    {"candidates", &TouchOptions::candidates},
+};
+/// The largest count a touch key takes (draws per touch).
+constexpr std::uint64_t kMaxTouchCount = 100000;
+
 void read_touch(const Reader& r, const YAML::Node& touch, TouchOptions& options, Scene& scene) {
-  r.check_map(touch, "exploration.touch",
-              {"clearance_m", "press_m", "stroke_m", "max_yaw_rad", "max_tilt_rad", "max_draws", "candidates",
-               "map_resolution_m", "travel_scale_m", "descent_speed_fraction", "press_speed_fraction",
-               "stroke_speed_fraction"});
-  const auto number = [&](const char* key, double& value) {
+  std::vector<const char*> keys;
+  for (const auto& [key, field] : kTouchNumbers) keys.push_back(key);
+  for (const auto& [key, field] : kTouchCounts) keys.push_back(key);
+  r.check_map(touch, "exploration.touch", keys);
+  for (const auto& [key, field] : kTouchNumbers)
     if (const YAML::Node v = touch[key])
-      read_setting(r, v, std::string("exploration.touch.") + key, (std::string("TouchOptions::") + key).c_str(), value,
-                   scene);
-  };
-  const auto count = [&](const char* key, int& value) {
+      read_setting(r, v, std::string("exploration.touch.") + key, (std::string("TouchOptions::") + key).c_str(),
+                   options.*field, scene);
+  for (const auto& [key, field] : kTouchCounts)
     if (const YAML::Node v = touch[key]) {
       const std::string path = std::string("exploration.touch.") + key;
-      const std::uint64_t read = r.count(v, path);
-      if (read > 100000) r.fail(v, "key '" + path + "': at most 100000, got " + v.Scalar());
-      value = static_cast<int>(read);
+      const std::uint64_t count = r.count(v, path);
+      if (count > kMaxTouchCount) r.fail(v, "key '" + path + "': at most " + std::to_string(kMaxTouchCount) + ", got " + v.Scalar());
+      options.*field = static_cast<int>(count);
       scene.written.add(std::string("TouchOptions::") + key, path, r.source(), r.line(v));
     }
-  };
-  number("clearance_m", options.clearance_m);
-  number("press_m", options.press_m);
-  number("stroke_m", options.stroke_m);
-  number("max_yaw_rad", options.max_yaw_rad);
-  number("max_tilt_rad", options.max_tilt_rad);
-  count("max_draws", options.max_draws);
-  count("candidates", options.candidates);
-  number("map_resolution_m", options.map_resolution_m);
-  number("travel_scale_m", options.travel_scale_m);
-  number("descent_speed_fraction", options.descent_speed_fraction);
-  number("press_speed_fraction", options.press_speed_fraction);
-  number("stroke_speed_fraction", options.stroke_speed_fraction);
 }
 
 void read_exploration(const Reader& r, const YAML::Node& exploration, Scene& scene) {

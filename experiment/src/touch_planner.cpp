@@ -320,19 +320,21 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
   stroke_pending_ = true;
 }
 
+bool TouchPlanner::try_touch(double t_s, Touch touch, std::optional<double> score,
+                             std::vector<control::ArmReference>& references) {
+  approaches_.push_back(RunApproach{t_s, touch.entry, score, "unreachable"});
+  if (!make_reachable(touch)) return false;
+  approaches_.back().outcome = "unfinished";
+  approach_index_ = static_cast<int>(approaches_.size()) - 1;
+  begin_touch(touch, references);
+  return true;
+}
+
 bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
                               std::vector<control::ArmReference>& references) {
   if (choice_ == TouchChoice::random) {
-    for (int draw = 0; draw < options_.max_draws; ++draw) {
-      const Touch touch = draw_touch(T_world_palm.linear());
-      Approach& approach = approaches_.emplace_back(Approach{t_s, touch.entry, std::nullopt, "unreachable"});
-      Touch touch_reached = touch;
-      if (!make_reachable(touch_reached)) continue;
-      approach.outcome = "unfinished";
-      approach_index_ = static_cast<int>(approaches_.size()) - 1;
-      begin_touch(touch_reached, references);
-      return true;
-    }
+    for (int draw = 0; draw < options_.max_draws; ++draw)
+      if (try_touch(t_s, draw_touch(T_world_palm.linear()), std::nullopt, references)) return true;
     return false;
   }
   // next-best-touch: score every candidate, then try them best first (ties
@@ -347,14 +349,8 @@ bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
-  for (const std::size_t k : order) {
-    Approach& approach = approaches_.emplace_back(Approach{t_s, candidates[k].entry, scores[k], "unreachable"});
-    if (!make_reachable(candidates[k])) continue;
-    approach.outcome = "unfinished";
-    approach_index_ = static_cast<int>(approaches_.size()) - 1;
-    begin_touch(candidates[k], references);
-    return true;
-  }
+  for (const std::size_t k : order)
+    if (try_touch(t_s, candidates[k], scores[k], references)) return true;
   return false;
 }
 
@@ -392,9 +388,7 @@ std::vector<control::ArmReference> TouchPlanner::next_references(double t_s, con
   Eigen::Isometry3d up = back;
   up.translation().z() = std::max(travel_z_m(R_world_palm_, R_world_palm_), back.translation().z());
   std::vector<control::ArmReference> references{control::ArmReference(back), control::ArmReference(up)};
-  if (!plan_touch(t_s, up, references))
-    references.resize(2);
-  else  // up as high as the next touch's travel height, so that the hand turns only there
+  if (plan_touch(t_s, up, references))  // up as high as the next touch's travel height, so that the hand turns only there
     references[1].T_world_palm.translation().z() =
         std::max(up.translation().z(), references[2].T_world_palm.translation().z());
   references_given_ += static_cast<int>(references.size());

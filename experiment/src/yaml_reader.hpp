@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -35,6 +36,9 @@ class Reader {
 
   /// A map whose keys are all among `allowed`.
   void check_map(const YAML::Node& map, const std::string& path, std::initializer_list<const char*> allowed) const {
+    check_map(map, path, std::span<const char* const>(allowed.begin(), allowed.size()));
+  }
+  void check_map(const YAML::Node& map, const std::string& path, std::span<const char* const> allowed) const {
     if (!map.IsMap()) fail(map, "key '" + path + "': expected a map");
     for (auto it = map.begin(); it != map.end(); ++it) {
       const std::string key = it->first.Scalar();

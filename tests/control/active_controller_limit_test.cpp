@@ -117,12 +117,7 @@ TEST_F(ActiveControllerLimit, AFreeLinkOnItsJointLimitIsNotPushedFurtherIn) {
   layout = sim::hand_arm_layout(robot, q, 1e-12);
 
   // A wall below the middle fingertip, its contact the one the index tip approaches.
-  const geometry::LinkPrimitive& touched = layout.tactile_surfaces[touched_surface];
-  core::Contact contact;
-  contact.link = touched.link;
-  contact.position = dynamics.link_pose(touched.link) * touched.T_link_shape.translation();
-  contact.normal = Eigen::Vector3d::UnitZ();
-  contact.force_N = 0.5;
+  const core::Contact contact = contact_below(touched_surface);
 
   // The limit the push drives the joint toward, and the joint on it / inside it.
   const bool toward_upper = push(contact) > 0.0;

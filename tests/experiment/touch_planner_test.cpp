@@ -181,7 +181,7 @@ TEST_F(TouchPlannerTest, ARegionOutOfReachGivesNoTouchAndRecordsEveryDrawUnreach
     EXPECT_TRUE(touches.first_references().empty());
     const int draws = choice == TouchChoice::random ? TouchOptions{}.max_draws : TouchOptions{}.candidates;
     ASSERT_EQ(touches.approaches().size(), static_cast<std::size_t>(draws));
-    for (const Approach& approach : touches.approaches()) EXPECT_EQ(approach.outcome, "unreachable");
+    for (const RunApproach& approach : touches.approaches()) EXPECT_EQ(approach.outcome, "unreachable");
     EXPECT_EQ(touches.touches(), 0);
   }
 }
@@ -219,7 +219,7 @@ TEST_F(TouchPlannerTest, NextBestTouchGoesWhereNoSurfaceHasBeenFelt) {
   EXPECT_GT(touches.occupied_m3(), 0.0);
   const std::vector<control::ArmReference> first = touches.first_references();
   ASSERT_FALSE(first.empty());
-  const Approach& chosen = touches.approaches().back();
+  const RunApproach& chosen = touches.approaches().back();
   ASSERT_TRUE(chosen.score);
   EXPECT_GT(*chosen.score, 0.0);
   // The chosen approach's line meets the surface plane on the unfelt side.
@@ -228,7 +228,7 @@ TEST_F(TouchPlannerTest, NextBestTouchGoesWhereNoSurfaceHasBeenFelt) {
   const Eigen::Vector3d on_surface = lead + ((surface_z - lead.z()) / direction.z()) * direction;
   EXPECT_GT(on_surface.x(), split);
   // Every candidate scored worse than the chosen one, or was unreachable.
-  for (const Approach& approach : touches.approaches()) {
+  for (const RunApproach& approach : touches.approaches()) {
     if (approach.outcome == "unreachable") {
       EXPECT_GE(*approach.score, *chosen.score);
     }

@@ -54,14 +54,6 @@
 
 namespace palpate::experiment {
 
-/// Each approach drawn is recorded as run.json records it (RunApproach):
-/// T_world_palm is the palm at the entry, its z axis the approach direction;
-/// the score is next-best-touch's (unknown voxels expected, over travel),
-/// none for random; the outcome "touched" (the descent ended on contact),
-/// "no_contact" (it reached the far side or timed out), "unreachable" (not
-/// executed) or "unfinished" (the budget ended before the descent did).
-using Approach = RunApproach;
-
 /// The robot's kinematics as the planner may use them.
 struct TouchKinematics {
   sim::RobotModel robot;
@@ -91,8 +83,14 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// Builds the planner's map from the step's contacts and link poses.
   void record(const core::StepRecord& step) override;
 
-  /// Every approach drawn so far, in order.
-  [[nodiscard]] const std::vector<Approach>& approaches() const { return approaches_; }
+  /// Every approach drawn so far, in order, as run.json records it:
+  /// T_world_palm is the palm at the entry, its z axis the approach
+  /// direction; the score is next-best-touch's (unknown voxels expected, over
+  /// travel), none for random; the outcome "touched" (the descent ended on
+  /// contact), "no_contact" (it reached the far side or timed out),
+  /// "unreachable" (not executed) or "unfinished" (the budget ended before
+  /// the descent did).
+  [[nodiscard]] const std::vector<RunApproach>& approaches() const { return approaches_; }
   /// Touches begun so far (reachable approaches).
   [[nodiscard]] int touches() const { return touches_; }
   /// Occupied volume of the planner's map inside the region so far, m³.
@@ -126,6 +124,9 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// unreachable ones, and appends the chosen touch to `references`; false
   /// when none was reachable.
   bool plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm, std::vector<control::ArmReference>& references);
+  /// Records the approach drawn at t_s (with its score, if any) and, when the
+  /// arm reaches it, begins its touch; false when it is unreachable.
+  bool try_touch(double t_s, Touch touch, std::optional<double> score, std::vector<control::ArmReference>& references);
   [[nodiscard]] bool reachable(const Eigen::Isometry3d& T_world_palm) const;
   /// Whether the arm reaches the touch's poses, ending its descent (and
   /// press) early on the line where the arm cannot follow it further.
@@ -155,7 +156,7 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   TouchOptions options_;
   std::mt19937_64 generator_;
   reconstruct::OccupancyRecorder map_;
-  std::vector<Approach> approaches_;
+  std::vector<RunApproach> approaches_;
   int touches_ = 0;
   /// References handed to the arm task so far; the current touch's descent
   /// (an index among them) and its approach (an index of approaches_).
