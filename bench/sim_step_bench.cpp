@@ -229,22 +229,12 @@ struct CupScene {
   core::TimeSeriesRecorder series;
 };
 
-void run_steps(benchmark::State& state, Press press) {
-  CupScene scene(press, static_cast<int>(state.range(0)), state.range(1) != 0);
-  scene.series.reserve(2000 + 20'000'000);
-  long long contacts = 0, steps = 0;
-  for (auto _ : state) {
-    scene.episode->step();
-    contacts += static_cast<long long>(scene.episode->contacts().size());
-    ++steps;
-  }
-  state.counters["contacts"] = static_cast<double>(contacts) / static_cast<double>(steps);
-}
-
-/// The same with taxels at the second argument's pitch (mm); the "pressed"
+/// Steps the scene (`cells` and coplanar merging from the arguments, or
+/// taxels at `taxel_pitch_m` with merging on); with taxels the "pressed"
 /// counter is the mean number of pressed taxels per step.
-void run_steps_with_taxels(benchmark::State& state, Press press) {
-  CupScene scene(press, static_cast<int>(state.range(0)), true, 1e-3 * static_cast<double>(state.range(1)));
+void run_steps(benchmark::State& state, Press press, double taxel_pitch_m = 0.0) {
+  const bool taxels = taxel_pitch_m > 0.0;
+  CupScene scene(press, static_cast<int>(state.range(0)), taxels || state.range(1) != 0, taxel_pitch_m);
   scene.series.reserve(2000 + 20'000'000);
   long long contacts = 0, pressed = 0, steps = 0;
   for (auto _ : state) {
@@ -254,13 +244,16 @@ void run_steps_with_taxels(benchmark::State& state, Press press) {
     ++steps;
   }
   state.counters["contacts"] = static_cast<double>(contacts) / static_cast<double>(steps);
-  state.counters["pressed"] = static_cast<double>(pressed) / static_cast<double>(steps);
+  if (taxels) state.counters["pressed"] = static_cast<double>(pressed) / static_cast<double>(steps);
 }
 
 void BM_EpisodeStepInCupNoContact(benchmark::State& state) { run_steps(state, Press::none); }
 void BM_EpisodeStepInCupSixLinks(benchmark::State& state) { run_steps(state, Press::six); }
 void BM_EpisodeStepInCupLedge(benchmark::State& state) { run_steps(state, Press::ledge); }
-void BM_EpisodeStepInCupSixLinksTaxels(benchmark::State& state) { run_steps_with_taxels(state, Press::six); }
+/// Taxels at the second argument's pitch (mm).
+void BM_EpisodeStepInCupSixLinksTaxels(benchmark::State& state) {
+  run_steps(state, Press::six, 1e-3 * static_cast<double>(state.range(1)));
+}
 
 /// The skin stage alone (manifold read-out and merge) on the pressed scene.
 void BM_SkinSenseInCupSixLinks(benchmark::State& state) {
@@ -271,15 +264,23 @@ void BM_SkinSenseInCupSixLinks(benchmark::State& state) {
 }
 
 /// The taxel stage alone (TactileSkin::sense_taxels) on the pressed scene,
-/// taxels at the argument's pitch (mm): the cost a taxel skin adds to a step.
+/// taxels at the first argument's pitch (mm). Second argument 0: the links
+/// at rest, so each taxel reuses its surface query (as on a step, where a
+/// pressed link moves a few µm); 1: the links shifted 0.2 mm back and forth
+/// every call, beyond the reuse distance, so every facing taxel queries the
+/// surface anew (the worst case).
 void BM_TaxelSenseInCupSixLinks(benchmark::State& state) {
   CupScene scene(Press::six, 16, true, 1e-3 * static_cast<double>(state.range(0)));
   std::vector<Eigen::Isometry3d> T_world_link(scene.robot.links.size());
   for (int link = 0; link < scene.robot.num_links(); ++link) T_world_link[link] = scene.dynamics.link_pose(link);
+  std::vector<Eigen::Isometry3d> T_world_link_shifted = T_world_link;
+  for (Eigen::Isometry3d& T : T_world_link_shifted) T.translation().x() += 2e-4;
   scene.skin.sense(scene.world);
-  long long pressed = 0;
+  const bool moving = state.range(1) != 0;
+  long long pressed = 0, calls = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(scene.skin.sense_taxels(T_world_link, 0.0).data());
+    const bool shifted = moving && (calls++ % 2 == 1);
+    benchmark::DoNotOptimize(scene.skin.sense_taxels(shifted ? T_world_link_shifted : T_world_link, 0.0).data());
   }
   for (const double force_N : scene.skin.taxel_forces()) pressed += force_N > 0.0;
   state.counters["contacts"] = static_cast<double>(scene.skin.contacts().size());
@@ -310,7 +311,7 @@ BENCHMARK(BM_EpisodeStepInCupSixLinks)->Args({16, 1})->Args({48, 1})->Args({48, 
 BENCHMARK(BM_EpisodeStepInCupLedge)->Args({16, 1})->Args({48, 1})->Args({48, 0})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinSenseInCupSixLinks)->Arg(16)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EpisodeStepInCupSixLinksTaxels)->Args({16, 4})->Args({48, 4})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_TaxelSenseInCupSixLinks)->Arg(4)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TaxelSenseInCupSixLinks)->Args({4, 0})->Args({4, 1})->Args({2, 0})->Args({2, 1})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Episode60sPeakMemory)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

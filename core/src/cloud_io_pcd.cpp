@@ -253,8 +253,15 @@ void write_pcd(const TactileCloud& cloud, std::ostream& out) {
   out << "# .PCD v0.7 - Point Cloud Data file format (palpate tactile cloud)\n"
          "VERSION 0.7\nFIELDS";
   for (const char* name : detail::kPcdFieldNames) out << ' ' << name;
-  out << "\nSIZE 4 4 4 4 4 4 4 4 4 4\nTYPE F F F F F F F F I I\nCOUNT 1 1 1 1 1 1 1 1 1 1\n"
-      << "WIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA binary\n";
+  // Every field is 4 bytes (float32, then int32), one value each.
+  const std::size_t fields = detail::kPcdFieldNames.size();
+  out << "\nSIZE";
+  for (std::size_t i = 0; i < fields; ++i) out << " 4";
+  out << "\nTYPE";
+  for (std::size_t i = 0; i < fields; ++i) out << (i < detail::kFloatFields ? " F" : " I");
+  out << "\nCOUNT";
+  for (std::size_t i = 0; i < fields; ++i) out << " 1";
+  out << "\nWIDTH " << n << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << n << "\nDATA binary\n";
   for (const TactileSample& sample : cloud.samples) {
     const detail::SampleRecord record = detail::to_record(sample);
     out.write(reinterpret_cast<const char*>(&record), sizeof record);

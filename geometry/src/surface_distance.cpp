@@ -69,6 +69,13 @@ struct SurfaceDistanceTree::Tree {
   std::vector<int> triangle_of_face;
   AabbTree aabb;
 
+  /// The closest point to `query` and its triangle, the search bounded from
+  /// the start by the closest point on triangle `hint` (any triangle: a poor
+  /// hint only slows the search, the answer stays exact).
+  [[nodiscard]] AabbTree::Point_and_primitive_id closest_from(const Point& query, TriangleIterator hint) const {
+    return aabb.closest_point_and_primitive(query, {Kernel::Construct_projected_point_3()(*hint, query), hint});
+  }
+
   /// Calls visit(row, query, closest point, triangle index) for each query
   /// row. Queries go in Morton order, each seeded with the previous answer:
   /// neighbours in that order are neighbours in space, so the hint bounds the
@@ -77,16 +84,15 @@ struct SurfaceDistanceTree::Tree {
   void for_each_closest(const Eigen::MatrixX3d& points, Visit&& visit) const {
     if (points.rows() == 0) return;
     const std::vector<Eigen::Index> order = morton_order(points);
-    AabbTree::Point_and_primitive_id hint = aabb.closest_point_and_primitive(to_point(points, order.front()));
+    TriangleIterator hint = aabb.closest_point_and_primitive(to_point(points, order.front())).second;
     for (const Eigen::Index i : order) {
       const Point query = to_point(points, i);
-      // The hint must be a point of the surface with its primitive; a poor one
-      // only slows the search, the answer stays exact. The previous query's
-      // triangle is likely close to this query too, and the closest point on
-      // it bounds the search far tighter than the previous closest point.
-      hint.first = Kernel::Construct_projected_point_3()(*hint.second, query);
-      hint = aabb.closest_point_and_primitive(query, hint);
-      visit(i, query, hint.first, static_cast<std::size_t>(hint.second - triangles.cbegin()));
+      // The previous query's triangle is likely close to this query too, and
+      // the closest point on it bounds the search far tighter than the
+      // previous closest point.
+      const AabbTree::Point_and_primitive_id found = closest_from(query, hint);
+      hint = found.second;
+      visit(i, query, found.first, static_cast<std::size_t>(hint - triangles.cbegin()));
     }
   }
 };
@@ -139,15 +145,13 @@ SurfacePoint SurfaceDistanceTree::closest_point(const Eigen::Vector3d& point, in
   const int hint_triangle = hint_face >= 0 && hint_face < static_cast<int>(tree_->triangle_of_face.size())
                                 ? tree_->triangle_of_face[static_cast<std::size_t>(hint_face)]
                                 : -1;
-  // Without a hint, the first triangle's projection serves: exact all the
-  // same, only slower to bound the search.
-  const TriangleIterator seed = tree_->triangles.cbegin() + std::max(hint_triangle, 0);
-  const AabbTree::Point_and_primitive_id hint{Kernel::Construct_projected_point_3()(*seed, query), seed};
-  const AabbTree::Point_and_primitive_id found = tree_->aabb.closest_point_and_primitive(query, hint);
+  // Without a hint, the first triangle serves: exact all the same, only
+  // slower to bound the search.
+  const AabbTree::Point_and_primitive_id found =
+      tree_->closest_from(query, tree_->triangles.cbegin() + std::max(hint_triangle, 0));
   SurfacePoint result;
   result.point = Eigen::Vector3d(found.first.x(), found.first.y(), found.first.z());
   result.face = tree_->face_of_triangle[static_cast<std::size_t>(found.second - tree_->triangles.cbegin())];
-  result.distance_m = std::sqrt(CGAL::squared_distance(query, found.first));
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "palpate/core/option_check.hpp"
+#include "palpate/core/triangle_mesh.hpp"
 #include "palpate/geometry/surface_distance.hpp"
 
 namespace palpate::sim {
@@ -41,8 +42,6 @@ void SensorModel::validate() const {
   core::require_non_negative(force_noise_N, "SensorModel::force_noise_N");
   core::require(taxel_pitch_m == 0.0 || (taxel_pitch_m >= 0.001 && taxel_pitch_m <= 0.02), "SensorModel::taxel_pitch_m",
                 "must be 0 (no taxels) or in [0.001, 0.02], got " + core::format_number(taxel_pitch_m));
-  core::require(taxel_faces == TaxelFaces::palm || taxel_faces == TaxelFaces::all, "SensorModel::taxel_faces",
-                "must be palm or all");
   core::require_in_range(taxel_compression_m, 0.0001, 0.01, "SensorModel::taxel_compression_m");
   core::require_in_range(taxel_min_move_m, 0.0, 0.1, "SensorModel::taxel_min_move_m");
 }
@@ -50,8 +49,9 @@ void SensorModel::validate() const {
 /// The object's surface as the taxels query it, in the object's frame.
 struct TactileSkin::ObjectSurface {
   geometry::SurfaceDistanceTree tree;
-  /// Unit normal of each mesh face by its winding (zero for a face without area), object frame.
-  std::vector<Eigen::Vector3d> face_normals;
+  /// Unit normal of each mesh face by its winding (zero for a face without
+  /// area), object frame: row f for face f.
+  Eigen::MatrixX3d face_normals;
   Eigen::Isometry3d T_world_object;
   Eigen::Isometry3d T_object_world;
 };
@@ -92,16 +92,8 @@ TactileSkin& TactileSkin::operator=(TactileSkin&&) noexcept = default;
 
 void TactileSkin::set_object(const core::TriangleMesh& mesh, const Eigen::Isometry3d& T_world_object) {
   if (!has_taxels()) return;
-  std::vector<Eigen::Vector3d> normals(static_cast<std::size_t>(mesh.num_faces()), Eigen::Vector3d::Zero());
-  for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0)).transpose();
-    const Eigen::Vector3d b = mesh.vertices.row(mesh.faces(f, 1)).transpose();
-    const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(f, 2)).transpose();
-    const Eigen::Vector3d normal = (b - a).cross(c - a);
-    if (normal.norm() > 0.0) normals[static_cast<std::size_t>(f)] = normal.normalized();
-  }
-  object_ = std::make_unique<ObjectSurface>(
-      ObjectSurface{geometry::SurfaceDistanceTree(mesh), std::move(normals), T_world_object, T_world_object.inverse()});
+  object_ = std::make_unique<ObjectSurface>(ObjectSurface{geometry::SurfaceDistanceTree(mesh), core::face_normals(mesh),
+                                                          T_world_object, T_world_object.inverse()});
   std::fill(taxel_query_.begin(), taxel_query_.end(), TaxelQuery{});
   std::fill(link_face_.begin(), link_face_.end(), -1);
 }
@@ -183,19 +175,18 @@ std::span<const core::TactileSample> TactileSkin::sense_taxels(std::span<const E
       hint = query.face;
       // Out of the object on the side the link is: the contact's normal
       // (Bullet's) tells, so a mesh wound either way senses alike.
-      const Eigen::Vector3d& wound_normal = object.face_normals[static_cast<std::size_t>(query.face)];
+      const Eigen::Vector3d wound_normal = object.face_normals.row(query.face).transpose();
       const Eigen::Vector3d face_normal = wound_normal.dot(contact_normal_object) < 0.0 ? -wound_normal : wound_normal;
       // Within kRequery_m of its query the surface is taken as the query's
       // face plane: the closest point moves with the taxel along it.
       const Eigen::Vector3d moved = p_object - query.p_object;
       const Eigen::Vector3d point = query.point + moved - moved.dot(face_normal) * face_normal;
       const Eigen::Vector3d offset = p_object - point;
-      if (offset.squaredNorm() > 4.0 * compression_m * compression_m) continue;
       if (n_object.dot(face_normal) > -kFacingCos) continue;
       // The surface along the taxel's normal: the closest point must lie
       // (nearly) straight under the taxel, not beside it past an edge.
       const double gap_m = offset.dot(face_normal);
-      if (gap_m > compression_m || gap_m < -compression_m) continue;
+      if (std::abs(gap_m) > compression_m) continue;
       const double lateral_m = (offset - gap_m * face_normal).norm();
       if (lateral_m > 0.5 * std::abs(gap_m) + 0.1 * compression_m) continue;
       taxel_weight_m_[t] = compression_m - gap_m;

@@ -48,6 +48,28 @@ TEST(SurfaceDistanceTree, RandomOrderQueriesMatchSortedOnes) {
   }
 }
 
+TEST(SurfaceDistanceTree, AHintedClosestPointIsTheClosestPoint) {
+  // Whatever face the hint names (none, a far one, a face without area, one
+  // out of range), the answer is the exact closest point of the surface.
+  core::TriangleMesh sphere = testing::icosphere(1.0, 3);
+  const int faces = static_cast<int>(sphere.num_faces());
+  sphere.faces.conservativeResize(faces + 1, 3);
+  sphere.faces.row(faces) << 0, 0, 0;  // a face without area
+  const geometry::SurfaceDistanceTree tree(sphere);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  for (int k = 0; k < 50; ++k) {
+    const Eigen::Vector3d p(normal(rng), normal(rng), normal(rng));
+    const geometry::ClosestSurfacePoints exact = tree.closest(p.transpose());
+    for (const int hint : {-1, 0, faces / 2, faces, faces + 7}) {
+      const geometry::SurfacePoint found = tree.closest_point(p, hint);
+      EXPECT_NEAR((found.point - p).norm(), exact.distances[0], 1e-12) << "hint " << hint;
+      ASSERT_GE(found.face, 0);
+      ASSERT_LT(found.face, faces) << "never the face without area";
+    }
+  }
+}
+
 TEST(SurfaceDistanceTree, RejectsAMeshWithoutArea) {
   core::TriangleMesh flat = testing::plane_grid(1.0, 1.0, 1);
   flat.vertices.col(1).setZero();

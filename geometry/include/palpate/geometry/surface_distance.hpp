@@ -22,8 +22,6 @@ struct SurfacePoint {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
   /// Index into mesh.faces of the face holding it.
   int face = -1;
-  /// Distance from the query to `point`, m, ≥ 0.
-  double distance_m = 0.0;
 };
 
 class SurfaceDistanceTree {
