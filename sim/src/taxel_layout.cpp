@@ -1,9 +1,9 @@
 #include "palpate/sim/taxel_layout.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-#include <type_traits>
 #include <variant>
 
 namespace palpate::sim {
