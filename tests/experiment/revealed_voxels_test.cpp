@@ -17,31 +17,38 @@ namespace {
 constexpr double kBeyond_m = 0.03;
 const Eigen::AlignedBox3d kEverywhere(Eigen::Vector3d::Constant(-1.0), Eigen::Vector3d::Constant(1.0));
 
+/// A 2 cm column, the one link of the maps below.
+std::vector<geometry::LinkPrimitive> column_volume() {
+  geometry::LinkPrimitive column;
+  column.link = 0;
+  column.shape = geometry::Box{Eigen::Vector3d(0.009, 0.009, 0.02)};
+  return {column};
+}
+
+reconstruct::OccupancyOptions centimetre_voxels() {
+  reconstruct::OccupancyOptions map;
+  map.resolution_m = 0.01;
+  return map;
+}
+
+/// Sweeps the column down from z 0.10 to z 0.02 at (x, 0.005), then feels the surface at `felt`.
+void sweep_column_then_feel(reconstruct::OccupancyRecorder& map, double x, const Eigen::Vector3d& felt) {
+  std::vector<Eigen::Isometry3d> T_world_link(1);
+  for (double z = 0.10; z >= 0.02; z -= 0.005) {
+    T_world_link[0] = Eigen::Translation3d(x, 0.005, z);
+    map.record({z, {}, T_world_link, -1});
+  }
+  std::vector<core::Contact> contacts(1);
+  contacts[0].position = felt;
+  contacts[0].link = 0;
+  map.record({1.0, contacts, T_world_link, -1});
+}
+
 class RevealedVoxels : public ::testing::Test {
  protected:
-  RevealedVoxels() : map_(volumes(), {}, options()) {
-    // A 2 cm column swept from z 0.10 down to z 0.02 at x = y = 0.005;
-    // the surface felt at its foot.
-    std::vector<Eigen::Isometry3d> T_world_link(1);
-    for (double z = 0.10; z >= 0.02; z -= 0.005) {
-      T_world_link[0] = Eigen::Translation3d(0.005, 0.005, z);
-      map_.record({z, {}, T_world_link, -1});
-    }
-    std::vector<core::Contact> felt(1);
-    felt[0].position = Eigen::Vector3d(0.005, 0.005, 0.005);
-    felt[0].link = 0;
-    map_.record({1.0, felt, T_world_link, -1});
-  }
-  static std::vector<geometry::LinkPrimitive> volumes() {
-    geometry::LinkPrimitive column;
-    column.link = 0;
-    column.shape = geometry::Box{Eigen::Vector3d(0.009, 0.009, 0.02)};
-    return {column};
-  }
-  static reconstruct::OccupancyOptions options() {
-    reconstruct::OccupancyOptions map;
-    map.resolution_m = 0.01;
-    return map;
+  // The column swept at x = y = 0.005, the surface felt at its foot.
+  RevealedVoxels() : map_(column_volume(), {}, centimetre_voxels()) {
+    sweep_column_then_feel(map_, 0.005, Eigen::Vector3d(0.005, 0.005, 0.005));
   }
   static RaySegment down_from(double x, double y) { return {Eigen::Vector3d(x, y, 0.095), -Eigen::Vector3d::UnitZ(), 0.09}; }
   reconstruct::OccupancyRecorder map_;
@@ -73,20 +80,8 @@ TEST(RevealedVoxelsOfOneTouch, UnknownVoxelsFarBeyondWhereAnotherRayMeetsAFeltOn
   // A column swept free from z 0.01 up (unknown below it), and beside it a
   // surface felt high, at z 0.095: a touch whose rays meet both stops on the
   // high surface, 9 cm before the column's foot.
-  geometry::LinkPrimitive column;
-  column.link = 0;
-  column.shape = geometry::Box{Eigen::Vector3d(0.009, 0.009, 0.02)};
-  reconstruct::OccupancyOptions options;
-  options.resolution_m = 0.01;
-  reconstruct::OccupancyRecorder map({column}, {}, options);
-  std::vector<Eigen::Isometry3d> T_world_link(1);
-  for (double z = 0.10; z >= 0.02; z -= 0.005) {
-    T_world_link[0] = Eigen::Translation3d(0.065, 0.005, z);
-    map.record({z, {}, T_world_link, -1});
-  }
-  std::vector<core::Contact> felt(1);
-  felt[0].position = Eigen::Vector3d(0.025, 0.005, 0.095);
-  map.record({1.0, felt, T_world_link, -1});
+  reconstruct::OccupancyRecorder map(column_volume(), {}, centimetre_voxels());
+  sweep_column_then_feel(map, 0.065, Eigen::Vector3d(0.025, 0.005, 0.095));
 
   const RaySegment deep{Eigen::Vector3d(0.065, 0.005, 0.0999), -Eigen::Vector3d::UnitZ(), 0.099};
   const RaySegment high{Eigen::Vector3d(0.025, 0.005, 0.0999), -Eigen::Vector3d::UnitZ(), 0.099};
