@@ -1,13 +1,13 @@
 #include "palpate/experiment/box_plots.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
 #include "palpate/core/atomic_file.hpp"
 #include "palpate/core/input_error.hpp"
 #include "palpate/experiment/gnuplot.hpp"
+#include "number_text.hpp"
 
 namespace palpate::experiment {
 namespace {
@@ -19,12 +19,6 @@ constexpr double kRangeMargin = 0.08;
 /// The plots' whiskers, as quantiles.
 constexpr double kWhiskerLow = 0.05;
 constexpr double kWhiskerHigh = 0.95;
-
-std::string exact(double value) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof(buffer), value).ptr;
-  return std::string(buffer, end);
-}
 
 std::vector<std::string> controllers_of(std::span<const ReportedRun> runs) {
   std::vector<std::string> controllers;
@@ -39,12 +33,6 @@ std::vector<std::string> scenes_of(std::span<const ReportedRun> runs) {
   for (const ReportedRun& run : runs)
     if (std::find(scenes.begin(), scenes.end(), run.scene) == scenes.end()) scenes.push_back(run.scene);
   return scenes;
-}
-
-double mean(const std::vector<double>& values) {
-  double sum = 0.0;
-  for (const double v : values) sum += v;
-  return values.empty() ? 0.0 : sum / static_cast<double>(values.size());
 }
 
 /// The box's x in the plots: scene groups of one slot per controller and a gap.
@@ -113,8 +101,8 @@ std::vector<PooledBox> pooled_boxes(std::span<const ReportedRun> runs) {
       max_force.insert(max_force.end(), run.max_force_steps_N.begin(), run.max_force_steps_N.end());
     }
     if (box.runs == 0) return;
-    box.contacts_mean = mean(contacts);
-    box.max_force_mean_N = mean(max_force);
+    box.contacts_mean = mean_std_of(contacts).mean;
+    box.max_force_mean_N = mean_std_of(max_force).mean;
     box.contacts = plotted_box(std::move(contacts));
     box.max_force_N = plotted_box(std::move(max_force));
     boxes.push_back(box);

@@ -1,38 +1,17 @@
 #include "palpate/experiment/coverage_comparison.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <iterator>
 #include <sstream>
 
 #include "palpate/experiment/touch_strategy.hpp"
+#include "number_text.hpp"
 
 namespace palpate::experiment {
 namespace {
 
 /// Half a step of the episode's 1 ms would do; a whole one costs nothing.
 constexpr double kEndTolerance_s = 1e-3;
-
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
-}
-
-std::string percent(const core::MeanStd& value) {
-  return fixed(100.0 * value.mean, 1) + " ± " + fixed(100.0 * value.std, 1);
-}
-
-/// Mean and population std of `values` (not empty).
-core::MeanStd mean_std_of(const std::vector<double>& values) {
-  double sum = 0.0;
-  for (const double v : values) sum += v;
-  const double mean = sum / static_cast<double>(values.size());
-  double squares = 0.0;
-  for (const double v : values) squares += (v - mean) * (v - mean);
-  return {mean, std::sqrt(squares / static_cast<double>(values.size()))};
-}
 
 /// The position of `strategy` in touch_strategy_names(), the others after.
 std::size_t strategy_rank(const std::string& strategy) {

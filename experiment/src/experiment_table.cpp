@@ -1,32 +1,17 @@
 #include "palpate/experiment/experiment_table.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "json_file.hpp"
+#include "number_text.hpp"
 #include "palpate/experiment/coverage_comparison.hpp"
 #include "palpate/core/input_error.hpp"
 
 namespace palpate::experiment {
 namespace {
-
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
-}
-
-std::string mean_std(const core::MeanStd& value) { return fixed(value.mean, 2) + " ± " + fixed(value.std, 2); }
-
-std::string exact(double value) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof(buffer), value).ptr;
-  return std::string(buffer, end);
-}
 
 /// A CSV field: quoted when it holds a comma, a quote or a line break.
 std::string csv_field(const std::string& text) {
@@ -147,6 +132,16 @@ ReportedRun read_reported_run(const std::filesystem::path& dir) {
   record.contacts_box = box_summary(std::move(contacts));
   record.max_force_box = box_summary(std::move(max_force));
   return record;
+}
+
+core::MeanStd mean_std_of(const std::vector<double>& values) {
+  if (values.empty()) return {};
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  const double mean = sum / static_cast<double>(values.size());
+  double squares = 0.0;
+  for (const double v : values) squares += (v - mean) * (v - mean);
+  return {mean, std::sqrt(squares / static_cast<double>(values.size()))};
 }
 
 core::MeanStd pooled(const core::MeanStd& a, long long n_a, const core::MeanStd& b, long long n_b) {

@@ -1,8 +1,6 @@
 #include "palpate/experiment/html_report.hpp"
 
 #include <algorithm>
-#include <charconv>
-#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -14,6 +12,7 @@
 #include "palpate/experiment/gnuplot.hpp"
 #include "palpate/experiment/run_view.hpp"
 #include "html_text.hpp"
+#include "number_text.hpp"
 
 namespace palpate::experiment {
 namespace {
@@ -29,12 +28,6 @@ th, td { border: 1px solid #ccc; padding: 3px 7px; text-align: left; } th { back
 .figure { flex: 0 1 auto; } .figure svg { width: 100%; height: auto; display: block; }
 .caption { font-size: 12px; color: #444; }
 )";
-
-std::string exact(double value) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof(buffer), value).ptr;
-  return std::string(buffer, end);
-}
 
 /// A relative URL of `path`: its bytes outside the unreserved ones %-escaped.
 std::string url_of(const std::filesystem::path& path) {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -17,6 +16,7 @@
 #include "palpate/experiment/run_record.hpp"
 #include "palpate/reconstruct/occupied_voxels.hpp"
 #include "html_text.hpp"
+#include "number_text.hpp"
 #include "viewer_assets.hpp"
 
 namespace palpate::experiment {
@@ -132,12 +132,6 @@ nlohmann::json voxels_json(const std::vector<reconstruct::OccupiedVoxel>& voxels
     sizes.push_back(static_cast<float>(voxel.size_m));
   }
   return {{"count", voxels.size()}, {"centers", base64(centers)}, {"sizes", base64(sizes)}};
-}
-
-std::string fixed(double value, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
 }
 
 /// viewer.html with each @NAME@ replaced by its text (markers are looked for

@@ -133,6 +133,8 @@ struct ControllerPool {
 /// the order they first appear in `runs`.
 [[nodiscard]] std::vector<ControllerPool> pool_by_scene_and_controller(std::span<const ReportedRun> runs);
 
+/// Mean and population std of `values` (all zero when empty).
+[[nodiscard]] core::MeanStd mean_std_of(const std::vector<double>& values);
 /// Mean and population std of the union of two samples of n_a and n_b values.
 [[nodiscard]] core::MeanStd pooled(const core::MeanStd& a, long long n_a, const core::MeanStd& b, long long n_b);
 
