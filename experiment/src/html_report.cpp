@@ -216,6 +216,7 @@ std::string write_object_coverage_figures(std::span<const ObjectCoverage> object
 std::string html_report_page(std::span<const ReportedRun> runs, const std::filesystem::path& views_dir,
                              const std::string& contacts_svg, const std::string& max_force_svg,
                              std::span<const std::string> series_svgs, const std::string& coverage_svg,
+                             std::span<const ObjectCoverage> objects,
                              std::span<const std::string> object_coverage_svgs) {
   std::ostringstream out;
   out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -253,7 +254,6 @@ std::string html_report_page(std::span<const ReportedRun> runs, const std::files
            "style=\"max-width:760px\">"
         << coverage_svg << "</div>\n";
   }
-  const std::vector<ObjectCoverage> objects = coverage_by_object_and_strategy(runs);
   if (!objects.empty() && !object_coverage_svgs.empty()) {
     out << "<h2>Coverage over time per object and strategy</h2>\n<p class=\"caption\">Per object, one curve per "
            "strategy: the mean over its runs (seeds) of the coverage at each whole second, and the band between the "
@@ -306,7 +306,8 @@ void write_html_report(std::span<const ReportedRun> runs, const std::filesystem:
   const std::string page =
       html_report_page(runs, std::filesystem::absolute(out).lexically_normal().parent_path(),
                        inline_svg(scratch / "contacts.svg"), inline_svg(scratch / "max_force.svg"), series,
-                       coverage ? inline_svg(scratch / "coverage.svg") : std::string(), object_coverage);
+                       coverage ? inline_svg(scratch / "coverage.svg") : std::string(), objects,
+                       object_coverage);
   core::write_file_atomically(out, [&](std::ostream& stream) { stream << page; });
 }
 

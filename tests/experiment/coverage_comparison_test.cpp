@@ -195,7 +195,8 @@ TEST(CoverageComparison, TheHtmlPageDrawsAPlotPerObject) {
   const fs::path root = palpate::testing::fresh_test_dir();
   const std::vector<ReportedRun> runs = synthetic_runs(root);
   const std::vector<std::string> object_svgs{"<svg id=\"table\"></svg>", "<svg id=\"cup\"></svg>"};
-  const std::string page = html_report_page(runs, root, "", "", {}, "", object_svgs);
+  const std::string page =
+      html_report_page(runs, root, "", "", {}, "", coverage_by_object_and_strategy(runs), object_svgs);
   const std::size_t section = page.find("<h2>Coverage over time per object and strategy</h2>");
   ASSERT_NE(section, std::string::npos);
   const std::size_t table_plot = page.find("<svg id=\"table\">", section);

@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 
+#include "palpate/experiment/coverage_comparison.hpp"
 #include "palpate/experiment/experiment_table.hpp"
 
 namespace palpate::experiment {
@@ -32,13 +33,14 @@ void write_html_report(std::span<const ReportedRun> runs, const std::filesystem:
                        const HtmlReportOptions& options = {});
 
 /// The page's HTML for `runs` with the given inline SVG figures (box plots,
-/// one per run over time, coverage, one per object of
-/// coverage_by_object_and_strategy(runs) in its order): what
-/// write_html_report writes, apart from drawing. `views_dir` is the
-/// directory the view links are relative to.
+/// one per run over time, coverage, one per object of `objects` in its
+/// order): what write_html_report writes, apart from drawing. `objects` is
+/// coverage_by_object_and_strategy(runs), which the caller has for drawing
+/// those figures; `views_dir` is the directory the view links are relative to.
 [[nodiscard]] std::string html_report_page(std::span<const ReportedRun> runs, const std::filesystem::path& views_dir,
                                            const std::string& contacts_svg, const std::string& max_force_svg,
                                            std::span<const std::string> series_svgs, const std::string& coverage_svg,
+                                           std::span<const ObjectCoverage> objects,
                                            std::span<const std::string> object_coverage_svgs);
 
 }  // namespace palpate::experiment
