@@ -66,10 +66,8 @@ void add_explore_command(CLI::App& app) {
   command->add_option("--seed", arguments->seed, "Seed of the sensor noise instead of the scene's")
       ->check(whole_number());
   table.add("--duration", arguments->duration_s, "ExploreSettings::duration_s", "Simulated duration instead of the scene's, s");
-  std::string strategies;
-  for (const std::string& name : experiment::touch_strategy_names()) strategies += (strategies.empty() ? "" : "|") + name;
   table.add("--strategy", arguments->strategy, "ExploreSettings::strategy",
-            "Exploration strategy instead of the scene's: " + strategies);
+            "Exploration strategy instead of the scene's: " + experiment::touch_strategy_name_list("|"));
   table.add("--budget", arguments->budget_s, "ExploreSettings::budget_s",
             "Exploration budget instead of the scene's (the run's simulated duration), s");
   command->add_option("--out", arguments->out, "Run directory to create (must not exist)")->required();

@@ -13,6 +13,8 @@ namespace palpate::experiment {
 
 /// "fixed", "random", "next-best-touch".
 [[nodiscard]] const std::vector<std::string>& touch_strategy_names();
+/// The same, joined by `separator` (", " for messages, "|" for a command's help).
+[[nodiscard]] std::string touch_strategy_name_list(std::string_view separator = ", ");
 
 /// Why `name` cannot run (it is unknown), naming the strategies that can;
 /// empty when it can.
