@@ -21,8 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 using core::InputError;
 
-constexpr const char* kWholeMeshRegion = "all";
-
 /// Reads one metadata YAML; every failure names the file, the 1-based line and
 /// the dotted key path (e.g. "regions.inside.mesh").
 class MetadataParser {

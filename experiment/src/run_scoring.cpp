@@ -12,7 +12,7 @@ namespace palpate::experiment {
 std::string scored_region(const core::GroundTruthObject& truth) {
   for (const auto& [name, region] : truth.regions)
     if (name != core::kExposedRegion) return name;
-  return truth.regions.count(core::kExposedRegion) ? std::string(core::kExposedRegion) : std::string("all");
+  return truth.regions.count(core::kExposedRegion) ? std::string(core::kExposedRegion) : std::string(core::kWholeMeshRegion);
 }
 
 std::optional<RunScores> score_run(const std::filesystem::path& run_dir, std::string* why_not) {

@@ -38,6 +38,9 @@ struct BumpTruth {
 /// The region every object of data/objects/ has: its surface without the
 /// faces it stands on (objects::add_exposed_region makes it).
 inline constexpr const char* kExposedRegion = "exposed";
+/// The region name of the whole mesh, which every object has and none may
+/// define in its regions.
+inline constexpr const char* kWholeMeshRegion = "all";
 
 struct GroundTruthObject {
   std::string name;
