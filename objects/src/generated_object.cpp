@@ -6,11 +6,14 @@
 #include <vector>
 
 #include "palpate/core/mesh_io.hpp"
+#include "palpate/core/triangle_mesh.hpp"
 
 namespace palpate::objects {
 
 void add_exposed_region(GeneratedObject& object) {
   const core::TriangleMesh& mesh = object.truth.mesh;
+  // A face of no area has a zero normal, which does not point down: it is kept.
+  const Eigen::MatrixX3d normals = core::face_normals(mesh);
   std::vector<int> kept;
   for (Eigen::Index f = 0; f < mesh.num_faces(); ++f) {
     const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0));
@@ -18,7 +21,7 @@ void add_exposed_region(GeneratedObject& object) {
     const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(f, 2));
     const bool on_ground = std::abs(a.z()) <= kGroundTolerance_m && std::abs(b.z()) <= kGroundTolerance_m &&
                            std::abs(c.z()) <= kGroundTolerance_m;
-    const bool facing_down = (b - a).cross(c - a).z() < 0.0;
+    const bool facing_down = normals(f, 2) < 0.0;
     if (!(on_ground && facing_down)) kept.push_back(static_cast<int>(f));
   }
   const Eigen::Index removed = mesh.num_faces() - static_cast<Eigen::Index>(kept.size());

@@ -28,9 +28,10 @@ inline constexpr const char* kObjectFrame =
 
 /// How far from the ground plane (m) a face's corners may be for it to count
 /// as a face the object stands on. A corner a generator put on z = 0 is there
-/// exactly, or within the remeshing's projection error (about 1e-10 m); 1 µm
-/// is far below any edge of the catalog's meshes (a millimetre and more), so
-/// a face of a wall rising from the ground never has all three corners within it.
+/// exactly, or within the remeshing's projection error; 1 µm is far above
+/// that and far below any edge of the catalog's meshes (a millimetre and
+/// more), so a face of a wall rising from the ground never has all three
+/// corners within it.
 inline constexpr double kGroundTolerance_m = 1e-6;
 
 /// Adds the region core::kExposedRegion to `object` (truth.regions and
