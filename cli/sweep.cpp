@@ -16,8 +16,8 @@ void add_sweep_command(CLI::App& app) {
       "sweep",
       "Run every scene × controller × strategy × seed of a sweep file (data/sweeps/) into "
       "OUT/<scene>-<controller>[-<strategy>]-seed<N>, "
-      "keeping runs already there, then write OUT/report.md, OUT/runs.csv and OUT/plots/ (palpate report's tables "
-      "and box plots)");
+      "keeping runs already there, then write OUT/report.md, OUT/runs.csv, OUT/report.html and OUT/plots/ (palpate "
+      "report's tables, HTML page and box plots)");
   OptionTable table(command);
   command->add_option("SWEEP", arguments->sweep, "Sweep file (YAML: scenes, controllers, strategies, seeds, duration_s, budget_s)")
       ->required();

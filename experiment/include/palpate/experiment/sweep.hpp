@@ -59,7 +59,7 @@ struct SweepRun {
 /// Throws core::InputError naming `source` and the line on malformed YAML,
 /// an unknown key, a missing or empty `scenes`, a value of the wrong type, a
 /// controller that is not one of control::controller_names(), a strategy
-/// that cannot run (touch_strategy_problem: unknown, or not built), or a
+/// that cannot run (touch_strategy_problem: one it does not know), or a
 /// duration or budget out of (0, 1800] s.
 [[nodiscard]] Sweep parse_sweep(const std::string& yaml, const std::filesystem::path& source);
 [[nodiscard]] Sweep load_sweep(const std::filesystem::path& file);
