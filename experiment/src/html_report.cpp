@@ -1,6 +1,7 @@
 #include "palpate/experiment/html_report.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <sstream>
 #include <vector>
