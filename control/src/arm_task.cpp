@@ -31,6 +31,9 @@ void ArmTaskOptions::validate() const {
   core::require_positive(tolerance_m, "ArmTaskOptions::tolerance_m");
   core::require_positive(tolerance_rad, "ArmTaskOptions::tolerance_rad");
   core::require_positive(timeout_s, "ArmTaskOptions::timeout_s");
+  // Infinity (the default) waits for timeout_s.
+  core::require(settle_timeout_s > 0.0, "ArmTaskOptions::settle_timeout_s",
+                "must be > 0, got " + core::format_number(settle_timeout_s));
   core::require_non_negative(posture_stiffness_N_m_rad, "ArmTaskOptions::posture_stiffness_N_m_rad");
   core::require_non_negative(posture_damping_N_m_s_rad, "ArmTaskOptions::posture_damping_N_m_s_rad");
   core::require_positive(hand_posture_speed_rad_s, "ArmTaskOptions::hand_posture_speed_rad_s");
@@ -79,6 +82,10 @@ ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> refere
 void ArmTask::check_reference(const ArmReference& reference) const {
   if (reference.rest_posture.size() != 0 && reference.rest_posture.size() != rest_posture_.size())
     throw std::invalid_argument("ArmTask: a reference's rest_posture must be empty or of size n");
+  const double facing = reference.until_facing.norm();
+  if (!(facing == 0.0 || std::abs(facing - 1.0) < 1e-9))
+    throw std::invalid_argument("ArmTask: a reference's until_facing must be zero or unit");
+  if (!(reference.front_depth_m > 0.0)) throw std::invalid_argument("ArmTask: a reference's front_depth_m must be > 0");
   if (!(reference.wait_s >= 0.0)) throw std::invalid_argument("ArmTask: a reference's wait_s must be >= 0");
   if (!(reference.speed_fraction > 0.0 && reference.speed_fraction <= 1.0))
     throw std::invalid_argument("ArmTask: a reference's speed_fraction must be in (0, 1]");
@@ -89,11 +96,18 @@ bool ArmTask::can_move_on() const {
 }
 
 bool ArmTask::touching(std::span<const core::Contact> contacts) const {
-  const auto& groups = references_[index_].until_touching;
+  const ArmReference& reference = references_[index_];
+  const auto& groups = reference.until_touching;
   if (groups.empty()) return false;
+  const Eigen::Vector3d& facing = reference.until_facing;
+  const Eigen::Vector3d front = last_T_world_palm_ * reference.p_palm_front;
+  const auto counts = [&](const core::Contact& contact) {
+    if (facing.squaredNorm() == 0.0) return true;
+    return contact.normal.dot(facing) <= -std::sqrt(0.5) && (contact.position - front).dot(facing) >= -reference.front_depth_m;
+  };
   return std::all_of(groups.begin(), groups.end(), [&](const std::vector<int>& group) {
     return std::any_of(contacts.begin(), contacts.end(), [&](const core::Contact& contact) {
-      return std::find(group.begin(), group.end(), contact.link) != group.end();
+      return std::find(group.begin(), group.end(), contact.link) != group.end() && counts(contact);
     });
   });
 }
@@ -118,6 +132,7 @@ void ArmTask::move_on(const Eigen::Vector3d& not_made, double t_s, ReferenceEnd 
   ++index_;
   segment_start_s_ = t_s;
   arrived_s_ = -1.0;
+  commanded_arrived_s_ = -1.0;
   retreats_here_ = 0;
   slow_for_m_ = 0.0;
 }
@@ -186,8 +201,11 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
       (target.translation() + guard_.offset() - T_world_palm.translation()).norm() < options_.tolerance_m &&
       rotation_error(target.linear(), T_world_palm.linear()).norm() < options_.tolerance_rad;
   if (arrived && palm_there && arrived_s_ < 0.0) arrived_s_ = t_s;
+  if (arrived && commanded_arrived_s_ < 0.0) commanded_arrived_s_ = t_s;
   const bool waited = arrived_s_ >= 0.0 && t_s - arrived_s_ >= references_[index_].wait_s;
-  if (can_move_on() && (waited || t_s - segment_start_s_ > options_.timeout_s))
+  const bool unsettled =
+      arrived_s_ < 0.0 && commanded_arrived_s_ >= 0.0 && t_s - commanded_arrived_s_ > options_.settle_timeout_s;
+  if (can_move_on() && (waited || unsettled || t_s - segment_start_s_ > options_.timeout_s))
     move_on(Eigen::Vector3d::Zero(), t_s, waited ? ReferenceEnd::arrived : ReferenceEnd::timed_out);
 }
 

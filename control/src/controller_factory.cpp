@@ -87,6 +87,7 @@ ArmTaskOptions read_arm_task(ParameterReader& read) {
   read.number("reference_tolerance_m", "ArmTaskOptions::tolerance_m", options.tolerance_m);
   read.number("reference_tolerance_rad", "ArmTaskOptions::tolerance_rad", options.tolerance_rad);
   read.number("reference_timeout_s", "ArmTaskOptions::timeout_s", options.timeout_s);
+  read.number("reference_settle_timeout_s", "ArmTaskOptions::settle_timeout_s", options.settle_timeout_s);
   read.number("arm_posture_stiffness_N_m_rad", "ArmTaskOptions::posture_stiffness_N_m_rad",
               options.posture_stiffness_N_m_rad);
   read.number("hand_posture_speed_rad_s", "ArmTaskOptions::hand_posture_speed_rad_s", options.hand_posture_speed_rad_s);

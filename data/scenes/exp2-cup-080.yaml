@@ -55,6 +55,17 @@ references:
   - {xyz: [-0.012, 0, -0.05], rpy: [3.14159265, 0, 0], wait_s: 3, until_touching: [index_link_0, middle_link_0, ring_link_0]}
   - {xyz: [0, -0.012, -0.05], rpy: [3.14159265, 0, 1.5707963]}
   - {xyz: [0, -0.012, 0.15], rpy: [3.14159265, 0, 1.5707963], hand_posture: closed_row}
+# For `palpate explore --strategy random|next-best-touch` (data/sweeps/autonomous.yaml):
+# a box 1 cm wider than the cup and as high, the budget, the planner's arm, held
+# stiff and faster than the references' strokes, and the posture in which its
+# plunges enter the opening.
+exploration:
+  strategy: fixed
+  region: {center: [0, 0, 0.052], size: [0.112, 0.112, 0.093]}
+  budget_s: 120
+  parameters: {arm_speed_m_s: 0.1, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 15,
+    reference_settle_timeout_s: 2}
+  plunge_posture: closed_row
 duration_s: 30
 seed: 1
 # Smooth cup and skin (a contact's coefficient is 0.4 x 0.4): with more

@@ -33,6 +33,14 @@ initial_posture:
   thumb_joint_1: 0.0
   thumb_joint_2: 0.0
   thumb_joint_3: 0.0
+# The finger row closed to enter an opening narrower than it is at rest (the
+# planners' plunges, exploration.plunge_posture): index and ring turned toward
+# the middle finger, all three a little bent, as in the everyday-cup scenes.
+hand_postures:
+  closed_row: {index_joint_0: -0.45, ring_joint_0: 0.45,
+    index_joint_1: 0.3, index_joint_2: 0.3, index_joint_3: 0.3,
+    middle_joint_1: 0.1, middle_joint_2: 0.1, middle_joint_3: 0.1,
+    ring_joint_1: 0.3, ring_joint_2: 0.3, ring_joint_3: 0.3}
 object:
   mesh: ../objects/cup3.ply
   pose: {xyz: [0, 0, 0]}
@@ -47,13 +55,16 @@ references:
   - {xyz: [0, -0.012, 0.20], rpy: [3.14159265, 0, 1.5707963]}
   - {xyz: [0, -0.012, 0.30], rpy: [3.14159265, 0, 1.5707963]}
 # For `palpate explore --strategy random|next-best-touch` (data/sweeps/autonomous.yaml):
-# the box known to hold the cup's opening (0.15 m) down to its inner bottom, the budget, and the
-# planner's arm, held stiff and faster than the references' strokes.
+# the box known to hold the cup's opening (0.15 m) down to its inner bottom, the budget, the
+# planner's arm, held stiff and faster than the references' strokes, and the
+# posture in which its plunges enter the opening.
 exploration:
   strategy: fixed
   region: {center: [0, 0, 0.065], size: [0.15, 0.15, 0.115]}
   budget_s: 120
-  parameters: {arm_speed_m_s: 0.1, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 15}
+  parameters: {arm_speed_m_s: 0.1, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 15,
+    reference_settle_timeout_s: 2}
+  plunge_posture: closed_row
 duration_s: 30
 seed: 1
 # Smooth cup and skin (a contact's coefficient is 0.4 × 0.4): with more

@@ -1,13 +1,14 @@
 # Exploring without hand-written references (issue 17): every shipped object
-# of the thesis' experiments with its scene's fixed references, with random
-# touches and with next-best touches in the scene's exploration region, each
-# seed setting the object down anew. The fixed runs last their scene's
-# duration_s (30-50 s), the planned ones the budget; --score scores each on
-# its object's region (the cups' inside, the table's top, the others' exposed
-# surface), and the report compares the strategies' coverage over time.
+# of the thesis' experiments and the everyday cups with its scene's fixed
+# references, with random touches and with next-best touches in the scene's
+# exploration region (the cups' scenes give the planners their plunge
+# posture), each seed setting the object down anew. The fixed runs last their
+# scene's duration_s (30-50 s), the planned ones the budget; --score scores
+# each on its object's region (the cups' inside, the table's top, the others'
+# exposed surface), and the report compares the strategies' coverage over time.
 #   palpate sweep data/sweeps/autonomous.yaml --out runs/autonomous --jobs 2 --score
-# 72 runs, 6600 s simulated (5760 s of them planned): some 11 minutes with
-# --jobs 2 at a real-time factor of 5, 20-45 minutes at the 1.2-5 of a shared
+# 117 runs, 10,635 s simulated (9,360 s of them planned): some 12 minutes with
+# --jobs 2 at a real-time factor of 8, 20-75 minutes at the 1.2-5 of a shared
 # machine (docs/NOTES.md), and a few seconds of scoring per run.
 scenes:
   - ../scenes/exp1-table.yaml
@@ -18,6 +19,11 @@ scenes:
   - ../scenes/exp2-cup4.yaml
   - ../scenes/exp3-vacuum-hand1.yaml
   - ../scenes/exp3-mailbox-hand1.yaml
+  - ../scenes/exp2-cup-080.yaml
+  - ../scenes/exp2-cup-090.yaml
+  - ../scenes/exp2-mug-100.yaml
+  - ../scenes/exp2-cup-110.yaml
+  - ../scenes/exp2-cup-120.yaml
 controllers: [active]
 strategies: [fixed, random, next-best-touch]
 seeds: [1, 2, 3]

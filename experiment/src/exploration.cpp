@@ -174,9 +174,13 @@ PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
     for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
     // The planner gets the region, the kinematics, the tactile links and the
     // seed, and records what the skin senses: no mesh, no scene.
+    const std::string& plunge_posture = scene.exploration->plunge_posture;
     prepared.planner = std::make_unique<TouchPlanner>(
         strategy == "random" ? TouchChoice::random : TouchChoice::next_best, *scene.exploration->region,
-        TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q0},
+        TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q0,
+                        plunge_posture.empty() ? Eigen::VectorXd()
+                                               : hand_posture(scene, robot, plunge_posture, layout.rest_posture,
+                                                              layout.first_hand_dof)},
         std::move(tactile_links), scene.seed, scene.exploration->touch);
     touches = prepared.planner->first_references();
     if (touches.empty())

@@ -24,6 +24,20 @@ bool next_to_felt(const reconstruct::OccupancyRecorder& map, const Eigen::Vector
   return false;
 }
 
+/// How far along the ray (in steps of half the map's resolution, at most its
+/// length) no point inside `known_box` is in a state that `stops`.
+template <class Stops>
+double run_until(const reconstruct::OccupancyRecorder& map, const RaySegment& ray, const Eigen::AlignedBox3d& known_box,
+                 Stops stops) {
+  const double step_m = map.resolution_m() / 2.0;
+  double s_m = 0.0;
+  for (; s_m < ray.length_m; s_m += step_m) {
+    const Eigen::Vector3d p = ray.origin + s_m * ray.direction;
+    if (known_box.contains(p) && stops(map.state_at(p))) break;
+  }
+  return std::min(s_m, ray.length_m);
+}
+
 }  // namespace
 
 int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<const RaySegment> rays,
@@ -62,13 +76,13 @@ int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<c
 }
 
 double free_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray, const Eigen::AlignedBox3d& known_box) {
-  const double step_m = map.resolution_m() / 2.0;
-  double s_m = 0.0;
-  for (; s_m < ray.length_m; s_m += step_m) {
-    const Eigen::Vector3d p = ray.origin + s_m * ray.direction;
-    if (known_box.contains(p) && map.state_at(p) != reconstruct::VoxelState::free) break;
-  }
-  return std::min(s_m, ray.length_m);
+  return run_until(map, ray, known_box, [](reconstruct::VoxelState state) { return state != reconstruct::VoxelState::free; });
+}
+
+double felt_free_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray,
+                       const Eigen::AlignedBox3d& known_box) {
+  return run_until(map, ray, known_box,
+                   [](reconstruct::VoxelState state) { return state == reconstruct::VoxelState::occupied; });
 }
 
 std::pair<double, double> clip_line_to_box(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,

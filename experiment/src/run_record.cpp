@@ -111,6 +111,12 @@ class RecordReader {
           approach.outcome != "unfinished")
         throw core::InputError(file_, path + ".outcome: expected touched, no_contact, unreachable or unfinished, got '" +
                                           approach.outcome + "'");
+      // Records written before plunges have no kind: every approach was a touch.
+      if (approaches[i].contains("kind")) {
+        approach.kind = get<std::string>(approaches[i], "kind", path + ".kind");
+        if (approach.kind != "touch" && approach.kind != "plunge")
+          throw core::InputError(file_, path + ".kind: expected touch or plunge, got '" + approach.kind + "'");
+      }
       record.approaches.push_back(std::move(approach));
     }
   }
@@ -171,7 +177,8 @@ void write_run_record(const std::filesystem::path& file, const RunRecord& record
                                  {"xyz", pose["xyz"]},
                                  {"rpy", pose["rpy"]},
                                  {"score", approach.score ? nlohmann::json(*approach.score) : nlohmann::json(nullptr)},
-                                 {"outcome", approach.outcome}});
+                                 {"outcome", approach.outcome},
+                                 {"kind", approach.kind}});
   }
   for (const RunEvent& event : record.events)
     run["events"].push_back({{"t_s", event.t_s}, {"kind", event.kind}, {"link", event.link}, {"force_N", event.force_N}});

@@ -93,6 +93,8 @@ constexpr std::pair<const char*, double TouchOptions::*> kTouchNumbers[] = {
     {"descent_speed_fraction", &TouchOptions::descent_speed_fraction},
     {"press_speed_fraction", &TouchOptions::press_speed_fraction},
     {"stroke_speed_fraction", &TouchOptions::stroke_speed_fraction},
+    {"plunge_fraction", &TouchOptions::plunge_fraction},
+    {"plunge_open_s", &TouchOptions::plunge_open_s},
 };
 constexpr std::pair<const char*, int TouchOptions::*> kTouchCounts[] = {
     {"max_draws", &TouchOptions::max_draws},
@@ -121,7 +123,7 @@ void read_touch(const Reader& r, const YAML::Node& touch, TouchOptions& options,
 }
 
 void read_exploration(const Reader& r, const YAML::Node& exploration, Scene& scene) {
-  r.check_map(exploration, "exploration", {"strategy", "region", "budget_s", "parameters", "touch"});
+  r.check_map(exploration, "exploration", {"strategy", "region", "budget_s", "parameters", "touch", "plunge_posture"});
   scene.exploration = Scene::Exploration{};  // not emplace(): see the region below
   Scene::Exploration& read = *scene.exploration;
   const YAML::Node strategy = r.required(exploration, "exploration", "strategy");
@@ -151,6 +153,11 @@ void read_exploration(const Reader& r, const YAML::Node& exploration, Scene& sce
     }
   }
   if (const YAML::Node touch = exploration["touch"]) read_touch(r, touch, read.touch, scene);
+  if (const YAML::Node posture = exploration["plunge_posture"]) {
+    read.plunge_posture = r.text(posture, "exploration.plunge_posture");
+    if (!scene.hand_postures_rad.contains(read.plunge_posture))
+      r.fail(posture, "key 'exploration.plunge_posture': no posture '" + read.plunge_posture + "' in hand_postures");
+  }
   const YAML::Node budget = exploration["budget_s"];
   if (!budget) {
     if (read.strategy != "fixed")

@@ -21,6 +21,8 @@ void TouchOptions::validate() const {
                 "must be in (0, 1], got " + core::format_number(press_speed_fraction));
   core::require(stroke_speed_fraction > 0.0 && stroke_speed_fraction <= 1.0, "TouchOptions::stroke_speed_fraction",
                 "must be in (0, 1], got " + core::format_number(stroke_speed_fraction));
+  core::require_in_range(plunge_fraction, 0.0, 1.0, "TouchOptions::plunge_fraction");
+  core::require_non_negative(plunge_open_s, "TouchOptions::plunge_open_s");
 }
 
 }  // namespace palpate::experiment

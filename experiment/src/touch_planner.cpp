@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 
 #include "palpate/experiment/revealed_voxels.hpp"
@@ -30,6 +31,26 @@ constexpr double kLeastDescentIntoBox_m = 0.03;
 constexpr double kLeastStroke_m = 0.01;
 /// Stroke positions (fractions of its length) at which next-best-touch casts its rays.
 constexpr double kStrokeSamples[] = {0.0, 0.5, 1.0};
+/// The grids (5 × 5 points at these spacings, m) on which next-best-touch
+/// moves its best plunge to where it scores best.
+constexpr double kPlungeSearchSpacings_m[] = {0.01, 0.005};
+/// A plunge's descent stops on a surface facing it that a link meets this
+/// close behind the closed hand's front (the fingertips' radius and some), m.
+constexpr double kPlungeFrontDepth_m = 0.02;
+/// How far a plunge backs off from where it touched before the hand opens, m.
+constexpr double kPlungeLift_m = 0.01;
+/// Points on the circle about a plunge's lead that bounds the closed hand:
+/// a centimetre apart on a hand's outline, so that a felt rim between
+/// voxels of a centimetre is not missed.
+constexpr int kOutlinePoints = 32;
+
+/// The same touch moved by `offset` (world).
+template <class Touch>
+Touch shifted(Touch touch, const Eigen::Vector3d& offset) {
+  for (Eigen::Isometry3d* pose : {&touch.over, &touch.entry, &touch.bottom, &touch.pressed})
+    pose->translation() += offset;
+  return touch;
+}
 
 std::mt19937_64 touch_generator(std::uint64_t seed) {
   std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), kTouchStream};
@@ -48,11 +69,19 @@ struct HandExtent {
   std::vector<Eigen::Vector3d> p_palm_corners;
   Eigen::Vector3d p_palm_pressed_center = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector2d> p_palm_tactile_centers;
+  /// Under each tactile shape's centre, at its lowest reach.
+  std::vector<Eigen::Vector3d> p_palm_tactile_bottoms;
+  /// The middle of the pressed tactile shapes' extent across the palm, and
+  /// the farthest of their corners from it, m: the outline of the part of the
+  /// hand that goes first into an opening.
+  Eigen::Vector2d p_palm_footprint_center = Eigen::Vector2d::Zero();
+  double footprint_radius_m = 0.0;
 };
 
-HandExtent measure_hand(const TouchKinematics& kinematics, const std::vector<int>& tactile_links, double press_m) {
+HandExtent measure_hand(const TouchKinematics& kinematics, const Eigen::VectorXd& q,
+                        const std::vector<int>& tactile_links, double press_m) {
   sim::MultibodyDynamics dynamics(kinematics.robot, kinematics.T_world_base, Eigen::Vector3d::Zero());
-  dynamics.set_state(kinematics.q_seed, Eigen::VectorXd::Zero(kinematics.q_seed.size()));
+  dynamics.set_state(q, Eigen::VectorXd::Zero(q.size()));
   const Eigen::Isometry3d T_palm_world = dynamics.link_pose(kinematics.palm_link).inverse();
   HandExtent extent;
   extent.T_world_palm = dynamics.link_pose(kinematics.palm_link);
@@ -60,6 +89,7 @@ HandExtent measure_hand(const TouchKinematics& kinematics, const std::vector<int
     Eigen::Vector3d p_palm_center;
     double reach_m;
     bool tactile;
+    std::vector<Eigen::Vector2d> p_palm_corners;
   };
   std::vector<Shape> shapes;
   for (const geometry::LinkPrimitive& primitive : sim::hand_primitives(kinematics.robot)) {
@@ -67,12 +97,14 @@ HandExtent measure_hand(const TouchKinematics& kinematics, const std::vector<int
     const Eigen::Vector3d half = geometry::half_extents(primitive.shape);
     Shape& shape = shapes.emplace_back(Shape{T_palm_shape.translation(), 0.0,
                                              std::find(tactile_links.begin(), tactile_links.end(), primitive.link) !=
-                                                 tactile_links.end()});
+                                                 tactile_links.end(),
+                                             {}});
     for (int corner = 0; corner < 8; ++corner) {
       const Eigen::Vector3d p_shape((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
                                     (corner & 4 ? 1 : -1) * half.z());
       const Eigen::Vector3d p_palm = T_palm_shape * p_shape;
       extent.p_palm_corners.push_back(p_palm);
+      shape.p_palm_corners.push_back(p_palm.head<2>());
       shape.reach_m = std::max(shape.reach_m, p_palm.z());
       extent.radius_m = std::max(extent.radius_m, p_palm.norm());
     }
@@ -82,12 +114,24 @@ HandExtent measure_hand(const TouchKinematics& kinematics, const std::vector<int
   for (const Shape& shape : shapes) {
     if (!shape.tactile) continue;
     extent.p_palm_tactile_centers.push_back(shape.p_palm_center.head<2>());
+    extent.p_palm_tactile_bottoms.emplace_back(shape.p_palm_center.x(), shape.p_palm_center.y(), shape.reach_m);
     if (shape.reach_m >= extent.reach_m - press_m) {
       extent.p_palm_pressed_center += shape.p_palm_center;
       ++pressed;
     }
   }
   if (pressed > 0) extent.p_palm_pressed_center /= pressed;
+  Eigen::AlignedBox2d footprint;
+  for (const Shape& shape : shapes)
+    if (shape.tactile && shape.reach_m >= extent.reach_m - press_m)
+      for (const Eigen::Vector2d& corner : shape.p_palm_corners) footprint.extend(corner);
+  if (footprint.isEmpty()) return extent;
+  extent.p_palm_footprint_center = footprint.center();
+  for (const Shape& shape : shapes)
+    if (shape.tactile && shape.reach_m >= extent.reach_m - press_m)
+      for (const Eigen::Vector2d& corner : shape.p_palm_corners)
+        extent.footprint_radius_m =
+            std::max(extent.footprint_radius_m, (corner - extent.p_palm_footprint_center).norm());
   return extent;
 }
 
@@ -131,13 +175,37 @@ TouchPlanner::TouchPlanner(TouchChoice choice, const Scene::Region& region, Touc
       options_(options),
       generator_(touch_generator(seed)),
       map_(sim::hand_primitives(kinematics_.robot), {}, map_options(options)) {
-  const HandExtent extent = measure_hand(kinematics_, tactile_links_, options_.press_m);
-  p_palm_hand_center_ = extent.p_palm_pressed_center;
-  p_palm_lead_ = Eigen::Vector3d(p_palm_hand_center_.x(), p_palm_hand_center_.y(), extent.reach_m);
-  p_palm_ray_offsets_ = extent.p_palm_tactile_centers;
-  T_world_palm_start_ = extent.T_world_palm;
-  p_palm_corners_ = extent.p_palm_corners;
-  hand_radius_m_ = extent.radius_m;
+  // A touch brings the pressed links' centre along its line, a plunge the
+  // middle of the closed hand's outline (to fit it into an opening).
+  const auto hand_shape = [&](const HandExtent& extent, bool plunge) {
+    HandShape hand;
+    hand.p_palm_pressed_center = extent.p_palm_pressed_center;
+    const Eigen::Vector2d lead = plunge ? extent.p_palm_footprint_center : extent.p_palm_pressed_center.head<2>();
+    hand.p_palm_lead = Eigen::Vector3d(lead.x(), lead.y(), extent.reach_m);
+    hand.p_palm_tactile_centers = extent.p_palm_tactile_centers;
+    hand.p_palm_tactile_bottoms = extent.p_palm_tactile_bottoms;
+    hand.footprint_radius_m = extent.footprint_radius_m;
+    for (int k = 0; k < kOutlinePoints; ++k) {
+      const double angle = 2.0 * std::numbers::pi * k / kOutlinePoints;
+      hand.p_palm_outline.push_back(hand.p_palm_lead +
+                                    extent.footprint_radius_m * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0));
+    }
+    p_palm_corners_.insert(p_palm_corners_.end(), extent.p_palm_corners.begin(), extent.p_palm_corners.end());
+    hand_radius_m_ = std::max(hand_radius_m_, extent.radius_m);
+    return hand;
+  };
+  const HandExtent rest = measure_hand(kinematics_, kinematics_.q_seed, tactile_links_, options_.press_m);
+  T_world_palm_start_ = rest.T_world_palm;
+  rest_hand_ = hand_shape(rest, false);
+  plunges_ = kinematics_.plunge_posture.size() > 0 && options_.plunge_fraction > 0.0;
+  if (plunges_) {
+    if (kinematics_.plunge_posture.size() != kinematics_.q_seed.size())
+      throw std::invalid_argument("TouchKinematics::plunge_posture: expected one angle per joint");
+    // The plunge posture's hand joints on the seed's arm.
+    Eigen::VectorXd q = kinematics_.q_seed;
+    q.tail(q.size() - kinematics_.num_arm_dofs) = kinematics_.plunge_posture.tail(q.size() - kinematics_.num_arm_dofs);
+    plunge_hand_ = hand_shape(measure_hand(kinematics_, q, tactile_links_, options_.press_m), true);
+  }
 }
 
 double TouchPlanner::travel_z_m(const Eigen::Matrix3d& R_from, const Eigen::Matrix3d& R_to) const {
@@ -165,7 +233,7 @@ std::vector<control::ArmReference> TouchPlanner::stroke(const Eigen::Isometry3d&
   const Eigen::Vector3d direction = stroke_direction(R_world_palm_, felt_normal_);
   // From where the press left the palm, until the pressed links leave the
   // region (nothing to feel beyond it); shorter when the arm cannot reach the whole length.
-  const double length_m = stroke_length_m(T_world_palm * p_palm_lead_, direction);
+  const double length_m = stroke_length_m(T_world_palm * rest_hand_.p_palm_lead, direction);
   if (length_m < kLeastStroke_m) return {};
   for (const double fraction : {1.0, 0.5, 0.25}) {
     end.translation() = T_world_palm.translation() + fraction * length_m * direction;
@@ -198,7 +266,7 @@ bool TouchPlanner::make_reachable(Touch& touch) const {
   // The descent ends where the arm can still follow the line, if not at the
   // box's far side (a cup's bottom, beyond the wrist's reach); it must enter
   // the box by some centimetres.
-  const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead_;
+  const Eigen::Vector3d lead_entry = touch.entry * hand(touch).p_palm_lead;
   const auto [s_in, s_out] = clip_line_to_box(lead_entry, touch.direction, box_);
   const double least_m = std::max(0.0, s_in) + kLeastDescentIntoBox_m;
   double s_reached = (touch.bottom.translation() - touch.entry.translation()).norm();
@@ -219,18 +287,20 @@ bool TouchPlanner::make_reachable(Touch& touch) const {
     touch.bottom = palm_after(s_reached);
   }
   touch.pressed = palm_after(s_reached + options_.press_m);
-  if (!reachable(touch.pressed)) touch.pressed = touch.bottom;
+  if (touch.plunge || !reachable(touch.pressed)) touch.pressed = touch.bottom;
   return true;
 }
 
 TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Touch touch;
+  // Drawn only with plunges, so that a planner without them draws as before.
+  touch.plunge = plunges_ && unit(generator_) < options_.plunge_fraction;
   const Eigen::Vector3d size = box_.sizes();
   const Eigen::Vector3d p_target = box_.min() + Eigen::Vector3d(unit(generator_), unit(generator_), unit(generator_)).cwiseProduct(size);
-  const double tilt = options_.max_tilt_rad * unit(generator_);
+  const double tilt = touch.plunge ? 0.0 : options_.max_tilt_rad * unit(generator_);
   const double azimuth = 2.0 * std::numbers::pi * unit(generator_);
   const double yaw = options_.max_yaw_rad * (2.0 * unit(generator_) - 1.0);
-  Touch touch;
   touch.direction = Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), -std::cos(tilt));
   const Eigen::Vector3d& a = touch.direction;
   const Eigen::Matrix3d R = palm_facing(a, yaw);
@@ -240,7 +310,7 @@ TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
   const auto palm_at = [&](const Eigen::Vector3d& p_lead) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = R;
-    T.translation() = p_lead - R * p_palm_lead_;
+    T.translation() = p_lead - R * hand(touch).p_palm_lead;
     return T;
   };
   touch.entry = palm_at(p_target + (s_in - options_.clearance_m) * a);
@@ -248,7 +318,7 @@ TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
   touch.over = touch.entry;
   touch.over.translation().z() = std::max(travel_z_m(R_from, R), touch.entry.translation().z());
   touch.pressed = touch.bottom;
-  touch.pressed.translation() += options_.press_m * a;
+  if (!touch.plunge) touch.pressed.translation() += options_.press_m * a;
   return touch;
 }
 
@@ -265,18 +335,20 @@ double TouchPlanner::stroke_length_m(const Eigen::Vector3d& p_lead, const Eigen:
 }
 
 double TouchPlanner::expected_gain(const Touch& touch) const {
+  if (touch.plunge) return expected_plunge_gain(touch);
   const Eigen::Matrix3d& R = touch.entry.linear();
-  const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead_;
+  const Eigen::Vector3d& p_palm_lead = rest_hand_.p_palm_lead;
+  const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead;
   // The stroke as it would run from where the line enters the box (the
   // surface felt is not known yet: across the palm's normal).
   const Eigen::Vector3d stroke_along = stroke_direction(R, Eigen::Vector3d::Zero());
   const auto [line_in, line_out] = clip_line_to_box(lead_entry, touch.direction, box_);
   const double stroke_m = stroke_length_m(lead_entry + std::max(0.0, line_in) * touch.direction, stroke_along);
   std::vector<RaySegment> rays;
-  rays.reserve(p_palm_ray_offsets_.size() * std::size(kStrokeSamples));
+  rays.reserve(rest_hand_.p_palm_tactile_centers.size() * std::size(kStrokeSamples));
   for (const double along : kStrokeSamples)
-    for (const Eigen::Vector2d& offset : p_palm_ray_offsets_) {
-      const Eigen::Vector3d across(offset.x() - p_palm_lead_.x(), offset.y() - p_palm_lead_.y(), 0.0);
+    for (const Eigen::Vector2d& offset : rest_hand_.p_palm_tactile_centers) {
+      const Eigen::Vector3d across(offset.x() - p_palm_lead.x(), offset.y() - p_palm_lead.y(), 0.0);
       const Eigen::Vector3d origin = lead_entry + R * across + along * stroke_m * stroke_along;
       // From the entry's plane, so that the rays' distances compare, to where they leave the box.
       const auto [s_in, s_out] = clip_line_to_box(origin, touch.direction, box_);
@@ -286,15 +358,62 @@ double TouchPlanner::expected_gain(const Touch& touch) const {
   return count_revealed_voxels(map_, rays, box_, options_.press_m + map_.resolution_m());
 }
 
+double TouchPlanner::expected_plunge_gain(const Touch& touch) const {
+  const Eigen::Matrix3d& R = touch.entry.linear();
+  const Eigen::Vector3d& p_palm_lead = plunge_hand_.p_palm_lead;
+  const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead;
+  const auto [line_in, line_out] = clip_line_to_box(lead_entry, touch.direction, box_);
+  if (line_out <= 0.0) return 0.0;
+  // Down: each of the closed hand's tactile shapes from its lowest point,
+  // which stops where it touches (no press). The hand gets as deep as its
+  // first shape to meet a felt surface lets it (the box's far side at most).
+  std::vector<RaySegment> down;
+  double depth_m = line_out;
+  for (const Eigen::Vector3d& bottom : plunge_hand_.p_palm_tactile_bottoms) {
+    const Eigen::Vector3d origin = touch.entry * bottom;
+    const auto [s_in, s_out] = clip_line_to_box(origin, touch.direction, box_);
+    if (!(s_in < s_out && s_out > 0.0)) continue;
+    down.push_back({origin, touch.direction, s_out});
+    depth_m = std::min(depth_m, felt_free_run_m(map_, down.back(), box_));
+  }
+  for (const Eigen::Vector3d& p_palm : plunge_hand_.p_palm_outline)
+    depth_m = std::min(depth_m, felt_free_run_m(map_, {touch.entry * p_palm, touch.direction, line_out}, box_));
+  double gain = count_revealed_voxels(map_, down, box_, map_.resolution_m());
+  // Out: where the hand opens and rises, its lowest point from that depth up
+  // to where it entered the box, every two voxels; its links spread from the
+  // closed hand's outline to where they reach at rest.
+  const Eigen::Vector3d& p_rest_lead = rest_hand_.p_palm_lead;
+  const double level_step_m = 2.0 * map_.resolution_m();
+  for (double s_m = depth_m; s_m >= std::max(0.0, line_in); s_m -= level_step_m) {
+    const Eigen::Vector3d center = lead_entry + s_m * touch.direction;
+    std::vector<RaySegment> out;
+    for (const Eigen::Vector2d& offset : rest_hand_.p_palm_tactile_centers) {
+      const Eigen::Vector2d from_axis = offset - p_rest_lead.head<2>();
+      const double reach_m = from_axis.norm() + options_.press_m - plunge_hand_.footprint_radius_m;
+      if (reach_m <= 0.0) continue;
+      const Eigen::Vector3d direction = R * Eigen::Vector3d(from_axis.x(), from_axis.y(), 0.0).normalized();
+      out.push_back({center + plunge_hand_.footprint_radius_m * direction, direction, reach_m});
+    }
+    gain += count_revealed_voxels(map_, out, box_, options_.press_m);
+  }
+  return gain;
+}
+
 double TouchPlanner::free_descent_m(const Touch& touch) const {
   const Eigen::Matrix3d& R = touch.entry.linear();
-  const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead_;
-  const double length_m = (touch.bottom * p_palm_lead_ - lead_entry).norm();
+  const Eigen::Vector3d& p_palm_lead = hand(touch).p_palm_lead;
+  const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead;
+  const double length_m = (touch.bottom * p_palm_lead - lead_entry).norm();
   double free_m = length_m;
-  for (const Eigen::Vector2d& offset : p_palm_ray_offsets_) {
-    const Eigen::Vector3d across(offset.x() - p_palm_lead_.x(), offset.y() - p_palm_lead_.y(), 0.0);
+  for (const Eigen::Vector2d& offset : hand(touch).p_palm_tactile_centers) {
+    const Eigen::Vector3d across(offset.x() - p_palm_lead.x(), offset.y() - p_palm_lead.y(), 0.0);
     free_m = std::min(free_m, free_run_m(map_, {lead_entry + R * across, touch.direction, length_m}, box_));
   }
+  // A plunge's outline must come down through swept space too: it may pass
+  // close by a rim.
+  if (touch.plunge)
+    for (const Eigen::Vector3d& p_palm : plunge_hand_.p_palm_outline)
+      free_m = std::min(free_m, free_run_m(map_, {touch.entry * p_palm, touch.direction, length_m}, box_));
   return free_m;
 }
 
@@ -302,6 +421,8 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
   ++touches_;
   direction_ = touch.direction;
   R_world_palm_ = touch.entry.linear();
+  plunging_ = touch.plunge;
+  const std::size_t first = references.size();
   references.emplace_back(touch.over);
   references.emplace_back(touch.entry);
   // At full speed through what the hand has already swept free, to a voxel
@@ -314,15 +435,33 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
   }
   descent_index_ = references_given_ + static_cast<int>(references.size());
   // Planned to the far side: the arm task shifts the press to where it touched.
-  references.emplace_back(touch.bottom, std::vector<std::vector<int>>{tactile_links_}).speed_fraction =
-      options_.descent_speed_fraction;
+  control::ArmReference& descent = references.emplace_back(touch.bottom, std::vector<std::vector<int>>{tactile_links_});
+  descent.speed_fraction = options_.descent_speed_fraction;
+  if (touch.plunge) {
+    // Down the walls and past the rims the hand meets, until its front meets
+    // what lies under it.
+    descent.until_facing = touch.direction;
+    descent.p_palm_front = plunge_hand_.p_palm_lead;
+    descent.front_depth_m = kPlungeFrontDepth_m;
+    // Closed from the travel height down to the touch; open a little above
+    // it, so that the fingers spreading do not dig into what they stand on
+    // (the arm task shifts this frame by the part of the descent not made).
+    for (std::size_t k = first; k < references.size(); ++k) references[k].rest_posture = kinematics_.plunge_posture;
+    Eigen::Isometry3d open = touch.bottom;
+    open.translation() -= kPlungeLift_m * touch.direction;
+    control::ArmReference& opening = references.emplace_back(open);
+    opening.wait_s = options_.plunge_open_s;
+    opening.speed_fraction = options_.press_speed_fraction;
+    stroke_pending_ = false;
+    return;
+  }
   references.emplace_back(touch.pressed).speed_fraction = options_.press_speed_fraction;
   stroke_pending_ = true;
 }
 
 bool TouchPlanner::try_touch(double t_s, Touch touch, std::optional<double> score,
                              std::vector<control::ArmReference>& references) {
-  approaches_.push_back(RunApproach{t_s, touch.entry, score, "unreachable"});
+  approaches_.push_back(RunApproach{t_s, touch.entry, score, "unreachable", touch.plunge ? "plunge" : "touch"});
   if (!make_reachable(touch)) return false;
   approaches_.back().outcome = "unfinished";
   approach_index_ = static_cast<int>(approaches_.size()) - 1;
@@ -341,10 +480,35 @@ bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
   // keep the draw order, so the choice repeats for a seed).
   std::vector<Touch> candidates;
   std::vector<double> scores;
+  const auto score = [&](const Touch& touch) {
+    const double travel_m = (touch.entry.translation() - T_world_palm.translation()).norm();
+    return expected_gain(touch) / (1.0 + travel_m / options_.travel_scale_m);
+  };
   for (int draw = 0; draw < options_.candidates; ++draw) {
     candidates.push_back(draw_touch(T_world_palm.linear()));
-    const double travel_m = (candidates.back().entry.translation() - T_world_palm.translation()).norm();
-    scores.push_back(expected_gain(candidates.back()) / (1.0 + travel_m / options_.travel_scale_m));
+    scores.push_back(score(candidates.back()));
+  }
+  // The best plunge is moved to the best place near it: an opening fits the
+  // closed hand only near its middle, which a draw seldom hits.
+  std::optional<std::size_t> best_plunge;
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+    if (candidates[k].plunge && (!best_plunge || scores[k] > scores[*best_plunge])) best_plunge = k;
+  if (best_plunge) {
+    Touch& plunge = candidates[*best_plunge];
+    for (const double spacing_m : kPlungeSearchSpacings_m) {
+      const Touch centre = plunge;
+      for (int i = -2; i <= 2; ++i)
+        for (int j = -2; j <= 2; ++j) {
+          if (i == 0 && j == 0) continue;
+          const Touch moved = shifted(centre, spacing_m * Eigen::Vector3d(i, j, 0.0));
+          if (!box_.contains(moved.entry * plunge_hand_.p_palm_lead - moved.direction * 2.0 * options_.clearance_m))
+            continue;
+          if (const double moved_score = score(moved); moved_score > scores[*best_plunge]) {
+            plunge = moved;
+            scores[*best_plunge] = moved_score;
+          }
+        }
+    }
   }
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -363,8 +527,10 @@ std::vector<control::ArmReference> TouchPlanner::first_references() {
 
 void TouchPlanner::reference_ended(int index, control::ReferenceEnd end, double) {
   if (index != descent_index_ || approach_index_ < 0) return;
-  // A descent the force guard abandoned had met the object too.
-  const bool touched = end == control::ReferenceEnd::touched || end == control::ReferenceEnd::abandoned;
+  // A descent the force guard abandoned had met the object too, and so had
+  // a plunge that ends at its line's end with a link on a wall.
+  const bool touched = end == control::ReferenceEnd::touched || end == control::ReferenceEnd::abandoned ||
+                       (plunging_ && felt_normal_.squaredNorm() > 0.0);
   approaches_[static_cast<std::size_t>(approach_index_)].outcome = touched ? "touched" : "no_contact";
 }
 
@@ -381,13 +547,15 @@ std::vector<control::ArmReference> TouchPlanner::next_references(double t_s, con
   Eigen::Isometry3d back = Eigen::Isometry3d::Identity();
   back.linear() = R_world_palm_;
   back.translation() = T_world_palm.translation();
-  const Eigen::Vector3d lead = back * p_palm_lead_;
+  const Eigen::Vector3d lead = back * rest_hand_.p_palm_lead;
   const auto [s_in, s_out] = clip_line_to_box(lead, direction_, box_);
   const double back_m = (s_in <= s_out && s_in < 0.0 ? -s_in : 0.0) + options_.clearance_m;
   back.translation() -= back_m * direction_;
   Eigen::Isometry3d up = back;
   up.translation().z() = std::max(travel_z_m(R_world_palm_, R_world_palm_), back.translation().z());
   std::vector<control::ArmReference> references{control::ArmReference(back), control::ArmReference(up)};
+  // A plunge's back-off is its rise: the open hand's links trail up the walls.
+  if (plunging_) references[0].speed_fraction = options_.stroke_speed_fraction;
   if (plan_touch(t_s, up, references))  // up as high as the next touch's travel height, so that the hand turns only there
     references[1].T_world_palm.translation().z() =
         std::max(up.translation().z(), references[2].T_world_palm.translation().z());

@@ -4,7 +4,9 @@
 // moves only the redundant elbow: it puts no wrench on the palm. Its surface
 // following backs the palm's target away from contacts pressing harder than
 // the limit, and lets it return once they do not. A jam above the hard limit
-// makes the hand retreat and abandon the reference; a strike does not.
+// makes the hand retreat and abandon the reference; a strike does not. A
+// descent until facing stops only on what lies under the hand's front; a
+// reference the palm cannot settle into ends after the settle timeout.
 
 #include "palpate/control/arm_task.hpp"
 
@@ -98,6 +100,40 @@ TEST_F(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
   EXPECT_NEAR(p_after.y(), p_stop.y(), 1e-9);
 }
 
+TEST_F(ArmTask, ADescentUntilFacingGoesOnPastWallsAndRimsAndStopsOnWhatItsFrontMeets) {
+  const int finger = layout.tactile_surfaces[1].link;
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  control::ArmReference down = reference_at(start, {{finger}});
+  down.T_world_palm.translation().z() -= 0.1;
+  down.until_facing = -Eigen::Vector3d::UnitZ();
+  down.front_depth_m = 0.02;  // the front: the palm's origin (p_palm_front zero)
+  control::ArmReference after = reference_at(start);
+  control::ArmTask task(control::ArmTaskOptions{}, {down, after}, layout.palm_link, layout.first_hand_dof, q);
+
+  Eigen::VectorXd tau(n);
+  Eigen::MatrixXd B(n, n);
+  double t_s = 0.0;
+  auto tick = [&](const std::vector<core::Contact>& contacts) {
+    task.compute(dynamics, contacts, t_s, tau, B);
+    t_s += 1e-3;
+  };
+  const auto touching = [&](const Eigen::Vector3d& normal, double above_front_m) {
+    core::Contact contact = contact_on(finger);
+    contact.normal = normal;
+    contact.position = start.translation() + Eigen::Vector3d(0, 0, above_front_m);
+    return contact;
+  };
+  for (int i = 0; i < 100; ++i) tick({});
+  // A wall beside the finger and a rim's top well behind the front do not end it.
+  for (int i = 0; i < 100; ++i) tick({touching(Eigen::Vector3d::UnitX(), 0.0)});
+  EXPECT_EQ(task.reference_index(), 0);
+  for (int i = 0; i < 100; ++i) tick({touching(Eigen::Vector3d::UnitZ(), 0.05)});
+  EXPECT_EQ(task.reference_index(), 0);
+  // A floor 40 degrees off level at the front does.
+  tick({touching(Eigen::Vector3d(std::sin(0.7), 0, std::cos(0.7)), 0.01)});
+  EXPECT_EQ(task.reference_index(), 1);
+}
+
 /// Gives `batches` references, one batch per call, then none; records what it hears.
 class ScriptedSource : public control::ReferenceSource {
  public:
@@ -116,6 +152,30 @@ class ScriptedSource : public control::ReferenceSource {
  private:
   std::vector<std::vector<control::ArmReference>> batches_;
 };
+
+TEST_F(ArmTask, AReferenceThePalmCannotSettleIntoEndsAfterTheSettleTimeout) {
+  // No physics moves the palm here: the commanded frame arrives 5 cm off it
+  // after 2.5 s, and the palm never gets there.
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  control::ArmReference away = reference_at(start);
+  away.T_world_palm.translation().x() += 0.05;
+  control::ArmTaskOptions options;
+  options.speed_m_s = 0.02;
+  options.settle_timeout_s = 0.5;
+  ScriptedSource source({{reference_at(start)}});
+  control::ArmTask task(options, {away}, layout.palm_link, layout.first_hand_dof, q, &source);
+
+  Eigen::VectorXd tau(n);
+  Eigen::MatrixXd B(n, n);
+  double t_s = 0.0;
+  while (task.reference_index() == 0 && t_s < 5.0) {
+    task.compute(dynamics, {}, t_s, tau, B);
+    t_s += 1e-3;
+  }
+  ASSERT_EQ(source.ends.size(), 1u);
+  EXPECT_EQ(source.ends[0], std::make_pair(0, control::ReferenceEnd::timed_out));
+  EXPECT_NEAR(t_s, 3.0, 0.01) << "2.5 s to arrive, then 0.5 s to settle; the timeout is 15 s";
+}
 
 TEST_F(ArmTask, ASourceExtendsTheReferencesWhenTheLastEndsAndHearsHowEachEnded) {
   const int finger = layout.tactile_surfaces[1].link;

@@ -3,7 +3,9 @@
 // that meets an unknown voxel reveals it (unless a felt one is next to it),
 // rays meeting the same voxel count it once, an unknown voxel far beyond the
 // felt surface another ray meets is out of the touch's reach, and a ray that
-// leaves through swept voxels only reveals nothing.
+// leaves through swept voxels only reveals nothing; a ray's run through
+// swept space ends where it meets an unknown voxel, its run clear of felt
+// surface where it meets a felt one.
 
 #include "palpate/experiment/revealed_voxels.hpp"
 
@@ -94,6 +96,20 @@ TEST(RevealedVoxelsOfOneTouch, UnknownVoxelsFarBeyondWhereAnotherRayMeetsAFeltOn
 TEST_F(RevealedVoxels, ARayThatLeavesThroughSweptSpaceRevealsNothing) {
   const RaySegment short_ray{Eigen::Vector3d(0.005, 0.005, 0.095), -Eigen::Vector3d::UnitZ(), 0.06};
   EXPECT_EQ(count_revealed_voxels(map_, std::span(&short_ray, 1), kEverywhere, kBeyond_m), 0);
+}
+
+TEST_F(RevealedVoxels, RunsEndAtTheFirstVoxelNotSweptOrAtTheFirstFelt) {
+  // Down the swept column: free to the felt voxel (z < 0.01), felt there.
+  const RaySegment column = down_from(0.005, 0.005);
+  EXPECT_NEAR(free_run_m(map_, column, kEverywhere), 0.085, 0.006);
+  EXPECT_NEAR(felt_free_run_m(map_, column, kEverywhere), 0.085, 0.006);
+  // Beside it: unknown from the start, and nothing felt all the way down.
+  const RaySegment beside = down_from(0.035, 0.005);
+  EXPECT_EQ(free_run_m(map_, beside, kEverywhere), 0.0);
+  EXPECT_EQ(felt_free_run_m(map_, beside, kEverywhere), beside.length_m);
+  // Outside the known box every point counts as free, felt or not.
+  const Eigen::AlignedBox3d above(Eigen::Vector3d(-1, -1, 0.05), Eigen::Vector3d(1, 1, 1));
+  EXPECT_EQ(felt_free_run_m(map_, column, above), column.length_m);
 }
 
 TEST(ClipLineToBox, GivesTheSegmentInsideAndMissesOutside) {

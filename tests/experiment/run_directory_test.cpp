@@ -58,7 +58,8 @@ TEST(RunDirectory, CommittedRecordReadsBackWithItsFiles) {
   palm_down.linear() = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(3.0, Eigen::Vector3d::UnitX()))
                            .toRotationMatrix();
   palm_down.translation() = Eigen::Vector3d(0.05, -0.02, 0.23);
-  record.approaches = {{0.0, palm_down, std::nullopt, "touched"}, {6.25, Eigen::Isometry3d::Identity(), 0.75, "unreachable"}};
+  record.approaches = {{0.0, palm_down, std::nullopt, "touched"},
+                       {6.25, Eigen::Isometry3d::Identity(), 0.75, "unreachable", "plunge"}};
   {
     RunDirectory run(dir / "run");
     std::ofstream(run.file("tactile.pcd")) << "cloud";
@@ -91,6 +92,8 @@ TEST(RunDirectory, CommittedRecordReadsBackWithItsFiles) {
   EXPECT_DOUBLE_EQ(read.approaches[1].t_s, 6.25);
   EXPECT_EQ(read.approaches[1].score, 0.75);
   EXPECT_EQ(read.approaches[1].outcome, "unreachable");
+  EXPECT_EQ(read.approaches[0].kind, "touch");
+  EXPECT_EQ(read.approaches[1].kind, "plunge");
   // Computed by the writer, not copied from the record.
   EXPECT_DOUBLE_EQ(read.real_time_factor, 5.0);
   EXPECT_GT(read.peak_rss_mb, 0.0);

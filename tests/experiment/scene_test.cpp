@@ -248,6 +248,25 @@ TEST(Scene, ReadsTheTouchAndNamesItsBadKeys) {
   expect_error(with_touch("[1, 2]"), "27:", "key 'exploration.touch': expected a map");
 }
 
+TEST(Scene, ReadsThePlungePostureAndRefusesOneNotAmongTheHandPostures) {
+  const std::string region = "  region: {center: [0, 0, 0.06], size: [0.3, 0.3, 0.15]}";
+  const auto plunging = [&](const std::string& name, const std::string& touch) {
+    std::string text =
+        exploring("  strategy: next-best-touch", region, "  budget_s: 10\n  plunge_posture: " + name + "\n  touch: " + touch);
+    const auto at = text.find("object:");
+    return text.insert(at, "hand_postures:\n  closed_row: {index_joint_0: -0.45}\n");
+  };
+  const Scene scene = parse_scene(plunging("closed_row", "{plunge_fraction: 0.5, plunge_open_s: 2}"), kSource);
+  EXPECT_EQ(scene.exploration->plunge_posture, "closed_row");
+  EXPECT_EQ(scene.exploration->touch.plunge_fraction, 0.5);
+  EXPECT_EQ(scene.exploration->touch.plunge_open_s, 2.0);
+  EXPECT_TRUE(parse_scene(exploring("  strategy: random", region, "  budget_s: 10"), kSource).exploration->plunge_posture.empty());
+
+  expect_error(plunging("open_row", "{}"), "29:", "key 'exploration.plunge_posture': no posture 'open_row' in hand_postures");
+  expect_error(plunging("closed_row", "{plunge_fraction: 1.5}"), "30:", "exploration.touch.plunge_fraction");
+  expect_error(plunging("closed_row", "{plunge_open_s: -1}"), "30:", "exploration.touch.plunge_open_s");
+}
+
 TEST(Scene, ReadsHandPosturesAndChecksTheReferencesThatNameThem) {
   const std::string with_posture =
       edited("object:", "hand_postures:\n  closed: {index_joint_0: -0.4}\nobject:");

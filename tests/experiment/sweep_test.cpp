@@ -65,9 +65,9 @@ TEST(Sweep, TheAutonomousSweepRunsEveryObjectWithEveryStrategy) {
   // It names next-best-touch and the scenes' exploration regions.
   if (!touch_strategy_problem("next-best-touch").empty()) GTEST_SKIP() << touch_strategy_problem("next-best-touch");
   const std::vector<SweepRun> runs = sweep_runs(load_sweep(fs::path(PALPATE_DATA_DIR) / "sweeps" / "autonomous.yaml"));
-  EXPECT_EQ(runs.size(), 72u);  // 8 scenes × 3 strategies × 3 seeds
+  EXPECT_EQ(runs.size(), 117u);  // 13 scenes × 3 strategies × 3 seeds
   EXPECT_EQ(runs.front().name, "exp1-table-active-fixed-seed1");
-  EXPECT_EQ(runs.back().name, "exp3-mailbox-hand1-active-next-best-touch-seed3");
+  EXPECT_EQ(runs.back().name, "exp2-cup-120-active-next-best-touch-seed3");
   EXPECT_EQ(runs.back().budget_s, std::optional<double>(120.0));
 }
 

@@ -4,7 +4,8 @@
 // rise; approaches run
 // into the region within the tilt allowed, reachable; the draws repeat for a
 // seed; a region out of the arm's reach gives no touch; next-best-touch goes
-// where its map holds no felt surface.
+// where its map holds no felt surface. A plunge comes down with the hand
+// closed until its front meets a floor, opens there and rises.
 
 #include "palpate/experiment/touch_planner.hpp"
 
@@ -28,7 +29,7 @@ class TouchPlannerTest : public ::testing::Test {
                        const TouchOptions& options = {}) const {
     std::vector<int> tactile_links;
     for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
-    return TouchPlanner(choice, region, TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q},
+    return TouchPlanner(choice, region, TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, {}},
                         tactile_links, seed, options);
   }
   Scene scene = load_scene(kScene);
@@ -137,6 +138,58 @@ TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesA
   // A press that ends with nothing felt has no stroke: the next touch follows.
   touches.record({5.5, {}, T_world_link, -1});
   EXPECT_EQ(touches.next_references(6.0, next[5].T_world_palm).size(), 6u);
+}
+
+TEST_F(TouchPlannerTest, APlungeComesDownClosedUntilItsFrontMeetsAFloorOpensThereAndRisesAtStrokeSpeed) {
+  TouchOptions plunging;
+  plunging.plunge_fraction = 1.0;
+  Eigen::VectorXd closed = q;  // index and ring turned toward the middle finger
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    if (robot.dof_joint(d).name == "index_joint_0") closed[d] = -0.45;
+    if (robot.dof_joint(d).name == "ring_joint_0") closed[d] = 0.45;
+  }
+  std::vector<int> tactile_links;
+  for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
+  TouchPlanner touches(TouchChoice::random, region,
+                       TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, closed},
+                       tactile_links, 1, plunging);
+  const std::vector<control::ArmReference> first = touches.first_references();
+  // Over, entry, the descent (nothing swept yet: all of it slow) and the opening.
+  ASSERT_EQ(first.size(), 4u);
+  EXPECT_EQ(touches.approaches().back().kind, "plunge");
+  for (const control::ArmReference& reference : first)
+    EXPECT_NEAR(reference.T_world_palm.linear().col(2).z(), -1.0, 1e-12) << "straight down";
+  const Eigen::Vector3d entry = first[1].T_world_palm.translation(), down = first[2].T_world_palm.translation();
+  EXPECT_NEAR((down - entry).head<2>().norm(), 0.0, 1e-12);
+  EXPECT_GT(entry.z() - down.z(), region.size_m.z());
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(first[k].rest_posture.isApprox(closed)) << "closed down to the touch";
+  // The descent goes on past walls and rims: it ends on a surface facing up
+  // at the closed hand's front, some 15 cm beyond the palm.
+  EXPECT_TRUE(first[2].until_facing.isApprox(-Eigen::Vector3d::UnitZ()));
+  EXPECT_GT(first[2].p_palm_front.z(), 0.12);
+  EXPECT_GT(first[2].front_depth_m, 0.0);
+  EXPECT_LT(first[2].front_depth_m, 0.05);
+  // It opens (to the layout's rest posture) a little above where it touched, and waits.
+  EXPECT_EQ(first[3].rest_posture.size(), 0);
+  EXPECT_DOUBLE_EQ(first[3].wait_s, plunging.plunge_open_s);
+  EXPECT_NEAR((first[3].T_world_palm.translation() - down).head<2>().norm(), 0.0, 1e-12);
+  EXPECT_GT(first[3].T_world_palm.translation().z(), down.z());
+  EXPECT_LT(first[3].T_world_palm.translation().z(), down.z() + 0.02);
+
+  touches.reference_ended(2, control::ReferenceEnd::touched, 3.0);
+  EXPECT_EQ(touches.approaches().back().outcome, "touched");
+  // No stroke: the rise back up the line, open, at the stroke's speed, then the next plunge.
+  Eigen::Isometry3d T_world_palm = first[3].T_world_palm;
+  T_world_palm.translation().z() = box.min().z() + 0.12;
+  const std::vector<control::ArmReference> next = touches.next_references(5.0, T_world_palm);
+  ASSERT_GE(next.size(), 6u);
+  EXPECT_NEAR((next[0].T_world_palm.translation() - T_world_palm.translation()).head<2>().norm(), 0.0, 1e-12);
+  // As clear of the box as the entry, by the open hand's reach (within a centimetre of the closed one's).
+  EXPECT_NEAR(next[0].T_world_palm.translation().z(), entry.z(), 0.01);
+  EXPECT_DOUBLE_EQ(next[0].speed_fraction, plunging.stroke_speed_fraction);
+  EXPECT_EQ(next[0].rest_posture.size(), 0);
+  EXPECT_DOUBLE_EQ(next[1].speed_fraction, 1.0);
+  EXPECT_TRUE(next[2].rest_posture.isApprox(closed)) << "closing again on the way to the next";
 }
 
 TEST_F(TouchPlannerTest, TiltedApproachesRunIntoTheRegionAlongThePalmNormal) {

@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 #include <span>
 #include <utility>
 #include <vector>
@@ -45,6 +46,12 @@ struct ArmTaskOptions {
   double tolerance_rad = 0.05;
   /// Time allowed per reference, s; > 0.
   double timeout_s = 15.0;
+  /// Time allowed, once the commanded frame has arrived, for the palm to
+  /// come within tolerance of it, s; > 0 (infinity: until timeout_s). A
+  /// planner's touch gives up on a pose the arm cannot settle into (a wrist
+  /// on its limit, the hand held up by what it touches) rather than waiting
+  /// out the timeout.
+  double settle_timeout_s = std::numeric_limits<double>::infinity();
   /// Joint posture term on the arm toward its rest posture (N·m/rad,
   /// N·m·s/rad); ≥ 0. It keeps the redundant elbow where it started, and is
   /// projected into the null space of the palm's six rows so that it never
@@ -77,6 +84,16 @@ struct ArmReference {
   /// The last reference never ends without a ReferenceSource, so there it
   /// has no effect.
   std::vector<std::vector<int>> until_touching;
+  /// When not zero (unit, world): a contact counts toward until_touching
+  /// only where the surface faces against it, its normal (out of the object)
+  /// within 45° of −until_facing, and where it lies no more than
+  /// front_depth_m behind the hand's front (the plane across until_facing
+  /// through the palm-frame point p_palm_front). A descent along it goes on
+  /// down the walls and past the rims its sides meet, and stops on what its
+  /// front meets (a cup's bottom).
+  Eigen::Vector3d until_facing = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_palm_front = Eigen::Vector3d::Zero();
+  double front_depth_m = std::numeric_limits<double>::infinity();
   /// After arriving, how long the task waits here before it moves on, s
   /// (≥ 0); a wait ends early once every group of until_touching touches
   /// (the fingers opening against a wall, say).
@@ -178,6 +195,8 @@ class ArmTask {
   double segment_start_s_ = 0.0;
   /// When the commanded frame arrived at the current reference, s; −1 before.
   double arrived_s_ = -1.0;
+  /// When the commanded frame arrived at the current reference; < 0: not yet.
+  double commanded_arrived_s_ = -1.0;
   Eigen::Isometry3d T_world_commanded_ = Eigen::Isometry3d::Identity();
   /// Velocity of the commanded frame over the last tick (feedforward), world frame.
   Eigen::Vector3d v_commanded_ = Eigen::Vector3d::Zero();

@@ -42,6 +42,12 @@ struct RaySegment {
 [[nodiscard]] double free_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray,
                                 const Eigen::AlignedBox3d& known_box);
 
+/// How far along the ray (in steps of half the map's resolution, at most
+/// ray.length_m) no point inside `known_box` is occupied: where the ray
+/// first meets surface already felt, m.
+[[nodiscard]] double felt_free_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray,
+                                     const Eigen::AlignedBox3d& known_box);
+
 /// The part of the line origin + s · direction (unit direction) inside `box`
 /// as [s_in, s_out]; s_in > s_out when the line misses it.
 [[nodiscard]] std::pair<double, double> clip_line_to_box(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,

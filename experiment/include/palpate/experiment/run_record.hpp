@@ -39,6 +39,9 @@ struct RunApproach {
   std::optional<double> score;
   /// "touched", "no_contact", "unreachable" or "unfinished".
   std::string outcome;
+  /// "touch" (come down onto the surface, press, stroke) or "plunge" (come
+  /// down with the hand narrowed into an opening, open, rise): touch_planner.hpp.
+  std::string kind = "touch";
 };
 
 struct RunRecord {

@@ -165,6 +165,10 @@ struct Scene {
     std::map<std::string, Parameter> planner_parameters;
     /// The planners' touch (`touch`).
     TouchOptions touch;
+    /// A key of hand_postures_rad (`plunge_posture`): the hand posture in
+    /// which a planner's plunge enters an opening (touch_planner.hpp); empty:
+    /// the planners make no plunges.
+    std::string plunge_posture;
   };
   std::optional<Exploration> exploration;
   /// The run's simulated duration, s: `duration_s`, or the exploration's `budget_s`.

@@ -34,6 +34,11 @@ struct TouchOptions {
   double descent_speed_fraction = 0.25;
   double press_speed_fraction = 0.25;
   double stroke_speed_fraction = 0.5;
+  /// With a plunge posture (TouchKinematics::plunge_posture): the share of
+  /// drawn approaches that are plunges, in [0, 1].
+  double plunge_fraction = 0.3;
+  /// How long a plunge waits where it touched while the hand opens, s; ≥ 0.
+  double plunge_open_s = 1.5;
 
   /// Throws core::OptionError naming the bad field ("TouchOptions::stroke_m").
   void validate() const;

@@ -31,6 +31,19 @@
 // builds as a step recorder from the contacts sensed and the volumes the
 // hand's links sweep, at map_resolution_m.
 //
+// A plunge (with a plunge posture given: TouchOptions::plunge_fraction of
+// the draws) is how a hand enters an opening narrower than its spread
+// fingers, a cup's say: straight down with the hand in the plunge posture
+// (the finger row closed), the closed hand's lowest point over the drawn
+// point, until the first contact (a cup's bottom, or whatever the closed hand
+// does not fit into); there the hand opens to its rest posture and waits
+// (plunge_open_s), so that its links spread against the walls around it, and
+// the back-off then rises along the line at the stroke's speed with the hand
+// open, its links trailing up the walls. next-best-touch scores a plunge by
+// the closed hand's rays down and, at three depths down to the first felt
+// surface below it, rays out from the closed hand to where the open hand's
+// links reach.
+//
 // The planner's inputs are the region, the robot's kinematics, its tactile
 // links, the seed and (as a recorder) what the skin senses and where the
 // links are: it is given no mesh and no scene, so it cannot read the object
@@ -63,6 +76,9 @@ struct TouchKinematics {
   int num_arm_dofs = 0;
   /// Posture (size n) the inverse kinematics starts from, keeping its branch.
   Eigen::VectorXd q_seed;
+  /// The rest posture (size n; its hand joints are read) in which a plunge
+  /// comes down; empty: no plunges.
+  Eigen::VectorXd plunge_posture;
 };
 
 enum class TouchChoice { random, next_best };
@@ -98,7 +114,7 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// In the palm frame at the seed posture, m: the mean centre of the tactile
   /// shapes that reach within press_m of the hand's lowest point (those a
   /// touch presses onto a flat surface); a touch brings it along the approach line.
-  [[nodiscard]] const Eigen::Vector3d& p_palm_hand_center() const { return p_palm_hand_center_; }
+  [[nodiscard]] const Eigen::Vector3d& p_palm_hand_center() const { return rest_hand_.p_palm_pressed_center; }
   /// The palm's height (world z) at which the hand, turning from palm
   /// orientation R_from to R_to, stays clear of the region's top, m.
   [[nodiscard]] double travel_z_m(const Eigen::Matrix3d& R_from, const Eigen::Matrix3d& R_to) const;
@@ -108,7 +124,26 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   struct Touch {
     Eigen::Isometry3d over, entry, bottom, pressed;
     Eigen::Vector3d direction;
+    bool plunge = false;
   };
+  /// Where the hand is, in the palm frame at the seed posture or, for
+  /// plunges, at the plunge posture.
+  struct HandShape {
+    /// The palm-frame point at the hand's lowest reach under the pressed
+    /// links' centre: the point a touch brings along its line.
+    Eigen::Vector3d p_palm_lead = Eigen::Vector3d::Zero();
+    Eigen::Vector3d p_palm_pressed_center = Eigen::Vector3d::Zero();
+    /// Where the tactile shapes' centres lie across the palm (x, y), and
+    /// under each centre its lowest reach.
+    std::vector<Eigen::Vector2d> p_palm_tactile_centers;
+    std::vector<Eigen::Vector3d> p_palm_tactile_bottoms;
+    /// The pressed tactile shapes' farthest corner from the lead's line (the
+    /// palm's z through p_palm_lead), m.
+    double footprint_radius_m = 0.0;
+    /// Points on that outline at the lead's height.
+    std::vector<Eigen::Vector3d> p_palm_outline;
+  };
+  [[nodiscard]] const HandShape& hand(const Touch& touch) const { return touch.plunge ? plunge_hand_ : rest_hand_; }
   /// A touch from the palm's current orientation R_from.
   [[nodiscard]] Touch draw_touch(const Eigen::Matrix3d& R_from);
   /// How far a stroke from the pressed links' lead point `p_lead` runs
@@ -117,6 +152,7 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// starts outside.
   [[nodiscard]] double stroke_length_m(const Eigen::Vector3d& p_lead, const Eigen::Vector3d& direction) const;
   [[nodiscard]] double expected_gain(const Touch& touch) const;
+  [[nodiscard]] double expected_plunge_gain(const Touch& touch) const;
   /// How far the touch's links can come down its line from the entry through
   /// space known free, m.
   [[nodiscard]] double free_descent_m(const Touch& touch) const;
@@ -140,15 +176,11 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   Eigen::AlignedBox3d box_;
   TouchKinematics kinematics_;
   std::vector<int> tactile_links_;
-  /// The palm-frame point at the hand's lowest reach under the pressed
-  /// links' centre: the point a touch brings along its line.
-  Eigen::Vector3d p_palm_lead_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d p_palm_hand_center_ = Eigen::Vector3d::Zero();
-  /// Where the tactile shapes' centres lie across the palm (x, y), for the
-  /// rays of next-best-touch.
-  std::vector<Eigen::Vector2d> p_palm_ray_offsets_;
+  HandShape rest_hand_, plunge_hand_;
+  bool plunges_ = false;
   /// The corners of the hand's collision shapes' boxes in the palm frame at
-  /// the seed posture, and their largest distance from the palm's origin, m.
+  /// the seed posture and the plunge posture, and their largest distance
+  /// from the palm's origin, m.
   std::vector<Eigen::Vector3d> p_palm_corners_;
   double hand_radius_m_ = 0.0;
   /// The palm at the seed posture, where the first touch's travel starts.
@@ -168,6 +200,8 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   Eigen::Matrix3d R_world_palm_ = Eigen::Matrix3d::Identity();
   /// The press has ended (or will) and the stroke is still to be planned.
   bool stroke_pending_ = false;
+  /// The current touch is a plunge: its back-off is its rise.
+  bool plunging_ = false;
   /// Force-weighted mean normal of the last step's contacts; zero without.
   Eigen::Vector3d felt_normal_ = Eigen::Vector3d::Zero();
 };

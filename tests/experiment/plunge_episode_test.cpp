@@ -1,0 +1,63 @@
+// A planner's plunges in a real run on cup4 (data/scenes/exp2-cup4.yaml, its
+// closed finger row, random plunges only, over a region about the opening's
+// middle): the closed hand comes down past the rim, which it was never given,
+// to the inside, the open hand's links feel the inner wall and bottom well
+// below the rim, and the forces stay bounded.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "palpate/core/cloud_io.hpp"
+#include "palpate/core/time_series_recorder.hpp"
+#include "palpate/experiment/exploration.hpp"
+#include "palpate/experiment/scene.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace palpate::experiment {
+namespace {
+
+TEST(PlungeEpisode, APlungeEntersTheCupPastItsRimAndFeelsItsInside) {
+  const std::filesystem::path dir = testing::fresh_dir("plunge_episode");
+  Scene scene = load_scene(std::filesystem::path(PALPATE_DATA_DIR) / "scenes/exp2-cup4.yaml");
+  ASSERT_TRUE(scene.exploration);
+  ASSERT_FALSE(scene.exploration->plunge_posture.empty());
+  scene.exploration->touch.plunge_fraction = 1.0;
+  // 4 cm about the axis: every plunge fits the opening (0.155 m; the waist 0.135 m).
+  scene.exploration->region->size_m.head<2>().setConstant(0.04);
+  ExploreSettings settings;
+  settings.strategy = "random";
+  settings.budget_s = 12.0;
+  settings.occupancy = false;
+  const ExploreResult result = explore(scene, dir / "run", settings);
+  ASSERT_EQ(result.info.status, "completed") << result.info.error;
+  const std::vector<RunApproach>& approaches = read_run_record(result.run_dir / "run.json").approaches;
+  ASSERT_FALSE(approaches.empty());
+  for (const RunApproach& approach : approaches) EXPECT_EQ(approach.kind, "plunge");
+  EXPECT_EQ(approaches.front().outcome, "touched");
+
+  // cup4 (data/objects/cup4.yaml): rim top z 0.123, inner radius 0.0675 at
+  // the waist to 0.0775; the planner knows none of it.
+  constexpr double kRimTop_m = 0.123;
+  const core::TactileCloud cloud = core::read_cloud(result.run_dir / "tactile.ply");
+  std::set<int> links_inside;
+  int deep = 0;
+  for (const core::TactileSample& sample : cloud.samples) {
+    const bool inside = sample.position.head<2>().norm() < 0.078;
+    if (inside && sample.position.z() < kRimTop_m - 0.03) {
+      links_inside.insert(sample.link);
+      ++deep;
+    }
+  }
+  EXPECT_GE(deep, 50) << "samples of the inside, 3 cm and more below the rim";
+  EXPECT_GE(links_inside.size(), 2u);
+  double peak_N = 0.0;
+  for (const core::TimeSeriesRow& row : core::read_time_series_csv(result.run_dir / "timeseries.csv"))
+    peak_N = std::max(peak_N, row.max_force_N);
+  EXPECT_LT(peak_N, 5.0);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace palpate::experiment
