@@ -37,8 +37,6 @@ constexpr double kPlungeSearchSpacings_m[] = {0.01, 0.005};
 /// A plunge's descent stops on a surface facing it that a link meets this
 /// close behind the closed hand's front (the fingertips' radius and some), m.
 constexpr double kPlungeFrontDepth_m = 0.02;
-/// How far a plunge backs off from where it touched before the hand opens, m.
-constexpr double kPlungeLift_m = 0.01;
 /// Points on the circle about a plunge's lead that bounds the closed hand:
 /// a centimetre apart on a hand's outline, so that a felt rim between
 /// voxels of a centimetre is not missed.
@@ -111,6 +109,8 @@ HandExtent measure_hand(const TouchKinematics& kinematics, const Eigen::VectorXd
     extent.reach_m = std::max(extent.reach_m, shape.reach_m);
   }
   int pressed = 0;
+  Eigen::AlignedBox2d footprint;
+  std::vector<Eigen::Vector2d> pressed_corners;
   for (const Shape& shape : shapes) {
     if (!shape.tactile) continue;
     extent.p_palm_tactile_centers.push_back(shape.p_palm_center.head<2>());
@@ -118,20 +118,15 @@ HandExtent measure_hand(const TouchKinematics& kinematics, const Eigen::VectorXd
     if (shape.reach_m >= extent.reach_m - press_m) {
       extent.p_palm_pressed_center += shape.p_palm_center;
       ++pressed;
+      for (const Eigen::Vector2d& corner : shape.p_palm_corners) footprint.extend(corner);
+      pressed_corners.insert(pressed_corners.end(), shape.p_palm_corners.begin(), shape.p_palm_corners.end());
     }
   }
-  if (pressed > 0) extent.p_palm_pressed_center /= pressed;
-  Eigen::AlignedBox2d footprint;
-  for (const Shape& shape : shapes)
-    if (shape.tactile && shape.reach_m >= extent.reach_m - press_m)
-      for (const Eigen::Vector2d& corner : shape.p_palm_corners) footprint.extend(corner);
-  if (footprint.isEmpty()) return extent;
+  if (pressed == 0) return extent;
+  extent.p_palm_pressed_center /= pressed;
   extent.p_palm_footprint_center = footprint.center();
-  for (const Shape& shape : shapes)
-    if (shape.tactile && shape.reach_m >= extent.reach_m - press_m)
-      for (const Eigen::Vector2d& corner : shape.p_palm_corners)
-        extent.footprint_radius_m =
-            std::max(extent.footprint_radius_m, (corner - extent.p_palm_footprint_center).norm());
+  for (const Eigen::Vector2d& corner : pressed_corners)
+    extent.footprint_radius_m = std::max(extent.footprint_radius_m, (corner - extent.p_palm_footprint_center).norm());
   return extent;
 }
 
@@ -443,15 +438,10 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
     descent.until_facing = touch.direction;
     descent.p_palm_front = plunge_hand_.p_palm_lead;
     descent.front_depth_m = kPlungeFrontDepth_m;
-    // Closed from the travel height down to the touch; open a little above
-    // it, so that the fingers spreading do not dig into what they stand on
-    // (the arm task shifts this frame by the part of the descent not made).
+    // Closed from the travel height down to the touch; open there (the arm
+    // task shifts this frame to where the descent touched).
     for (std::size_t k = first; k < references.size(); ++k) references[k].rest_posture = kinematics_.plunge_posture;
-    Eigen::Isometry3d open = touch.bottom;
-    open.translation() -= kPlungeLift_m * touch.direction;
-    control::ArmReference& opening = references.emplace_back(open);
-    opening.wait_s = options_.plunge_open_s;
-    opening.speed_fraction = options_.press_speed_fraction;
+    references.emplace_back(touch.bottom).wait_s = options_.plunge_open_s;
     stroke_pending_ = false;
     return;
   }

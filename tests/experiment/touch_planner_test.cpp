@@ -169,12 +169,11 @@ TEST_F(TouchPlannerTest, APlungeComesDownClosedUntilItsFrontMeetsAFloorOpensTher
   EXPECT_GT(first[2].p_palm_front.z(), 0.12);
   EXPECT_GT(first[2].front_depth_m, 0.0);
   EXPECT_LT(first[2].front_depth_m, 0.05);
-  // It opens (to the layout's rest posture) a little above where it touched, and waits.
+  // It opens (to the layout's rest posture) where it touched (the arm task
+  // shifts the frame there), and waits.
   EXPECT_EQ(first[3].rest_posture.size(), 0);
   EXPECT_DOUBLE_EQ(first[3].wait_s, plunging.plunge_open_s);
-  EXPECT_NEAR((first[3].T_world_palm.translation() - down).head<2>().norm(), 0.0, 1e-12);
-  EXPECT_GT(first[3].T_world_palm.translation().z(), down.z());
-  EXPECT_LT(first[3].T_world_palm.translation().z(), down.z() + 0.02);
+  EXPECT_TRUE(first[3].T_world_palm.isApprox(first[2].T_world_palm, 1e-12));
 
   touches.reference_ended(2, control::ReferenceEnd::touched, 3.0);
   EXPECT_EQ(touches.approaches().back().outcome, "touched");
