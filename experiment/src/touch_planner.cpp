@@ -37,6 +37,10 @@ constexpr double kPlungeSearchSpacings_m[] = {0.01, 0.005};
 /// A plunge's descent stops on a surface facing it that a link meets this
 /// close behind the closed hand's front (the fingertips' radius and some), m.
 constexpr double kPlungeFrontDepth_m = 0.02;
+/// A plunge's rise closes the hand when its lowest point is this far below
+/// the box's top, m, and waits this long for it to close, s.
+constexpr double kPlungeCloseBelowTop_m = 0.03;
+constexpr double kPlungeClose_s = 1.0;
 /// Points on the circle about a plunge's lead that bounds the closed hand:
 /// a centimetre apart on a hand's outline, so that a felt rim between
 /// voxels of a centimetre is not missed.
@@ -544,11 +548,26 @@ std::vector<control::ArmReference> TouchPlanner::next_references(double t_s, con
   Eigen::Isometry3d up = back;
   up.translation().z() = std::max(travel_z_m(R_world_palm_, R_world_palm_), back.translation().z());
   std::vector<control::ArmReference> references{control::ArmReference(back), control::ArmReference(up)};
-  // A plunge's back-off is its rise: the open hand's links trail up the walls.
-  if (plunging_) references[0].speed_fraction = options_.stroke_speed_fraction;
+  if (plunging_) {
+    // A plunge's back-off is its rise: the open hand's links trail up the
+    // walls to a little below the box's top, where the hand closes again
+    // (open, a finger that springs out over a rim hooks it on the way up).
+    const double open_rise_m = std::max(0.0, back_m - options_.clearance_m - kPlungeCloseBelowTop_m);
+    Eigen::Isometry3d risen = Eigen::Isometry3d::Identity();
+    risen.linear() = R_world_palm_;
+    risen.translation() = T_world_palm.translation() - open_rise_m * direction_;
+    control::ArmReference rise(risen);
+    rise.speed_fraction = options_.stroke_speed_fraction;
+    control::ArmReference close(risen);
+    close.rest_posture = kinematics_.plunge_posture;
+    close.wait_s = kPlungeClose_s;
+    for (control::ArmReference& out : references) out.rest_posture = kinematics_.plunge_posture;
+    references.insert(references.begin(), {rise, close});
+  }
+  const std::size_t up_index = references.size() - 1;
   if (plan_touch(t_s, up, references))  // up as high as the next touch's travel height, so that the hand turns only there
-    references[1].T_world_palm.translation().z() =
-        std::max(up.translation().z(), references[2].T_world_palm.translation().z());
+    references[up_index].T_world_palm.translation().z() =
+        std::max(up.translation().z(), references[up_index + 1].T_world_palm.translation().z());
   references_given_ += static_cast<int>(references.size());
   return references;
 }

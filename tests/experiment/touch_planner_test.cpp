@@ -177,18 +177,27 @@ TEST_F(TouchPlannerTest, APlungeComesDownClosedUntilItsFrontMeetsAFloorOpensTher
 
   touches.reference_ended(2, control::ReferenceEnd::touched, 3.0);
   EXPECT_EQ(touches.approaches().back().outcome, "touched");
-  // No stroke: the rise back up the line, open, at the stroke's speed, then the next plunge.
+  // No stroke: the rise back up the line, open, at the stroke's speed, to
+  // 3 cm short of leaving the box; there the hand closes (a finger sprung
+  // out over a rim would hook it), and leaves closed.
   Eigen::Isometry3d T_world_palm = first[3].T_world_palm;
   T_world_palm.translation().z() = box.min().z() + 0.12;
   const std::vector<control::ArmReference> next = touches.next_references(5.0, T_world_palm);
-  ASSERT_GE(next.size(), 6u);
-  EXPECT_NEAR((next[0].T_world_palm.translation() - T_world_palm.translation()).head<2>().norm(), 0.0, 1e-12);
-  // As clear of the box as the entry, by the open hand's reach (within a centimetre of the closed one's).
-  EXPECT_NEAR(next[0].T_world_palm.translation().z(), entry.z(), 0.01);
-  EXPECT_DOUBLE_EQ(next[0].speed_fraction, plunging.stroke_speed_fraction);
+  ASSERT_GE(next.size(), 8u);
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR((next[k].T_world_palm.translation() - T_world_palm.translation()).head<2>().norm(), 0.0, 1e-12);
   EXPECT_EQ(next[0].rest_posture.size(), 0);
-  EXPECT_DOUBLE_EQ(next[1].speed_fraction, 1.0);
-  EXPECT_TRUE(next[2].rest_posture.isApprox(closed)) << "closing again on the way to the next";
+  EXPECT_DOUBLE_EQ(next[0].speed_fraction, plunging.stroke_speed_fraction);
+  // As clear of the box as the entry, by the open hand's reach (within a centimetre of the closed one's).
+  EXPECT_NEAR(next[2].T_world_palm.translation().z(), entry.z(), 0.01);
+  EXPECT_NEAR(next[2].T_world_palm.translation().z() - next[0].T_world_palm.translation().z(),
+              TouchOptions{}.clearance_m + 0.03, 1e-9);
+  EXPECT_TRUE(next[1].T_world_palm.isApprox(next[0].T_world_palm, 1e-12));
+  EXPECT_TRUE(next[1].rest_posture.isApprox(closed));
+  EXPECT_GT(next[1].wait_s, 0.0);
+  for (int k = 1; k < 4; ++k) EXPECT_TRUE(next[k].rest_posture.isApprox(closed)) << k;
+  EXPECT_DOUBLE_EQ(next[3].speed_fraction, 1.0);
+  EXPECT_TRUE(next[4].rest_posture.isApprox(closed)) << "the next plunge's travel, closed";
 }
 
 TEST_F(TouchPlannerTest, TiltedApproachesRunIntoTheRegionAlongThePalmNormal) {

@@ -39,7 +39,8 @@
 // does not fit into); there the hand opens to its rest posture and waits
 // (plunge_open_s), so that its links spread against the walls around it, and
 // the back-off then rises along the line at the stroke's speed with the hand
-// open, its links trailing up the walls. next-best-touch scores a plunge by
+// open, its links trailing up the walls, to a little below the region's top,
+// where the hand closes again before it leaves. next-best-touch scores a plunge by
 // the closed hand's rays down and, at three depths down to the first felt
 // surface below it, rays out from the closed hand to where the open hand's
 // links reach.
