@@ -34,7 +34,9 @@ void add_evaluate_command(CLI::App& app) {
       "Coverage and accuracy of a tactile cloud, and Chamfer / Hausdorff / normal consistency / F-score of a "
       "reconstructed mesh, against a ground-truth object; writes metrics.json (distances in metres)");
   OptionTable table(command);
-  command->add_option("--gt", arguments->files.ground_truth, "Ground truth: object metadata YAML or a bare mesh")
+  command->add_option("--gt", arguments->files.ground_truth,
+                      "Ground truth: object metadata YAML or a bare mesh, in the object's own frame (placed at the "
+                      "object pose of the run.json beside the cloud, when there is one)")
       ->required();
   command->add_option("--cloud", arguments->files.cloud, "Tactile cloud (.pcd or .ply)")->required();
   table.add("--region", arguments->options.region, "EvaluationOptions::region",
