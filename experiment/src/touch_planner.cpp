@@ -31,9 +31,6 @@ constexpr double kLeastDescentIntoBox_m = 0.03;
 constexpr double kLeastStroke_m = 0.01;
 /// Stroke positions (fractions of its length) at which next-best-touch casts its rays.
 constexpr double kStrokeSamples[] = {0.0, 0.5, 1.0};
-/// The grids (5 × 5 points at these spacings, m) on which next-best-touch
-/// moves its best plunge to where it scores best.
-constexpr double kPlungeSearchSpacings_m[] = {0.01, 0.005};
 /// A plunge's descent stops on a surface facing it that a link meets this
 /// close behind the closed hand's front (the fingertips' radius and some), m.
 constexpr double kPlungeFrontDepth_m = 0.02;
@@ -41,18 +38,10 @@ constexpr double kPlungeFrontDepth_m = 0.02;
 /// the box's top, m, and waits this long for it to close, s.
 constexpr double kPlungeCloseBelowTop_m = 0.03;
 constexpr double kPlungeClose_s = 1.0;
-/// Points on the circle about a plunge's lead that bounds the closed hand:
-/// a centimetre apart on a hand's outline, so that a felt rim between
-/// voxels of a centimetre is not missed.
-constexpr int kOutlinePoints = 32;
-
-/// The same touch moved by `offset` (world).
-template <class Touch>
-Touch shifted(Touch touch, const Eigen::Vector3d& offset) {
-  for (Eigen::Isometry3d* pose : {&touch.over, &touch.entry, &touch.bottom, &touch.pressed})
-    pose->translation() += offset;
-  return touch;
-}
+/// The fewest points on the circle about a plunge's lead that bounds the
+/// closed hand; a larger outline gets one a voxel apart, so that a felt rim
+/// between two of them is not missed.
+constexpr int kLeastOutlinePoints = 8;
 
 std::mt19937_64 touch_generator(std::uint64_t seed) {
   std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), kTouchStream};
@@ -70,7 +59,6 @@ struct HandExtent {
   Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Vector3d> p_palm_corners;
   Eigen::Vector3d p_palm_pressed_center = Eigen::Vector3d::Zero();
-  std::vector<Eigen::Vector2d> p_palm_tactile_centers;
   /// Under each tactile shape's centre, at its lowest reach.
   std::vector<Eigen::Vector3d> p_palm_tactile_bottoms;
   /// The middle of the pressed tactile shapes' extent across the palm, and
@@ -117,7 +105,6 @@ HandExtent measure_hand(const TouchKinematics& kinematics, const Eigen::VectorXd
   std::vector<Eigen::Vector2d> pressed_corners;
   for (const Shape& shape : shapes) {
     if (!shape.tactile) continue;
-    extent.p_palm_tactile_centers.push_back(shape.p_palm_center.head<2>());
     extent.p_palm_tactile_bottoms.emplace_back(shape.p_palm_center.x(), shape.p_palm_center.y(), shape.reach_m);
     if (shape.reach_m >= extent.reach_m - press_m) {
       extent.p_palm_pressed_center += shape.p_palm_center;
@@ -181,11 +168,13 @@ TouchPlanner::TouchPlanner(TouchChoice choice, const Scene::Region& region, Touc
     hand.p_palm_pressed_center = extent.p_palm_pressed_center;
     const Eigen::Vector2d lead = plunge ? extent.p_palm_footprint_center : extent.p_palm_pressed_center.head<2>();
     hand.p_palm_lead = Eigen::Vector3d(lead.x(), lead.y(), extent.reach_m);
-    hand.p_palm_tactile_centers = extent.p_palm_tactile_centers;
     hand.p_palm_tactile_bottoms = extent.p_palm_tactile_bottoms;
     hand.footprint_radius_m = extent.footprint_radius_m;
-    for (int k = 0; k < kOutlinePoints; ++k) {
-      const double angle = 2.0 * std::numbers::pi * k / kOutlinePoints;
+    const int outline_points = std::max(
+        kLeastOutlinePoints,
+        static_cast<int>(std::floor(2.0 * std::numbers::pi * extent.footprint_radius_m / options_.map_resolution_m)));
+    for (int k = 0; k < outline_points; ++k) {
+      const double angle = 2.0 * std::numbers::pi * k / outline_points;
       hand.p_palm_outline.push_back(hand.p_palm_lead +
                                     extent.footprint_radius_m * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0));
     }
@@ -344,9 +333,10 @@ double TouchPlanner::expected_gain(const Touch& touch) const {
   const auto [line_in, line_out] = clip_line_to_box(lead_entry, touch.direction, box_);
   const double stroke_m = stroke_length_m(lead_entry + std::max(0.0, line_in) * touch.direction, stroke_along);
   std::vector<RaySegment> rays;
-  rays.reserve(rest_hand_.p_palm_tactile_centers.size() * std::size(kStrokeSamples));
+  rays.reserve(rest_hand_.p_palm_tactile_bottoms.size() * std::size(kStrokeSamples));
   for (const double along : kStrokeSamples)
-    for (const Eigen::Vector2d& offset : rest_hand_.p_palm_tactile_centers) {
+    for (const Eigen::Vector3d& bottom : rest_hand_.p_palm_tactile_bottoms) {
+      const Eigen::Vector2d offset = bottom.head<2>();
       const Eigen::Vector3d across(offset.x() - p_palm_lead.x(), offset.y() - p_palm_lead.y(), 0.0);
       const Eigen::Vector3d origin = lead_entry + R * across + along * stroke_m * stroke_along;
       // From the entry's plane, so that the rays' distances compare, to where they leave the box.
@@ -386,7 +376,8 @@ double TouchPlanner::expected_plunge_gain(const Touch& touch) const {
   for (double s_m = depth_m; s_m >= std::max(0.0, line_in); s_m -= level_step_m) {
     const Eigen::Vector3d center = lead_entry + s_m * touch.direction;
     std::vector<RaySegment> out;
-    for (const Eigen::Vector2d& offset : rest_hand_.p_palm_tactile_centers) {
+    for (const Eigen::Vector3d& bottom : rest_hand_.p_palm_tactile_bottoms) {
+      const Eigen::Vector2d offset = bottom.head<2>();
       const Eigen::Vector2d from_axis = offset - p_rest_lead.head<2>();
       const double reach_m = from_axis.norm() + options_.press_m - plunge_hand_.footprint_radius_m;
       if (reach_m <= 0.0) continue;
@@ -404,7 +395,8 @@ double TouchPlanner::free_descent_m(const Touch& touch) const {
   const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead;
   const double length_m = (touch.bottom * p_palm_lead - lead_entry).norm();
   double free_m = length_m;
-  for (const Eigen::Vector2d& offset : hand(touch).p_palm_tactile_centers) {
+  for (const Eigen::Vector3d& bottom : hand(touch).p_palm_tactile_bottoms) {
+    const Eigen::Vector2d offset = bottom.head<2>();
     const Eigen::Vector3d across(offset.x() - p_palm_lead.x(), offset.y() - p_palm_lead.y(), 0.0);
     free_m = std::min(free_m, free_run_m(map_, {lead_entry + R * across, touch.direction, length_m}, box_));
   }
@@ -474,35 +466,10 @@ bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
   // keep the draw order, so the choice repeats for a seed).
   std::vector<Touch> candidates;
   std::vector<double> scores;
-  const auto score = [&](const Touch& touch) {
-    const double travel_m = (touch.entry.translation() - T_world_palm.translation()).norm();
-    return expected_gain(touch) / (1.0 + travel_m / options_.travel_scale_m);
-  };
   for (int draw = 0; draw < options_.candidates; ++draw) {
     candidates.push_back(draw_touch(T_world_palm.linear()));
-    scores.push_back(score(candidates.back()));
-  }
-  // The best plunge is moved to the best place near it: an opening fits the
-  // closed hand only near its middle, which a draw seldom hits.
-  std::optional<std::size_t> best_plunge;
-  for (std::size_t k = 0; k < candidates.size(); ++k)
-    if (candidates[k].plunge && (!best_plunge || scores[k] > scores[*best_plunge])) best_plunge = k;
-  if (best_plunge) {
-    Touch& plunge = candidates[*best_plunge];
-    for (const double spacing_m : kPlungeSearchSpacings_m) {
-      const Touch centre = plunge;
-      for (int i = -2; i <= 2; ++i)
-        for (int j = -2; j <= 2; ++j) {
-          if (i == 0 && j == 0) continue;
-          const Touch moved = shifted(centre, spacing_m * Eigen::Vector3d(i, j, 0.0));
-          if (!box_.contains(moved.entry * plunge_hand_.p_palm_lead - moved.direction * 2.0 * options_.clearance_m))
-            continue;
-          if (const double moved_score = score(moved); moved_score > scores[*best_plunge]) {
-            plunge = moved;
-            scores[*best_plunge] = moved_score;
-          }
-        }
-    }
+    const double travel_m = (candidates.back().entry.translation() - T_world_palm.translation()).norm();
+    scores.push_back(expected_gain(candidates.back()) / (1.0 + travel_m / options_.travel_scale_m));
   }
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), std::size_t{0});

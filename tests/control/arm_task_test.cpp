@@ -57,6 +57,15 @@ class ArmTask : public ::testing::Test {
   Eigen::VectorXd q = bent_arm(robot);
   sim::MultibodyDynamics dynamics{robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81)};
   control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
+
+  /// One 1 ms tick of `task` at t_s, with the torques into tau and B.
+  void step(control::ArmTask& task, const std::vector<core::Contact>& contacts) {
+    task.compute(dynamics, contacts, t_s, tau, B);
+    t_s += 1e-3;
+  }
+  double t_s = 0.0;
+  Eigen::VectorXd tau = Eigen::VectorXd(n);
+  Eigen::MatrixXd B = Eigen::MatrixXd(n, n);
 };
 
 TEST_F(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
@@ -73,13 +82,7 @@ TEST_F(ArmTask, UntilTouchingStopsTheDescentAndShiftsLaterReferences) {
   options.speed_m_s = 0.02;
   control::ArmTask task(options, {above, down, aside}, layout.palm_link, layout.first_hand_dof, q);
 
-  Eigen::VectorXd tau(n);
-  Eigen::MatrixXd B(n, n);
-  double t_s = 0.0;
-  auto tick = [&](const std::vector<core::Contact>& contacts) {
-    task.compute(dynamics, contacts, t_s, tau, B);
-    t_s += 1e-3;
-  };
+  auto tick = [&](const std::vector<core::Contact>& contacts) { step(task, contacts); };
   for (int i = 0; i < 500; ++i) tick({});
   ASSERT_EQ(task.reference_index(), 1);
   const double z_descending = task.commanded().translation().z();
@@ -110,13 +113,7 @@ TEST_F(ArmTask, ADescentUntilFacingGoesOnPastWallsAndRimsAndStopsOnWhatItsFrontM
   control::ArmReference after = reference_at(start);
   control::ArmTask task(control::ArmTaskOptions{}, {down, after}, layout.palm_link, layout.first_hand_dof, q);
 
-  Eigen::VectorXd tau(n);
-  Eigen::MatrixXd B(n, n);
-  double t_s = 0.0;
-  auto tick = [&](const std::vector<core::Contact>& contacts) {
-    task.compute(dynamics, contacts, t_s, tau, B);
-    t_s += 1e-3;
-  };
+  auto tick = [&](const std::vector<core::Contact>& contacts) { step(task, contacts); };
   const auto touching = [&](const Eigen::Vector3d& normal, double above_front_m) {
     core::Contact contact = contact_on(finger);
     contact.normal = normal;
@@ -165,13 +162,7 @@ TEST_F(ArmTask, AReferenceThePalmCannotSettleIntoEndsAfterTheSettleTimeout) {
   ScriptedSource source({{reference_at(start)}});
   control::ArmTask task(options, {away}, layout.palm_link, layout.first_hand_dof, q, &source);
 
-  Eigen::VectorXd tau(n);
-  Eigen::MatrixXd B(n, n);
-  double t_s = 0.0;
-  while (task.reference_index() == 0 && t_s < 5.0) {
-    task.compute(dynamics, {}, t_s, tau, B);
-    t_s += 1e-3;
-  }
+  while (task.reference_index() == 0 && t_s < 5.0) step(task, {});
   ASSERT_EQ(source.ends.size(), 1u);
   EXPECT_EQ(source.ends[0], std::make_pair(0, control::ReferenceEnd::timed_out));
   EXPECT_NEAR(t_s, 3.0, 0.01) << "2.5 s to arrive, then 0.5 s to settle; the timeout is 15 s";
@@ -189,13 +180,7 @@ TEST_F(ArmTask, ASourceExtendsTheReferencesWhenTheLastEndsAndHearsHowEachEnded) 
   options.timeout_s = 0.5;
   control::ArmTask task(options, {down}, layout.palm_link, layout.first_hand_dof, q, &source);
 
-  Eigen::VectorXd tau(n);
-  Eigen::MatrixXd B(n, n);
-  double t_s = 0.0;
-  auto tick = [&](const std::vector<core::Contact>& contacts) {
-    task.compute(dynamics, contacts, t_s, tau, B);
-    t_s += 1e-3;
-  };
+  auto tick = [&](const std::vector<core::Contact>& contacts) { step(task, contacts); };
   for (int i = 0; i < 100; ++i) tick({});
   EXPECT_EQ(task.reference_index(), 0);
   EXPECT_EQ(source.asked, 0);
@@ -309,13 +294,7 @@ TEST_F(ArmTask, AJamAboveTheHardLimitRetreatsAlongTheNormalAndMovesOnAStrikeDoes
   options.guard.retreats_to_abandon = 1;
   const control::ForceGuardOptions& guard = options.guard;
   control::ArmTask task(options, {down, away}, layout.palm_link, layout.first_hand_dof, q);
-  Eigen::VectorXd tau(n);
-  Eigen::MatrixXd B(n, n);
-  double t_s = 0.0;
-  const auto tick = [&](const std::vector<core::Contact>& contacts) {
-    task.compute(dynamics, contacts, t_s, tau, B);
-    t_s += 1e-3;
-  };
+  const auto tick = [&](const std::vector<core::Contact>& contacts) { step(task, contacts); };
   core::Contact pressing = contact_on(finger);
   pressing.normal = Eigen::Vector3d(0.0, 1.0, 1.0).normalized();
 
@@ -439,13 +418,7 @@ TEST_F(ArmTask, AReferencePostureIsApproachedAtItsSpeedAndAWaitEndsOnTouch) {
   options.hand_posture_speed_rad_s = 0.5;
   control::ArmTask task(options, {closed, open, last}, layout.palm_link, layout.first_hand_dof, q);
 
-  Eigen::VectorXd tau(n);
-  Eigen::MatrixXd B(n, n);
-  double t_s = 0.0;
-  auto tick = [&](const std::vector<core::Contact>& contacts) {
-    task.compute(dynamics, contacts, t_s, tau, B);
-    t_s += 1e-3;
-  };
+  auto tick = [&](const std::vector<core::Contact>& contacts) { step(task, contacts); };
   // 0.2 rad at 0.5 rad/s: 0.4 s; the other joints stay.
   for (int i = 0; i < 201; ++i) tick({});
   EXPECT_NEAR(task.rest_posture()[d] - q[d], 0.1, 1e-3);

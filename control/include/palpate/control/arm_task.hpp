@@ -193,9 +193,10 @@ class ArmTask {
   /// The palm's pose at the last tick, for the source.
   Eigen::Isometry3d last_T_world_palm_ = Eigen::Isometry3d::Identity();
   double segment_start_s_ = 0.0;
-  /// When the commanded frame arrived at the current reference, s; −1 before.
+  /// When the commanded frame and the palm were both at the current
+  /// reference, s; −1 before.
   double arrived_s_ = -1.0;
-  /// When the commanded frame arrived at the current reference; < 0: not yet.
+  /// When the commanded frame alone arrived there, s; −1 before.
   double commanded_arrived_s_ = -1.0;
   Eigen::Isometry3d T_world_commanded_ = Eigen::Isometry3d::Identity();
   /// Velocity of the commanded frame over the last tick (feedforward), world frame.

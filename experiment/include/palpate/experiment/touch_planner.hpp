@@ -134,9 +134,8 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
     /// links' centre: the point a touch brings along its line.
     Eigen::Vector3d p_palm_lead = Eigen::Vector3d::Zero();
     Eigen::Vector3d p_palm_pressed_center = Eigen::Vector3d::Zero();
-    /// Where the tactile shapes' centres lie across the palm (x, y), and
-    /// under each centre its lowest reach.
-    std::vector<Eigen::Vector2d> p_palm_tactile_centers;
+    /// Under each tactile shape's centre (across the palm: x, y), its
+    /// lowest reach (z).
     std::vector<Eigen::Vector3d> p_palm_tactile_bottoms;
     /// The pressed tactile shapes' farthest corner from the lead's line (the
     /// palm's z through p_palm_lead), m.
