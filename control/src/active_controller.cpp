@@ -35,6 +35,7 @@ void ActiveControllerOptions::validate() const {
   core::require_non_negative(lower_limit_margin_rad, "ActiveControllerOptions::lower_limit_margin_rad");
   core::require_non_negative(limit_stiffness_N_m_rad, "ActiveControllerOptions::limit_stiffness_N_m_rad");
   core::require_non_negative(limit_damping_N_m_s_rad, "ActiveControllerOptions::limit_damping_N_m_s_rad");
+  core::require_positive(limit_release_speed_rad_s, "ActiveControllerOptions::limit_release_speed_rad_s");
   core::require_non_negative(damping, "ActiveControllerOptions::damping");
 }
 
@@ -66,6 +67,9 @@ ActiveController::ActiveController(const ActiveControllerOptions& options, const
   B_full_.setZero(n, n);
   J_point_.setZero(3, n);
   moving_.assign(m, 0);
+  margin_side_.assign(m, 0);
+  limit_damped_.assign(m, 0);
+  qddot_.setZero(n);
   int max_link = 0;
   for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) max_link = std::max(max_link, surface.link);
   in_contact_.assign(max_link + 1, 0);
@@ -179,16 +183,39 @@ void ActiveController::hold_posture(const Dynamics& dynamics, bool free, int row
     // tip whose contact flickers would hammer the surface. Damped (implicitly,
     // with the other velocity terms), it leaves the margin at a bounded speed.
     // A joint a contact moves keeps its compliance; and with no contact at all
-    // (before the first touch, after a retreat) nothing is damped, so that the
-    // hand carried onto a surface meets it with yielding fingers.
-    const bool in_margin = above_lower < lower_margin || below_upper < upper_margin;
-    if (rows > 0 && in_margin && J_rows_.block(0, d, rows, 1).isZero(0.0))
+    // (before the first touch, after a retreat) nothing is damped here, so that
+    // the hand carried onto a surface meets it with yielding fingers (a joint
+    // leaving its margin too fast is damped all the same: damp_release).
+    const bool in_lower_margin = above_lower < lower_margin, in_upper_margin = below_upper < upper_margin;
+    margin_side_[i] = in_lower_margin ? 1 : in_upper_margin ? -1 : 0;
+    limit_damped_[i] = 0;
+    if (rows > 0 && margin_side_[i] != 0 && J_rows_.block(0, d, rows, 1).isZero(0.0)) {
       B_(i, i) += options_.limit_damping_N_m_s_rad;
+      limit_damped_[i] = 1;
+    }
     B_(i, i) += options_.posture_damping_N_m_s_rad;
   }
 }
 
 void ActiveController::project_and_integrate(const Dynamics& dynamics, int rows, Eigen::Ref<Eigen::VectorXd> tau_N_m) {
+  const int b = block_start_, m = block_size_;
+  integrate(dynamics, rows);
+  // Each joint damped changes what the others would do: until none is added.
+  while (damp_release(dynamics)) integrate(dynamics, rows);
+
+  tau_N_m = g_;
+  if (b == 0) {
+    tau_N_m += tau_c_;
+  } else {  // the held arm resists the contact forces itself
+    tau_N_m.segment(b, m) += tau_c_.segment(b, m);
+  }
+  unload_joints_on_limits(dynamics, rows);
+  scale_fingers_to_effort(dynamics.effort_limit(), tau_N_m);
+  tau_N_m += y_;
+  tau_N_m = tau_N_m.cwiseMax(-dynamics.effort_limit()).cwiseMin(dynamics.effort_limit());
+}
+
+void ActiveController::integrate(const Dynamics& dynamics, int rows) {
   const int b = block_start_, m = block_size_;
   // Over all n joints: P = N_Cᵀ on the projected block (with the arm held,
   // the identity on the arm's joints), the damping of the arm task and of
@@ -201,14 +228,80 @@ void ActiveController::project_and_integrate(const Dynamics& dynamics, int rows,
   r_ = x_full_;
   null_space_.project(x_full_.segment(b, m), r_.segment(b, m));
   implicit_.solve_projected(M_, B_full_, J_rows_.topRows(rows), V_.topRows(rows), r_, layout_.time_step_s, y_);
+}
 
-  tau_N_m = g_ + y_;
-  if (b == 0) {
-    tau_N_m += tau_c_;
-  } else {  // the held arm resists the contact forces itself
-    tau_N_m.segment(b, m) += tau_c_.segment(b, m);
+bool ActiveController::damp_release(const Dynamics& dynamics) {
+  // Inside its margin the spring drives a joint away from its limit, and
+  // where no contact row holds the finger back nothing above damps that: a
+  // finger pressed onto its limits (by a wall, or held there while the arm
+  // pushed) was flung off them at 10–20 rad/s, into the wall, within a step
+  // of coming free. A joint that the step's torques would carry away from its
+  // limit faster than the release speed is damped toward that speed, and the
+  // step solved again; one pressed into its limit (a finger crushed on a
+  // surface) is not damped, and keeps its compliance.
+  dynamics.apply_inverse_mass(y_, qddot_);
+  const Eigen::VectorXd& qdot = dynamics.qdot();
+  bool damped = false;
+  for (int d = layout_.first_hand_dof; d < layout_.n; ++d) {
+    const int i = d - block_start_;
+    if (margin_side_[i] == 0 || limit_damped_[i]) continue;
+    const double away_rad_s = margin_side_[i] * (qdot[d] + layout_.time_step_s * qddot_[d]);
+    if (away_rad_s <= options_.limit_release_speed_rad_s) continue;
+    B_(i, i) += options_.limit_damping_N_m_s_rad;
+    limit_damped_[i] = 1;
+    x_[i] += margin_side_[i] * options_.limit_damping_N_m_s_rad * options_.limit_release_speed_rad_s;
+    damped = true;
   }
-  tau_N_m = tau_N_m.cwiseMax(-dynamics.effort_limit()).cwiseMin(dynamics.effort_limit());
+  return damped;
+}
+
+void ActiveController::unload_joints_on_limits(const Dynamics& dynamics, int rows) {
+  // A joint on its limit cannot go further in: a torque driving it there
+  // only loads Bullet's limit constraint, which kicks the joint back out when
+  // the torque drops in a step (a wrist held on its limit by the arm task at
+  // 5 N·m, released as a contact went, turned at 5 rad/s within the step and
+  // flung the fingers). The torques that carry a finger along with the held
+  // arm's predicted acceleration loaded a free finger's limits the same way
+  // while the arm pressed against what stopped its palm. Unloaded, the joint
+  // stays on its limit or leaves it as the other torques say. A joint that a
+  // contact row moves keeps its torque, which the null space needs.
+  const Eigen::VectorXd& q = dynamics.q();
+  for (int d = 0; d < layout_.n; ++d) {
+    if (rows > 0 && !J_rows_.block(0, d, rows, 1).isZero(0.0)) continue;
+    if ((y_[d] < 0.0 && q[d] <= dynamics.q_lower()[d] + kOnLimit_rad) ||
+        (y_[d] > 0.0 && q[d] >= dynamics.q_upper()[d] - kOnLimit_rad))
+      y_[d] = 0.0;
+  }
+}
+
+void ActiveController::scale_fingers_to_effort(const Eigen::VectorXd& effort,
+                                               const Eigen::Ref<const Eigen::VectorXd>& tau_base) {
+  // y brakes a fast finger within the step (its damping is implicit): on a
+  // light chain that can ask several times the effort limit of the proximal
+  // joints. Clipped joint by joint, the distal joint would keep its share
+  // while the others lost most of theirs, and the chain would whip (a finger
+  // flung off a wall reached 68 rad/s in one step). Scaled together, a
+  // finger's torques keep their direction, which is also what keeps them in
+  // the contacts' null space.
+  const int h = layout_.first_hand_dof;
+  if (layout_.finger.empty()) return;
+  for (int start = 0; start < static_cast<int>(layout_.finger.size()); ++start) {
+    if (std::find(layout_.finger.begin(), layout_.finger.begin() + start, layout_.finger[start]) !=
+        layout_.finger.begin() + start)
+      continue;  // this finger was scaled with its first joint
+    double scale = 1.0;
+    for (int k = start; k < static_cast<int>(layout_.finger.size()); ++k) {
+      if (layout_.finger[k] != layout_.finger[start]) continue;
+      const int d = h + k;
+      const double limit = y_[d] > 0.0 ? effort[d] - tau_base[d] : -effort[d] - tau_base[d];
+      // A joint whose base torque alone exceeds its limit is left to the clip.
+      if (y_[d] != 0.0 && limit * y_[d] > 0.0 && std::abs(y_[d]) > std::abs(limit))
+        scale = std::min(scale, limit / y_[d]);
+    }
+    if (scale < 1.0)
+      for (int k = start; k < static_cast<int>(layout_.finger.size()); ++k)
+        if (layout_.finger[k] == layout_.finger[start]) y_[h + k] *= scale;
+  }
 }
 
 }  // namespace palpate::control

@@ -128,6 +128,8 @@ ActiveControllerOptions read_active(ParameterReader& read) {
               options.limit_stiffness_N_m_rad);
   read.number("limit_damping_N_m_s_rad", "ActiveControllerOptions::limit_damping_N_m_s_rad",
               options.limit_damping_N_m_s_rad);
+  read.number("limit_release_speed_rad_s", "ActiveControllerOptions::limit_release_speed_rad_s",
+              options.limit_release_speed_rad_s);
   read.flag("tangential_rows", options.tangential_rows);
   read.number("damping", "ActiveControllerOptions::damping", options.damping);
   read.flag("arm_held", options.arm_held);

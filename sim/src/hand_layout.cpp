@@ -25,6 +25,12 @@ control::HandArmLayout hand_arm_layout(const RobotModel& robot, const Eigen::Vec
     if (!in_subtree(robot, robot.dof_joint(d).child_link, *palm))
       throw core::InputError(robot.source, "joint " + robot.dof_joint(d).name + " of the arm comes after the hand's");
   if (layout.first_hand_dof == layout.n) throw core::InputError(robot.source, "the hand has no joints");
+  // A finger is named by the palm's child link its joints hang from.
+  for (int d = layout.first_hand_dof; d < layout.n; ++d) {
+    int below_palm = robot.dof_joint(d).child_link;
+    while (below_palm != *palm && robot.links[below_palm].parent != *palm) below_palm = robot.links[below_palm].parent;
+    layout.finger.push_back(below_palm);
+  }
   for (int link = 0; link < robot.num_links(); ++link) {
     if (!robot.links[link].tactile) continue;
     const std::vector<geometry::LinkPrimitive> primitives = link_primitives(robot, link);

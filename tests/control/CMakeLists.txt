@@ -15,3 +15,5 @@ target_include_directories(active_controller_episode_test PRIVATE ${CMAKE_CURREN
 target_include_directories(active_controller_plane_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 palpate_test(active_controller_limit_test.cpp palpate_sim)
 target_include_directories(active_controller_limit_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../sim)
+palpate_test(active_controller_release_test.cpp palpate_sim)
+target_include_directories(active_controller_release_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../sim)

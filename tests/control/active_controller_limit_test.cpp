@@ -9,7 +9,8 @@
 // exists, leaves the margin at a bounded speed: the avoidance's spring and
 // damping cancel at stiffness · depth / damping, so a spring loaded while a
 // contact held the joint does not fling the link when the contact goes. A
-// joint a contact moves is not damped, nor is any joint with no contact at all.
+// joint a contact moves is not damped, nor is any joint with no contact at all,
+// below the release speed (active_controller_release_test.cpp).
 
 #include <gtest/gtest.h>
 
@@ -176,7 +177,9 @@ TEST_F(ActiveControllerLimit, AFreeJointDeepInItsMarginLeavesItAtABoundedSpeed) 
   const core::Contact on_index = contact_below(free_surface);
   EXPECT_NEAR(torques(options, on_index)[joint], torques(undamped, on_index)[joint], tolerance_N_m);
 
-  // With no contact at all (the hand carried onto a surface) nothing is damped.
+  // With no contact at all (the hand carried onto a surface) nothing is
+  // damped while it leaves slower than the release speed.
+  ASSERT_LT(bounded_speed, options.limit_release_speed_rad_s);
   Eigen::VectorXd tau_damped(n), tau_undamped(n);
   for (auto [o, tau] : {std::pair{&options, &tau_damped}, std::pair{&undamped, &tau_undamped}}) {
     control::ArmTask arm_task(control::ArmTaskOptions{}, {{dynamics.link_pose(layout.palm_link), {}}},

@@ -6,7 +6,8 @@
 // which must not change its torques beyond round-off. Random states and
 // contact sets on the arm + hand (n = 23), with the arm held and not, with
 // and without tangential rows (dependent rows: the pseudo-inverse), undamped
-// and damped.
+// and damped; with the index finger on its limits and flung, so that the
+// release damping, the unloaded limits and the fingers' torque scaling all act.
 
 #include <gtest/gtest.h>
 
@@ -26,8 +27,13 @@ namespace {
 
 using namespace palpate;
 
+/// Which of the controller's corrections a reference torque needed.
+struct Corrections {
+  bool released = false, unloaded = false, scaled = false;
+};
+
 /// τ = g + τ_c + y, y = (I + dt P B M⁻¹)⁻¹ P (x − B q̇), every matrix formed.
-Eigen::VectorXd reference_torque(const control::ActiveControllerOptions& options, const control::HandArmLayout& layout,
+Eigen::VectorXd reference_torque(Corrections& used, const control::ActiveControllerOptions& options, const control::HandArmLayout& layout,
                                  control::ArmTask& arm_task, const control::Dynamics& dynamics,
                                  const std::vector<core::Contact>& contacts, double t_s) {
   const int n = layout.n, b = options.arm_held ? layout.first_hand_dof : 0, m = n - b;
@@ -85,6 +91,8 @@ Eigen::VectorXd reference_torque(const control::ActiveControllerOptions& options
   const double stiffness =
       contacts.empty() ? options.free_posture_stiffness_N_m_rad : options.posture_stiffness_N_m_rad;
   const Eigen::VectorXd& q = dynamics.q();
+  std::vector<int> side(n, 0);
+  std::vector<char> damped(n, 0);
   for (int d = layout.first_hand_dof; d < n; ++d) {
     x[d] += stiffness * (layout.rest_posture[d] - q[d]);
     const double above_lower = q[d] - dynamics.q_lower()[d], below_upper = dynamics.q_upper()[d] - q[d];
@@ -94,19 +102,65 @@ Eigen::VectorXd reference_torque(const control::ActiveControllerOptions& options
       x[d] -= options.limit_stiffness_N_m_rad * (options.limit_margin_rad - below_upper);
     // Inside the margin, a joint that no contact row moves is damped while
     // some contact exists.
-    const bool in_margin = above_lower < options.lower_limit_margin_rad || below_upper < options.limit_margin_rad;
-    if (!contacts.empty() && in_margin && J_C.col(d).isZero(0.0)) B(d, d) += options.limit_damping_N_m_s_rad;
+    side[d] = above_lower < options.lower_limit_margin_rad ? 1 : below_upper < options.limit_margin_rad ? -1 : 0;
+    damped[d] = !contacts.empty() && side[d] != 0 && J_C.col(d).isZero(0.0);
+    if (damped[d]) B(d, d) += options.limit_damping_N_m_s_rad;
     B(d, d) += options.posture_damping_N_m_s_rad;
   }
 
-  const Eigen::MatrixXd S = Eigen::MatrixXd::Identity(n, n) + layout.time_step_s * P * B * M.inverse();
-  const Eigen::VectorXd y = S.partialPivLu().solve(P * (x - B * dynamics.qdot()));
-  Eigen::VectorXd tau = g + y;
+  const Eigen::MatrixXd M_inv = M.inverse();
+  const auto solve = [&] {
+    const Eigen::MatrixXd S = Eigen::MatrixXd::Identity(n, n) + layout.time_step_s * P * B * M_inv;
+    return Eigen::VectorXd(S.partialPivLu().solve(P * (x - B * dynamics.qdot())));
+  };
+  Eigen::VectorXd y = solve();
+  // A joint the step would carry out of its margin faster than the release
+  // speed is damped toward it, and the step solved again, until none is added.
+  for (bool released = true; released;) {
+    const Eigen::VectorXd qdot_end = dynamics.qdot() + layout.time_step_s * M_inv * y;
+    released = false;
+    for (int d = layout.first_hand_dof; d < n; ++d) {
+      if (side[d] == 0 || damped[d] || side[d] * qdot_end[d] <= options.limit_release_speed_rad_s) continue;
+      B(d, d) += options.limit_damping_N_m_s_rad;
+      x[d] += side[d] * options.limit_damping_N_m_s_rad * options.limit_release_speed_rad_s;
+      damped[d] = 1;
+      released = true;
+    }
+    if (released) y = solve();
+    used.released |= released;
+  }
+  // No torque drives a joint that no contact row moves further onto its limit.
+  for (int d = 0; d < n; ++d) {
+    if (d >= b && !J_C.col(d).isZero(0.0)) continue;
+    if ((y[d] < 0.0 && q[d] <= dynamics.q_lower()[d] + 0.01) || (y[d] > 0.0 && q[d] >= dynamics.q_upper()[d] - 0.01)) {
+      y[d] = 0.0;
+      used.unloaded = true;
+    }
+  }
+  Eigen::VectorXd tau = g;
   if (b == 0) {
     tau += tau_c;
   } else {
     tau.segment(b, m) += tau_c.segment(b, m);
   }
+  // Each finger's y is scaled by one factor to keep τ within the effort limits.
+  const Eigen::VectorXd& effort = dynamics.effort_limit();
+  std::vector<int> fingers = layout.finger;
+  std::sort(fingers.begin(), fingers.end());
+  fingers.erase(std::unique(fingers.begin(), fingers.end()), fingers.end());
+  for (const int finger : fingers) {
+    double scale = 1.0;
+    for (int k = 0; k < static_cast<int>(layout.finger.size()); ++k) {
+      const int d = layout.first_hand_dof + k;
+      if (layout.finger[k] != finger || y[d] == 0.0) continue;
+      const double room = (y[d] > 0.0 ? effort[d] : -effort[d]) - tau[d];
+      if (room * y[d] > 0.0 && std::abs(y[d]) > std::abs(room)) scale = std::min(scale, room / y[d]);
+    }
+    for (int k = 0; k < static_cast<int>(layout.finger.size()); ++k)
+      if (layout.finger[k] == finger) y[layout.first_hand_dof + k] *= scale;
+    used.scaled |= scale < 1.0;
+  }
+  tau += y;
   return tau.cwiseMax(-dynamics.effort_limit()).cwiseMin(dynamics.effort_limit());
 }
 
@@ -137,6 +191,7 @@ TEST(ActiveControllerReference, TorquesMatchTheDirectComputation) {
     bool arm_held, tangential_rows;
     double damping;
   };
+  Corrections used;
   for (const Case& c : {Case{false, false, 0.0}, Case{true, false, 0.0}, Case{false, true, 0.0},
                         Case{true, true, 0.0}, Case{false, false, 0.05}, Case{true, false, 0.05}}) {
     control::ActiveControllerOptions options;
@@ -149,7 +204,17 @@ TEST(ActiveControllerReference, TorquesMatchTheDirectComputation) {
     std::iota(order.begin(), order.end(), 0);
     Eigen::VectorXd tau(n);
     for (int trial = 0; trial < 12; ++trial) {
-      dynamics.set_state(random_q(), 0.5 * Eigen::VectorXd::Random(n));
+      // Every third state puts the index finger on its limits, every third
+      // other flings it, so that each correction is exercised.
+      Eigen::VectorXd q = random_q(), qdot = 0.5 * Eigen::VectorXd::Random(n);
+      const int index = layout.first_hand_dof;
+      if (trial % 3 == 1) {
+        q[index] = dynamics.q_upper()[index];
+        for (int d = index + 1; d < index + 4; ++d) q[d] = dynamics.q_lower()[d];
+      } else if (trial % 3 == 2) {
+        qdot.segment(index + 1, 3).setConstant(8.0);
+      }
+      dynamics.set_state(q, qdot);
       // 0, 1, …, 11 contacts at random points of random tactile links, normals random.
       std::shuffle(order.begin(), order.end(), rng);
       std::vector<core::Contact> contacts(trial);
@@ -163,12 +228,15 @@ TEST(ActiveControllerReference, TorquesMatchTheDirectComputation) {
       }
       const double t_s = 1e-3 * trial;
       controller.compute(dynamics, contacts, t_s, tau);
-      const Eigen::VectorXd expected = reference_torque(options, layout, arm_task, dynamics, contacts, t_s);
+      const Eigen::VectorXd expected = reference_torque(used, options, layout, arm_task, dynamics, contacts, t_s);
       EXPECT_LE((tau - expected).norm(), 1e-9 * expected.norm())
           << "arm_held " << c.arm_held << ", tangential " << c.tangential_rows << ", damping " << c.damping
           << ", k = " << trial << "\n  controller " << tau.transpose() << "\n  reference  " << expected.transpose();
     }
   }
+  EXPECT_TRUE(used.released);
+  EXPECT_TRUE(used.unloaded);
+  EXPECT_TRUE(used.scaled);
 }
 
 }  // namespace

@@ -65,6 +65,11 @@ struct ActiveControllerOptions {
   /// at stiffness · depth / this, so a joint that a contact held deep in its margin
   /// does not fling its link back at the surface when the contact goes (docs/NOTES.md).
   double limit_damping_N_m_s_rad = 1.0;
+  /// The speed above which a hand joint in its limit margin moving away from
+  /// the limit is damped (with limit_damping_N_m_s_rad, toward this speed),
+  /// rad/s, > 0: in every contact state, so that a finger freed from its
+  /// limits is not flung by the spring (docs/NOTES.md).
+  double limit_release_speed_rad_s = 0.5;
   /// The margin at lower limits, rad (≥ 0): for the flexion joints, the
   /// extension limit, which a distal phalanx lying flat on a wall needs to
   /// approach.
@@ -105,6 +110,18 @@ class ActiveController final : public Controller {
   /// The task torques projected into the contacts' null space and integrated
   /// implicitly with their damping, plus gravity and the contact forces.
   void project_and_integrate(const Dynamics& dynamics, int rows, Eigen::Ref<Eigen::VectorXd> tau_N_m);
+  /// y_ from x_ and B_ (with the arm task's), projected and integrated implicitly.
+  void integrate(const Dynamics& dynamics, int rows);
+  /// Adds the release damping (ActiveControllerOptions::limit_release_speed_rad_s)
+  /// of every joint y_ would carry out of its margin too fast; whether it added any.
+  bool damp_release(const Dynamics& dynamics);
+  /// Zeroes the share of y_ that drives a hand joint further onto the limit
+  /// it is on, where no contact row moves the joint.
+  void unload_joints_on_limits(const Dynamics& dynamics, int rows);
+  /// Scales each finger's share of y_ by one factor so that tau_base + y_
+  /// stays within the effort limits on every joint of the finger
+  /// (HandArmLayout::finger).
+  void scale_fingers_to_effort(const Eigen::VectorXd& effort, const Eigen::Ref<const Eigen::VectorXd>& tau_base);
 
   ActiveControllerOptions options_;
   HandArmLayout layout_;
@@ -118,7 +135,7 @@ class ActiveController final : public Controller {
   ImplicitDamping implicit_;
 
   // Workspaces (sized once).
-  Eigen::VectorXd g_, tau_c_, tau_task_, x_, x_full_, r_, y_;
+  Eigen::VectorXd g_, tau_c_, tau_task_, x_, x_full_, r_, y_, qddot_;
   /// J_rows_ and V_ (max_rows × n): the contact rows and Λ J_C M⁻¹, zero
   /// outside the projection's columns.
   Eigen::MatrixXd M_, J_rows_, V_, B_, B_arm_, B_full_;
@@ -126,6 +143,10 @@ class ActiveController final : public Controller {
   /// The projection's joints that move the link being approached.
   std::vector<int> moving_;
   std::vector<char> in_contact_;
+  /// Per joint of the projection: +1 inside the lower limit's margin, −1
+  /// inside the upper's, 0 outside both; whether the limit damping holds it.
+  std::vector<int> margin_side_;
+  std::vector<char> limit_damped_;
 };
 
 }  // namespace palpate::control

@@ -18,6 +18,13 @@ struct HandArmLayout {
   int first_hand_dof = 0;
   /// The link whose frame the arm task moves (the palm); −1 for none.
   int palm_link = -1;
+  /// For each hand joint (index d − first_hand_dof), the finger it moves:
+  /// joints with the same value form one chain off the palm. A controller
+  /// whose torques exceed the effort limits scales a finger's torques
+  /// together, so that the chain is not twisted by a distal joint that kept
+  /// its torque while the proximal ones lost theirs. Empty: every joint is
+  /// limited alone.
+  std::vector<int> finger;
   /// One per tactile link the controller may bring into contact.
   std::vector<geometry::LinkPrimitive> tactile_surfaces;
   /// q the posture terms pull toward, size n (the scene's initial posture).
