@@ -25,3 +25,15 @@ palpate_bench(controller_bench.cpp palpate_sim)
 # Surface reconstruction: Poisson and alpha wrapping of 20,000 oriented points.
 palpate_bench(reconstruct_bench.cpp palpate_reconstruct)
 target_link_libraries(reconstruct_bench PRIVATE palpate_evaluate)
+
+# Physics beside a peer: palpate's world and MuJoCo's on the same robot,
+# wall and torques; only where Debian's libmujoco-dev is installed.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(MUJOCO_LIBRARY mujoco)
+if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+  palpate_bench(mujoco_peer_bench.cpp palpate_sim)
+  target_include_directories(mujoco_peer_bench PRIVATE ${MUJOCO_INCLUDE_DIR})
+  target_link_libraries(mujoco_peer_bench PRIVATE ${MUJOCO_LIBRARY})
+else()
+  message(STATUS "MuJoCo (libmujoco-dev) not found: bench/mujoco_peer_bench is not built")
+endif()
