@@ -151,7 +151,7 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   w_commanded_.setZero();
   const bool own_posture = !references_.empty() && references_[index_].rest_posture.size() != 0;
   rest_.update(own_posture ? references_[index_].rest_posture : rest_posture_, dt);
-  switch (guard_.update(contacts, t_s, dt, approach_m_s)) {
+  switch (guard_.update(contacts, t_s, dt, approach_m_s, T_world_palm.translation())) {
     case ForceGuard::Action::retreat: {
       const Eigen::Vector3d step = guard_.retreat_step(dt);
       T_world_commanded_.translation() += step;

@@ -12,6 +12,10 @@ namespace {
 /// nothing above the soft limit, s: a force hovering at the limit is one event.
 constexpr double kQuietBeforeNewYield_s = 0.1;
 
+/// The contacts pinch what they press when their force-weighted normals add
+/// up to less than this fraction of their forces' sum (opposite normals cancel).
+constexpr double kPinchedFraction = 0.5;
+
 /// Sums of tick lengths compare with this slack, s.
 constexpr double kTimeTolerance_s = 1e-9;
 
@@ -73,7 +77,7 @@ void ForceGuard::yield(std::span<const core::Contact> contacts, const core::Cont
 }
 
 ForceGuard::Action ForceGuard::update(std::span<const core::Contact> contacts, double t_s, double dt,
-                                      const Eigen::Vector3d& approach_m_s) {
+                                      const Eigen::Vector3d& approach_m_s, const Eigen::Vector3d& p_palm_world) {
   const core::Contact* pressing = hardest_contact(contacts);
   yield(contacts, pressing, t_s, dt);
   if (retreating_) {
@@ -97,8 +101,22 @@ ForceGuard::Action ForceGuard::update(std::span<const core::Contact> contacts, d
 
   // Away from the surfaces that press: their normals point out of the object.
   Eigen::Vector3d away = Eigen::Vector3d::Zero();
-  for (const core::Contact& contact : contacts) away += contact.force_N * contact.normal;
-  if (away.norm() > 1e-12) {
+  double pressed_N = 0.0;
+  for (const core::Contact& contact : contacts) {
+    away += contact.force_N * contact.normal;
+    pressed_N += contact.force_N;
+  }
+  // Where the normals cancel, the links pinch what they press: a finger
+  // hooked over a thin rim, its distal link on the inside and its tip on the
+  // outside, squeezed at 20–30 N as the arm went on. Nothing out of the pinch
+  // is in the normals (a retreat along what was left of them dragged the
+  // hook along the rim). The hand backs out along the pinched wall, toward
+  // the palm: the way the finger came over it.
+  const Eigen::Vector3d to_palm = p_palm_world - pressing->position;
+  const Eigen::Vector3d along_wall = to_palm - to_palm.dot(pressing->normal) * pressing->normal;
+  if (away.norm() < kPinchedFraction * pressed_N && along_wall.norm() > 1e-9) {
+    retreat_direction_ = along_wall.normalized();
+  } else if (away.norm() > 1e-12) {
     retreat_direction_ = away.normalized();
   } else if (approach_m_s.norm() > 1e-12) {
     retreat_direction_ = -approach_m_s.normalized();

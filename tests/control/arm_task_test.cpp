@@ -341,6 +341,41 @@ TEST_F(ArmTask, AJamAboveTheHardLimitRetreatsAlongTheNormalAndMovesOnAStrikeDoes
   EXPECT_EQ(task.events().size(), 1U);
 }
 
+TEST_F(ArmTask, APinchRetreatsAlongThePinchedWallTowardThePalm) {
+  // A finger hooked over a thin rim below the palm: its distal link presses
+  // the wall's inside, its tip the outside, with opposite normals; a third
+  // link presses lightly beside. Backing along what is left of the normals
+  // (the light contact's −x) would drag the hook along the rim.
+  const int distal = layout.tactile_surfaces[1].link, tip = layout.tactile_surfaces[2].link,
+            other = layout.tactile_surfaces[3].link;
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  control::ArmReference down = reference_at(start);
+  down.T_world_palm.translation().z() -= 0.1;
+  control::ArmTaskOptions options;
+  options.guard.soft_limit_N = 0.0;  // this test is the hard limit's
+  control::ArmTask task(options, {down}, layout.palm_link, layout.first_hand_dof, q);
+  core::Contact inside = contact_on(distal), outside = contact_on(tip), beside = contact_on(other);
+  const Eigen::Vector3d rim = start.translation() - Eigen::Vector3d(0.0, 0.0, 0.1);
+  inside.position = rim;
+  outside.position = rim + Eigen::Vector3d(0.0, 0.005, 0.0);
+  beside.position = rim + Eigen::Vector3d(0.03, 0.0, 0.0);
+  inside.normal = Eigen::Vector3d(0.0, -1.0, 0.0);
+  outside.normal = Eigen::Vector3d(0.0, 1.0, 0.0);
+  beside.normal = Eigen::Vector3d(-1.0, 0.0, 0.0);
+  inside.force_N = 5.0;
+  outside.force_N = 4.5;
+  beside.force_N = 0.6;
+  for (int i = 0; i < 10 && task.events().empty(); ++i) step(task, {inside, outside, beside});
+  ASSERT_EQ(task.events().size(), 1U);
+  ASSERT_EQ(task.events().front().kind, control::ArmEvent::Kind::retreat);
+  const Eigen::Vector3d before = task.commanded().translation();
+  for (int i = 0; i < 100; ++i) step(task, {inside, outside, beside});
+  const Eigen::Vector3d retreat = task.commanded().translation() - before;
+  // Up the wall, toward the palm above the rim.
+  EXPECT_NEAR(retreat.normalized().dot(Eigen::Vector3d::UnitZ()), 1.0, 1e-9);
+  EXPECT_NEAR(retreat.norm(), options.guard.retreat_speed_m_s * 0.1, 1e-9);
+}
+
 TEST_F(ArmTask, ARetreatEndsAfterItsLongestDistanceEvenWhenThePressingGoesOn) {
   const int finger = layout.tactile_surfaces[1].link;
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);

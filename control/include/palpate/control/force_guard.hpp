@@ -9,7 +9,9 @@
 //     steady or hammering a step in three; not the one-step impulse of a
 //     strike), the commanded frame retreats along the pressing contacts'
 //     mean normal until every contact has stayed under release_N for a hold
-//     window (or after max_retreat_m); then the task resumes the reference
+//     window (or after max_retreat_m) — where those normals cancel (the
+//     links pinch what they press), along the pinched wall toward the palm
+//     instead; then the task resumes the reference
 //     from where the hand backed off to, or, at the retreats_to_abandon-th
 //     retreat on it, goes on with the next one.
 // Each yield and retreat is an event of the run.
@@ -77,8 +79,10 @@ class ForceGuard {
 
   /// Updates the guard with the contacts sensed at t_s, dt after the last
   /// update. `approach_m_s` is the commanded frame's velocity: a retreat
-  /// without contact normals to go by goes back along it.
-  Action update(std::span<const core::Contact> contacts, double t_s, double dt, const Eigen::Vector3d& approach_m_s);
+  /// without contact normals to go by goes back along it. `p_palm_world`: the
+  /// palm's position; a retreat from a pinch backs out toward it.
+  Action update(std::span<const core::Contact> contacts, double t_s, double dt, const Eigen::Vector3d& approach_m_s,
+                const Eigen::Vector3d& p_palm_world);
 
   /// While retreating: the commanded frame's displacement for a tick of dt.
   [[nodiscard]] Eigen::Vector3d retreat_step(double dt);
