@@ -234,11 +234,13 @@ bool ActiveController::damp_release(const Dynamics& dynamics) {
   // Inside its margin the spring drives a joint away from its limit, and
   // where no contact row holds the finger back nothing above damps that: a
   // finger pressed onto its limits (by a wall, or held there while the arm
-  // pushed) was flung off them at 10–20 rad/s, into the wall, within a step
-  // of coming free. A joint that the step's torques would carry away from its
-  // limit faster than the release speed is damped toward that speed, and the
-  // step solved again; one pressed into its limit (a finger crushed on a
-  // surface) is not damped, and keeps its compliance.
+  // pushed) is flung off them, into the wall, within a step of coming free
+  // (docs/NOTES.md, "A finger on its limits"). The step's own prediction
+  // decides, since a light distal joint gets there from rest in one step. A
+  // joint that the step's torques would carry away from its limit faster than
+  // the release speed is damped toward that speed, and the step solved again;
+  // one pressed into its limit (a finger crushed on a surface) is not damped,
+  // and keeps its compliance.
   dynamics.apply_inverse_mass(y_, qddot_);
   const Eigen::VectorXd& qdot = dynamics.qdot();
   bool damped = false;
@@ -258,12 +260,12 @@ bool ActiveController::damp_release(const Dynamics& dynamics) {
 void ActiveController::unload_joints_on_limits(const Dynamics& dynamics, int rows) {
   // A joint on its limit cannot go further in: a torque driving it there
   // only loads Bullet's limit constraint, which kicks the joint back out when
-  // the torque drops in a step (a wrist held on its limit by the arm task at
-  // 5 N·m, released as a contact went, turned at 5 rad/s within the step and
-  // flung the fingers). The torques that carry a finger along with the held
-  // arm's predicted acceleration loaded a free finger's limits the same way
-  // while the arm pressed against what stopped its palm. Unloaded, the joint
-  // stays on its limit or leaves it as the other torques say. A joint that a
+  // the torque drops within a step (a wrist held on its limit by the arm
+  // task, let go as a contact went, flung the fingers). The torques that
+  // carry a finger along with the held arm's predicted acceleration load a
+  // free finger's limits the same way while the arm presses against what
+  // stops its palm: that acceleration never comes. Unloaded, the joint stays
+  // on its limit or leaves it as the other torques say. A joint that a
   // contact row moves keeps its torque, which the null space needs.
   const Eigen::VectorXd& q = dynamics.q();
   for (int d = 0; d < layout_.n; ++d) {
@@ -279,9 +281,9 @@ void ActiveController::scale_fingers_to_effort(const Eigen::VectorXd& effort,
   // y brakes a fast finger within the step (its damping is implicit): on a
   // light chain that can ask several times the effort limit of the proximal
   // joints. Clipped joint by joint, the distal joint would keep its share
-  // while the others lost most of theirs, and the chain would whip (a finger
-  // flung off a wall reached 68 rad/s in one step). Scaled together, a
-  // finger's torques keep their direction, which is also what keeps them in
+  // while the others lost most of theirs, and the chain would whip (the
+  // divergence of docs/NOTES.md, "A finger on its limits"). Scaled together,
+  // a finger's torques keep their direction, which is also what keeps them in
   // the contacts' null space.
   const int h = layout_.first_hand_dof;
   if (layout_.finger.empty()) return;

@@ -108,10 +108,10 @@ ForceGuard::Action ForceGuard::update(std::span<const core::Contact> contacts, d
   }
   // Where the normals cancel, the links pinch what they press: a finger
   // hooked over a thin rim, its distal link on the inside and its tip on the
-  // outside, squeezed at 20–30 N as the arm went on. Nothing out of the pinch
-  // is in the normals (a retreat along what was left of them dragged the
-  // hook along the rim). The hand backs out along the pinched wall, toward
-  // the palm: the way the finger came over it.
+  // outside, squeezed as the arm goes on. Nothing out of the pinch is in the
+  // normals (a retreat along what is left of them drags the hook along the
+  // rim). The hand backs out along the pinched wall, toward the palm: the
+  // way the finger came over it.
   const Eigen::Vector3d to_palm = p_palm_world - pressing->position;
   const Eigen::Vector3d along_wall = to_palm - to_palm.dot(pressing->normal) * pressing->normal;
   if (away.norm() < kPinchedFraction * pressed_N && along_wall.norm() > 1e-9) {
