@@ -36,11 +36,14 @@
 #include "palpate/sim/multibody_dynamics.hpp"
 #include "palpate/sim/world.hpp"
 #include "sim_bench_robots.hpp"
+#include "wall_push.hpp"
 
 namespace {
 
 using namespace palpate;
 using palpate::bench::arm_with_hand;
+using palpate::bench::Push;
+using palpate::bench::WallPush;
 
 constexpr double kTimeStep_s = 1e-3;
 
@@ -71,6 +74,7 @@ std::string quat(const Eigen::Matrix3d& R) {
 /// wall's only (contype 2 meets conaffinity 2, never 1).
 std::string geom(const sim::CollisionShape& shape) {
   std::ostringstream text;
+  text.precision(17);
   text << "<geom contype=\"2\" conaffinity=\"1\" friction=\"1 0.005 0.0001\" pos=\"" << vec(shape.T_link_shape.translation())
        << "\" quat=\"" << quat(shape.T_link_shape.linear()) << "\" ";
   if (const auto* box = std::get_if<geometry::Box>(&shape.geometry))
@@ -101,7 +105,6 @@ void write_body(const sim::RobotModel& robot, int link, std::ostringstream& xml)
   const sim::LinkInertia& inertia = info.inertia;
   if (inertia.mass_kg > 0.0) {
     const Eigen::Matrix3d& I = inertia.inertia_link_kg_m2;
-    xml.precision(17);
     xml << "<inertial pos=\"" << vec(inertia.com_link_m) << "\" mass=\"" << inertia.mass_kg << "\" fullinertia=\""
         << I(0, 0) << ' ' << I(1, 1) << ' ' << I(2, 2) << ' ' << I(0, 1) << ' ' << I(0, 2) << ' ' << I(1, 2)
         << "\"/>";
@@ -121,6 +124,7 @@ struct Wall {
 
 std::string mjcf(const sim::RobotModel& robot, const Wall& wall) {
   std::ostringstream xml;
+  xml.precision(17);
   xml << "<mujoco model=\"palpate\"><compiler angle=\"radian\" inertiafromgeom=\"false\"/>"
       << "<option timestep=\"" << kTimeStep_s << "\" gravity=\"0 0 -9.81\"/><worldbody>"
       << "<geom name=\"wall\" type=\"box\" contype=\"1\" conaffinity=\"2\" friction=\"1 0.005 0.0001\" pos=\""
@@ -131,42 +135,22 @@ std::string mjcf(const sim::RobotModel& robot, const Wall& wall) {
   return xml.str();
 }
 
-/// One pushed link: 0.5 N along the palm's pad side at the link's origin.
-struct Push {
-  int link = 0;
-};
-
-/// The torques both engines get: gravity compensation, the arm's joints 1–6
-/// held by a joint PD, 0.5 N pushes through the hand's columns of Jᵀ.
+/// The torques both engines get (WallPush, through the hand's columns of Jᵀ),
+/// computed by palpate's dynamics at the engine's state.
 class Torques {
  public:
-  Torques(const sim::RobotModel& robot, const Eigen::VectorXd& q_hold, std::vector<Push> pushes,
-          const Eigen::Vector3d& pad_side)
+  Torques(const sim::RobotModel& robot, const Eigen::VectorXd& q_hold, std::vector<Push> pushes)
       : dynamics_(robot, Eigen::Isometry3d::Identity(), sim::WorldOptions{}.gravity_m_s2),
-        q_hold_(q_hold),
-        pushes_(std::move(pushes)),
-        pad_side_(pad_side),
-        J_(3, robot.num_dofs()) {}
+        push_(std::move(pushes), q_hold, 7, false) {}
 
   void compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot, Eigen::VectorXd& tau) {
     dynamics_.set_state(q, qdot);
-    dynamics_.gravity_torques(tau);
-    constexpr int held = 6, hand = 16;
-    tau.head(held) += 1000.0 * (q_hold_.head(held) - q.head(held)) - 1.0 * qdot.head(held);
-    for (const Push& push : pushes_) {
-      dynamics_.point_jacobian(push.link, dynamics_.link_pose(push.link).translation(), J_);
-      tau.tail(hand).noalias() += J_.rightCols(hand).transpose() * (0.5 * pad_side_);
-    }
+    push_.compute(dynamics_, {}, 0.0, tau);
   }
-
-  sim::MultibodyDynamics& dynamics() { return dynamics_; }
 
  private:
   sim::MultibodyDynamics dynamics_;
-  Eigen::VectorXd q_hold_;
-  std::vector<Push> pushes_;
-  Eigen::Vector3d pad_side_;
-  Eigen::Matrix3Xd J_;
+  WallPush push_;
 };
 
 /// The scene of both engines: the posture, the wall, the pushes.
@@ -176,7 +160,7 @@ struct Scene {
     sim::MultibodyDynamics dynamics(robot, Eigen::Isometry3d::Identity(), sim::WorldOptions{}.gravity_m_s2);
     dynamics.set_state(q, Eigen::VectorXd::Zero(q.size()));
     const Eigen::Isometry3d T_world_palm = dynamics.link_pose(*robot.find_link("palm"));
-    pad_side = T_world_palm.linear().col(0);
+    const Eigen::Vector3d pad_side = T_world_palm.linear().col(0);
     // The tips' pads stand 12 mm off the palm's plane; the wall 2 mm beyond
     // them (pressed) or 20 mm (none), its middle over the fingers.
     const double face_m = 0.012 + (pressed ? 0.002 : 0.020);
@@ -184,11 +168,11 @@ struct Scene {
     wall.T_world_box.translation() += T_world_palm.linear() * Eigen::Vector3d(face_m + 0.5 * wall.size_m.x(), 0, 0.1);
     if (pressed)
       for (const char* finger : {"index", "middle", "ring"})
-        for (const char* part : {"_link_3", "_tip"}) pushes.push_back({*robot.find_link(std::string(finger) + part)});
+        for (const char* part : {"_link_3", "_tip"})
+          pushes.push_back({*robot.find_link(std::string(finger) + part), pad_side});
   }
   const sim::RobotModel& robot;
   Eigen::VectorXd q;
-  Eigen::Vector3d pad_side;
   Wall wall;
   std::vector<Push> pushes;
 };
@@ -200,7 +184,7 @@ void BM_BulletStep(benchmark::State& state) {
   sim::World world(scene.robot, Eigen::Isometry3d::Identity(), sim::WorldOptions{});
   world.add_static_box(scene.wall.T_world_box, scene.wall.size_m);
   world.set_state(scene.q, Eigen::VectorXd::Zero(scene.q.size()));
-  Torques torques(scene.robot, scene.q, scene.pushes, scene.pad_side);
+  Torques torques(scene.robot, scene.q, scene.pushes);
   Eigen::VectorXd tau(scene.q.size());
   for (int k = 0; k < kSettleSteps; ++k) {
     torques.compute(world.q(), world.qdot(), tau);
@@ -271,7 +255,7 @@ void BM_MujocoStep(benchmark::State& state) {
   if (m->nv != n) throw std::runtime_error("mujoco_peer_bench: the model has other joints than palpate's");
   for (int dof = 0; dof < n; ++dof) d->qpos[qpos[dof]] = scene.q[dof];
   mj_forward(m, d);
-  Torques torques(scene.robot, scene.q, scene.pushes, scene.pad_side);
+  Torques torques(scene.robot, scene.q, scene.pushes);
   Eigen::VectorXd q(n), qdot(n), tau(n);
   const auto control = [&] {
     for (int dof = 0; dof < n; ++dof) {

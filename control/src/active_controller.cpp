@@ -67,6 +67,16 @@ ActiveController::ActiveController(const ActiveControllerOptions& options, const
   B_full_.setZero(n, n);
   J_point_.setZero(3, n);
   moving_.assign(m, 0);
+  for (int k = 0; k < static_cast<int>(layout.finger.size()); ++k) {
+    const int d = layout.first_hand_dof + k;
+    const auto it = std::find_if(fingers_.begin(), fingers_.end(), [&](const std::vector<int>& joints) {
+      return layout.finger[joints.front() - layout.first_hand_dof] == layout.finger[k];
+    });
+    if (it == fingers_.end())
+      fingers_.push_back({d});
+    else
+      it->push_back(d);
+  }
   margin_side_.assign(m, 0);
   limit_damped_.assign(m, 0);
   qddot_.setZero(n);
@@ -189,7 +199,7 @@ void ActiveController::hold_posture(const Dynamics& dynamics, bool free, int row
     const bool in_lower_margin = above_lower < lower_margin, in_upper_margin = below_upper < upper_margin;
     margin_side_[i] = in_lower_margin ? 1 : in_upper_margin ? -1 : 0;
     limit_damped_[i] = 0;
-    if (rows > 0 && margin_side_[i] != 0 && J_rows_.block(0, d, rows, 1).isZero(0.0)) {
+    if (rows > 0 && margin_side_[i] != 0 && !moved_by_contact(d, rows)) {
       B_(i, i) += options_.limit_damping_N_m_s_rad;
       limit_damped_[i] = 1;
     }
@@ -269,7 +279,7 @@ void ActiveController::unload_joints_on_limits(const Dynamics& dynamics, int row
   // contact row moves keeps its torque, which the null space needs.
   const Eigen::VectorXd& q = dynamics.q();
   for (int d = 0; d < layout_.n; ++d) {
-    if (rows > 0 && !J_rows_.block(0, d, rows, 1).isZero(0.0)) continue;
+    if (moved_by_contact(d, rows)) continue;
     if ((y_[d] < 0.0 && q[d] <= dynamics.q_lower()[d] + kOnLimit_rad) ||
         (y_[d] > 0.0 && q[d] >= dynamics.q_upper()[d] - kOnLimit_rad))
       y_[d] = 0.0;
@@ -285,25 +295,21 @@ void ActiveController::scale_fingers_to_effort(const Eigen::VectorXd& effort,
   // divergence of docs/NOTES.md, "A finger on its limits"). Scaled together,
   // a finger's torques keep their direction, which is also what keeps them in
   // the contacts' null space.
-  const int h = layout_.first_hand_dof;
-  if (layout_.finger.empty()) return;
-  for (int start = 0; start < static_cast<int>(layout_.finger.size()); ++start) {
-    if (std::find(layout_.finger.begin(), layout_.finger.begin() + start, layout_.finger[start]) !=
-        layout_.finger.begin() + start)
-      continue;  // this finger was scaled with its first joint
+  for (const std::vector<int>& finger : fingers_) {
     double scale = 1.0;
-    for (int k = start; k < static_cast<int>(layout_.finger.size()); ++k) {
-      if (layout_.finger[k] != layout_.finger[start]) continue;
-      const int d = h + k;
-      const double limit = y_[d] > 0.0 ? effort[d] - tau_base[d] : -effort[d] - tau_base[d];
-      // A joint whose base torque alone exceeds its limit is left to the clip.
-      if (y_[d] != 0.0 && limit * y_[d] > 0.0 && std::abs(y_[d]) > std::abs(limit))
-        scale = std::min(scale, limit / y_[d]);
+    for (const int d : finger) {
+      // The room y has before the limit; a joint whose base torque alone
+      // exceeds it is left to the clip.
+      const double room = (y_[d] > 0.0 ? effort[d] : -effort[d]) - tau_base[d];
+      if (room * y_[d] > 0.0 && std::abs(y_[d]) > std::abs(room)) scale = std::min(scale, room / y_[d]);
     }
     if (scale < 1.0)
-      for (int k = start; k < static_cast<int>(layout_.finger.size()); ++k)
-        if (layout_.finger[k] == layout_.finger[start]) y_[h + k] *= scale;
+      for (const int d : finger) y_[d] *= scale;
   }
+}
+
+bool ActiveController::moved_by_contact(int d, int rows) const {
+  return rows > 0 && !J_rows_.block(0, d, rows, 1).isZero(0.0);
 }
 
 }  // namespace palpate::control

@@ -3,8 +3,10 @@
 // - a finger pressed onto all its limits and then let go (no contact left to
 //   hold it) leaves them at the release speed, where the avoidance's spring
 //   alone flings the light chain off at several rad/s;
-// - a wrist the arm task drives onto its limit is not loaded there, and does
-//   not turn when the task lets go;
+// - a wrist the arm task drives onto its limit is not loaded there (the kick
+//   when such a load went in one step was seen in a whole run, not here: this
+//   scene stays put when the task lets go with or without the unloading, so
+//   that check only guards against a kick the unloading itself would cause);
 // - a fast finger braked beyond its effort limits keeps the direction of its
 //   torques, scaled as one, instead of being clipped joint by joint.
 

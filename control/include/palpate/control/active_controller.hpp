@@ -122,6 +122,8 @@ class ActiveController final : public Controller {
   /// stays within the effort limits on every joint of the finger
   /// (HandArmLayout::finger).
   void scale_fingers_to_effort(const Eigen::VectorXd& effort, const Eigen::Ref<const Eigen::VectorXd>& tau_base);
+  /// Whether joint d moves one of the first `rows` contact rows.
+  [[nodiscard]] bool moved_by_contact(int d, int rows) const;
 
   ActiveControllerOptions options_;
   HandArmLayout layout_;
@@ -146,6 +148,8 @@ class ActiveController final : public Controller {
   /// Per joint of the projection: +1 inside the lower limit's margin, −1
   /// inside the upper's, 0 outside both; whether the limit damping holds it.
   std::vector<int> margin_side_;
+  /// The joints (indices into q) of each finger of HandArmLayout::finger.
+  std::vector<std::vector<int>> fingers_;
   std::vector<char> limit_damped_;
 };
 
