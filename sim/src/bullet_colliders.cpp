@@ -55,22 +55,36 @@ LinkColliders build_colliders(const RobotModel& model, BulletMultibody& multibod
       out.shapes.push_back(primitive(shape.geometry, options.margin_m));
       compound->addChildShape(to_bullet(T_body_link * shape.T_link_shape), out.shapes.back().get());
     }
-    auto collider = std::make_unique<btMultiBodyLinkCollider>(&body, link - 1);
+    const int bullet_link = multibody.bullet_link[link];
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(&body, bullet_link);
     collider->setCollisionShape(compound.get());
+    collider->setUserIndex(link);
     collider->setFriction(options.friction_coefficient);
     collider->setContactProcessingThreshold(options.contact_processing_threshold_m);
     if (options.stiffness_N_m > 0.0) collider->setContactStiffnessAndDamping(options.stiffness_N_m, options.damping_N_s_m);
-    if (link == 0)
+    const btMultiBodyLinkCollider* moved =
+        bullet_link < 0 ? body.getBaseCollider() : body.getLink(bullet_link).m_collider;
+    if (moved != nullptr)
+      out.carried.emplace_back(collider.get(), moved);
+    else if (bullet_link < 0)
       body.setBaseCollider(collider.get());
     else
-      body.getLink(link - 1).m_collider = collider.get();
+      body.getLink(bullet_link).m_collider = collider.get();
     out.shapes.push_back(std::move(compound));
     out.colliders.push_back(std::move(collider));
   }
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;
   body.updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+  sync_carried_colliders(out);
   return out;
+}
+
+void sync_carried_colliders(LinkColliders& colliders) {
+  for (const auto& [collider, body_collider] : colliders.carried) {
+    collider->setWorldTransform(body_collider->getWorldTransform());
+    collider->setInterpolationWorldTransform(body_collider->getInterpolationWorldTransform());
+  }
 }
 
 }  // namespace palpate::sim

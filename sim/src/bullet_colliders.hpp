@@ -1,12 +1,18 @@
 #pragma once
 // Collision objects for the links of a multibody, private to sim/. Each link
 // with shapes gets one btMultiBodyLinkCollider whose compound shape holds
-// the link's primitives placed in the Bullet body frame.
+// the link's primitives placed in the frame of the Bullet body that carries
+// the link; its user index is the model link. A body that carries several
+// links (bullet_multibody.hpp folds fixed links) keeps a collider per link,
+// so that each link keeps its own contact manifolds and is sensed alone.
+// Bullet moves one collider per body (its m_collider); the others follow it
+// through sync_carried_colliders.
 
 #include <BulletCollision/CollisionShapes/btCollisionShape.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "bullet_multibody.hpp"
@@ -18,7 +24,13 @@ struct LinkColliders {
   /// The compounds and their children (a compound does not own its children).
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  /// The colliders Bullet does not move, each with the one of its body it follows.
+  std::vector<std::pair<btMultiBodyLinkCollider*, const btMultiBodyLinkCollider*>> carried;
 };
+
+/// Places every carried collider where its body's collider is (after a
+/// step, or after the body's colliders were placed).
+void sync_carried_colliders(LinkColliders& colliders);
 
 struct ColliderOptions {
   double margin_m = 1e-3;

@@ -4,8 +4,14 @@
 // link frames are URDF frames. Each link keeps T_link_body, the Bullet
 // frame in the URDF frame, and everything leaving sim/ is in URDF frames.
 //
-// Bullet numbering: model link i is Bullet link i − 1 (the root is the base,
-// −1); q[d] is Bullet DOF d (DOF offsets follow link order, as q does).
+// Links attached by fixed joints (the fingertips, the palm, the hand's root)
+// are folded into the body of the link they hang from: one rigid body with
+// their summed mass properties, since every pass of Bullet's multibody
+// algorithms (and one per contact row) visits every Bullet link.
+//
+// Bullet numbering: the root and the links folded into it are the base (−1);
+// every other body is a revolute link, numbered in model order; q[d] is
+// Bullet DOF d (DOF offsets follow link order, as q does).
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 
@@ -20,7 +26,10 @@ namespace palpate::sim {
 
 struct BulletMultibody {
   std::unique_ptr<btMultiBody> body;
-  /// Per model link: the Bullet body frame (COM, principal axes) in the link frame.
+  /// Per model link: the Bullet link of the body that carries it (−1: the base).
+  std::vector<int> bullet_link;
+  /// Per model link: the frame of the body that carries it (COM, principal
+  /// axes) in the link frame.
   std::vector<Eigen::Isometry3d> T_link_body;
   /// Per DOF: the Bullet link it moves.
   std::vector<int> dof_bullet_link;

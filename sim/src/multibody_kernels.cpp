@@ -27,7 +27,8 @@ MultibodyKernels::MultibodyKernels(const BulletMultibody& multibody)
       subtree_mass_(multibody.body->getNumLinks()),
       subtree_moment_(multibody.body->getNumLinks()),
       axis_world_(multibody.body->getNumLinks(), Eigen::Vector3d::Zero()),
-      axis_point_world_(multibody.body->getNumLinks(), Eigen::Vector3d::Zero()) {
+      axis_point_world_(multibody.body->getNumLinks(), Eigen::Vector3d::Zero()),
+      bullet_link_(multibody.bullet_link) {
   T_body_link_.reserve(multibody.T_link_body.size());
   for (const Eigen::Isometry3d& T_link_body : multibody.T_link_body) T_body_link_.push_back(T_link_body.inverse());
   // Size Bullet's scratch arrays once: later resizes to the same size keep
@@ -63,7 +64,7 @@ void MultibodyKernels::refresh_articulated_inertia(btMultiBody& body) {
 }
 
 Eigen::Isometry3d MultibodyKernels::link_pose(const btMultiBody& body, int link) const {
-  return to_eigen(body_world_transform(body, link - 1)) * T_body_link_[link];
+  return to_eigen(body_world_transform(body, bullet_link_[link])) * T_body_link_[link];
 }
 
 void MultibodyKernels::gravity_torques(const btMultiBody& body, const Eigen::Vector3d& gravity_world,
@@ -151,8 +152,8 @@ void MultibodyKernels::mass_matrix(const btMultiBody& body, Eigen::Ref<Eigen::Ma
 void MultibodyKernels::point_jacobian(const btMultiBody& body, int link, const Eigen::Vector3d& p_world,
                                       Eigen::Ref<Eigen::Matrix3Xd> J) const {
   J.setZero();
-  // Model link 0 is the fixed base (Bullet −1): no joint moves it.
-  for (int i = link - 1; i >= 0; i = body.getLink(i).m_parent) {
+  // A link carried by the fixed base (Bullet −1) moves with no joint.
+  for (int i = bullet_link_[link]; i >= 0; i = body.getLink(i).m_parent) {
     const btMultibodyLink& on_path = body.getLink(i);
     if (on_path.m_jointType != btMultibodyLink::eRevolute) continue;
     J.col(on_path.m_dofOffset) = axis_world_[i].cross(p_world - axis_point_world_[i]);

@@ -52,6 +52,7 @@ class MultibodyKernels {
 
  private:
   int n_ = 0;
+  // Per model link: its frame in the body that carries it, and that body's Bullet link.
   std::vector<Eigen::Isometry3d> T_body_link_;
   // Bullet vectors are 6 + n long, base first.
   mutable std::vector<btScalar> generalized_in_;
@@ -74,6 +75,7 @@ class MultibodyKernels {
   // Cached because a controller tick asks for some 30 point Jacobians.
   std::vector<Eigen::Vector3d> axis_world_;
   std::vector<Eigen::Vector3d> axis_point_world_;
+  std::vector<int> bullet_link_;
   btAlignedObjectArray<btQuaternion> world_to_local_;
   btAlignedObjectArray<btVector3> local_origin_;
 };

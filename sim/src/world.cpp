@@ -78,6 +78,40 @@ class ManifoldDispatcher : public btCollisionDispatcher {
   double sphere_breaking_threshold_m_;
 };
 
+/// Bullet's multibody world with the robot kept one simulation island. Bullet
+/// joins a multibody's islands through the colliders it moves (one per
+/// body); the colliders of folded links (bullet_colliders.hpp) must join too,
+/// or their contacts could be solved apart from the rest of the robot. The
+/// world holds no dynamic rigid bodies and no typed constraints, so the
+/// robot's colliders and its multibody constraints are all that join islands.
+class RobotIslandWorld : public btMultiBodyDynamicsWorld {
+ public:
+  RobotIslandWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btMultiBodyConstraintSolver* solver,
+                   btCollisionConfiguration* configuration, const LinkColliders& robot)
+      : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, configuration), robot_(robot) {}
+
+ protected:
+  void calculateSimulationIslands() override {
+    btSimulationIslandManager& islands = *getSimulationIslandManager();
+    islands.updateActivationState(getCollisionWorld(), getDispatcher());
+    const btCollisionObject* first = nullptr;
+    for (const auto& collider : robot_.colliders) {
+      if (collider->isStaticOrKinematicObject()) continue;
+      if (first != nullptr) islands.getUnionFind().unite(first->getIslandTag(), collider->getIslandTag());
+      first = collider.get();
+    }
+    for (int c = 0; c < getNumMultiBodyConstraints(); ++c) {
+      const btMultiBodyConstraint* constraint = getMultiBodyConstraint(c);
+      if (constraint->getIslandIdA() >= 0 && constraint->getIslandIdB() >= 0)
+        islands.getUnionFind().unite(constraint->getIslandIdA(), constraint->getIslandIdB());
+    }
+    islands.storeIslandActivationState(getCollisionWorld());
+  }
+
+ private:
+  const LinkColliders& robot_;
+};
+
 }  // namespace
 
 void WorldOptions::validate() const {
@@ -107,14 +141,14 @@ struct World::Impl {
         box_triangle_filter(*configuration->getCollisionAlgorithmCreateFunc(BOX_SHAPE_PROXYTYPE, TRIANGLE_SHAPE_PROXYTYPE)),
         broadphase(std::make_unique<btDbvtBroadphase>()),
         solver(std::make_unique<btMultiBodyConstraintSolver>()),
-        world(std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(),
-                                                         configuration.get())),
         multibody(build_multibody(robot, T_world_base, clamped_zero_posture(robot))),
         kernels(multibody),
         colliders(build_colliders(robot, multibody,
                                   ColliderOptions{options.collision_margin_m, options.friction_coefficient,
                                                   options.contact_processing_threshold_m, options.skin_stiffness_N_m,
                                                   options.skin_damping_N_s_m})),
+        world(std::make_unique<RobotIslandWorld>(dispatcher.get(), broadphase.get(), solver.get(),
+                                                 configuration.get(), colliders)),
         q(clamped_zero_posture(robot)),
         qdot(Eigen::VectorXd::Zero(n)),
         tau_applied(Eigen::VectorXd::Zero(n)),
@@ -208,16 +242,17 @@ struct World::Impl {
 
   WorldOptions options;
   int n;
-  // Declared in construction order; destroyed in reverse, world after its contents.
+  // Declared in construction order and destroyed in reverse; ~Impl takes the
+  // world's contents out of it first.
   std::unique_ptr<btDefaultCollisionConfiguration> configuration;
   std::unique_ptr<ManifoldDispatcher> dispatcher;
   BoxTriangleFilter box_triangle_filter;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> world;
   BulletMultibody multibody;
   MultibodyKernels kernels;
   LinkColliders colliders;
+  std::unique_ptr<RobotIslandWorld> world;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> joint_constraints;
   // Triangle data and edge information of the static meshes, used by their shapes.
   std::vector<std::unique_ptr<btTriangleMesh>> mesh_triangles;
@@ -295,6 +330,7 @@ void World::set_state(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::R
   btAlignedObjectArray<btQuaternion> world_to_local;
   btAlignedObjectArray<btVector3> local_origin;
   body.updateCollisionObjectWorldTransforms(world_to_local, local_origin);
+  sync_carried_colliders(s.colliders);
   s.read_state();
 }
 
@@ -309,6 +345,7 @@ void World::step(const Eigen::Ref<const Eigen::VectorXd>& tau_N_m) {
     body.addJointTorque(s.multibody.dof_bullet_link[d], s.tau_applied[d] - s.damping[d] * s.damped_qdot[d]);
   // maxSubSteps = 0: exactly one internal step of time_step_s.
   s.world->stepSimulation(s.options.time_step_s, 0, s.options.time_step_s);
+  sync_carried_colliders(s.colliders);
   s.read_state();
   ++s.steps;
   for (int d = 0; d < s.n; ++d)
@@ -335,7 +372,7 @@ void World::contact_normal_forces(Eigen::Ref<Eigen::VectorXd> force_N) const {
       if (collider == nullptr || collider->m_multiBody != body) continue;
       // Speculative points (ahead of contact) carry zero impulse.
       for (int p = 0; p < manifold->getNumContacts(); ++p)
-        force_N[collider->m_link + 1] += manifold->getContactPoint(p).getAppliedImpulse() / s.options.time_step_s;
+        force_N[collider->getUserIndex()] += manifold->getContactPoint(p).getAppliedImpulse() / s.options.time_step_s;
     }
   }
 }
@@ -355,7 +392,7 @@ void World::contact_points(std::vector<LinkContactPoint>& points) const {
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const btManifoldPoint& point = manifold->getContactPoint(p);
       LinkContactPoint& out = points.emplace_back();
-      out.link = link->m_link + 1;
+      out.link = link->getUserIndex();
       out.object = object->getUserIndex();
       // m_normalWorldOnB points from B to A.
       const Eigen::Vector3d normal_b_to_a = to_eigen(point.m_normalWorldOnB);

@@ -98,6 +98,76 @@ TEST(MultibodyDynamics, PendulumWithOffsetRotatedInertia) {
   }
 }
 
+TEST(MultibodyDynamics, LinksOnFixedJointsMoveAndWeighWithTheirParent) {
+  // The pendulum's arm carries a bob on a fixed joint, and the bob a tip; a
+  // massive mount hangs from the base. One rigid body of their summed mass
+  // properties: M = Σ aᵀ Iᵢ a + mᵢ (|cᵢ|² − (a·cᵢ)²) over the arm, the bob and
+  // the tip (each in the arm's frame), g(q) balances their weights' moment,
+  // and the bob and the tip keep their poses in the arm's frame.
+  std::string urdf = test::pendulum_urdf();
+  urdf.insert(urdf.find("</robot>"), R"(
+  <link name="bob">
+    <inertial>
+      <origin xyz="0.01 -0.03 0.02" rpy="-0.2 0.1 0.7"/>
+      <mass value="0.4"/>
+      <inertia ixx="0.002" ixy="-0.0002" ixz="0.0001" iyy="0.001" iyz="0.0003" izz="0.0015"/>
+    </inertial>
+  </link>
+  <joint name="arm_to_bob" type="fixed">
+    <parent link="arm"/><child link="bob"/><origin xyz="0.05 0.1 -0.3" rpy="0.5 0.2 -0.4"/>
+  </joint>
+  <link name="tip">
+    <inertial><mass value="0.1"/><inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0003"/></inertial>
+  </link>
+  <joint name="bob_to_tip" type="fixed">
+    <parent link="bob"/><child link="tip"/><origin xyz="0 0.02 -0.05" rpy="0 0.3 0"/>
+  </joint>
+  <link name="mount">
+    <inertial><mass value="3"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
+  </link>
+  <joint name="base_to_mount" type="fixed">
+    <parent link="base"/><child link="mount"/><origin xyz="0.2 0 0.1"/>
+  </joint>
+)");
+  const RobotModel model = parse_urdf(urdf, "pendulum.urdf");
+  ASSERT_EQ(model.num_dofs(), 1);
+  const int arm = *model.find_link("arm"), bob = *model.find_link("bob"), tip = *model.find_link("tip");
+  const Eigen::Isometry3d T_arm_bob = model.joints[bob - 1].T_parent_child_zero;
+  const Eigen::Isometry3d T_arm_tip = T_arm_bob * model.joints[tip - 1].T_parent_child_zero;
+  const double gravity = 9.81;
+  MultibodyDynamics dynamics(model, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -gravity));
+  const Eigen::Vector3d axis(0, 1, 0);
+  double expected_M = 0.0;
+  for (const auto& [link, T_arm_link] : {std::pair{arm, Eigen::Isometry3d::Identity()}, std::pair{bob, T_arm_bob},
+                                         std::pair{tip, T_arm_tip}}) {
+    const LinkInertia& part = model.links[link].inertia;
+    const Eigen::Vector3d c = T_arm_link * part.com_link_m;
+    const Eigen::Matrix3d I = T_arm_link.linear() * part.inertia_link_kg_m2 * T_arm_link.linear().transpose();
+    expected_M += axis.dot(I * axis) + part.mass_kg * (c.squaredNorm() - std::pow(axis.dot(c), 2));
+  }
+  Eigen::VectorXd tau(1);
+  Eigen::MatrixXd M(1, 1), M_inv(1, 1);
+  for (const double q : {-1.0, 0.0, 0.7, 2.0}) {
+    dynamics.set_state(Eigen::VectorXd::Constant(1, q), Eigen::VectorXd::Zero(1));
+    const Eigen::Isometry3d T_world_arm = dynamics.link_pose(arm);
+    EXPECT_TRUE(dynamics.link_pose(bob).isApprox(T_world_arm * T_arm_bob, 1e-12)) << q;
+    EXPECT_TRUE(dynamics.link_pose(tip).isApprox(T_world_arm * T_arm_tip, 1e-12)) << q;
+    const Eigen::Vector3d axis_world = T_world_arm.linear() * axis;
+    double weight_moment = 0.0;
+    for (const int link : {arm, bob, tip}) {
+      const LinkInertia& part = model.links[link].inertia;
+      const Eigen::Vector3d com_world = dynamics.link_pose(link) * part.com_link_m - T_world_arm.translation();
+      weight_moment += axis_world.dot(com_world.cross(Eigen::Vector3d(0, 0, -gravity * part.mass_kg)));
+    }
+    dynamics.gravity_torques(tau);
+    EXPECT_NEAR(tau[0], -weight_moment, 1e-12) << q;
+    dynamics.mass_matrix(M);
+    EXPECT_NEAR(M(0, 0), expected_M, 1e-12) << q;
+    dynamics.inverse_mass_matrix(M_inv);
+    EXPECT_NEAR(M_inv(0, 0), 1.0 / expected_M, 1e-9 / expected_M) << q;
+  }
+}
+
 TEST(MultibodyDynamics, InverseMassIsSymmetricPositiveDefinite) {
   MultibodyDynamics dynamics(test::arm_with_hand(), some_base_pose(), Eigen::Vector3d(0, 0, -9.81));
   std::mt19937_64 rng(11);
