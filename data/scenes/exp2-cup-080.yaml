@@ -42,6 +42,12 @@ object:
   pose: {xyz: [0, 0, 0]}
   # Each run sets the cup down anew: 5 mm and 2 degrees (standard deviations), from the seed.
   placement_noise: {xy_m: 0.005, yaw_rad: 0.035}
+sensor:
+  # Each tactile link a grid of taxels 4 mm apart on all its faces: the
+  # fingers press the object with their sides and backs as well as their
+  # pads (docs/NOTES.md, "The taxel skin").
+  taxel_pitch_m: 0.004
+  taxel_faces: all
 controller:
   name: active
   parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15,

@@ -44,6 +44,12 @@ hand_postures:
 object:
   mesh: ../objects/cup4.ply
   pose: {xyz: [0, 0, 0]}
+sensor:
+  # Each tactile link a grid of taxels 4 mm apart on all its faces: the
+  # fingers press the object with their sides and backs as well as their
+  # pads (docs/NOTES.md, "The taxel skin").
+  taxel_pitch_m: 0.004
+  taxel_faces: all
 controller:
   name: active
   parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200, arm_rotational_damping_N_m_s_rad: 15,

@@ -13,6 +13,12 @@ initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,
   ring_joint_1: 0.25, ring_joint_2: 0.25, ring_joint_3: 0.25,
   thumb_joint_0: 0.3}
 object: {mesh: ../objects/vacuum-robot.ply}
+sensor:
+  # Each tactile link a grid of taxels 4 mm apart on all its faces: the
+  # fingers press the object with their sides and backs as well as their
+  # pads (docs/NOTES.md, "The taxel skin").
+  taxel_pitch_m: 0.004
+  taxel_faces: all
 controller:
   name: active
   parameters: {arm_speed_m_s: 0.02, reference_timeout_s: 15}

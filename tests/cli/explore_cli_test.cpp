@@ -150,12 +150,14 @@ TEST_F(ExploreCli, RunJsonRecordsTheObjectPoseAndTheVersions) {
 }
 
 TEST_F(ExploreCli, ATaxelSkinRecordsItsLayoutAndTaxelSamplesTheSameInEveryRun) {
-  // Exp 2 on cup4 with taxels and noise, up to 0.7 s after the fingertips meet the
-  // wall (2.8 s): the same seed gives the same cloud.
+  // Exp 2 on cup4 (its taxel skin) with noise added, up to 0.7 s after the
+  // fingertips meet the wall (2.8 s): the same seed gives the same cloud.
   std::string scene = palpate::testing::read_text(fs::path(PALPATE_DATA_DIR) / "scenes/exp2-cup4.yaml");
   for (std::size_t at = scene.find("../"); at != std::string::npos; at = scene.find("../", at))
     scene.replace(at, 3, std::string(PALPATE_DATA_DIR) + "/");
-  scene += "sensor: {taxel_pitch_m: 0.004, position_noise_m: 0.0005, normal_noise: 0.01}\n";
+  const std::size_t sensor = scene.find("\nsensor:\n");
+  ASSERT_NE(sensor, std::string::npos);
+  scene.insert(sensor + 9, "  position_noise_m: 0.0005\n  normal_noise: 0.01\n");
   const fs::path file = dir_ / "scene.yaml";
   std::ofstream(file) << scene;
   std::string clouds[2];
@@ -172,7 +174,7 @@ TEST_F(ExploreCli, ATaxelSkinRecordsItsLayoutAndTaxelSamplesTheSameInEveryRun) {
 
   const nlohmann::json layout = nlohmann::json::parse(palpate::testing::read_text(dir_ / "run0" / "taxels.json"));
   EXPECT_EQ(layout["pitch_m"].get<double>(), 0.004);
-  EXPECT_EQ(layout["faces"], "palm");
+  EXPECT_EQ(layout["faces"], "all");
   const nlohmann::json& taxels = layout["taxels"];
   ASSERT_GT(taxels.size(), 100u);
   const palpate::core::TactileCloud cloud = palpate::core::read_cloud(dir_ / "run0" / "tactile.ply");
