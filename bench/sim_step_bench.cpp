@@ -34,6 +34,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <memory>
@@ -205,6 +206,12 @@ void run_steps(benchmark::State& state, Press press, double taxel_pitch_m = 0.0)
     ++steps;
   }
   state.counters["contacts"] = static_cast<double>(contacts) / static_cast<double>(steps);
+  // The solver's rows follow the manifold points (a normal and two friction
+  // rows each), counted at the last step.
+  std::vector<LinkContactPoint> points;
+  scene.world.contact_points(points);
+  state.counters["points"] = static_cast<double>(
+      std::count_if(points.begin(), points.end(), [](const LinkContactPoint& p) { return p.distance_m <= 1e-4; }));
   if (taxels) state.counters["pressed"] = static_cast<double>(pressed) / static_cast<double>(steps);
 }
 
