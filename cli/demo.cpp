@@ -51,8 +51,11 @@ void run_demo(const DemoArguments& arguments) {
   const evaluate::MetricsReport metrics = run_evaluate(evaluate);
 
   const core::ContactStatistics& s = run.info.summary;
-  std::printf("demo: %s (tactile.pcd/.ply, timeseries.csv, trajectory.csv, links.json, occupancy.bt, run.json, metrics.json)\n",
-              run.run_dir.string().c_str());
+  std::string written;
+  for (const char* name : {"tactile.pcd", "tactile.ply", "timeseries.csv", "trajectory.csv", "links.json", "taxels.json",
+                           "occupancy.bt", "run.json", "metrics.json"})
+    if (std::filesystem::exists(run.run_dir / name)) written += (written.empty() ? "" : ", ") + std::string(name);
+  std::printf("demo: %s (%s)\n", run.run_dir.string().c_str(), written.c_str());
   std::printf("  mean contacts %.2f, mean max force %.2f N, mean force %.2f N, coverage@5mm %.1f %% of cup4's %s\n",
               s.contacts.mean, s.max_force_N.mean, s.mean_force_N.mean,
               100.0 * metrics.coverage.at(kHeadlineCoverageDelta_m), kDemoRegion);
