@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Cholesky>
 #include <filesystem>
 
 #include "palpate/sim/compose.hpp"
@@ -81,6 +82,58 @@ void BM_PointJacobian(benchmark::State& state) {
   }
 }
 
+/// The Jacobian rows of a contact solver with `points` contact points: the
+/// normal and two tangents of a point at the tip and at the distal phalanx of
+/// each finger in turn, as k × 3 rows of the point Jacobians.
+Eigen::MatrixXd contact_rows(const MultibodyDynamics& dynamics, int points) {
+  const int n = dynamics.n();
+  Eigen::MatrixXd J(3 * points, n);
+  Eigen::Matrix3Xd J_point(3, n);
+  const char* links[] = {"index_tip", "middle_tip", "ring_tip", "thumb_tip", "index_link_3", "middle_link_3",
+                         "ring_link_3", "thumb_link_3", "index_link_2", "middle_link_2", "ring_link_2", "thumb_link_2"};
+  for (int k = 0; k < points; ++k) {
+    const int link = *dynamics.find_link(links[k % 12]);
+    dynamics.point_jacobian(link, dynamics.link_pose(link).translation(), J_point);
+    J.middleRows(3 * k, 3) = J_point;
+  }
+  return J;
+}
+
+/// Each row's response M⁻¹ Jᵢᵀ as Bullet's multibody solver makes it: one
+/// articulated-body pass over every link per row (the argument: points).
+void BM_ContactRowResponsesPerRow(benchmark::State& state) {
+  DynamicsAtPosture fixture;
+  const Eigen::MatrixXd J = contact_rows(fixture.dynamics, static_cast<int>(state.range(0)));
+  Eigen::MatrixXd responses(J.cols(), J.rows());
+  Eigen::VectorXd out(J.cols());
+  for (auto _ : state) {
+    for (Eigen::Index r = 0; r < J.rows(); ++r) {
+      fixture.dynamics.apply_inverse_mass(J.row(r).transpose(), out);
+      responses.col(r) = out;
+    }
+    benchmark::DoNotOptimize(responses.data());
+  }
+  state.counters["rows"] = static_cast<double>(J.rows());
+}
+
+/// The same responses from one factorization per step: M by composite rigid
+/// bodies, its Cholesky factor, then every row by two triangular solves.
+void BM_ContactRowResponsesFactored(benchmark::State& state) {
+  DynamicsAtPosture fixture;
+  const Eigen::MatrixXd J = contact_rows(fixture.dynamics, static_cast<int>(state.range(0)));
+  const Eigen::Index n = J.cols();
+  Eigen::MatrixXd M(n, n), responses(n, J.rows());
+  const Eigen::MatrixXd J_transpose = J.transpose();
+  Eigen::LLT<Eigen::MatrixXd> cholesky(n);
+  for (auto _ : state) {
+    fixture.dynamics.mass_matrix(M);
+    cholesky.compute(M);
+    responses = cholesky.solve(J_transpose);
+    benchmark::DoNotOptimize(responses.data());
+  }
+  state.counters["rows"] = static_cast<double>(J.rows());
+}
+
 void BM_WorldStepNoContact(benchmark::State& state) {
   // Held by gravity compensation, so the posture (and the cost) stays put.
   const RobotModel& robot = arm_with_hand();
@@ -97,6 +150,8 @@ BENCHMARK(BM_GravityTorques);
 BENCHMARK(BM_InverseMassProduct);
 BENCHMARK(BM_InverseMassMatrix);
 BENCHMARK(BM_PointJacobian);
+BENCHMARK(BM_ContactRowResponsesPerRow)->Arg(7)->Arg(11)->Arg(32)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ContactRowResponsesFactored)->Arg(7)->Arg(11)->Arg(32)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WorldStepNoContact);
 
 }  // namespace
