@@ -31,24 +31,22 @@ MultibodyKernels::MultibodyKernels(const BulletMultibody& multibody)
       bullet_link_(multibody.bullet_link) {
   T_body_link_.reserve(multibody.T_link_body.size());
   for (const Eigen::Isometry3d& T_link_body : multibody.T_link_body) T_body_link_.push_back(T_link_body.inverse());
+  btMultiBody& body = *multibody.body;
+  for (int link = 0; link < body.getNumLinks(); ++link)
+    // build_multibody folds the fixed joints into their parents' bodies.
+    if (body.getLink(link).m_jointType != btMultibodyLink::eRevolute)
+      throw std::logic_error("MultibodyKernels: only revolute joints are supported");
   // Size Bullet's scratch arrays once: later resizes to the same size keep
   // their storage.
-  btMultiBody& body = *multibody.body;
   update_kinematics(body);
   refresh_articulated_inertia(body);
   body.calcAccelerationDeltasMultiDof(generalized_in_.data(), generalized_out_.data(), scratch_r_, scratch_v_);
-  for (int link = 0; link < body.getNumLinks(); ++link) {
-    const btMultibodyLink::eFeatherstoneJointType type = body.getLink(link).m_jointType;
-    if (type != btMultibodyLink::eRevolute && type != btMultibodyLink::eFixed)
-      throw std::logic_error("MultibodyKernels: only revolute and fixed joints are supported");
-  }
 }
 
 void MultibodyKernels::update_kinematics(btMultiBody& body) {
   body.forwardKinematics(world_to_local_, local_origin_);
   for (int i = 0; i < body.getNumLinks(); ++i) {
     const btMultibodyLink& link = body.getLink(i);
-    if (link.m_jointType != btMultibodyLink::eRevolute) continue;
     // The body frame's origin is the COM; m_dVector runs from the joint to it.
     const btMatrix3x3& R = link.m_cachedWorldTransform.getBasis();
     axis_world_[i] = to_eigen(R * link.getAxisTop(0));
@@ -84,7 +82,6 @@ void MultibodyKernels::gravity_torques(const btMultiBody& body, const Eigen::Vec
     }
   for (int i = 0; i < num_links; ++i) {
     const btMultibodyLink& link = body.getLink(i);
-    if (link.m_jointType != btMultibodyLink::eRevolute) continue;
     tau[link.m_dofOffset] =
         -gravity_world.dot(axis_world_[i].cross(subtree_moment_[i] - subtree_mass_[i] * axis_point_world_[i]));
   }
@@ -124,10 +121,8 @@ void MultibodyKernels::mass_matrix(const btMultiBody& body, Eigen::Ref<Eigen::Ma
     I.topRightCorner<3, 3>() = m * C;
     I.bottomLeftCorner<3, 3>() = m * C.transpose();
     I.bottomRightCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
-    if (link.m_jointType == btMultibodyLink::eRevolute) {
-      // ω = a q̇, and the velocity of the body point at the origin is p × a q̇.
-      motion_axis_[i] << axis_world_[i], axis_point_world_[i].cross(axis_world_[i]);
-    }
+    // ω = a q̇, and the velocity of the body point at the origin is p × a q̇.
+    motion_axis_[i] << axis_world_[i], axis_point_world_[i].cross(axis_world_[i]);
   }
   // Bullet numbers parents before children: accumulate from the leaves.
   for (int i = num_links - 1; i >= 0; --i)
@@ -135,14 +130,11 @@ void MultibodyKernels::mass_matrix(const btMultiBody& body, Eigen::Ref<Eigen::Ma
   M.setZero();  // non-ancestors do not couple
   for (int i = 0; i < num_links; ++i) {
     const btMultibodyLink& link = body.getLink(i);
-    if (link.m_jointType != btMultibodyLink::eRevolute) continue;
     const Vector6d force = composite_inertia_[i] * motion_axis_[i];
     const int d = link.m_dofOffset;
     M(d, d) = motion_axis_[i].dot(force);
     for (int ancestor = link.m_parent; ancestor >= 0; ancestor = body.getLink(ancestor).m_parent) {
-      const btMultibodyLink& up = body.getLink(ancestor);
-      if (up.m_jointType != btMultibodyLink::eRevolute) continue;
-      M(up.m_dofOffset, d) = motion_axis_[ancestor].dot(force);
+      M(body.getLink(ancestor).m_dofOffset, d) = motion_axis_[ancestor].dot(force);
     }
   }
   // Ancestors have smaller DOF offsets: the upper triangle is filled.
@@ -154,9 +146,7 @@ void MultibodyKernels::point_jacobian(const btMultiBody& body, int link, const E
   J.setZero();
   // A link carried by the fixed base (Bullet −1) moves with no joint.
   for (int i = bullet_link_[link]; i >= 0; i = body.getLink(i).m_parent) {
-    const btMultibodyLink& on_path = body.getLink(i);
-    if (on_path.m_jointType != btMultibodyLink::eRevolute) continue;
-    J.col(on_path.m_dofOffset) = axis_world_[i].cross(p_world - axis_point_world_[i]);
+    J.col(body.getLink(i).m_dofOffset) = axis_world_[i].cross(p_world - axis_point_world_[i]);
   }
 }
 

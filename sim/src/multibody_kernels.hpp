@@ -1,7 +1,9 @@
 #pragma once
 // The dynamics a controller needs, computed from a btMultiBody alone (Debian
-// ships no InverseDynamics headers), private to sim/. Scratch space is sized
-// once at construction, so no call allocates.
+// ships no InverseDynamics headers), private to sim/. Every Bullet link is a
+// revolute one (build_multibody folds the fixed joints; the constructor
+// checks). Scratch space is sized once at construction, so no call
+// allocates.
 //
 // Each function needs the multibody's current q in its caches: forward
 // kinematics for poses and Jacobians, and refresh_articulated_inertia for
@@ -41,8 +43,7 @@ class MultibodyKernels {
   /// The joint-space mass matrix M (n × n, kg·m² for revolute joints) at the
   /// link transforms of the last forward kinematics, by the composite-rigid-
   /// body algorithm in the world frame: O(n · depth) 6-vector products, where
-  /// n M⁻¹ products and an inversion cost about 30 µs for 23 DOF. Revolute
-  /// and fixed joints only (the constructor checks).
+  /// n M⁻¹ products and an inversion cost about 30 µs for 23 DOF.
   void mass_matrix(const btMultiBody& body, Eigen::Ref<Eigen::MatrixXd> M) const;
   /// The 3 × n Jacobian of the world point p_world fixed to model link `link`:
   /// column j is a_j × (p − p_j) for the revolute joints j on the link's path
@@ -71,7 +72,7 @@ class MultibodyKernels {
   mutable std::vector<Eigen::Vector3d> subtree_moment_;
 
   // Per Bullet link, at the last update_kinematics: the joint axis a and a
-  // point p on it, world frame (revolute links; unused for fixed ones).
+  // point p on it, world frame.
   // Cached because a controller tick asks for some 30 point Jacobians.
   std::vector<Eigen::Vector3d> axis_world_;
   std::vector<Eigen::Vector3d> axis_point_world_;
