@@ -210,8 +210,9 @@ void run_steps(benchmark::State& state, Press press, double taxel_pitch_m = 0.0)
   // rows each), counted at the last step.
   std::vector<LinkContactPoint> points;
   scene.world.contact_points(points);
-  state.counters["points"] = static_cast<double>(
-      std::count_if(points.begin(), points.end(), [](const LinkContactPoint& p) { return p.distance_m <= 1e-4; }));
+  const double threshold_m = scene.world.options().contact_processing_threshold_m;
+  state.counters["points"] = static_cast<double>(std::ranges::count_if(
+      points, [&](const LinkContactPoint& p) { return p.distance_m <= threshold_m; }));
   if (taxels) state.counters["pressed"] = static_cast<double>(pressed) / static_cast<double>(steps);
 }
 

@@ -3,10 +3,12 @@
 // inside, and the headline figures are printed: mean contacts, mean max
 // force, coverage@5mm.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "evaluate_command.hpp"
@@ -51,10 +53,12 @@ void run_demo(const DemoArguments& arguments) {
   const evaluate::MetricsReport metrics = run_evaluate(evaluate);
 
   const core::ContactStatistics& s = run.info.summary;
+  std::vector<std::string> names;
+  for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator(run.run_dir))
+    names.push_back(entry.path().filename().string());
+  std::ranges::sort(names);
   std::string written;
-  for (const char* name : {"tactile.pcd", "tactile.ply", "timeseries.csv", "trajectory.csv", "links.json", "taxels.json",
-                           "occupancy.bt", "run.json", "metrics.json"})
-    if (std::filesystem::exists(run.run_dir / name)) written += (written.empty() ? "" : ", ") + std::string(name);
+  for (const std::string& name : names) written += (written.empty() ? "" : ", ") + name;
   std::printf("demo: %s (%s)\n", run.run_dir.string().c_str(), written.c_str());
   std::printf("  mean contacts %.2f, mean max force %.2f N, mean force %.2f N, coverage@5mm %.1f %% of cup4's %s\n",
               s.contacts.mean, s.max_force_N.mean, s.mean_force_N.mean,

@@ -24,9 +24,7 @@ initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,
 # exploration 10 times): 5 mm and 2° (standard deviations), drawn from the seed.
 object: {mesh: ../objects/table-bump.ply, placement_noise: {xy_m: 0.005, yaw_rad: 0.035}}
 sensor:
-  # Each tactile link a grid of taxels 4 mm apart on all its faces: the
-  # fingers press the object with their sides and backs as well as their
-  # pads (docs/NOTES.md, "The taxel skin").
+  # Taxels 4 mm apart on every face: fingers touch with sides and backs too (docs/NOTES.md).
   taxel_pitch_m: 0.004
   taxel_faces: all
   position_noise_m: 0.001

@@ -45,9 +45,7 @@ object:
   mesh: ../objects/cup1.ply
   pose: {xyz: [0, 0, 0]}
 sensor:
-  # Each tactile link a grid of taxels 4 mm apart on all its faces: the
-  # fingers press the object with their sides and backs as well as their
-  # pads (docs/NOTES.md, "The taxel skin").
+  # Taxels 4 mm apart on every face: fingers touch with sides and backs too (docs/NOTES.md).
   taxel_pitch_m: 0.004
   taxel_faces: all
 controller:

@@ -43,9 +43,7 @@ object:
   # Each run sets the cup down anew: 5 mm and 2 degrees (standard deviations), from the seed.
   placement_noise: {xy_m: 0.005, yaw_rad: 0.035}
 sensor:
-  # Each tactile link a grid of taxels 4 mm apart on all its faces: the
-  # fingers press the object with their sides and backs as well as their
-  # pads (docs/NOTES.md, "The taxel skin").
+  # Taxels 4 mm apart on every face: fingers touch with sides and backs too (docs/NOTES.md).
   taxel_pitch_m: 0.004
   taxel_faces: all
 controller:

@@ -15,9 +15,7 @@ initial_posture: {lwr_a2: -0.6, lwr_a4: 1.4, lwr_a6: 0.6,
   thumb_joint_0: 0.3}
 object: {mesh: ../objects/vacuum-robot.ply}
 sensor:
-  # Each tactile link a grid of taxels 4 mm apart on all its faces: the
-  # fingers press the object with their sides and backs as well as their
-  # pads (docs/NOTES.md, "The taxel skin").
+  # Taxels 4 mm apart on every face: fingers touch with sides and backs too (docs/NOTES.md).
   taxel_pitch_m: 0.004
   taxel_faces: all
 controller:

@@ -78,19 +78,25 @@ class ManifoldDispatcher : public btCollisionDispatcher {
   double sphere_breaking_threshold_m_;
 };
 
-/// Bullet's multibody world with the robot kept one simulation island. Bullet
-/// joins a multibody's islands through the colliders it moves (one per
-/// body); the colliders of folded links (bullet_colliders.hpp) must join too,
-/// or their contacts could be solved apart from the rest of the robot. The
-/// world holds no dynamic rigid bodies and no typed constraints, so the
+/// Bullet's multibody world, aware of the colliders of folded links
+/// (bullet_colliders.hpp): it moves them with their bodies after every step,
+/// and keeps the robot one simulation island. Bullet joins a multibody's
+/// islands through the colliders it moves (one per body); without the
+/// others, their contacts could be solved apart from the rest of the robot.
+/// The world holds no dynamic rigid bodies and no typed constraints, so the
 /// robot's colliders and its multibody constraints are all that join islands.
-class RobotIslandWorld : public btMultiBodyDynamicsWorld {
+class RobotWorld : public btMultiBodyDynamicsWorld {
  public:
-  RobotIslandWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btMultiBodyConstraintSolver* solver,
-                   btCollisionConfiguration* configuration, const LinkColliders& robot)
+  RobotWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btMultiBodyConstraintSolver* solver,
+             btCollisionConfiguration* configuration, LinkColliders& robot)
       : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, configuration), robot_(robot) {}
 
  protected:
+  void integrateTransforms(btScalar time_step) override {
+    btMultiBodyDynamicsWorld::integrateTransforms(time_step);
+    sync_carried_colliders(robot_);
+  }
+
   void calculateSimulationIslands() override {
     btSimulationIslandManager& islands = *getSimulationIslandManager();
     islands.updateActivationState(getCollisionWorld(), getDispatcher());
@@ -109,7 +115,7 @@ class RobotIslandWorld : public btMultiBodyDynamicsWorld {
   }
 
  private:
-  const LinkColliders& robot_;
+  LinkColliders& robot_;
 };
 
 }  // namespace
@@ -147,7 +153,7 @@ struct World::Impl {
                                   ColliderOptions{options.collision_margin_m, options.friction_coefficient,
                                                   options.contact_processing_threshold_m, options.skin_stiffness_N_m,
                                                   options.skin_damping_N_s_m})),
-        world(std::make_unique<RobotIslandWorld>(dispatcher.get(), broadphase.get(), solver.get(),
+        world(std::make_unique<RobotWorld>(dispatcher.get(), broadphase.get(), solver.get(),
                                                  configuration.get(), colliders)),
         q(clamped_zero_posture(robot)),
         qdot(Eigen::VectorXd::Zero(n)),
@@ -252,7 +258,7 @@ struct World::Impl {
   BulletMultibody multibody;
   MultibodyKernels kernels;
   LinkColliders colliders;
-  std::unique_ptr<RobotIslandWorld> world;
+  std::unique_ptr<RobotWorld> world;
   std::vector<std::unique_ptr<btMultiBodyConstraint>> joint_constraints;
   // Triangle data and edge information of the static meshes, used by their shapes.
   std::vector<std::unique_ptr<btTriangleMesh>> mesh_triangles;
@@ -345,7 +351,6 @@ void World::step(const Eigen::Ref<const Eigen::VectorXd>& tau_N_m) {
     body.addJointTorque(s.multibody.dof_bullet_link[d], s.tau_applied[d] - s.damping[d] * s.damped_qdot[d]);
   // maxSubSteps = 0: exactly one internal step of time_step_s.
   s.world->stepSimulation(s.options.time_step_s, 0, s.options.time_step_s);
-  sync_carried_colliders(s.colliders);
   s.read_state();
   ++s.steps;
   for (int d = 0; d < s.n; ++d)

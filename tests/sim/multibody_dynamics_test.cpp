@@ -5,6 +5,7 @@
 
 #include <Eigen/Cholesky>
 #include <random>
+#include <string>
 
 #include "palpate/sim/multibody_dynamics.hpp"
 #include "palpate/sim/world.hpp"
@@ -104,31 +105,22 @@ TEST(MultibodyDynamics, LinksOnFixedJointsMoveAndWeighWithTheirParent) {
   // properties: M = Σ aᵀ Iᵢ a + mᵢ (|cᵢ|² − (a·cᵢ)²) over the arm, the bob and
   // the tip (each in the arm's frame), g(q) balances their weights' moment,
   // and the bob and the tip keep their poses in the arm's frame.
+  // A link of `inertial` hung from `parent` by a fixed joint at `origin`.
+  const auto fixed_link = [](const std::string& name, const std::string& parent, const std::string& origin,
+                             const std::string& inertial) {
+    return "<link name=\"" + name + "\"><inertial>" + inertial + "</inertial></link><joint name=\"" + parent + "_to_" +
+           name + "\" type=\"fixed\"><parent link=\"" + parent + "\"/><child link=\"" + name + "\"/><origin " +
+           origin + "/></joint>";
+  };
   std::string urdf = test::pendulum_urdf();
-  urdf.insert(urdf.find("</robot>"), R"(
-  <link name="bob">
-    <inertial>
-      <origin xyz="0.01 -0.03 0.02" rpy="-0.2 0.1 0.7"/>
-      <mass value="0.4"/>
-      <inertia ixx="0.002" ixy="-0.0002" ixz="0.0001" iyy="0.001" iyz="0.0003" izz="0.0015"/>
-    </inertial>
-  </link>
-  <joint name="arm_to_bob" type="fixed">
-    <parent link="arm"/><child link="bob"/><origin xyz="0.05 0.1 -0.3" rpy="0.5 0.2 -0.4"/>
-  </joint>
-  <link name="tip">
-    <inertial><mass value="0.1"/><inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0003"/></inertial>
-  </link>
-  <joint name="bob_to_tip" type="fixed">
-    <parent link="bob"/><child link="tip"/><origin xyz="0 0.02 -0.05" rpy="0 0.3 0"/>
-  </joint>
-  <link name="mount">
-    <inertial><mass value="3"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial>
-  </link>
-  <joint name="base_to_mount" type="fixed">
-    <parent link="base"/><child link="mount"/><origin xyz="0.2 0 0.1"/>
-  </joint>
-)");
+  urdf.insert(urdf.find("</robot>"),
+              fixed_link("bob", "arm", R"(xyz="0.05 0.1 -0.3" rpy="0.5 0.2 -0.4")",
+                         R"(<origin xyz="0.01 -0.03 0.02" rpy="-0.2 0.1 0.7"/><mass value="0.4"/>)"
+                         R"(<inertia ixx="0.002" ixy="-0.0002" ixz="0.0001" iyy="0.001" iyz="0.0003" izz="0.0015"/>)") +
+                  fixed_link("tip", "bob", R"(xyz="0 0.02 -0.05" rpy="0 0.3 0")",
+                             R"(<mass value="0.1"/><inertia ixx="0.0001" ixy="0" ixz="0" iyy="0.0002" iyz="0" izz="0.0003"/>)") +
+                  fixed_link("mount", "base", R"(xyz="0.2 0 0.1")",
+                             R"(<mass value="3"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/>)"));
   const RobotModel model = parse_urdf(urdf, "pendulum.urdf");
   ASSERT_EQ(model.num_dofs(), 1);
   const int arm = *model.find_link("arm"), bob = *model.find_link("bob"), tip = *model.find_link("tip");
