@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "palpate/core/time_series_recorder.hpp"
@@ -65,7 +66,7 @@ TEST(ForceGuardEpisode, APalmDrivenIntoTheTableRetreatsInsteadOfCrushingTheFinge
   const Outcome unguarded = run(", arm_force_limit_N: 0, arm_force_hard_limit_N: 0", "off");
   ASSERT_EQ(unguarded.record.status, "completed") << unguarded.record.error;
   EXPECT_TRUE(unguarded.record.events.empty());
-  EXPECT_GT(unguarded.pressing_peak_N, 10.0);
+  EXPECT_GT(unguarded.pressing_peak_N, 2.5 * 2.0);  // well above the default hard limit
 
   // By default each retreat resumes the descent, which the table stops
   // again: the jam recurs, each time bounded.
@@ -85,6 +86,8 @@ TEST(ForceGuardEpisode, APalmDrivenIntoTheTableRetreatsInsteadOfCrushingTheFinge
   // Told to abandon a reference at its first retreat, the hand goes on to the
   // next one, and nothing presses harder than 3 N after the first touch.
   const Outcome abandoning = run(", arm_retreats_to_abandon: 1", "abandon");
+  std::printf("pressing peak: unguarded %.2f N, resuming %.2f N, abandoning %.2f N\n", unguarded.pressing_peak_N,
+              resuming.pressing_peak_N, abandoning.pressing_peak_N);
   EXPECT_LE(abandoning.pressing_peak_N, 3.0);
   EXPECT_EQ(abandoning.last_reference, 2);
 }

@@ -177,10 +177,10 @@ TEST(TactileSkinOnMesh, PressedFingertipMeasuresTheCommandedForceOnTheMeshPlane)
     EXPECT_NEAR(result.mean_force_N, 0.5, 0.05) << cells << " cells";
     EXPECT_LE(result.max_plane_distance_m, 1e-4) << cells << " cells";
     // Unmerged, the 16 × 16 grid's internal edges lie under the tip: sunk
-    // 5 µm into the skin, the tip touches the neighbouring triangles too, and
+    // 50 µm into the skin, the tip touches the neighbouring triangles too, and
     // their edge normals, corrected by Bullet's internal-edge utility, still
-    // tilt the merged contact by up to 0.004 rad (0 with rigid contacts).
-    EXPECT_LE(result.max_normal_angle_rad, cells > 1 && !merge ? 5e-3 : 1e-3) << cells << " cells";
+    // tilt the merged contact by about 0.01 rad (0 with rigid contacts).
+    EXPECT_LE(result.max_normal_angle_rad, cells > 1 && !merge ? 0.015 : 1e-3) << cells << " cells";
     EXPECT_EQ(result.other_link_contacts, 0) << cells << " cells";
   }
 }

@@ -28,10 +28,12 @@ namespace palpate::control {
 struct ForceGuardOptions {
   /// The soft limit, N (≥ 0; 0 turns yielding off), how fast the target
   /// yields per newton above it (m/s/N, > 0) and the time constant of its
-  /// return (s, > 0).
+  /// return (s, > 0), which runs only while no contact is above the limit:
+  /// a slower return let a stroke over a bump ratchet the palm up, off the
+  /// table's distal links (docs/NOTES.md, "The world").
   double soft_limit_N = 1.0;
   double admittance_m_s_N = 0.3;
-  double relax_time_s = 2.0;
+  double relax_time_s = 0.3;
   /// The hard limit, N (≥ 0; 0 turns retreats off), and how long the
   /// contacts must be above it in all within the last hold_window_s before the
   /// hand retreats, s (≥ 0; the window ≥ hold_s): a single step's impulse is no jam.

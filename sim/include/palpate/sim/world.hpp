@@ -39,11 +39,12 @@ struct WorldOptions {
   /// point's error reduction and constraint mixing); both ≥ 0, and
   /// stiffness 0 makes the contacts rigid. A rigid link that strikes the
   /// object is stopped within one step, and that step's impulse reads as a
-  /// force spike; the skin spreads it over a few steps. The defaults are a
-  /// thin silicone skin, damped twice critically for a fingertip
+  /// force spike; the skin spreads it over a few steps, and a link sliding
+  /// onto a slope presses into it at k times its speed. The defaults are a
+  /// soft silicone skin, damped about critically for a fingertip's 30 g
   /// (docs/NOTES.md, "The world").
-  double skin_stiffness_N_m = 1e5;
-  double skin_damping_N_s_m = 200.0;
+  double skin_stiffness_N_m = 1e4;
+  double skin_damping_N_s_m = 40.0;
   /// Collision margin of boxes, cylinders and meshes, m; > 0. Bullet's 0.04 m
   /// default is wider than a phalanx. Boxes and cylinders keep their outer
   /// size; a mesh's convex hull grows by the margin.
