@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <string>
 
+#include "palpate/control/force_guard.hpp"
 #include "palpate/core/time_series_recorder.hpp"
 #include "palpate/experiment/exploration.hpp"
 #include "palpate/experiment/scene.hpp"
@@ -66,7 +67,8 @@ TEST(ForceGuardEpisode, APalmDrivenIntoTheTableRetreatsInsteadOfCrushingTheFinge
   const Outcome unguarded = run(", arm_force_limit_N: 0, arm_force_hard_limit_N: 0", "off");
   ASSERT_EQ(unguarded.record.status, "completed") << unguarded.record.error;
   EXPECT_TRUE(unguarded.record.events.empty());
-  EXPECT_GT(unguarded.pressing_peak_N, 2.5 * 2.0);  // well above the default hard limit
+  const double hard_limit_N = control::ForceGuardOptions{}.hard_limit_N;
+  EXPECT_GT(unguarded.pressing_peak_N, 2.5 * hard_limit_N);
 
   // By default each retreat resumes the descent, which the table stops
   // again: the jam recurs, each time bounded.
@@ -78,7 +80,7 @@ TEST(ForceGuardEpisode, APalmDrivenIntoTheTableRetreatsInsteadOfCrushingTheFinge
   const auto first = std::find_if(resuming.record.events.begin(), resuming.record.events.end(),
                                   [](const RunEvent& event) { return event.kind == "retreat"; });
   ASSERT_NE(first, resuming.record.events.end());
-  EXPECT_GT(first->force_N, 2.0);  // the default hard limit
+  EXPECT_GT(first->force_N, hard_limit_N);
   EXPECT_FALSE(first->link.empty());
   EXPECT_LT(resuming.pressing_peak_N, 0.5 * unguarded.pressing_peak_N);
   EXPECT_EQ(resuming.last_reference, 1);
