@@ -37,6 +37,7 @@ void ArmTaskOptions::validate() const {
   core::require_non_negative(posture_stiffness_N_m_rad, "ArmTaskOptions::posture_stiffness_N_m_rad");
   core::require_non_negative(posture_damping_N_m_s_rad, "ArmTaskOptions::posture_damping_N_m_s_rad");
   core::require_positive(hand_posture_speed_rad_s, "ArmTaskOptions::hand_posture_speed_rad_s");
+  core::require_positive(limit_fade_rad, "ArmTaskOptions::limit_fade_rad");
   guard.validate();
 }
 
@@ -241,6 +242,11 @@ void ArmTask::compute(const Dynamics& dynamics, std::span<const core::Contact> c
   posture_projector_.noalias() -= palm_rows_.transpose() * gram_inv_palm_rows_;
   posture_error_ = rest_posture_.head(a) - dynamics.q().head(a);
   tau_task.head(a).noalias() += options_.posture_stiffness_N_m_rad * (posture_projector_ * posture_error_);
+  const Eigen::VectorXd& q = dynamics.q();
+  for (int d = 0; d < a; ++d) {
+    const double room_rad = tau_task[d] < 0.0 ? q[d] - dynamics.q_lower()[d] : dynamics.q_upper()[d] - q[d];
+    if (room_rad < options_.limit_fade_rad) tau_task[d] *= std::max(0.0, room_rad) / options_.limit_fade_rad;
+  }
 
   // Only the arm's block is nonzero: the n × n products cost ten times as much.
   B.setZero();

@@ -3,10 +3,10 @@
 // - a finger pressed onto all its limits and then let go (no contact left to
 //   hold it) leaves them at the release speed, where the avoidance's spring
 //   alone flings the light chain off at several rad/s;
-// - a wrist the arm task drives onto its limit is not loaded there (the kick
-//   when such a load went in one step was seen in a whole run, not here: this
-//   scene stays put when the task lets go with or without the unloading, so
-//   that check only guards against a kick the unloading itself would cause);
+// - a wrist the arm task drives toward its limit is not pressed onto it (the
+//   kick when such a load went in one step was seen in a whole run, not here:
+//   this scene stays put when the task lets go with or without the fade, so
+//   that check only guards against a kick the fade itself would cause);
 // - a fast finger braked beyond its effort limits keeps the direction of its
 //   torques, scaled as one, instead of being clipped joint by joint.
 
@@ -116,10 +116,10 @@ TEST_F(ActiveControllerRelease, AFingerLetGoOnItsLimitsLeavesThemAtTheReleaseSpe
   EXPECT_GT(moved_rad, 0.1);
 }
 
-TEST_F(ActiveControllerRelease, AWristDrivenOntoItsLimitIsNotLoadedThereAndStaysWhenLetGo) {
+TEST_F(ActiveControllerRelease, AWristDrivenTowardItsLimitIsNotPressedOntoItAndStaysWhenLetGo) {
   layout.rest_posture = q;
   Eigen::VectorXd q_near = q;
-  q_near[wrist] = dynamics.q_upper()[wrist] - 0.05;
+  q_near[wrist] = dynamics.q_upper()[wrist] - 0.3;
   sim::World world(robot, Eigen::Isometry3d::Identity(), sim::WorldOptions{});
   world.set_state(q_near, Eigen::VectorXd::Zero(n));
   dynamics.set_state(world.q(), world.qdot());
@@ -127,18 +127,29 @@ TEST_F(ActiveControllerRelease, AWristDrivenOntoItsLimitIsNotLoadedThereAndStays
   // A reference the wrist would reach 0.3 rad beyond its limit: the task
   // turns it onto the limit and keeps asking for more.
   Eigen::VectorXd q_beyond = q_near;
-  q_beyond[wrist] += 0.35;
+  q_beyond[wrist] += 0.6;
   dynamics.set_state(q_beyond, Eigen::VectorXd::Zero(n));
   const Eigen::Isometry3d T_world_beyond = dynamics.link_pose(layout.palm_link);
   dynamics.set_state(world.q(), world.qdot());
   control::ActiveController driving = controller(options, T_world_beyond);
-  run(driving, world, 1000, wrist, 1);
-  ASSERT_GE(world.q()[wrist], dynamics.q_upper()[wrist] - 0.01) << "the wrist reached its limit";
-
   Eigen::VectorXd tau(n), g(n);
+  run(driving, world, 100, wrist, 1);
   driving.compute(dynamics, {}, world.time_s(), tau);
   dynamics.gravity_torques(g);
-  EXPECT_LE(tau[wrist] - g[wrist], 1e-9) << "no torque drives the wrist further onto its limit";
+  const double driving_start_N_m = tau[wrist] - g[wrist];
+  ASSERT_GT(driving_start_N_m, 0.02) << "the task turns the wrist toward its limit";
+  ASSERT_GT(dynamics.q_upper()[wrist] - world.q()[wrist], control::ArmTaskOptions{}.limit_fade_rad);
+  run(driving, world, 1500, wrist, 1);
+  const double room_rad = dynamics.q_upper()[wrist] - world.q()[wrist];
+  // The task's torque fades near the limit: the wrist comes to it without
+  // being pressed onto it.
+  ASSERT_LT(room_rad, control::ArmTaskOptions{}.limit_fade_rad) << "the wrist came near its limit";
+  EXPECT_GT(room_rad, 0.0) << "and stopped short of it";
+  driving.compute(dynamics, {}, world.time_s(), tau);
+  dynamics.gravity_torques(g);
+  std::printf("wrist torque toward its limit: %.4f N·m driving it, %.4f N·m %.4f rad short of it\n", driving_start_N_m,
+              tau[wrist] - g[wrist], room_rad);
+  EXPECT_LE(tau[wrist] - g[wrist], 0.25 * driving_start_N_m) << "little torque drives the wrist onto its limit";
 
   // The task lets go (its reference where the palm is now): the wrist stays,
   // not kicked off its limit by the constraint's reaction.

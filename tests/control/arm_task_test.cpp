@@ -6,7 +6,8 @@
 // the limit, and lets it return once they do not. A jam above the hard limit
 // makes the hand retreat and abandon the reference; a strike does not. A
 // descent until facing stops only on what lies under the hand's front; a
-// reference the palm cannot settle into ends after the settle timeout.
+// reference the palm cannot settle into ends after the settle timeout. Its
+// torque driving an arm joint onto a near limit fades to zero at the limit.
 
 #include "palpate/control/arm_task.hpp"
 
@@ -201,6 +202,35 @@ TEST_F(ArmTask, ASourceExtendsTheReferencesWhenTheLastEndsAndHearsHowEachEnded) 
   EXPECT_EQ(source.asked, 2);
   ASSERT_EQ(source.ends.size(), 2u);
   EXPECT_EQ(source.ends[1], std::make_pair(1, control::ReferenceEnd::arrived));
+}
+
+TEST_F(ArmTask, TheTorqueDrivingAJointOntoItsLimitFadesToZeroThere) {
+  const int wrist = layout.first_hand_dof - 1;
+  const double upper = dynamics.q_upper()[wrist];
+  const control::ArmTaskOptions options;
+  // The wrist `room_rad` short of its upper limit, the reference the palm
+  // turned `turn_rad` further about the wrist, the posture where it is (so
+  // that only the palm's rotation drives it): the task's torque on it.
+  const auto wrist_torque = [&](double room_rad, double turn_rad) {
+    Eigen::VectorXd at = q, turned = q;
+    at[wrist] = turned[wrist] = upper - room_rad;
+    turned[wrist] += turn_rad;
+    dynamics.set_state(turned, Eigen::VectorXd::Zero(n));
+    const Eigen::Isometry3d T_world_turned = dynamics.link_pose(layout.palm_link);
+    dynamics.set_state(at, Eigen::VectorXd::Zero(n));
+    control::ArmTask task(options, {reference_at(T_world_turned)}, layout.palm_link, layout.first_hand_dof, at);
+    Eigen::VectorXd torque(n);
+    Eigen::MatrixXd damping(n, n);
+    // Half a second: the commanded frame gets to the reference (angular speed 1 rad/s by default).
+    for (int k = 0; k < 500; ++k) task.compute(dynamics, {}, 1e-3 * k, torque, damping);
+    return torque[wrist];
+  };
+  const double far = wrist_torque(0.3, 0.2);
+  ASSERT_GT(far, 1.0) << "the task turns the wrist toward its limit";
+  EXPECT_NEAR(wrist_torque(0.5 * options.limit_fade_rad, 0.2) / far, 0.5, 0.05);
+  EXPECT_NEAR(wrist_torque(0.0, 0.2), 0.0, 1e-12);
+  // Away from the limit it is not faded.
+  EXPECT_NEAR(wrist_torque(0.0, -0.2) / -far, 1.0, 0.05);
 }
 
 TEST_F(ArmTask, PostureTermPutsNoWrenchOnThePalm) {

@@ -60,6 +60,12 @@ struct ArmTaskOptions {
   double posture_damping_N_m_s_rad = 1.0;
   /// How fast the hand's rest posture moves to a reference's own, rad/s; > 0.
   double hand_posture_speed_rad_s = 0.5;
+  /// Within this of a limit, rad, the task's torque driving an arm joint
+  /// onto it fades linearly to zero at the limit; > 0. A pose the wrist
+  /// cannot turn to keeps the task pressing it on its limit, and at a step
+  /// cut-off that torque reached the light wrist all at once (docs/NOTES.md,
+  /// "A finger on its limits").
+  double limit_fade_rad = 0.1;
   /// The force guard (force_guard.hpp): surface following above its soft
   /// limit (the thesis adapts the tracked frame from the tactile contacts),
   /// a retreat above its hard limit.
