@@ -88,10 +88,18 @@ class ManifoldDispatcher : public btCollisionDispatcher {
 class RobotWorld : public btMultiBodyDynamicsWorld {
  public:
   RobotWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase, btMultiBodyConstraintSolver* solver,
-             btCollisionConfiguration* configuration, LinkColliders& robot)
-      : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, configuration), robot_(robot) {}
+             btCollisionConfiguration* configuration, LinkColliders& robot, const WorldOptions& options)
+      : btMultiBodyDynamicsWorld(dispatcher, broadphase, solver, configuration),
+        robot_(robot),
+        skin_stiffness_N_m_(options.skin_stiffness_N_m),
+        skin_damping_N_s_m_(options.skin_damping_N_s_m) {}
 
  protected:
+  void solveConstraints(btContactSolverInfo& info) override {
+    share_skin_among_points();
+    btMultiBodyDynamicsWorld::solveConstraints(info);
+  }
+
   void integrateTransforms(btScalar time_step) override {
     btMultiBodyDynamicsWorld::integrateTransforms(time_step);
     sync_carried_colliders(robot_);
@@ -115,7 +123,44 @@ class RobotWorld : public btMultiBodyDynamicsWorld {
   }
 
  private:
+  /// Bullet gives each point of a manifold the whole spring and damper, so a
+  /// link face lying on a surface (up to four points) pressed four times as
+  /// stiff and as damped as a tip on it (one point): a box phalanx meeting a
+  /// slope flat struck it at 6.8 N where one point would have at under 2. The
+  /// manifold's points share one skin instead, each by its share of their
+  /// penetrations: a link presses as one spring however many points the
+  /// manifold keeps, and a point found or dropped at the surface (no
+  /// penetration) changes little, where equal shares made the force jump with
+  /// the point count as a pad slid over a mesh's edges.
+  void share_skin_among_points() {
+    if (skin_stiffness_N_m_ <= 0.0) return;
+    btDispatcher& dispatcher = *getDispatcher();
+    for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+      btPersistentManifold& manifold = *dispatcher.getManifoldByIndexInternal(m);
+      double total_m = 0.0;
+      for (int p = 0; p < manifold.getNumContacts(); ++p) total_m += skin_share_m(manifold.getContactPoint(p));
+      // Each step anew from the skin's own values: a point keeps its
+      // combined values from the step it was found in.
+      for (int p = 0; p < manifold.getNumContacts(); ++p) {
+        btManifoldPoint& point = manifold.getContactPoint(p);
+        if (!(point.m_contactPointFlags & BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING)) continue;
+        const double share = skin_share_m(point) / total_m;
+        point.m_combinedContactStiffness1 = share * skin_stiffness_N_m_;
+        point.m_combinedContactDamping1 = share * skin_damping_N_s_m_;
+      }
+    }
+  }
+
+  /// A point's weight in its manifold's skin: its penetration, plus a
+  /// micrometre so that points at the surface share evenly.
+  static double skin_share_m(const btManifoldPoint& point) {
+    if (!(point.m_contactPointFlags & BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING)) return 0.0;
+    return std::max(0.0, -static_cast<double>(point.getDistance())) + 1e-6;
+  }
+
   LinkColliders& robot_;
+  double skin_stiffness_N_m_;
+  double skin_damping_N_s_m_;
 };
 
 }  // namespace
@@ -154,7 +199,7 @@ struct World::Impl {
                                                   options.contact_processing_threshold_m, options.skin_stiffness_N_m,
                                                   options.skin_damping_N_s_m})),
         world(std::make_unique<RobotWorld>(dispatcher.get(), broadphase.get(), solver.get(),
-                                                 configuration.get(), colliders)),
+                                                 configuration.get(), colliders, options)),
         q(clamped_zero_posture(robot)),
         qdot(Eigen::VectorXd::Zero(n)),
         tau_applied(Eigen::VectorXd::Zero(n)),

@@ -1,10 +1,14 @@
 // The world's actuation stage: torque limits, implicit joint damping, joint
-// limits and joint friction, on a one-link pendulum with known answers.
+// limits and joint friction, on a one-link pendulum with known answers; the
+// skin's strike, of a point and of a face.
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <filesystem>
 #include <vector>
 
@@ -51,17 +55,19 @@ TEST(World, ImplicitDampingDecaysExactlyAndStaysStable) {
   }
 }
 
-/// A 1 cm sphere of 0.3 kg, 0.1 m from a hinge about y, swung at 0.02 m/s
-/// onto a static box 1 mm below it: a finger that the arm drives into the
-/// object at its speed (Exp 2's entry). The contact force of each step.
-std::vector<double> strike_forces(const WorldOptions& options) {
+/// A 1 cm sphere (or a cube of 2 cm, face down) of 0.3 kg, 0.1 m from a
+/// hinge about y, swung at 0.02 m/s onto a static box 1 mm below it: a finger
+/// that the arm drives into the object at its speed (Exp 2's entry). The
+/// contact force of each step.
+std::vector<double> strike_forces(const WorldOptions& options,
+                                  const std::string& geometry = R"(<sphere radius="0.01"/>)") {
   const RobotModel model = parse_urdf(R"(<?xml version="1.0"?>
 <robot name="tip">
   <link name="base"/>
   <link name="tip">
     <inertial><origin xyz="0.1 0 0"/><mass value="0.3"/>
       <inertia ixx="1e-6" ixy="0" ixz="0" iyy="1e-6" iyz="0" izz="1e-6"/></inertial>
-    <collision><origin xyz="0.1 0 0"/><geometry><sphere radius="0.01"/></geometry></collision>
+    <collision><origin xyz="0.1 0 0"/><geometry>)" + geometry + R"(</geometry></collision>
   </link>
   <joint name="hinge" type="revolute">
     <parent link="base"/><child link="tip"/><origin xyz="0 0 1"/><axis xyz="0 1 0"/>
@@ -112,6 +118,19 @@ TEST(World, SkinSpreadsAStrikeOverSeveralSteps) {
   EXPECT_NEAR(skin.impulse_N_s, rigid.impulse_N_s, 0.1 * rigid.impulse_N_s);
   // Both at least stop the sphere: m·v.
   EXPECT_GT(skin.impulse_N_s, 0.3 * 0.02);
+}
+
+TEST(World, AFaceStrikesAsOnePointDoes) {
+  // A face meeting a surface flat is up to four manifold points; the skin is
+  // one spring and damper shared among them, so the face strikes as the
+  // sphere's one point does instead of four times as stiff and as damped.
+  const auto peak_N = [](const std::vector<double>& forces_N) {
+    return *std::max_element(forces_N.begin(), forces_N.end());
+  };
+  const double sphere = peak_N(strike_forces(without_gravity()));
+  const double face = peak_N(strike_forces(without_gravity(), R"(<box size="0.02 0.02 0.02"/>)"));
+  std::printf("strike peak: sphere %.2f N, face %.2f N\n", sphere, face);
+  EXPECT_NEAR(face, sphere, 0.2 * sphere);
 }
 
 TEST(World, JointLimitStopsTheJoint) {

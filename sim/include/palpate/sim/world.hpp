@@ -33,11 +33,12 @@ struct WorldOptions {
   /// Coulomb friction coefficient of robot links and static colliders (their
   /// product applies to a contact); ≥ 0.
   double friction_coefficient = 1.0;
-  /// The compliance of the robot's surface (its tactile skin): a contact
-  /// point of a link acts as a spring of this stiffness, N/m, and a damper
-  /// of this damping, N·s/m, in parallel (Bullet turns them into the
-  /// point's error reduction and constraint mixing); both ≥ 0, and
-  /// stiffness 0 makes the contacts rigid. A rigid link that strikes the
+  /// The compliance of the robot's surface (its tactile skin): a link's
+  /// contact with an object acts as a spring of this stiffness, N/m, and a
+  /// damper of this damping, N·s/m, in parallel, shared among the contact's
+  /// points (Bullet keeps up to four) by their penetrations (Bullet turns
+  /// each share into the point's error reduction and constraint mixing);
+  /// both ≥ 0, and stiffness 0 makes the contacts rigid. A rigid link that strikes the
   /// object is stopped within one step, and that step's impulse reads as a
   /// force spike; the skin spreads it over a few steps, and a link sliding
   /// onto a slope presses into it at k times its speed. The defaults are a
