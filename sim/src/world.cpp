@@ -124,10 +124,10 @@ class RobotWorld : public btMultiBodyDynamicsWorld {
 
  private:
   /// Bullet gives each point of a manifold the whole spring and damper, so a
-  /// link face lying on a surface (up to four points) pressed four times as
-  /// stiff and as damped as a tip on it (one point): a box phalanx meeting a
-  /// slope flat struck it at 6.8 N where one point would have at under 2. The
-  /// manifold's points share one skin instead, each by its share of their
+  /// link face lying on a surface (up to four points) presses four times as
+  /// stiff and as damped as a tip on it (one point), and a phalanx meeting a
+  /// slope flat strikes it four times as hard (docs/NOTES.md, "The world").
+  /// The manifold's points share one skin instead, each by its share of their
   /// penetrations: a link presses as one spring however many points the
   /// manifold keeps, and a point found or dropped at the surface (no
   /// penetration) changes little, where equal shares made the force jump with
