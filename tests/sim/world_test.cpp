@@ -8,8 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "palpate/core/input_error.hpp"

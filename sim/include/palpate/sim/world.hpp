@@ -38,9 +38,9 @@ struct WorldOptions {
   /// damper of this damping, N·s/m, in parallel, shared among the contact's
   /// points (Bullet keeps up to four) by their penetrations (Bullet turns
   /// each share into the point's error reduction and constraint mixing);
-  /// both ≥ 0, and stiffness 0 makes the contacts rigid. A rigid link that strikes the
-  /// object is stopped within one step, and that step's impulse reads as a
-  /// force spike; the skin spreads it over a few steps, and a link sliding
+  /// both ≥ 0, and stiffness 0 makes the contacts rigid. A rigid link that
+  /// strikes the object is stopped within one step, and that step's impulse
+  /// reads as a force spike; the skin spreads it over a few steps, and a link sliding
   /// onto a slope presses into it at k times its speed. The defaults are a
   /// soft silicone skin, damped about critically for a fingertip's 30 g
   /// (docs/NOTES.md, "The world").
