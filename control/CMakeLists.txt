@@ -4,6 +4,7 @@ add_library(palpate_control STATIC
   src/link_surface.cpp
   src/approach_velocity.cpp
   src/force_guard.cpp
+  src/held_contacts.cpp
   src/arm_task.cpp
   src/implicit_damping.cpp
   src/hand_arm_layout.cpp

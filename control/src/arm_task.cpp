@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "palpate/control/held_contacts.hpp"
 #include "palpate/core/option_check.hpp"
 
 namespace palpate::control {
@@ -13,6 +14,9 @@ namespace {
 
 // Regularizes J Jᵀ of the palm rows near the arm's singularities (m², rad²).
 constexpr double kPostureProjectionDamping = 1e-9;
+
+// The force guard judges this many contacts at most (a contact per link of the hand).
+constexpr int kMaxJudgedContacts = 32;
 
 }  // namespace
 
@@ -73,7 +77,8 @@ ArmTask::ArmTask(const ArmTaskOptions& options, std::vector<ArmReference> refere
       palm_rows_(6, num_arm_dofs),
       gram_inv_palm_rows_(6, num_arm_dofs),
       posture_projector_(num_arm_dofs, num_arm_dofs),
-      posture_error_(num_arm_dofs) {
+      posture_error_(num_arm_dofs),
+      held_(num_arm_dofs, static_cast<int>(rest_posture.size()), kMaxJudgedContacts) {
   options_.validate();
   if (num_arm_dofs < 0 || num_arm_dofs > rest_posture.size())
     throw std::invalid_argument("ArmTask: num_arm_dofs out of range");
@@ -152,7 +157,7 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   w_commanded_.setZero();
   const bool own_posture = !references_.empty() && references_[index_].rest_posture.size() != 0;
   rest_.update(own_posture ? references_[index_].rest_posture : rest_posture_, dt);
-  switch (guard_.update(contacts, t_s, dt, approach_m_s, T_world_palm.translation())) {
+  switch (guard_.update(contacts, t_s, dt, approach_m_s, T_world_palm.translation(), held_.held())) {
     case ForceGuard::Action::retreat: {
       const Eigen::Vector3d step = guard_.retreat_step(dt);
       T_world_commanded_.translation() += step;
@@ -213,6 +218,7 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
 void ArmTask::compute(const Dynamics& dynamics, std::span<const core::Contact> contacts, double t_s,
                       Eigen::Ref<Eigen::VectorXd> tau_task, Eigen::Ref<Eigen::MatrixXd> B) {
   const Eigen::Isometry3d T_world_palm = dynamics.link_pose(palm_link_);
+  held_.update(dynamics, contacts);
   advance(T_world_palm, contacts, t_s);
 
   dynamics.point_jacobian(palm_link_, T_world_palm.translation(), J_v_);

@@ -95,6 +95,7 @@ ArmTaskOptions read_arm_task(ParameterReader& read) {
               options.posture_damping_N_m_s_rad);
   ForceGuardOptions& guard = options.guard;
   read.number("arm_force_limit_N", "ForceGuardOptions::soft_limit_N", guard.soft_limit_N);
+  read.number("arm_held_force_limit_N", "ForceGuardOptions::held_soft_limit_N", guard.held_soft_limit_N);
   read.number("arm_force_admittance_m_s_N", "ForceGuardOptions::admittance_m_s_N", guard.admittance_m_s_N);
   read.number("arm_force_relax_time_s", "ForceGuardOptions::relax_time_s", guard.relax_time_s);
   read.number("arm_force_hard_limit_N", "ForceGuardOptions::hard_limit_N", guard.hard_limit_N);

@@ -32,6 +32,7 @@ void ForceGuardOptions::validate() const {
   core::require_non_negative(soft_limit_N, "ForceGuardOptions::soft_limit_N");
   core::require_positive(admittance_m_s_N, "ForceGuardOptions::admittance_m_s_N");
   core::require_positive(relax_time_s, "ForceGuardOptions::relax_time_s");
+  core::require_non_negative(held_soft_limit_N, "ForceGuardOptions::held_soft_limit_N");
   core::require_non_negative(hard_limit_N, "ForceGuardOptions::hard_limit_N");
   core::require_non_negative(hold_s, "ForceGuardOptions::hold_s");
   core::require(std::isfinite(hold_window_s) && hold_window_s >= hold_s, "ForceGuardOptions::hold_window_s",
@@ -57,12 +58,17 @@ ForceGuard::ForceGuard(const ForceGuardOptions& options) : options_(options) {
   over_ticks_.reserve(static_cast<std::size_t>(options_.hold_window_s * kTicksPerSecond) + 2);
 }
 
-void ForceGuard::yield(std::span<const core::Contact> contacts, const core::Contact* pressing, double t_s,
-                       double dt) {
+void ForceGuard::yield(std::span<const core::Contact> contacts, std::span<const std::uint8_t> held,
+                       const core::Contact* pressing, double t_s, double dt) {
   if (options_.soft_limit_N <= 0.0 || dt <= 0.0) return;
+  const double held_limit_N = options_.held_soft_limit_N > 0.0
+                                  ? std::min(options_.held_soft_limit_N, options_.soft_limit_N)
+                                  : options_.soft_limit_N;
   Eigen::Vector3d excess_N = Eigen::Vector3d::Zero();
-  for (const core::Contact& contact : contacts)
-    excess_N += std::max(0.0, contact.force_N - options_.soft_limit_N) * contact.normal;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const double limit_N = i < held.size() && held[i] != 0 ? held_limit_N : options_.soft_limit_N;
+    excess_N += std::max(0.0, contacts[i].force_N - limit_N) * contacts[i].normal;
+  }
   if (excess_N.squaredNorm() > 0.0) {
     if (!yielding_) {
       events_.push_back({t_s, ArmEvent::Kind::yield, pressing->link, pressing->force_N});
@@ -77,9 +83,10 @@ void ForceGuard::yield(std::span<const core::Contact> contacts, const core::Cont
 }
 
 ForceGuard::Action ForceGuard::update(std::span<const core::Contact> contacts, double t_s, double dt,
-                                      const Eigen::Vector3d& approach_m_s, const Eigen::Vector3d& p_palm_world) {
+                                      const Eigen::Vector3d& approach_m_s, const Eigen::Vector3d& p_palm_world,
+                                      std::span<const std::uint8_t> held) {
   const core::Contact* pressing = hardest_contact(contacts);
-  yield(contacts, pressing, t_s, dt);
+  yield(contacts, held, pressing, t_s, dt);
   if (retreating_) {
     // Released once every contact has stayed under release_N for a whole
     // hold window: a hammering contact is under it between its blows.

@@ -3,8 +3,10 @@
 // shifts the later references by the descent not made. Its posture term
 // moves only the redundant elbow: it puts no wrench on the palm. Its surface
 // following backs the palm's target away from contacts pressing harder than
-// the limit, and lets it return once they do not. A jam above the hard limit
-// makes the hand retreat and abandon the reference; a strike does not. A
+// the limit, and lets it return once they do not; a contact the hand cannot
+// relieve (the palm) presses too hard from the lower held limit. A jam above
+// the hard limit makes the hand retreat and abandon the reference; a strike
+// does not. A
 // descent until facing stops only on what lies under the hand's front; a
 // reference the palm cannot settle into ends after the settle timeout. Its
 // torque driving an arm joint onto a near limit fades to zero at the limit.
@@ -276,6 +278,7 @@ TEST_F(ArmTask, SurfaceFollowingBacksAwayFromContactsThatPressTooHardAndThenRetu
   options.guard.admittance_m_s_N = 0.1;
   options.guard.relax_time_s = 0.5;
   options.guard.hard_limit_N = 0.0;  // no retreat: this test is the soft limit's
+  options.guard.held_soft_limit_N = 0.0;  // every contact at the soft limit (the next test is the held one's)
   control::ArmTask task(options, {reference_at(start)}, layout.palm_link, layout.first_hand_dof, q);
   control::ArmTaskOptions off = options;
   off.guard.soft_limit_N = 0.0;
@@ -310,6 +313,39 @@ TEST_F(ArmTask, SurfaceFollowingBacksAwayFromContactsThatPressTooHardAndThenRetu
   const std::vector<core::Contact> gentle{light};
   for (int i = 0; i < 500; ++i, t_s += 1e-3) task.compute(dynamics, gentle, t_s, tau, B);
   EXPECT_NEAR((task.surface_offset() - std::exp(-1.0) * offset).norm(), 0.0, 1e-12);
+}
+
+TEST_F(ArmTask, AContactTheHandCannotRelieveYieldsFromTheHeldLimit) {
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  control::ArmTaskOptions options;
+  options.guard.soft_limit_N = 1.0;
+  options.guard.held_soft_limit_N = 0.6;
+  options.guard.admittance_m_s_N = 0.1;
+  options.guard.hard_limit_N = 0.0;
+  // 0.8 N: above the held limit, under the soft one. On the palm, which no
+  // hand joint moves; on a fingertip pressed where its own joints push it out.
+  const auto pressed = [&](const std::string& link_name, const std::string& joint) {
+    core::Contact contact = contact_on(*robot.find_link(link_name));
+    contact.position = dynamics.link_pose(contact.link).translation();
+    contact.normal = Eigen::Vector3d::UnitX();
+    if (!joint.empty()) {
+      Eigen::Matrix3Xd J(3, n);
+      dynamics.point_jacobian(contact.link, contact.position, J);
+      for (int d = 0; d < n; ++d)
+        if (robot.dof_joint(d).name == joint) contact.normal = J.col(d).normalized();
+    }
+    contact.force_N = 0.8;
+    return contact;
+  };
+  for (const auto& [contact, held] : {std::pair{pressed("palm", ""), true},
+                                      std::pair{pressed("index_tip", "index_joint_2"), false}}) {
+    control::ArmTask task(options, {reference_at(start)}, layout.palm_link, layout.first_hand_dof, q);
+    t_s = 0.0;
+    for (int i = 0; i <= 100; ++i) step(task, {contact});
+    // 100 ticks of 1 ms at 0.1 m/s per newton of the 0.2 N over the held limit: 2 mm.
+    const Eigen::Vector3d expected = held ? Eigen::Vector3d(0.002 * contact.normal) : Eigen::Vector3d::Zero();
+    EXPECT_NEAR((task.surface_offset() - expected).norm(), 0.0, 1e-12) << robot.links[contact.link].name;
+  }
 }
 
 TEST_F(ArmTask, AJamAboveTheHardLimitRetreatsAlongTheNormalAndMovesOnAStrikeDoesNot) {

@@ -26,6 +26,7 @@
 
 #include "palpate/control/dynamics.hpp"
 #include "palpate/control/force_guard.hpp"
+#include "palpate/control/held_contacts.hpp"
 #include "palpate/control/rest_posture_ramp.hpp"
 #include "palpate/core/contact.hpp"
 
@@ -221,6 +222,8 @@ class ArmTask {
   Eigen::Matrix<double, 6, Eigen::Dynamic> palm_rows_, gram_inv_palm_rows_;
   Eigen::MatrixXd posture_projector_;
   Eigen::VectorXd posture_error_;
+  /// Which of this tick's contacts the hand cannot relieve, for the force guard.
+  HeldContacts held_;
 };
 
 /// The rotation vector (axis · angle, world frame) that turns R_from into R_to.

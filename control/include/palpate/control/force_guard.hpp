@@ -5,6 +5,9 @@
 //   soft: the palm's target yields along the pressing contacts' normals,
 //     Σᵢ max(0, fᵢ − soft) nᵢ at `admittance` m/s per newton of excess, and
 //     returns when nothing presses too hard (time constant relax_time_s);
+//     a contact the hand's joints cannot relieve (held: its link pressed
+//     onto their limits, or not moved by them at all) counts from the lower
+//     held_soft_limit_N, since only the arm can take it off;
 //   hard: above it for hold_s in all within the last hold_window_s (a jam,
 //     steady or hammering a step in three; not the one-step impulse of a
 //     strike), the commanded frame retreats along the pressing contacts'
@@ -17,6 +20,7 @@
 // Each yield and retreat is an event of the run.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
@@ -34,6 +38,11 @@ struct ForceGuardOptions {
   double soft_limit_N = 1.0;
   double admittance_m_s_N = 0.3;
   double relax_time_s = 0.3;
+  /// The soft limit of a held contact, N (≥ 0; 0, or above soft_limit_N:
+  /// the soft limit). A finger pressed by a wall onto its abduction limit
+  /// is held there at whatever the arm pushes, and the controller's force
+  /// target cannot bring it down (docs/NOTES.md, "Held contacts").
+  double held_soft_limit_N = 0.6;
   /// The hard limit, N (≥ 0; 0 turns retreats off), and how long the
   /// contacts must be above it in all within the last hold_window_s before the
   /// hand retreats, s (≥ 0; the window ≥ hold_s): a single step's impulse is no jam.
@@ -82,9 +91,10 @@ class ForceGuard {
   /// Updates the guard with the contacts sensed at t_s, dt after the last
   /// update. `approach_m_s` is the commanded frame's velocity: a retreat
   /// without contact normals to go by goes back along it. `p_palm_world`: the
-  /// palm's position; a retreat from a pinch backs out toward it.
+  /// palm's position; a retreat from a pinch backs out toward it. `held`:
+  /// empty, or one flag per contact, nonzero for a held contact.
   Action update(std::span<const core::Contact> contacts, double t_s, double dt, const Eigen::Vector3d& approach_m_s,
-                const Eigen::Vector3d& p_palm_world);
+                const Eigen::Vector3d& p_palm_world, std::span<const std::uint8_t> held = {});
 
   /// While retreating: the commanded frame's displacement for a tick of dt.
   [[nodiscard]] Eigen::Vector3d retreat_step(double dt);
@@ -99,7 +109,8 @@ class ForceGuard {
 
  private:
   /// The soft limit's offset and yield events; `pressing` is the hardest of `contacts`.
-  void yield(std::span<const core::Contact> contacts, const core::Contact* pressing, double t_s, double dt);
+  void yield(std::span<const core::Contact> contacts, std::span<const std::uint8_t> held,
+             const core::Contact* pressing, double t_s, double dt);
 
   ForceGuardOptions options_;
   Eigen::Vector3d offset_m_ = Eigen::Vector3d::Zero();
