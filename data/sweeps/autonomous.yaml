@@ -7,7 +7,7 @@
 # each on its object's region (the cups' inside, the table's top, the others'
 # exposed surface), and the report compares the strategies' coverage over time.
 #   palpate sweep data/sweeps/autonomous.yaml --out runs/autonomous --jobs 2 --score
-# 117 runs, 10,635 s simulated (9,360 s of them planned): 12 minutes with
+# 117 runs, 10,635 s simulated (9,360 s of them planned): 12-18 minutes with
 # --jobs 2 and --score on a 2-core machine, longer when it is shared
 # (docs/NOTES.md).
 scenes:

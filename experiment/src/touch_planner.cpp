@@ -274,8 +274,25 @@ bool TouchPlanner::make_reachable(Touch& touch) const {
     s_reached = low;
     touch.bottom = palm_after(s_reached);
   }
+  if (touch.plunge) {
+    touch.pressed = touch.bottom;
+    return true;
+  }
+  // The press goes on from wherever the descent touches, so it needs room
+  // below the descent's end: where the arm cannot follow the line beyond
+  // it, the descent ends a press short of that (or the touch has no press
+  // when the line is too short for both). Dropping the press there dropped
+  // it from every touch whose line reaches past the arm (the mailbox's roof,
+  // docs/NOTES.md, "Plunges into openings").
   touch.pressed = palm_after(s_reached + options_.press_m);
-  if (touch.plunge || !reachable(touch.pressed)) touch.pressed = touch.bottom;
+  if (!reachable(touch.pressed)) {
+    if (s_reached - options_.press_m >= least_m) {
+      touch.pressed = touch.bottom;
+      touch.bottom = palm_after(s_reached - options_.press_m);
+    } else {
+      touch.pressed = touch.bottom;
+    }
+  }
   return true;
 }
 

@@ -3,7 +3,8 @@
 // stroke along the surface felt, and (from the second on) a back-off and a
 // rise; approaches run
 // into the region within the tilt allowed, reachable; the draws repeat for a
-// seed; a region out of the arm's reach gives no touch; next-best-touch goes
+// seed; a region out of the arm's reach gives no touch, and a line past it
+// ends a press short of where the arm can follow; next-best-touch goes
 // where its map holds no felt surface. A plunge comes down with the hand
 // closed until its front meets a floor, opens there and rises.
 
@@ -245,6 +246,28 @@ TEST_F(TouchPlannerTest, ARegionOutOfReachGivesNoTouchAndRecordsEveryDrawUnreach
     for (const RunApproach& approach : touches.approaches()) EXPECT_EQ(approach.outcome, "unreachable");
     EXPECT_EQ(touches.touches(), 0);
   }
+}
+
+TEST_F(TouchPlannerTest, ALineRunningPastTheArmsReachEndsAPressShortOfItAndKeepsThePress) {
+  // The region reaches far below the floor: the arm cannot follow a line to its bottom.
+  Scene::Region deep = region;
+  deep.size_m.z() = 1.0;
+  deep.center_m.z() = region.center_m.z() + region.size_m.z() / 2.0 - deep.size_m.z() / 2.0;
+  TouchOptions straight;
+  straight.max_tilt_rad = 0.0;
+  TouchPlanner touches = planner(TouchChoice::random, 1, deep, straight);
+  const std::vector<control::ArmReference> first = touches.first_references();
+  // Over, entry, (at full speed through swept space,) the descent until touching, the press.
+  ASSERT_GE(first.size(), 4u);
+  const control::ArmReference& descent = first[first.size() - 2];
+  ASSERT_EQ(descent.until_touching.size(), 1u);
+  const Eigen::Vector3d entry = first[1].T_world_palm.translation(), down = descent.T_world_palm.translation(),
+                        pressed = first.back().T_world_palm.translation();
+  EXPECT_LT(entry.z() - down.z(), deep.size_m.z()) << "the descent ends above the region's bottom";
+  EXPECT_GT(entry.z() - down.z(), 0.1);
+  // Shifted to wherever the descent touches, the press goes on by its whole length.
+  EXPECT_NEAR((pressed - down).head<2>().norm(), 0.0, 1e-12);
+  EXPECT_NEAR(down.z() - pressed.z(), TouchOptions{}.press_m, 1e-12);
 }
 
 /// Steps that sweep the hand's shapes through the part of `box` with x below
