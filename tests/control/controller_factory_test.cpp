@@ -47,6 +47,8 @@ TEST(ControllerFactory, RejectsBadNamesParametersAndMissingReferences) {
   EXPECT_THAT(error_of("active", {{"limit_release_speed_rad_s", "0"}}),
               HasSubstr("limit_release_speed_rad_s: must be > 0"));
   EXPECT_THAT(error_of("active", {{"arm_force_limit_N", "-1"}}), HasSubstr("arm_force_limit_N: must be >= 0"));
+  EXPECT_THAT(error_of("low-compliance", {{"arm_held_force_limit_N", "-0.1"}}),
+              HasSubstr("arm_held_force_limit_N: must be >= 0"));
   EXPECT_THAT(error_of("high-compliance", {{"arm_force_admittance_m_s_N", "0"}}),
               HasSubstr("arm_force_admittance_m_s_N: must be > 0"));
   EXPECT_THAT(error_of("high-compliance", {}, false), HasSubstr("needs reference frames"));
