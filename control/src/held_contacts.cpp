@@ -11,9 +11,9 @@ namespace {
 /// own unloading counts it (active_controller.cpp).
 constexpr double kOnLimit_rad = 0.01;
 
-/// What the free joints can do for a contact, its other contacts held still,
-/// must be at least this fraction of what the whole hand could (the norm of
-/// its row)...
+/// What the free joints can do for a contact without pressing its other
+/// contacts in must be at least this fraction of what the whole hand could
+/// (the norm of its row)...
 constexpr double kFreeFraction = 0.5;
 
 /// ...and the hand must move it by at least this much per radian, m.
@@ -48,11 +48,17 @@ void HeldContacts::update(const Dynamics& dynamics, std::span<const core::Contac
   const int k = std::min(static_cast<int>(contacts.size()), max_contacts_);
   held_.assign(contacts.size(), 0);
   for (int i = 0; i < k; ++i) {
+    // A contact of no link (none the skin reports) is not judged, and moves nothing.
+    if (contacts[i].link < 0) {
+      rows_.row(i).setZero();
+      continue;
+    }
     dynamics.point_jacobian(contacts[i].link, contacts[i].position, J_);
     rows_.row(i).noalias() = contacts[i].normal.transpose() * J_.rightCols(m);
   }
   const Eigen::VectorXd& q = dynamics.q();
   for (int i = 0; i < k; ++i) {
+    if (contacts[i].link < 0) continue;
     const double whole = rows_.row(i).norm();
     if (whole < kLeastLever_m) {
       held_[i] = 1;

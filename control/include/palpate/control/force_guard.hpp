@@ -5,8 +5,9 @@
 //   soft: the palm's target yields along the pressing contacts' normals,
 //     Σᵢ max(0, fᵢ − soft) nᵢ at `admittance` m/s per newton of excess, and
 //     returns when nothing presses too hard (time constant relax_time_s);
-//     a contact the hand's joints cannot relieve (held: its link pressed
-//     onto their limits, or not moved by them at all) counts from the lower
+//     a contact the hand's joints cannot relieve (held_contacts.hpp: its
+//     link pressed onto their limits, every way out pressing another contact
+//     in, or not moved by them at all) counts from the lower
 //     held_soft_limit_N, since only the arm can take it off;
 //   hard: above it for hold_s in all within the last hold_window_s (a jam,
 //     steady or hammering a step in three; not the one-step impulse of a

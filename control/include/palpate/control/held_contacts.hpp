@@ -1,12 +1,12 @@
 #pragma once
 // Which contacts the hand cannot take off by itself. A contact is held when
-// the hand's joints cannot move its point out of the surface while its other
-// contacts stay where they are: the joints that would are on their limits
-// in that direction, or every motion that would also drives another contact
-// in (a finger wedged between two faces of a wall, on its abduction limit),
-// or the hand barely moves it along the normal at all (the palm, a finger's
-// base pressed on its side). Its force is then whatever the arm pushes, and
-// only the arm can lower it.
+// the hand's joints cannot move its point out of the surface without driving
+// another of its contacts in: the joints that would are on their limits in
+// that direction, or every way out presses another contact (a finger wedged
+// between two faces of a wall, on its abduction limit), or the hand barely
+// moves it along the normal at all (the palm, a finger's base pressed on its
+// side). Its force is then whatever the arm pushes, and only the arm can
+// lower it.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -20,7 +20,8 @@ namespace palpate::control {
 
 class HeldContacts {
  public:
-  /// The hand is the joints [first_hand_dof, n); at most `max_contacts` are judged per update.
+  /// The hand is the joints [first_hand_dof, n); at most the first
+  /// `max_contacts` of an update are judged (any beyond are not held).
   HeldContacts(int first_hand_dof, int n, int max_contacts);
 
   /// Judges `contacts` at the dynamics' state; held() then has a flag per contact.
