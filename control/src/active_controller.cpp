@@ -6,14 +6,11 @@
 #include <utility>
 
 #include "palpate/control/approach_velocity.hpp"
+#include "palpate/control/joint_limit.hpp"
 #include "palpate/core/option_check.hpp"
 
 namespace palpate::control {
 namespace {
-
-/// Closer than this to a limit, a joint is on it (rad): Bullet's limit
-/// constraint lets it in by about this much.
-constexpr double kOnLimit_rad = 0.01;
 
 /// Two unit vectors completing the unit n to an orthonormal basis.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> tangents(const Eigen::Vector3d& n) {

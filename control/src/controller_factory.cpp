@@ -18,6 +18,10 @@ namespace {
 
 using Parameters = std::map<std::string, std::string>;
 
+/// The held contacts' soft limit by default, as a multiple of the contact
+/// force target f_d: a fifth over it (0.6 N at the default 0.5 N).
+constexpr double kHeldLimitOverTarget = 1.2;
+
 double parse_number(const std::string& key, const std::string& text) {
   double value = 0.0;
   const char* end = text.data() + text.size();
@@ -165,9 +169,13 @@ std::unique_ptr<Controller> make_controller(std::string_view name, const Paramet
   // parameters, so that one scene serves all three and a bad value is an
   // error whichever runs.
   ParameterReader read(parameters);
-  const ArmTaskOptions arm_options = read_arm_task(read);
+  ArmTaskOptions arm_options = read_arm_task(read);
   const ActiveControllerOptions active_options = read_active(read);
   read.reject_unknown();
+  // A held contact yields just above the force the hand would hold it at, so
+  // the held limit follows f_d unless the scene sets it.
+  if (!parameters.contains("arm_held_force_limit_N"))
+    arm_options.guard.held_soft_limit_N = kHeldLimitOverTarget * active_options.contact_force_N;
   if (layout.first_hand_dof > 0 && references.empty())
     throw core::InputError(std::string(name), "the controller needs reference frames for the arm (the scene's `references`)");
   if (layout.palm_link < 0) throw core::InputError(std::string(name), "the controller needs a palm link");

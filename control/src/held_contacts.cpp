@@ -4,12 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "palpate/control/joint_limit.hpp"
+
 namespace palpate::control {
 namespace {
-
-/// Closer than this to a limit, a joint is on it (rad): as the controller's
-/// own unloading counts it (active_controller.cpp).
-constexpr double kOnLimit_rad = 0.01;
 
 /// What the free joints can do for a contact without pressing its other
 /// contacts in must be at least this fraction of what the whole hand could

@@ -286,12 +286,8 @@ bool TouchPlanner::make_reachable(Touch& touch) const {
   // docs/NOTES.md, "Plunges into openings").
   touch.pressed = palm_after(s_reached + options_.press_m);
   if (!reachable(touch.pressed)) {
-    if (s_reached - options_.press_m >= least_m) {
-      touch.pressed = touch.bottom;
-      touch.bottom = palm_after(s_reached - options_.press_m);
-    } else {
-      touch.pressed = touch.bottom;
-    }
+    touch.pressed = touch.bottom;
+    if (s_reached - options_.press_m >= least_m) touch.bottom = palm_after(s_reached - options_.press_m);
   }
   return true;
 }

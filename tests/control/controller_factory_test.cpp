@@ -7,6 +7,7 @@
 
 #include "palpate/core/input_error.hpp"
 #include "palpate/sim/hand_layout.hpp"
+#include "palpate/sim/multibody_dynamics.hpp"
 #include "sim_test_robots.hpp"
 
 namespace {
@@ -52,6 +53,34 @@ TEST(ControllerFactory, RejectsBadNamesParametersAndMissingReferences) {
   EXPECT_THAT(error_of("high-compliance", {{"arm_force_admittance_m_s_N", "0"}}),
               HasSubstr("arm_force_admittance_m_s_N: must be > 0"));
   EXPECT_THAT(error_of("high-compliance", {}, false), HasSubstr("needs reference frames"));
+}
+
+TEST(ControllerFactory, TheHeldLimitFollowsTheForceTargetUnlessTheSceneSetsIt) {
+  // The palm (a held contact: no hand joint moves it) pressed at 0.5 N, over
+  // 1.2 f_d with f_d = 0.3 N, under it with the default 0.5 N or a limit of 0.7 N.
+  const sim::RobotModel robot = sim::test::arm_with_hand();
+  const int n = robot.num_dofs();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+  q[1] = 0.5;
+  q[3] = -1.0;
+  sim::MultibodyDynamics dynamics(robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81));
+  dynamics.set_state(q, Eigen::VectorXd::Zero(n));
+  const control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
+  core::Contact palm;
+  palm.link = layout.palm_link;
+  palm.position = dynamics.link_pose(palm.link).translation();
+  palm.normal = Eigen::Vector3d::UnitX();
+  palm.force_N = 0.5;
+  const auto yields = [&](const std::map<std::string, std::string>& parameters) {
+    const std::unique_ptr<control::Controller> controller =
+        control::make_controller("active", parameters, layout, {{dynamics.link_pose(layout.palm_link), {}}});
+    Eigen::VectorXd tau(n);
+    for (int tick = 0; tick < 3; ++tick) controller->compute(dynamics, std::span(&palm, 1), 1e-3 * tick, tau);
+    return controller->arm_events().size();
+  };
+  EXPECT_EQ(yields({{"f_d", "0.3"}}), 1u);
+  EXPECT_EQ(yields({}), 0u);
+  EXPECT_EQ(yields({{"f_d", "0.3"}, {"arm_held_force_limit_N", "0.7"}}), 0u);
 }
 
 }  // namespace

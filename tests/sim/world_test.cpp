@@ -129,8 +129,7 @@ TEST(World, AFaceStrikesAsOnePointDoes) {
   };
   const double sphere = peak_N(strike_forces(without_gravity()));
   const double face = peak_N(strike_forces(without_gravity(), R"(<box size="0.02 0.02 0.02"/>)"));
-  std::printf("strike peak: sphere %.2f N, face %.2f N\n", sphere, face);
-  EXPECT_NEAR(face, sphere, 0.2 * sphere);
+  EXPECT_NEAR(face, sphere, 0.2 * sphere) << "sphere " << sphere << " N, face " << face << " N";
 }
 
 TEST(World, JointLimitStopsTheJoint) {

@@ -12,7 +12,7 @@
 //     reference_tolerance_rad, reference_timeout_s,
 //     arm_posture_stiffness_N_m_rad, arm_posture_damping_N_m_s_rad,
 //     the force guard's arm_force_limit_N (soft), arm_held_force_limit_N
-//     (soft, of a held contact), arm_force_admittance_m_s_N,
+//     (soft, of a held contact; default 1.2 f_d), arm_force_admittance_m_s_N,
 //     arm_force_relax_time_s, arm_force_hard_limit_N, arm_force_hold_s,
 //     arm_force_hold_window_s,
 //     arm_retreat_speed_m_s, arm_retreat_release_N, arm_retreat_max_m,

@@ -40,9 +40,11 @@ struct ForceGuardOptions {
   double admittance_m_s_N = 0.3;
   double relax_time_s = 0.3;
   /// The soft limit of a held contact, N (≥ 0; 0, or above soft_limit_N:
-  /// the soft limit). A finger pressed by a wall onto its abduction limit
-  /// is held there at whatever the arm pushes, and the controller's force
-  /// target cannot bring it down (docs/NOTES.md, "Held contacts").
+  /// the soft limit; make_controller sets it to 1.2 f_d unless the scene
+  /// gives arm_held_force_limit_N). A finger pressed by a wall onto its
+  /// abduction limit is held there at whatever the arm pushes, and the
+  /// controller's force target cannot bring it down (docs/NOTES.md, "Held
+  /// contacts").
   double held_soft_limit_N = 0.6;
   /// The hard limit, N (≥ 0; 0 turns retreats off), and how long the
   /// contacts must be above it in all within the last hold_window_s before the
