@@ -76,9 +76,10 @@ void BM_HeldContacts(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0));
   const sim::RobotModel& robot = bench::arm_with_hand();
   const int n = robot.num_dofs();
+  const Eigen::VectorXd q = bench_posture(n);
   sim::MultibodyDynamics dynamics(robot, Eigen::Isometry3d::Identity(), Eigen::Vector3d(0, 0, -9.81));
-  dynamics.set_state(bench_posture(n), Eigen::VectorXd::Constant(n, 0.01));
-  const control::HandArmLayout layout = sim::hand_arm_layout(robot, bench_posture(n), 1e-3);
+  dynamics.set_state(q, Eigen::VectorXd::Constant(n, 0.01));
+  const control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
   const std::vector<core::Contact> contacts = bench_contacts(dynamics, layout, k);
   control::HeldContacts held(layout.first_hand_dof, n, 32);
   for (auto _ : state) {

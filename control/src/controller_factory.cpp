@@ -78,8 +78,12 @@ class ParameterReader {
   core::OptionNames names_;
 };
 
-ArmTaskOptions read_arm_task(ParameterReader& read) {
+/// `contact_force_N`: the active controller's f_d, which a held contact's
+/// soft limit follows unless the scene sets it (it yields just above the
+/// force the hand would hold it at).
+ArmTaskOptions read_arm_task(ParameterReader& read, double contact_force_N) {
   ArmTaskOptions options;
+  options.guard.held_soft_limit_N = kHeldLimitOverTarget * contact_force_N;
   read.number("arm_stiffness_N_m", "ArmTaskOptions::stiffness_N_m", options.stiffness_N_m);
   read.number("arm_damping_N_s_m", "ArmTaskOptions::damping_N_s_m", options.damping_N_s_m);
   read.number("arm_rotational_stiffness_N_m_rad", "ArmTaskOptions::rotational_stiffness_N_m_rad",
@@ -169,13 +173,9 @@ std::unique_ptr<Controller> make_controller(std::string_view name, const Paramet
   // parameters, so that one scene serves all three and a bad value is an
   // error whichever runs.
   ParameterReader read(parameters);
-  ArmTaskOptions arm_options = read_arm_task(read);
   const ActiveControllerOptions active_options = read_active(read);
+  const ArmTaskOptions arm_options = read_arm_task(read, active_options.contact_force_N);
   read.reject_unknown();
-  // A held contact yields just above the force the hand would hold it at, so
-  // the held limit follows f_d unless the scene sets it.
-  if (!parameters.contains("arm_held_force_limit_N"))
-    arm_options.guard.held_soft_limit_N = kHeldLimitOverTarget * active_options.contact_force_N;
   if (layout.first_hand_dof > 0 && references.empty())
     throw core::InputError(std::string(name), "the controller needs reference frames for the arm (the scene's `references`)");
   if (layout.palm_link < 0) throw core::InputError(std::string(name), "the controller needs a palm link");
