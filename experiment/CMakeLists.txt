@@ -17,6 +17,7 @@ add_library(palpate_experiment
   src/touch_options.cpp
   src/revealed_voxels.cpp
   src/touch_planner.cpp
+  src/touch_yield.cpp
   src/run_scoring.cpp
   src/experiment_table.cpp
   src/gnuplot.cpp

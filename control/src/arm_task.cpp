@@ -166,10 +166,14 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
     }
     case ForceGuard::Action::retreat_done:
       // The reference resumes from where the hand backed off to (a bump in a
-      // stroke), unless this retreat is the one that abandons it. The later
-      // references stay where the scene put them: shifted as a touch shifts
-      // them, every later stroke of Exp 1 would miss the object.
-      if (!references_.empty() && ++retreats_here_ == guard_.options().retreats_to_abandon)
+      // stroke), unless it ends on a retreat (as touching ends it) or this
+      // retreat is the one that abandons it. The references after an
+      // abandoned one stay where the scene put them: shifted as a touch
+      // shifts them, every later stroke of Exp 1 would miss the object.
+      if (!references_.empty() && references_[index_].ends_on_retreat)
+        move_on(references_[index_].T_world_palm.translation() - T_world_commanded_.translation(), t_s,
+                ReferenceEnd::abandoned);
+      else if (!references_.empty() && ++retreats_here_ == guard_.options().retreats_to_abandon)
         move_on(Eigen::Vector3d::Zero(), t_s, ReferenceEnd::abandoned);
       else
         slow_for_m_ = 2.0 * guard_.last_retreat_m();

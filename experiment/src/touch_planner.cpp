@@ -427,20 +427,25 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
   R_world_palm_ = touch.entry.linear();
   plunging_ = touch.plunge;
   const std::size_t first = references.size();
+  over_index_ = references_given_ + static_cast<int>(first);
+  planned_kind_ = kind(touch);
   references.emplace_back(touch.over);
   references.emplace_back(touch.entry);
   // At full speed through what the hand has already swept free, to a voxel
   // short of the first place the object may be; slower from there.
   const double full_speed_m = std::max(0.0, free_descent_m(touch) - 2.0 * map_.resolution_m());
+  // From the entry on, a retreat of the force guard ends each part of the
+  // touch as a touch would: resumed, it would press again what it backed off from.
   if (full_speed_m > 0.0) {
     Eigen::Isometry3d swept = touch.entry;
     swept.translation() += full_speed_m * touch.direction;
-    references.emplace_back(swept, std::vector<std::vector<int>>{tactile_links_});
+    references.emplace_back(swept, std::vector<std::vector<int>>{tactile_links_}).ends_on_retreat = true;
   }
   descent_index_ = references_given_ + static_cast<int>(references.size());
   // Planned to the far side: the arm task shifts the press to where it touched.
   control::ArmReference& descent = references.emplace_back(touch.bottom, std::vector<std::vector<int>>{tactile_links_});
   descent.speed_fraction = options_.descent_speed_fraction;
+  descent.ends_on_retreat = true;
   if (touch.plunge) {
     // Down the walls and past the rims the hand meets, until its front meets
     // what lies under it.
@@ -450,11 +455,15 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
     // Closed from the travel height down to the touch; open there (the arm
     // task shifts this frame to where the descent touched).
     for (std::size_t k = first; k < references.size(); ++k) references[k].rest_posture = kinematics_.plunge_posture;
-    references.emplace_back(touch.bottom).wait_s = options_.plunge_open_s;
+    control::ArmReference& open = references.emplace_back(touch.bottom);
+    open.wait_s = options_.plunge_open_s;
+    open.ends_on_retreat = true;
     stroke_pending_ = false;
     return;
   }
-  references.emplace_back(touch.pressed).speed_fraction = options_.press_speed_fraction;
+  control::ArmReference& press = references.emplace_back(touch.pressed);
+  press.speed_fraction = options_.press_speed_fraction;
+  press.ends_on_retreat = true;
   stroke_pending_ = true;
 }
 
@@ -478,17 +487,21 @@ bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
   // next-best-touch: score every candidate, then try them best first (ties
   // keep the draw order, so the choice repeats for a seed).
   std::vector<Touch> candidates;
-  std::vector<double> scores;
+  std::vector<double> expected, scores;
   for (int draw = 0; draw < options_.candidates; ++draw) {
-    candidates.push_back(draw_touch(T_world_palm.linear()));
-    const double travel_m = (candidates.back().entry.translation() - T_world_palm.translation()).norm();
-    scores.push_back(expected_gain(candidates.back()) / (1.0 + travel_m / options_.travel_scale_m));
+    const Touch& touch = candidates.emplace_back(draw_touch(T_world_palm.linear()));
+    const double travel_m = (touch.entry.translation() - T_world_palm.translation()).norm();
+    expected.push_back(expected_gain(touch));
+    scores.push_back(yield_.factor(kind(touch)) * expected.back() / (1.0 + travel_m / options_.travel_scale_m));
   }
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
   for (const std::size_t k : order)
-    if (try_touch(t_s, candidates[k], scores[k], references)) return true;
+    if (try_touch(t_s, candidates[k], scores[k], references)) {
+      planned_expected_ = expected[k];
+      return true;
+    }
   return false;
 }
 
@@ -500,6 +513,9 @@ std::vector<control::ArmReference> TouchPlanner::first_references() {
 }
 
 void TouchPlanner::reference_ended(int index, control::ReferenceEnd end, double) {
+  // Over the touch's entry, the last touch's back-off done: that one's yield is known.
+  if (index == over_index_ && choice_ == TouchChoice::next_best)
+    yield_.begin(planned_kind_, planned_expected_, occupied_m3() / std::pow(map_.resolution_m(), 3));
   if (index != descent_index_ || approach_index_ < 0) return;
   // A descent the force guard abandoned had met the object too, and so had
   // a plunge that ends at its line's end with a link on a wall.

@@ -6,7 +6,8 @@
 // the limit, and lets it return once they do not; a contact the hand cannot
 // relieve (the palm) presses too hard from the lower held limit. A jam above
 // the hard limit makes the hand retreat and abandon the reference; a strike
-// does not. A
+// does not; a reference that ends on a retreat ends where the hand backed
+// off to, as a touch ends it. A
 // descent until facing stops only on what lies under the hand's front; a
 // reference the palm cannot settle into ends after the settle timeout. Its
 // torque driving an arm joint onto a near limit fades to zero at the limit.
@@ -500,6 +501,38 @@ TEST_F(ArmTask, ByDefaultARetreatResumesTheReferenceFromWhereTheHandBackedOff) {
   // Past twice the distance backed off (about 2 × 10 mm here, 4 s slowly), full speed again.
   for (int i = 0; i < 6000; ++i, t_s += 1e-3) task.compute(dynamics, {}, t_s, tau, B);
   EXPECT_GT(released_z - task.commanded().translation().z(), slow_speed_m_s * 6.1 + 0.01);
+}
+
+TEST_F(ArmTask, AReferenceThatEndsOnRetreatEndsWhereTheHandBackedOffAndShiftsTheRest) {
+  const int finger = layout.tactile_surfaces[1].link;
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  // A descent that a retreat ends, and a press 3 cm beyond it (held there).
+  control::ArmReference down = reference_at(start), press = reference_at(start);
+  down.T_world_palm.translation().z() -= 0.1;
+  down.ends_on_retreat = true;
+  press.T_world_palm.translation().z() -= 0.13;
+  press.wait_s = 100.0;
+  control::ArmTaskOptions options;
+  ASSERT_EQ(options.guard.retreats_to_abandon, 0) << "by default a retreat would resume the descent";
+  control::ArmTask task(options, {down, press, reference_at(start)}, layout.palm_link, layout.first_hand_dof, q);
+  core::Contact pressing = contact_on(finger);
+  pressing.normal = Eigen::Vector3d::UnitZ();
+  pressing.force_N = 5.0;
+  for (int i = 0; i < 200; ++i) step(task, {pressing});
+  ASSERT_FALSE(task.events().empty());
+  EXPECT_EQ(task.events().back().kind, control::ArmEvent::Kind::retreat);
+  EXPECT_EQ(task.reference_index(), 0);
+  // Released, the retreat ends, and with it the descent: on to the press,
+  // which has moved with what the descent did not make.
+  int ticks = 0;
+  while (task.reference_index() == 0 && ticks++ < 100) step(task, {});
+  ASSERT_EQ(task.reference_index(), 1);
+  const double ended_z = task.commanded().translation().z();
+  EXPECT_GT(ended_z, down.T_world_palm.translation().z() + 0.05);
+  for (int i = 0; i < 3000; ++i) step(task, {});
+  EXPECT_EQ(task.reference_index(), 1);
+  // (The tick the descent ended on already moved one tick toward the press.)
+  EXPECT_NEAR(task.commanded().translation().z(), ended_z - 0.03 + options.speed_m_s * 1e-3, 1e-9);
 }
 
 }  // namespace

@@ -5,8 +5,9 @@
 // into the region within the tilt allowed, reachable; the draws repeat for a
 // seed; a region out of the arm's reach gives no touch, and a line past it
 // ends a press short of where the arm can follow; next-best-touch goes
-// where its map holds no felt surface. A plunge comes down with the hand
-// closed until its front meets a floor, opens there and rises.
+// where its map holds no felt surface, and chooses fewer plunges where they
+// feel nothing. A plunge comes down with the hand closed until its front
+// meets a floor, opens there and rises.
 
 #include "palpate/experiment/touch_planner.hpp"
 
@@ -317,6 +318,55 @@ TEST_F(TouchPlannerTest, NextBestTouchGoesWhereNoSurfaceHasBeenFelt) {
       EXPECT_GE(*approach.score, *chosen.score);
     }
   }
+}
+
+TEST_F(TouchPlannerTest, NextBestTouchChoosesFewerPlungesWherePlungesFeelNothing) {
+  TouchOptions plunging;
+  plunging.plunge_fraction = 0.5;
+  Eigen::VectorXd closed = q;
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    if (robot.dof_joint(d).name == "index_joint_0") closed[d] = -0.45;
+    if (robot.dof_joint(d).name == "ring_joint_0") closed[d] = 0.45;
+  }
+  std::vector<int> tactile_links;
+  for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
+  const std::vector<Eigen::Isometry3d> T_world_link(robot.links.size(), Eigen::Isometry3d::Identity());
+  // Plunges chosen among the touches after the first few, when every touch
+  // feels a new row of the region's floor, or only the touches (not plunges) do.
+  const auto late_plunges = [&](bool plunges_feel) {
+    TouchPlanner touches(TouchChoice::next_best, region,
+                         TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, closed},
+                         tactile_links, 1, plunging);
+    std::vector<control::ArmReference> batch = touches.first_references();
+    int index = 0, begun = 0, plunges = 0;
+    std::size_t drawn = 0;
+    double t_s = 0.0;
+    while (!batch.empty() && begun < 30) {
+      for (std::size_t k = 0; k < batch.size(); ++k)
+        touches.reference_ended(index++, control::ReferenceEnd::arrived, t_s += 0.1);
+      if (touches.approaches().size() != drawn) {  // a touch began in this batch
+        drawn = touches.approaches().size();
+        const bool plunge = touches.approaches().back().kind == "plunge";
+        if (++begun > 6 && plunge) ++plunges;
+        if (!plunge || plunges_feel) {
+          std::vector<core::Contact> row(10);
+          for (int c = 0; c < 10; ++c) {
+            row[c].link = tactile_links.front();
+            row[c].force_N = 0.5;
+            row[c].normal = Eigen::Vector3d::UnitZ();
+            row[c].position = Eigen::Vector3d(box.min().x() + 0.01 * (c + 1), box.min().y() + 0.005 * begun, box.min().z() + 0.015);
+            touches.record({t_s += 1e-3, std::span(&row[c], 1), T_world_link, -1});
+          }
+        }
+      }
+      batch = touches.next_references(t_s, batch.back().T_world_palm);
+    }
+    EXPECT_EQ(begun, 30);
+    return plunges;
+  };
+  const int alike = late_plunges(true), plunges_blank = late_plunges(false);
+  EXPECT_GT(alike, 0);
+  EXPECT_LT(2 * plunges_blank, alike);
 }
 
 TEST_F(TouchPlannerTest, ADescentThroughSweptSpaceRunsAtFullSpeedToAVoxelAboveTheFeltSurface) {

@@ -114,6 +114,11 @@ struct ArmReference {
   /// task's speeds, in (0, 1]: a touch comes onto a surface slower than the
   /// arm moves through free space.
   double speed_fraction = 1.0;
+  /// A retreat of the force guard ends this reference where the hand backed
+  /// off to, as touching ends it (the later references shifted by what was
+  /// not made), instead of resuming it: a planned descent, press or opening
+  /// that resumed would drive the hand back into what it backed off from.
+  bool ends_on_retreat = false;
 };
 
 /// How a reference ended: its commanded frame arrived (and waited), the

@@ -29,7 +29,9 @@
 // meet the most unfelt surface per distance travelled: its links' rays
 // through the planner's own occupancy map (revealed_voxels.hpp), a map it
 // builds as a step recorder from the contacts sensed and the volumes the
-// hand's links sweep, at map_resolution_m.
+// hand's links sweep, at map_resolution_m; each kind's (touch, plunge)
+// expected gain weighed by what that kind's touches have revealed in the run
+// so far (touch_yield.hpp).
 //
 // A plunge (with a plunge posture given: TouchOptions::plunge_fraction of
 // the draws) is how a hand enters an opening narrower than its spread
@@ -63,6 +65,7 @@
 #include "palpate/experiment/run_record.hpp"
 #include "palpate/experiment/scene.hpp"
 #include "palpate/experiment/touch_options.hpp"
+#include "palpate/experiment/touch_yield.hpp"
 #include "palpate/reconstruct/occupancy.hpp"
 #include "palpate/sim/robot_model.hpp"
 
@@ -144,6 +147,8 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
     std::vector<Eigen::Vector3d> p_palm_outline;
   };
   [[nodiscard]] const HandShape& hand(const Touch& touch) const { return touch.plunge ? plunge_hand_ : rest_hand_; }
+  /// The touch's kind for the yield's accounts: 0 a touch, 1 a plunge.
+  [[nodiscard]] static int kind(const Touch& touch) { return touch.plunge ? 1 : 0; }
   /// A touch from the palm's current orientation R_from.
   [[nodiscard]] Touch draw_touch(const Eigen::Matrix3d& R_from);
   /// How far a stroke from the pressed links' lead point `p_lead` runs
@@ -204,6 +209,13 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   bool plunging_ = false;
   /// Force-weighted mean normal of the last step's contacts; zero without.
   Eigen::Vector3d felt_normal_ = Eigen::Vector3d::Zero();
+  /// next-best-touch's weights of each kind's expected gain; the current
+  /// touch's first reference (over its entry: an index among those handed
+  /// out), its kind and its expected gain before the weight.
+  TouchYield yield_;
+  int over_index_ = -1;
+  int planned_kind_ = 0;
+  double planned_expected_ = 0.0;
 };
 
 }  // namespace palpate::experiment
