@@ -22,7 +22,9 @@
 // every arm joint clear of its limits: the descent and the press end early
 // where the arm cannot follow the line further (a cup's bottom), the stroke
 // is shortened, and an approach whose entry or first centimetres in the box
-// are out of reach is recorded unreachable and another tried.
+// are out of reach is recorded unreachable and another tried. A retreat of
+// the force guard ends the descent, the press and a plunge's opening where
+// the hand backed off to (ArmReference::ends_on_retreat), as touching does.
 //
 // `random` takes the first reachable draw. `next-best-touch` draws
 // `candidates` approaches and takes the reachable one that is expected to
