@@ -323,6 +323,8 @@ TEST_F(TouchPlannerTest, NextBestTouchGoesWhereNoSurfaceHasBeenFelt) {
 TEST_F(TouchPlannerTest, NextBestTouchChoosesFewerPlungesWherePlungesFeelNothing) {
   TouchOptions plunging;
   plunging.plunge_fraction = 0.5;
+  plunging.candidates = 20;
+  ASSERT_NEAR(region.size_m.x(), 0.24, 1e-9) << "a floor of 24 x 24 voxels to feel";
   Eigen::VectorXd closed = q;
   for (int d = 0; d < robot.num_dofs(); ++d) {
     if (robot.dof_joint(d).name == "index_joint_0") closed[d] = -0.45;
@@ -341,27 +343,29 @@ TEST_F(TouchPlannerTest, NextBestTouchChoosesFewerPlungesWherePlungesFeelNothing
     int index = 0, begun = 0, plunges = 0;
     std::size_t drawn = 0;
     double t_s = 0.0;
-    while (!batch.empty() && begun < 30) {
+    while (!batch.empty() && begun < 24) {
       for (std::size_t k = 0; k < batch.size(); ++k)
         touches.reference_ended(index++, control::ReferenceEnd::arrived, t_s += 0.1);
       if (touches.approaches().size() != drawn) {  // a touch began in this batch
         drawn = touches.approaches().size();
         const bool plunge = touches.approaches().back().kind == "plunge";
-        if (++begun > 6 && plunge) ++plunges;
+        if (++begun > 4 && plunge) ++plunges;
         if (!plunge || plunges_feel) {
           std::vector<core::Contact> row(10);
           for (int c = 0; c < 10; ++c) {
             row[c].link = tactile_links.front();
             row[c].force_N = 0.5;
             row[c].normal = Eigen::Vector3d::UnitZ();
-            row[c].position = Eigen::Vector3d(box.min().x() + 0.01 * (c + 1), box.min().y() + 0.005 * begun, box.min().z() + 0.015);
+            // A voxel of the floor (1 cm, at its centre) no touch has felt before.
+            const int voxel = (begun - 1) * 10 + c;
+            row[c].position = box.min() + Eigen::Vector3d(0.005 + 0.01 * (voxel % 24), 0.005 + 0.01 * (voxel / 24), 0.015);
             touches.record({t_s += 1e-3, std::span(&row[c], 1), T_world_link, -1});
           }
         }
       }
       batch = touches.next_references(t_s, batch.back().T_world_palm);
     }
-    EXPECT_EQ(begun, 30);
+    EXPECT_EQ(begun, 24);
     return plunges;
   };
   const int alike = late_plunges(true), plunges_blank = late_plunges(false);
