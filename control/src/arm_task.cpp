@@ -170,10 +170,10 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
       // retreat is the one that abandons it. The references after an
       // abandoned one stay where the scene put them: shifted as a touch
       // shifts them, every later stroke of Exp 1 would miss the object.
-      if (!references_.empty() && references_[index_].ends_on_retreat)
-        move_on(references_[index_].T_world_palm.translation() - T_world_commanded_.translation(), t_s,
-                ReferenceEnd::abandoned);
-      else if (!references_.empty() && ++retreats_here_ == guard_.options().retreats_to_abandon)
+      if (references_.empty()) return;
+      if (references_[index_].ends_on_retreat)
+        move_on(not_made(), t_s, ReferenceEnd::abandoned);
+      else if (++retreats_here_ == guard_.options().retreats_to_abandon)
         move_on(Eigen::Vector3d::Zero(), t_s, ReferenceEnd::abandoned);
       else
         slow_for_m_ = 2.0 * guard_.last_retreat_m();
@@ -184,8 +184,7 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   if (references_.empty()) return;
 
   if (can_move_on() && touching(contacts))
-    move_on(references_[index_].T_world_palm.translation() - T_world_commanded_.translation(), t_s,
-            ReferenceEnd::touched);
+    move_on(not_made(), t_s, ReferenceEnd::touched);
   const Eigen::Isometry3d& target = references_[index_].T_world_palm;
   const Eigen::Vector3d to_target = target.translation() - T_world_commanded_.translation();
   const Eigen::Vector3d turn = rotation_error(target.linear(), T_world_commanded_.linear());

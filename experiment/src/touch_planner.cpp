@@ -428,7 +428,6 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
   plunging_ = touch.plunge;
   const std::size_t first = references.size();
   over_index_ = references_given_ + static_cast<int>(first);
-  planned_kind_ = kind(touch);
   references.emplace_back(touch.over);
   references.emplace_back(touch.entry);
   // At full speed through what the hand has already swept free, to a voxel
@@ -499,6 +498,7 @@ bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return scores[a] > scores[b]; });
   for (const std::size_t k : order)
     if (try_touch(t_s, candidates[k], scores[k], references)) {
+      planned_kind_ = kind(candidates[k]);
       planned_expected_ = expected[k];
       return true;
     }

@@ -189,6 +189,11 @@ class ArmTask {
   void check_reference(const ArmReference& reference) const;
   /// Whether every group of the current reference's until_touching has a link in `contacts`.
   [[nodiscard]] bool touching(std::span<const core::Contact> contacts) const;
+  /// The part of the current reference's translation the commanded frame has
+  /// not made: what the later references shift by when it ends early.
+  [[nodiscard]] Eigen::Vector3d not_made() const {
+    return references_[index_].T_world_palm.translation() - T_world_commanded_.translation();
+  }
 
   ArmTaskOptions options_;
   std::vector<ArmReference> references_;

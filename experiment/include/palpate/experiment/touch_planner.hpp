@@ -213,7 +213,7 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   Eigen::Vector3d felt_normal_ = Eigen::Vector3d::Zero();
   /// next-best-touch's weights of each kind's expected gain; the current
   /// touch's first reference (over its entry: an index among those handed
-  /// out), its kind and its expected gain before the weight.
+  /// out); the kind and unweighed expected gain of the touch next-best-touch chose.
   TouchYield yield_;
   int over_index_ = -1;
   int planned_kind_ = 0;
