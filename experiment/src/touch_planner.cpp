@@ -524,7 +524,10 @@ bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
   for (int draw = 0; draw < options_.candidates; ++draw) {
     const Touch& touch = candidates.emplace_back(draw_touch(T_world_palm.linear()));
     expected.push_back(expected_gain(touch));
-    scores.push_back(yield_.factor(kind(touch)) * expected.back() / expected_duration_s(touch, T_world_palm));
+    // The run starts with the palm over the first touch's entry (the arm is
+    // set there), so the first touch travels nowhere.
+    const Eigen::Isometry3d& from = touches_ == 0 ? touch.over : T_world_palm;
+    scores.push_back(yield_.factor(kind(touch)) * expected.back() / expected_duration_s(touch, from));
   }
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), std::size_t{0});

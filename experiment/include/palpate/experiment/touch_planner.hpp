@@ -207,7 +207,7 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// from the palm's origin, m.
   std::vector<Eigen::Vector3d> p_palm_corners_;
   double hand_radius_m_ = 0.0;
-  /// The palm at the seed posture, where the first touch's travel starts.
+  /// The palm at the seed posture: the first touch turns from it (its travel height).
   Eigen::Isometry3d T_world_palm_start_ = Eigen::Isometry3d::Identity();
   TouchOptions options_;
   std::mt19937_64 generator_;
