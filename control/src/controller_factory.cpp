@@ -164,14 +164,6 @@ bool is_controller_name(std::string_view name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-ArmTaskOptions arm_task_options(const Parameters& parameters) {
-  ParameterReader read(parameters);
-  const ActiveControllerOptions active_options = read_active(read);
-  const ArmTaskOptions arm_options = read_arm_task(read, active_options.contact_force_N);
-  read.reject_unknown();
-  return arm_options;
-}
-
 std::unique_ptr<Controller> make_controller(std::string_view name, const Parameters& parameters,
                                             const HandArmLayout& layout, std::vector<ArmReference> references,
                                             ReferenceSource* source) {

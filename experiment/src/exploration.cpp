@@ -136,25 +136,17 @@ Scene override_scene(const Scene& scene_in, const ExploreSettings& settings) {
   return scene;
 }
 
-/// What `read` returns from the scene's controller parameters; an error
-/// about a parameter names its key and line.
-template <class Read>
-auto read_controller_parameters(const Scene& scene, Read read) {
+/// The scene's controller; an error about a parameter names its key and line.
+std::unique_ptr<control::Controller> make_scene_controller(const Scene& scene, const control::HandArmLayout& layout,
+                                                           std::vector<control::ArmReference> references,
+                                                           control::ReferenceSource* source) {
   try {
-    return read();
+    return control::make_controller(scene.controller, scene.controller_parameters, layout, std::move(references), source);
   } catch (const core::OptionError& error) {
     scene.written.rethrow(core::OptionError("controller.parameters." + error.name(), error.problem()));
   } catch (const core::InputError& error) {
     throw core::InputError(scene.file, std::string("controller: ") + error.what());
   }
-}
-
-std::unique_ptr<control::Controller> make_scene_controller(const Scene& scene, const control::HandArmLayout& layout,
-                                                           std::vector<control::ArmReference> references,
-                                                           control::ReferenceSource* source) {
-  return read_controller_parameters(scene, [&] {
-    return control::make_controller(scene.controller, scene.controller_parameters, layout, std::move(references), source);
-  });
 }
 
 PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
@@ -183,15 +175,12 @@ PreparedRun prepare(const Scene& scene_in, const ExploreSettings& settings) {
     // The planner gets the region, the kinematics, the tactile links and the
     // seed, and records what the skin senses: no mesh, no scene.
     const std::string& plunge_posture = scene.exploration->plunge_posture;
-    const control::ArmTaskOptions arm = read_controller_parameters(
-        scene, [&] { return control::arm_task_options(scene.controller_parameters); });
     prepared.planner = std::make_unique<TouchPlanner>(
         strategy == "random" ? TouchChoice::random : TouchChoice::next_best, *scene.exploration->region,
         TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q0,
                         plunge_posture.empty() ? Eigen::VectorXd()
                                                : hand_posture(scene, robot, plunge_posture, layout.rest_posture,
-                                                              layout.first_hand_dof),
-                        arm.speed_m_s, arm.angular_speed_rad_s},
+                                                              layout.first_hand_dof)},
         std::move(tactile_links), scene.seed, scene.exploration->touch);
     touches = prepared.planner->first_references();
     if (touches.empty())

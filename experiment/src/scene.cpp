@@ -89,6 +89,7 @@ constexpr std::pair<const char*, double TouchOptions::*> kTouchNumbers[] = {
     {"max_yaw_rad", &TouchOptions::max_yaw_rad},
     {"max_tilt_rad", &TouchOptions::max_tilt_rad},
     {"map_resolution_m", &TouchOptions::map_resolution_m},
+    {"travel_scale_m", &TouchOptions::travel_scale_m},
     {"descent_speed_fraction", &TouchOptions::descent_speed_fraction},
     {"press_speed_fraction", &TouchOptions::press_speed_fraction},
     {"stroke_speed_fraction", &TouchOptions::stroke_speed_fraction},

@@ -14,6 +14,7 @@ void TouchOptions::validate() const {
   core::require_at_least(candidates, 1, "TouchOptions::candidates");
   core::require(candidates <= max_draws, "TouchOptions::candidates", "must be at most max_draws");
   core::require_in_range(map_resolution_m, 0.002, 0.05, "TouchOptions::map_resolution_m");
+  core::require_positive(travel_scale_m, "TouchOptions::travel_scale_m");
   core::require(descent_speed_fraction > 0.0 && descent_speed_fraction <= 1.0, "TouchOptions::descent_speed_fraction",
                 "must be in (0, 1], got " + core::format_number(descent_speed_fraction));
   core::require(press_speed_fraction > 0.0 && press_speed_fraction <= 1.0, "TouchOptions::press_speed_fraction",

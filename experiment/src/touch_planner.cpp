@@ -421,41 +421,6 @@ double TouchPlanner::free_descent_m(const Touch& touch) const {
   return free_m;
 }
 
-double TouchPlanner::full_speed_descent_m(const Touch& touch) const {
-  // To a voxel short of the first place the object may be.
-  return std::max(0.0, free_descent_m(touch) - 2.0 * map_.resolution_m());
-}
-
-double TouchPlanner::expected_duration_s(const Touch& touch, const Eigen::Isometry3d& T_world_palm) const {
-  const double speed_m_s = kinematics_.speed_m_s;
-  const Eigen::Vector3d to_over = touch.over.translation() - T_world_palm.translation();
-  const double turn_rad = Eigen::AngleAxisd(T_world_palm.linear().transpose() * touch.over.linear()).angle();
-  const double down_m = (touch.entry.translation() - touch.over.translation()).norm();
-  // The descent ends on the first surface met: not before the space known
-  // free ends, at the first surface felt under the hand's shapes (or the
-  // line's end) at the latest, and, nothing known between the two, half-way.
-  const HandShape& shape = hand(touch);
-  const Eigen::Vector3d lead_entry = touch.entry * shape.p_palm_lead;
-  double latest_m = (touch.bottom * shape.p_palm_lead - lead_entry).norm();
-  for (const Eigen::Vector3d& bottom : shape.p_palm_tactile_bottoms) {
-    const Eigen::Vector3d across(bottom.x() - shape.p_palm_lead.x(), bottom.y() - shape.p_palm_lead.y(), 0.0);
-    latest_m = std::min(latest_m, felt_free_run_m(map_, {lead_entry + touch.entry.linear() * across, touch.direction,
-                                                         latest_m}, box_));
-  }
-  const double earliest_m = std::min(latest_m, free_descent_m(touch));
-  const double contact_m = (earliest_m + latest_m) / 2.0;
-  const double full_speed_m = std::min(contact_m, full_speed_descent_m(touch));
-  const double travel_s = std::max(to_over.norm() / speed_m_s, turn_rad / kinematics_.angular_speed_rad_s) +
-                          2.0 * down_m / speed_m_s;
-  const double descent_s =
-      full_speed_m / speed_m_s + (contact_m - full_speed_m) / (options_.descent_speed_fraction * speed_m_s);
-  if (touch.plunge)
-    return travel_s + descent_s + options_.plunge_open_s +
-           contact_m / (options_.stroke_speed_fraction * speed_m_s) + kPlungeClose_s;
-  return travel_s + descent_s + options_.press_m / (options_.press_speed_fraction * speed_m_s) +
-         options_.stroke_m / (options_.stroke_speed_fraction * speed_m_s) + (contact_m + options_.press_m) / speed_m_s;
-}
-
 void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmReference>& references) {
   ++touches_;
   direction_ = touch.direction;
@@ -465,8 +430,9 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
   over_index_ = references_given_ + static_cast<int>(first);
   references.emplace_back(touch.over);
   references.emplace_back(touch.entry);
-  // At full speed through what the hand has already swept free; slower from there.
-  const double full_speed_m = full_speed_descent_m(touch);
+  // At full speed through what the hand has already swept free, to a voxel
+  // short of the first place the object may be; slower from there.
+  const double full_speed_m = std::max(0.0, free_descent_m(touch) - 2.0 * map_.resolution_m());
   // From the entry on, a retreat of the force guard ends each part of the
   // touch as a touch would: resumed, it would press again what it backed off from.
   if (full_speed_m > 0.0) {
@@ -523,11 +489,9 @@ bool TouchPlanner::plan_touch(double t_s, const Eigen::Isometry3d& T_world_palm,
   std::vector<double> expected, scores;
   for (int draw = 0; draw < options_.candidates; ++draw) {
     const Touch& touch = candidates.emplace_back(draw_touch(T_world_palm.linear()));
+    const double travel_m = (touch.entry.translation() - T_world_palm.translation()).norm();
     expected.push_back(expected_gain(touch));
-    // The run starts with the palm over the first touch's entry (the arm is
-    // set there), so the first touch travels nowhere.
-    const Eigen::Isometry3d& from = touches_ == 0 ? touch.over : T_world_palm;
-    scores.push_back(yield_.factor(kind(touch)) * expected.back() / expected_duration_s(touch, from));
+    scores.push_back(yield_.factor(kind(touch)) * expected.back() / (1.0 + travel_m / options_.travel_scale_m));
   }
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), std::size_t{0});

@@ -28,13 +28,10 @@ double TouchYield::factor(int kind) const {
     revealed += account.revealed;
     touches += account.touches;
   }
-  // Nothing expected yet: no ratio to weigh by.
-  if (touches == 0 || expected <= 0.0) return 1.0;
-  // All kinds' ratio, itself shrunk by one touch toward touches revealing
-  // what they were expected to: while nothing has been revealed, a kind
-  // tried for nothing still ranks below one not tried yet.
+  // Nothing expected or revealed yet: no ratio to weigh by.
+  if (touches == 0 || expected <= 0.0 || revealed <= 0.0) return 1.0;
+  const double overall = revealed / expected;
   const double one_touch = expected / touches;
-  const double overall = (revealed + one_touch) / (expected + one_touch);
   const Account& account = accounts_[static_cast<std::size_t>(kind)];
   // Relative to all kinds', so that the factors only rank the kinds.
   return (account.revealed + overall * one_touch) / (account.expected + one_touch) / overall;

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include "palpate/core/input_error.hpp"
-#include "palpate/core/option_check.hpp"
 #include "palpate/sim/hand_layout.hpp"
 #include "palpate/sim/multibody_dynamics.hpp"
 #include "sim_test_robots.hpp"
@@ -54,16 +53,6 @@ TEST(ControllerFactory, RejectsBadNamesParametersAndMissingReferences) {
   EXPECT_THAT(error_of("high-compliance", {{"arm_force_admittance_m_s_N", "0"}}),
               HasSubstr("arm_force_admittance_m_s_N: must be > 0"));
   EXPECT_THAT(error_of("high-compliance", {}, false), HasSubstr("needs reference frames"));
-}
-
-TEST(ControllerFactory, ReadsTheArmTasksOptionsAsTheControllersDo) {
-  const control::ArmTaskOptions arm =
-      control::arm_task_options({{"arm_speed_m_s", "0.1"}, {"arm_angular_speed_rad_s", "0.5"}, {"f_d", "0.4"}});
-  EXPECT_EQ(arm.speed_m_s, 0.1);
-  EXPECT_EQ(arm.angular_speed_rad_s, 0.5);
-  EXPECT_EQ(arm.timeout_s, control::ArmTaskOptions{}.timeout_s);
-  EXPECT_THROW((void)control::arm_task_options({{"arm_speed_m_s", "-1"}}), core::OptionError);
-  EXPECT_THROW((void)control::arm_task_options({{"arm_sped_m_s", "0.1"}}), core::OptionError);
 }
 
 TEST(ControllerFactory, TheHeldLimitFollowsTheForceTargetUnlessTheSceneSetsIt) {

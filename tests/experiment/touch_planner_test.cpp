@@ -24,9 +24,6 @@ namespace palpate::experiment {
 namespace {
 
 const std::filesystem::path kScene = std::filesystem::path(PALPATE_DATA_DIR) / "scenes/explore-table-random.yaml";
-/// The scene's planner arm (its exploration.parameters).
-constexpr double kSpeed_m_s = 0.1;
-constexpr double kAngularSpeed_rad_s = 0.5;
 
 class TouchPlannerTest : public ::testing::Test {
  protected:
@@ -34,8 +31,7 @@ class TouchPlannerTest : public ::testing::Test {
                        const TouchOptions& options = {}) const {
     std::vector<int> tactile_links;
     for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
-    return TouchPlanner(choice, region, TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, {},
-                                                       kSpeed_m_s, kAngularSpeed_rad_s},
+    return TouchPlanner(choice, region, TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, {}},
                         tactile_links, seed, options);
   }
   Scene scene = load_scene(kScene);
@@ -157,8 +153,7 @@ TEST_F(TouchPlannerTest, APlungeComesDownClosedUntilItsFrontMeetsAFloorOpensTher
   std::vector<int> tactile_links;
   for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
   TouchPlanner touches(TouchChoice::random, region,
-                       TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, closed,
-                                       kSpeed_m_s, kAngularSpeed_rad_s},
+                       TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, closed},
                        tactile_links, 1, plunging);
   const std::vector<control::ArmReference> first = touches.first_references();
   // Over, entry, the descent (nothing swept yet: all of it slow) and the opening.
@@ -277,10 +272,9 @@ TEST_F(TouchPlannerTest, ALineRunningPastTheArmsReachEndsAPressShortOfItAndKeeps
 }
 
 /// Steps that sweep the hand's shapes through the part of `box` with x below
-/// `x_split` above `surface_z` (free), and touch the surface there (felt)
-/// unless `touching` is false.
+/// `x_split` above `surface_z` (free), and touch the surface there (felt).
 void feel_half(TouchPlanner& planner, const sim::RobotModel& robot, const Eigen::AlignedBox3d& box, double x_split,
-               double surface_z, bool touching = true) {
+               double surface_z) {
   const std::vector<geometry::LinkPrimitive> shapes = sim::hand_primitives(robot);
   std::vector<Eigen::Isometry3d> T_world_link(robot.links.size(), Eigen::Isometry3d::Identity());
   std::vector<core::Contact> contacts(1);
@@ -298,7 +292,7 @@ void feel_half(TouchPlanner& planner, const sim::RobotModel& robot, const Eigen:
         planner.record({t_s += 1e-3, {}, T_world_link, -1});
       }
       contacts[0].position = Eigen::Vector3d(x, y, surface_z);
-      if (touching) planner.record({t_s += 1e-3, contacts, T_world_link, -1});
+      planner.record({t_s += 1e-3, contacts, T_world_link, -1});
     }
 }
 
@@ -326,33 +320,6 @@ TEST_F(TouchPlannerTest, NextBestTouchGoesWhereNoSurfaceHasBeenFelt) {
   }
 }
 
-TEST_F(TouchPlannerTest, NextBestTouchComesDownWhereItsDescentIsQuickestOfEqualGains) {
-  // Straight down: over either half (in y, across the strokes) the hand's
-  // rays meet alike many unknown voxels, at the box's top on one side, a few
-  // centimetres above its floor on the side swept free; through the swept
-  // side the descent runs at full speed.
-  TouchOptions straight;
-  straight.max_tilt_rad = 0.0;
-  // Tall, so that the descent weighs in beside the travel to the first touch.
-  Scene::Region tall = region;
-  tall.size_m.z() = 0.2;
-  tall.center_m.z() = region.center_m.z() - region.size_m.z() / 2.0 + tall.size_m.z() / 2.0;
-  const Eigen::AlignedBox3d box{tall.center_m - tall.size_m / 2, tall.center_m + tall.size_m / 2};
-  const double surface_z = box.min().z() + 0.06;
-  for (const bool swept_low_y : {true, false}) {
-    TouchPlanner touches = planner(TouchChoice::next_best, 1, tall, straight);
-    Eigen::AlignedBox3d swept = box;
-    (swept_low_y ? swept.max() : swept.min()).y() = tall.center_m.y();
-    feel_half(touches, robot, swept, swept.max().x() + 0.01, surface_z, false);
-    EXPECT_EQ(touches.occupied_m3(), 0.0);
-    const std::vector<control::ArmReference> first = touches.first_references();
-    ASSERT_EQ(first.size(), 5u) << "over, entry, at full speed, the descent, the press";
-    EXPECT_EQ(first[2].speed_fraction, 1.0);
-    const double lead_y = (first[1].T_world_palm * touches.p_palm_hand_center()).y();
-    EXPECT_EQ(lead_y < tall.center_m.y(), swept_low_y) << lead_y;
-  }
-}
-
 TEST_F(TouchPlannerTest, NextBestTouchChoosesFewerPlungesWherePlungesFeelNothing) {
   TouchOptions plunging;
   plunging.plunge_fraction = 0.5;
@@ -370,8 +337,7 @@ TEST_F(TouchPlannerTest, NextBestTouchChoosesFewerPlungesWherePlungesFeelNothing
   // feels a new row of the region's floor, or only the touches (not plunges) do.
   const auto late_plunges = [&](bool plunges_feel) {
     TouchPlanner touches(TouchChoice::next_best, region,
-                         TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, closed,
-                                       kSpeed_m_s, kAngularSpeed_rad_s},
+                         TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, closed},
                          tactile_links, 1, plunging);
     std::vector<control::ArmReference> batch = touches.first_references();
     int index = 0, begun = 0, plunges = 0;

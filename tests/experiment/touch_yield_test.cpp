@@ -20,17 +20,10 @@ TEST(TouchYield, WeighsNothingUntilATouchHasEnded) {
   EXPECT_EQ(yield.factor(kPlunge), 1.0);
   yield.begin(kPlunge, 100.0, 0.0);  // begun, not ended
   EXPECT_EQ(yield.factor(kPlunge), 1.0);
-  EXPECT_EQ(yield.factor(kTouch), 1.0);
-}
-
-TEST(TouchYield, AKindTriedForNothingRanksBelowOneNotTriedYet) {
-  TouchYield yield;
-  // Two plunges that revealed nothing, and nothing else revealed either.
-  yield.begin(kPlunge, 100.0, 0.0);
-  yield.begin(kPlunge, 100.0, 0.0);
+  // Ended without revealing anything: still no ratio to weigh by.
   yield.begin(kTouch, 50.0, 0.0);
-  EXPECT_LT(yield.factor(kPlunge), 0.5 * yield.factor(kTouch));
-  EXPECT_GT(yield.factor(kPlunge), 0.0) << "not dropped";
+  EXPECT_EQ(yield.factor(kTouch), 1.0);
+  EXPECT_EQ(yield.factor(kPlunge), 1.0);
 }
 
 TEST(TouchYield, AKindThatRevealsLessThanExpectedWeighsLess) {

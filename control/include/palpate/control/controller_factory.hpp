@@ -46,11 +46,6 @@ namespace palpate::control {
 /// Whether `name` is one of them.
 [[nodiscard]] bool is_controller_name(std::string_view name);
 
-/// The arm task's options as make_controller reads them from `parameters`
-/// (which may hold any controller's); throws what it throws for a bad or
-/// unknown parameter.
-[[nodiscard]] ArmTaskOptions arm_task_options(const std::map<std::string, std::string>& parameters);
-
 /// Throws core::InputError for an unknown name (listing the known ones) or an
 /// arm without reference frames, and core::OptionError naming the parameter
 /// for an unknown parameter, a value that is not a number or one out of range.

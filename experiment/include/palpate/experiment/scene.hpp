@@ -60,9 +60,8 @@
 //                                  #   experiment/touch_options.hpp, one key per field:
 //                                  #   clearance_m, press_m, stroke_m, max_yaw_rad,
 //                                  #   max_tilt_rad, max_draws, candidates,
-//                                  #   map_resolution_m, the
-//                                  #   descent/press/stroke_speed_fraction,
-//                                  #   plunge_fraction and plunge_open_s)
+//                                  #   map_resolution_m, travel_scale_m and the
+//                                  #   descent/press/stroke_speed_fraction)
 //                                  # with it, `references` may be absent (planners ignore them)
 //   seed: 1                        # optional; default 0; seeds the sensor noise and
 //                                  #   the object's placement noise

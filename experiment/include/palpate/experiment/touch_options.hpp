@@ -24,6 +24,10 @@ struct TouchOptions {
   int candidates = 40;
   /// next-best-touch: voxel edge of the planner's occupancy map, m; in [0.002, 0.05].
   double map_resolution_m = 0.01;
+  /// next-best-touch: a candidate's score is divided by 1 + (distance from
+  /// the palm to its entry) / travel_scale_m, so that of two equal
+  /// candidates the nearer wins; > 0.
+  double travel_scale_m = 0.3;
   /// Fractions of the arm's speed (its travel speed) for the descent where
   /// the object may be, the press and the stroke, in (0, 1]: a link that
   /// meets the surface faster strikes it harder.

@@ -28,9 +28,7 @@
 //
 // `random` takes the first reachable draw. `next-best-touch` draws
 // `candidates` approaches and takes the reachable one that is expected to
-// meet the most unfelt surface per second it takes (a descent through
-// space the hand has swept runs at full speed, through unknown space at the
-// descent's; expected_duration_s): its links' rays
+// meet the most unfelt surface per distance travelled: its links' rays
 // through the planner's own occupancy map (revealed_voxels.hpp), a map it
 // builds as a step recorder from the contacts sensed and the volumes the
 // hand's links sweep, at map_resolution_m; each kind's (touch, plunge)
@@ -87,11 +85,6 @@ struct TouchKinematics {
   /// The rest posture (size n; its hand joints are read) in which a plunge
   /// comes down; empty: no plunges.
   Eigen::VectorXd plunge_posture;
-  /// How fast the arm task moves the palm between references, m/s and rad/s
-  /// (control::ArmTaskOptions::speed_m_s, angular_speed_rad_s): what
-  /// next-best-touch's estimate of a touch's duration counts in.
-  double speed_m_s = control::ArmTaskOptions{}.speed_m_s;
-  double angular_speed_rad_s = control::ArmTaskOptions{}.angular_speed_rad_s;
 };
 
 enum class TouchChoice { random, next_best };
@@ -114,8 +107,8 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
 
   /// Every approach drawn so far, in order, as run.json records it:
   /// T_world_palm is the palm at the entry, its z axis the approach
-  /// direction; the score is next-best-touch's (unknown voxels expected per
-  /// second of the touch expected), none for random; the outcome "touched" (the descent ended on
+  /// direction; the score is next-best-touch's (unknown voxels expected, over
+  /// travel), none for random; the outcome "touched" (the descent ended on
   /// contact), "no_contact" (it reached the far side or timed out),
   /// "unreachable" (not executed) or "unfinished" (the budget ended before
   /// the descent did).
@@ -170,16 +163,6 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// How far the touch's links can come down its line from the entry through
   /// space known free, m.
   [[nodiscard]] double free_descent_m(const Touch& touch) const;
-  /// How far the descent goes at full speed, m.
-  [[nodiscard]] double full_speed_descent_m(const Touch& touch) const;
-  /// How long the touch is expected to take from the palm at T_world_palm,
-  /// s: the travel over its entry (moving and turning at the arm's speeds)
-  /// and down to it, the descent (at full speed through space known free,
-  /// at the descent's speed from there) to the first surface felt under the
-  /// hand's tactile shapes or the line's end, and for a touch the press, the
-  /// whole stroke and the way back; for a plunge the opening, the rise along
-  /// the walls, the closing and the way back.
-  [[nodiscard]] double expected_duration_s(const Touch& touch, const Eigen::Isometry3d& T_world_palm) const;
   /// Draws (and for next-best-touch scores) approaches, recording the
   /// unreachable ones, and appends the chosen touch to `references`; false
   /// when none was reachable.
@@ -207,7 +190,7 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// from the palm's origin, m.
   std::vector<Eigen::Vector3d> p_palm_corners_;
   double hand_radius_m_ = 0.0;
-  /// The palm at the seed posture: the first touch turns from it (its travel height).
+  /// The palm at the seed posture, where the first touch's travel starts.
   Eigen::Isometry3d T_world_palm_start_ = Eigen::Isometry3d::Identity();
   TouchOptions options_;
   std::mt19937_64 generator_;

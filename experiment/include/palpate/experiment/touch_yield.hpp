@@ -8,9 +8,7 @@
 // planner weighs each kind's expected gain by what that kind has revealed
 // in this run so far (the voxels its touches felt anew, over what they were
 // expected to reveal), shrunk toward all kinds' ratio by one touch's weight
-// so that a kind tried once is neither dropped nor trusted (and all kinds'
-// ratio toward 1 by as much, so that a kind tried for nothing ranks below one
-// not tried yet even before anything has been revealed).
+// so that a kind tried once is neither dropped nor trusted.
 
 #include <array>
 
