@@ -167,9 +167,9 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
     case ForceGuard::Action::retreat_done:
       // The reference resumes from where the hand backed off to (a bump in a
       // stroke), unless it ends on a retreat (as touching ends it) or this
-      // retreat is the one that abandons it. The references after an
-      // abandoned one stay where the scene put them: shifted as a touch
-      // shifts them, every later stroke of Exp 1 would miss the object.
+      // retreat is the one that abandons it. The references after one the
+      // retreats' count abandons stay where the scene put them: shifted as a
+      // touch shifts them, every later stroke of Exp 1 would miss the object.
       if (references_.empty()) return;
       if (references_[index_].ends_on_retreat)
         move_on(not_made(), t_s, ReferenceEnd::abandoned);
