@@ -95,6 +95,8 @@ constexpr std::pair<const char*, double TouchOptions::*> kTouchNumbers[] = {
     {"stroke_speed_fraction", &TouchOptions::stroke_speed_fraction},
     {"plunge_fraction", &TouchOptions::plunge_fraction},
     {"plunge_open_s", &TouchOptions::plunge_open_s},
+    {"plunge_turn_rad", &TouchOptions::plunge_turn_rad},
+    {"plunge_turn_speed_fraction", &TouchOptions::plunge_turn_speed_fraction},
 };
 constexpr std::pair<const char*, int TouchOptions::*> kTouchCounts[] = {
     {"max_draws", &TouchOptions::max_draws},

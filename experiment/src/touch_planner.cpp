@@ -302,6 +302,7 @@ TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
   const double tilt = touch.plunge ? 0.0 : options_.max_tilt_rad * unit(generator_);
   const double azimuth = 2.0 * std::numbers::pi * unit(generator_);
   const double yaw = options_.max_yaw_rad * (2.0 * unit(generator_) - 1.0);
+  touch.yaw_rad = yaw;
   touch.direction = Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), -std::cos(tilt));
   const Eigen::Vector3d& a = touch.direction;
   const Eigen::Matrix3d R = palm_facing(a, yaw);
@@ -402,6 +403,42 @@ double TouchPlanner::expected_plunge_gain(const Touch& touch) const {
   return gain;
 }
 
+Eigen::Isometry3d TouchPlanner::turned_about_lead(const Eigen::Isometry3d& T_world_palm, double angle_rad) const {
+  const Eigen::Vector3d& p_palm_lead = plunge_hand_.p_palm_lead;
+  Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
+  turned.linear() = Eigen::AngleAxisd(angle_rad, direction_).toRotationMatrix() * T_world_palm.linear();
+  turned.translation() = T_world_palm * p_palm_lead - turned.linear() * p_palm_lead;
+  return turned;
+}
+
+std::optional<Eigen::Isometry3d> TouchPlanner::reachable_turn(const Eigen::Isometry3d& T_world_palm) const {
+  // The yaw is about the world's up, the turn about the approach (down).
+  const double toward_middle = plunge_yaw_rad_ > 0.0 ? 1.0 : -1.0;
+  for (const double fraction : {1.0, 0.5})
+    for (const double sign : {toward_middle, -toward_middle}) {
+      const Eigen::Isometry3d turned = turned_about_lead(T_world_palm, sign * fraction * options_.plunge_turn_rad);
+      if (reachable(turned)) return turned;
+    }
+  return std::nullopt;
+}
+
+std::vector<control::ArmReference> TouchPlanner::turn(const Eigen::Isometry3d& T_world_palm) {
+  turn_pending_ = false;
+  if (felt_normal_.squaredNorm() == 0.0) return {};  // the open hand touches nothing: nothing to sweep
+  // From where the opening left the palm, in its planned orientation (as a stroke).
+  Eigen::Isometry3d opened = Eigen::Isometry3d::Identity();
+  opened.linear() = R_world_palm_;
+  opened.translation() = T_world_palm.translation();
+  const std::optional<Eigen::Isometry3d> turned = reachable_turn(opened);
+  if (!turned) return {};
+  control::ArmReference reference(*turned);
+  reference.speed_fraction = options_.plunge_turn_speed_fraction;
+  reference.ends_on_retreat = true;
+  R_world_palm_ = turned->linear();
+  turned_ = true;
+  return {reference};
+}
+
 double TouchPlanner::free_descent_m(const Touch& touch) const {
   const Eigen::Matrix3d& R = touch.entry.linear();
   const Eigen::Vector3d& p_palm_lead = hand(touch).p_palm_lead;
@@ -424,7 +461,7 @@ double TouchPlanner::free_descent_m(const Touch& touch) const {
 void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmReference>& references) {
   ++touches_;
   direction_ = touch.direction;
-  R_world_palm_ = touch.entry.linear();
+  R_world_palm_ = R_entry_ = touch.entry.linear();
   plunging_ = touch.plunge;
   const std::size_t first = references.size();
   over_index_ = references_given_ + static_cast<int>(first);
@@ -458,6 +495,8 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
     open.wait_s = options_.plunge_open_s;
     open.ends_on_retreat = true;
     stroke_pending_ = false;
+    turn_pending_ = options_.plunge_turn_rad > 0.0;
+    plunge_yaw_rad_ = touch.yaw_rad;
     return;
   }
   control::ArmReference& press = references.emplace_back(touch.pressed);
@@ -525,6 +564,13 @@ void TouchPlanner::reference_ended(int index, control::ReferenceEnd end, double)
 }
 
 std::vector<control::ArmReference> TouchPlanner::next_references(double t_s, const Eigen::Isometry3d& T_world_palm) {
+  if (turn_pending_) {
+    std::vector<control::ArmReference> references = turn(T_world_palm);
+    if (!references.empty()) {
+      references_given_ += static_cast<int>(references.size());
+      return references;
+    }
+  }
   if (stroke_pending_) {
     std::vector<control::ArmReference> references = stroke(T_world_palm);
     if (!references.empty()) {
@@ -540,26 +586,44 @@ std::vector<control::ArmReference> TouchPlanner::next_references(double t_s, con
   const Eigen::Vector3d lead = back * rest_hand_.p_palm_lead;
   const auto [s_in, s_out] = clip_line_to_box(lead, direction_, box_);
   const double back_m = (s_in <= s_out && s_in < 0.0 ? -s_in : 0.0) + options_.clearance_m;
-  back.translation() -= back_m * direction_;
-  Eigen::Isometry3d up = back;
-  up.translation().z() = std::max(travel_z_m(R_world_palm_, R_world_palm_), back.translation().z());
-  std::vector<control::ArmReference> references{control::ArmReference(back), control::ArmReference(up)};
+  std::vector<control::ArmReference> references;
   if (plunging_) {
     // A plunge's back-off is its rise: the open hand's links trail up the
     // walls to a little below the box's top, where the hand closes again
     // (open, a finger that springs out over a rim hooks it on the way up).
+    // The rise turns too, so that the links sweep the walls on a helix: back
+    // to the descent's orientation after a turn where the opening ended
+    // (reachable: the descent came down so), else as that turn would have.
     const double open_rise_m = std::max(0.0, back_m - options_.clearance_m - kPlungeCloseBelowTop_m);
-    Eigen::Isometry3d risen = Eigen::Isometry3d::Identity();
-    risen.linear() = R_world_palm_;
-    risen.translation() = T_world_palm.translation() - open_rise_m * direction_;
-    control::ArmReference rise(risen);
+    Eigen::Isometry3d risen = back;
+    risen.translation() -= open_rise_m * direction_;
+    if (turned_) {
+      const Eigen::Vector3d& p_palm_lead = plunge_hand_.p_palm_lead;
+      const Eigen::Vector3d lead_risen = risen * p_palm_lead;
+      risen.linear() = R_entry_;
+      risen.translation() = lead_risen - R_entry_ * p_palm_lead;
+    } else if (felt_normal_.squaredNorm() > 0.0 && options_.plunge_turn_rad > 0.0) {
+      risen = reachable_turn(risen).value_or(risen);
+    }
+    turned_ = false;
+    R_world_palm_ = risen.linear();
+    back = risen;
+    control::ArmReference& rise = references.emplace_back(risen);
     rise.speed_fraction = options_.stroke_speed_fraction;
-    control::ArmReference close(risen);
+    control::ArmReference& close = references.emplace_back(risen);
     close.rest_posture = kinematics_.plunge_posture;
     close.wait_s = kPlungeClose_s;
-    for (control::ArmReference& out : references) out.rest_posture = kinematics_.plunge_posture;
-    references.insert(references.begin(), {rise, close});
+    back.translation() -= (back_m - open_rise_m) * direction_;
+  } else {
+    back.translation() -= back_m * direction_;
   }
+  Eigen::Isometry3d up = back;
+  up.translation().z() = std::max(travel_z_m(R_world_palm_, R_world_palm_), back.translation().z());
+  references.emplace_back(back);
+  references.emplace_back(up);
+  if (plunging_)
+    for (std::size_t k = references.size() - 3; k < references.size(); ++k)
+      references[k].rest_posture = kinematics_.plunge_posture;
   const std::size_t up_index = references.size() - 1;
   if (plan_touch(t_s, up, references))  // up as high as the next touch's travel height, so that the hand turns only there
     references[up_index].T_world_palm.translation().z() =

@@ -2,11 +2,14 @@
 // closed finger row, random plunges only, over a region about the opening's
 // middle): the closed hand comes down past the rim, which it was never given,
 // to the inside, the open hand's links feel the inner wall and bottom well
-// below the rim, and the forces stay bounded.
+// below the rim, and the forces stay bounded; the turn after the opening
+// sweeps the open hand's links along the wall.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <set>
 
 #include "palpate/core/cloud_io.hpp"
@@ -17,6 +20,10 @@
 
 namespace palpate::experiment {
 namespace {
+
+// cup4 (data/objects/cup4.yaml): rim top z 0.123, inner radius 0.0675 at
+// the waist to 0.0775; the planner knows none of it.
+constexpr double kRimTop_m = 0.123;
 
 TEST(PlungeEpisode, APlungeEntersTheCupPastItsRimAndFeelsItsInside) {
   const std::filesystem::path dir = testing::fresh_dir("plunge_episode");
@@ -37,9 +44,6 @@ TEST(PlungeEpisode, APlungeEntersTheCupPastItsRimAndFeelsItsInside) {
   for (const RunApproach& approach : approaches) EXPECT_EQ(approach.kind, "plunge");
   EXPECT_EQ(approaches.front().outcome, "touched");
 
-  // cup4 (data/objects/cup4.yaml): rim top z 0.123, inner radius 0.0675 at
-  // the waist to 0.0775; the planner knows none of it.
-  constexpr double kRimTop_m = 0.123;
   const core::TactileCloud cloud = core::read_cloud(result.run_dir / "tactile.ply");
   std::set<int> links_inside;
   int deep = 0;
@@ -57,6 +61,37 @@ TEST(PlungeEpisode, APlungeEntersTheCupPastItsRimAndFeelsItsInside) {
     peak_N = std::max(peak_N, row.max_force_N);
   EXPECT_LT(peak_N, 5.0);
   std::filesystem::remove_all(dir);
+}
+
+/// The 10° sectors of cup4's wall (about its axis) that a run's samples
+/// 3 cm and more below the rim touch.
+int wall_sectors_felt(double turn_rad, const std::string& name) {
+  const std::filesystem::path dir = testing::fresh_dir(name);
+  Scene scene = load_scene(std::filesystem::path(PALPATE_DATA_DIR) / "scenes/exp2-cup4.yaml");
+  scene.exploration->touch.plunge_fraction = 1.0;
+  scene.exploration->touch.plunge_turn_rad = turn_rad;
+  scene.exploration->region->size_m.head<2>().setConstant(0.04);
+  ExploreSettings settings;
+  settings.strategy = "random";
+  settings.budget_s = 12.0;
+  settings.occupancy = false;
+  const ExploreResult result = explore(scene, dir / "run", settings);
+  EXPECT_EQ(result.info.status, "completed") << result.info.error;
+  std::set<int> sectors;
+  for (const core::TactileSample& sample : core::read_cloud(result.run_dir / "tactile.ply").samples) {
+    const Eigen::Vector2d radial = sample.position.head<2>();
+    if (radial.norm() > 0.05 && radial.norm() < 0.078 && sample.position.z() < kRimTop_m - 0.03)
+      sectors.insert(static_cast<int>(std::floor((std::atan2(radial.y(), radial.x()) + std::numbers::pi) / (std::numbers::pi / 18.0))));
+  }
+  std::filesystem::remove_all(dir);
+  return static_cast<int>(sectors.size());
+}
+
+TEST(PlungeEpisode, TheTurnSweepsTheOpenHandsLinksAlongTheWall) {
+  const int still = wall_sectors_felt(0.0, "plunge_unturned"), turned = wall_sectors_felt(0.8, "plunge_turned");
+  // Deep in the cup the arm cannot reach a turned pose: the rise turns
+  // instead (0.8 rad is 4.6 sectors for each link on the wall).
+  EXPECT_GE(turned, still + 2) << still << " sectors without the turn";
 }
 
 }  // namespace

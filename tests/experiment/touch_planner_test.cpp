@@ -7,7 +7,8 @@
 // ends a press short of where the arm can follow; next-best-touch goes
 // where its map holds no felt surface, and chooses fewer plunges where they
 // feel nothing. A plunge comes down with the hand closed until its front
-// meets a floor, opens there and rises.
+// meets a floor, opens there, turns about its approach when it touches
+// something and the arm reaches the turn, and rises turning back.
 
 #include "palpate/experiment/touch_planner.hpp"
 
@@ -142,7 +143,7 @@ TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesA
   EXPECT_EQ(touches.next_references(6.0, next[5].T_world_palm).size(), 6u);
 }
 
-TEST_F(TouchPlannerTest, APlungeComesDownClosedUntilItsFrontMeetsAFloorOpensThereAndRisesAtStrokeSpeed) {
+TEST_F(TouchPlannerTest, APlungeComesDownClosedUntilItsFrontMeetsAFloorOpensTurnsAndRisesAtStrokeSpeed) {
   TouchOptions plunging;
   plunging.plunge_fraction = 1.0;
   Eigen::VectorXd closed = q;  // index and ring turned toward the middle finger
@@ -179,15 +180,43 @@ TEST_F(TouchPlannerTest, APlungeComesDownClosedUntilItsFrontMeetsAFloorOpensTher
 
   touches.reference_ended(2, control::ReferenceEnd::touched, 3.0);
   EXPECT_EQ(touches.approaches().back().outcome, "touched");
+  // The open hand touches a wall: it turns about the approach through the
+  // closed hand's front, which stays where it is, toward the middle of the
+  // yaws drawn, from where the opening left the palm.
+  std::vector<core::Contact> felt(1);
+  felt[0].link = tactile_links.front();
+  felt[0].force_N = 0.5;
+  felt[0].normal = Eigen::Vector3d::UnitX();
+  const std::vector<Eigen::Isometry3d> far(robot.links.size(), Eigen::Isometry3d(Eigen::Translation3d(10, 10, 10)));
+  touches.record({4.0, felt, far, -1});
+  Eigen::Isometry3d opened = first[3].T_world_palm;
+  opened.translation().z() = box.min().z() + 0.12;
+  const std::vector<control::ArmReference> turn = touches.next_references(4.5, opened);
+  ASSERT_EQ(turn.size(), 1u);
+  const Eigen::Isometry3d& turned = turn[0].T_world_palm;
+  EXPECT_EQ(turn[0].rest_posture.size(), 0);
+  EXPECT_TRUE(turn[0].ends_on_retreat);
+  EXPECT_DOUBLE_EQ(turn[0].speed_fraction, plunging.plunge_turn_speed_fraction);
+  const Eigen::AngleAxisd turning(turned.linear() * opened.linear().transpose());
+  EXPECT_NEAR(turning.angle(), plunging.plunge_turn_rad, 1e-9);
+  EXPECT_NEAR(std::abs(turning.axis().z()), 1.0, 1e-9);
+  EXPECT_NEAR((turned * first[2].p_palm_front - opened * first[2].p_palm_front).norm(), 0.0, 1e-9);
+  const auto yaw = [](const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); };
+  EXPECT_LT(std::abs(yaw(turned.linear())), std::max(std::abs(yaw(opened.linear())), plunging.plunge_turn_rad) + 1e-9);
+
   // No stroke: the rise back up the line, open, at the stroke's speed, to
-  // 3 cm short of leaving the box; there the hand closes (a finger sprung
-  // out over a rim would hook it), and leaves closed.
-  Eigen::Isometry3d T_world_palm = first[3].T_world_palm;
-  T_world_palm.translation().z() = box.min().z() + 0.12;
-  const std::vector<control::ArmReference> next = touches.next_references(5.0, T_world_palm);
+  // 3 cm short of leaving the box, turning back to the descent's
+  // orientation about the front; there the hand closes (a finger sprung out
+  // over a rim would hook it), and leaves closed.
+  const std::vector<control::ArmReference> next = touches.next_references(5.0, turned);
   ASSERT_GE(next.size(), 8u);
-  for (int k = 0; k < 3; ++k)
-    EXPECT_NEAR((next[k].T_world_palm.translation() - T_world_palm.translation()).head<2>().norm(), 0.0, 1e-12);
+  EXPECT_TRUE(next[0].T_world_palm.linear().isApprox(opened.linear(), 1e-12));
+  EXPECT_NEAR((next[0].T_world_palm * first[2].p_palm_front - turned * first[2].p_palm_front).head<2>().norm(), 0.0,
+              1e-9);
+  for (int k = 1; k < 3; ++k) {
+    EXPECT_NEAR((next[k].T_world_palm.translation() - next[0].T_world_palm.translation()).head<2>().norm(), 0.0, 1e-12);
+    EXPECT_TRUE(next[k].T_world_palm.linear().isApprox(opened.linear(), 1e-12)) << k;
+  }
   EXPECT_EQ(next[0].rest_posture.size(), 0);
   EXPECT_DOUBLE_EQ(next[0].speed_fraction, plunging.stroke_speed_fraction);
   // As clear of the box as the entry, by the open hand's reach (within a centimetre of the closed one's).
@@ -200,6 +229,44 @@ TEST_F(TouchPlannerTest, APlungeComesDownClosedUntilItsFrontMeetsAFloorOpensTher
   for (int k = 1; k < 4; ++k) EXPECT_TRUE(next[k].rest_posture.isApprox(closed)) << k;
   EXPECT_DOUBLE_EQ(next[3].speed_fraction, 1.0);
   EXPECT_TRUE(next[4].rest_posture.isApprox(closed)) << "the next plunge's travel, closed";
+}
+
+TEST_F(TouchPlannerTest, APlungeDoesNotTurnWhereItsOpenHandTouchesNothingOrWhereNoTurnIsReachable) {
+  TouchOptions plunging;
+  plunging.plunge_fraction = 1.0;
+  Eigen::VectorXd closed = q;
+  for (int d = 0; d < robot.num_dofs(); ++d) {
+    if (robot.dof_joint(d).name == "index_joint_0") closed[d] = -0.45;
+    if (robot.dof_joint(d).name == "ring_joint_0") closed[d] = 0.45;
+  }
+  std::vector<int> tactile_links;
+  for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
+  const TouchKinematics kinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, closed};
+  // Nothing felt where the opening ends: straight to the rise, unturned.
+  {
+    TouchPlanner touches(TouchChoice::random, region, kinematics, tactile_links, 1, plunging);
+    const std::vector<control::ArmReference> first = touches.first_references();
+    ASSERT_EQ(first.size(), 4u);
+    const std::vector<control::ArmReference> next = touches.next_references(5.0, first[3].T_world_palm);
+    ASSERT_GE(next.size(), 8u);
+    EXPECT_TRUE(next[0].T_world_palm.linear().isApprox(first[3].T_world_palm.linear(), 1e-12));
+  }
+  // Felt, but every turned pose out of the arm's reach (the opening ended
+  // 1.5 m out): no turn where it opened, none in the rise.
+  {
+    TouchPlanner touches(TouchChoice::random, region, kinematics, tactile_links, 1, plunging);
+    const std::vector<control::ArmReference> first = touches.first_references();
+    std::vector<core::Contact> felt(1);
+    felt[0].link = tactile_links.front();
+    felt[0].force_N = 0.5;
+    felt[0].normal = Eigen::Vector3d::UnitX();
+    touches.record({4.0, felt, std::vector<Eigen::Isometry3d>(robot.links.size(), Eigen::Isometry3d(Eigen::Translation3d(10, 10, 10))), -1});
+    Eigen::Isometry3d out_of_reach = first[3].T_world_palm;
+    out_of_reach.translation().x() += 1.5;
+    const std::vector<control::ArmReference> rise = touches.next_references(4.5, out_of_reach);
+    ASSERT_GE(rise.size(), 8u) << "no turn: the rise comes next";
+    EXPECT_TRUE(rise[0].T_world_palm.linear().isApprox(first[3].T_world_palm.linear(), 1e-12));
+  }
 }
 
 TEST_F(TouchPlannerTest, TiltedApproachesRunIntoTheRegionAlongThePalmNormal) {

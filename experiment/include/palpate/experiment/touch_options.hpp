@@ -39,6 +39,12 @@ struct TouchOptions {
   double plunge_fraction = 0.3;
   /// How long a plunge waits where it touched while the hand opens, s; ≥ 0.
   double plunge_open_s = 1.5;
+  /// After opening on something, a plunge turns the hand this far about its
+  /// approach (about the lead), so that the links pressed on the walls sweep
+  /// them as Exp 2's quarter turn does, rad; in [0, π]; 0: no turn. The turn
+  /// runs at plunge_turn_speed_fraction of the arm's angular speed.
+  double plunge_turn_rad = 0.8;
+  double plunge_turn_speed_fraction = 0.5;
 
   /// Throws core::OptionError naming the bad field ("TouchOptions::stroke_m").
   void validate() const;

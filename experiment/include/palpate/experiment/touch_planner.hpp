@@ -41,10 +41,14 @@
 // (the finger row closed), the closed hand's lowest point over the drawn
 // point, until the first contact (a cup's bottom, or whatever the closed hand
 // does not fit into); there the hand opens to its rest posture and waits
-// (plunge_open_s), so that its links spread against the walls around it, and
-// the back-off then rises along the line at the stroke's speed with the hand
-// open, its links trailing up the walls, to a little below the region's top,
-// where the hand closes again before it leaves. next-best-touch scores a plunge by
+// (plunge_open_s), so that its links spread against the walls around it,
+// turns about its approach (plunge_turn_rad, planned where the opening
+// ended, toward the middle of the yaws drawn, or the other way where the arm
+// cannot reach that, or half as far), so that they sweep the walls as Exp 2's
+// turn does, and the back-off then rises along
+// the line at the stroke's speed with the hand open, its links trailing up
+// the walls, to a little below the region's top, where the hand closes
+// again before it leaves. next-best-touch scores a plunge by
 // the closed hand's rays down and, at three depths down to the first felt
 // surface below it, rays out from the closed hand to where the open hand's
 // links reach.
@@ -131,6 +135,8 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
     Eigen::Isometry3d over, entry, bottom, pressed;
     Eigen::Vector3d direction;
     bool plunge = false;
+    /// The palm's yaw about the approach as drawn, rad.
+    double yaw_rad = 0.0;
   };
   /// Where the hand is, in the palm frame at the seed posture or, for
   /// plunges, at the plunge posture.
@@ -178,6 +184,17 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// The stroke from T_world_palm; empty when the last step felt nothing or
   /// no part of it is reachable.
   [[nodiscard]] std::vector<control::ArmReference> stroke(const Eigen::Isometry3d& T_world_palm);
+  /// A plunge's turn from where its opening left the palm (T_world_palm):
+  /// plunge_turn_rad toward the middle of the yaws drawn, or the other way,
+  /// or half as far, whichever the arm reaches first; empty when the last
+  /// step felt nothing or none is reachable.
+  [[nodiscard]] std::vector<control::ArmReference> turn(const Eigen::Isometry3d& T_world_palm);
+  /// T_world_palm turned by angle_rad about the approach through the closed
+  /// hand's lead point.
+  [[nodiscard]] Eigen::Isometry3d turned_about_lead(const Eigen::Isometry3d& T_world_palm, double angle_rad) const;
+  /// T_world_palm turned by plunge_turn_rad, toward the middle of the yaws
+  /// drawn or the other way, or half as far: the first the arm reaches.
+  [[nodiscard]] std::optional<Eigen::Isometry3d> reachable_turn(const Eigen::Isometry3d& T_world_palm) const;
 
   TouchChoice choice_;
   Eigen::AlignedBox3d box_;
@@ -205,10 +222,18 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// The current touch's approach direction and palm orientation, for its back-off.
   Eigen::Vector3d direction_ = -Eigen::Vector3d::UnitZ();
   Eigen::Matrix3d R_world_palm_ = Eigen::Matrix3d::Identity();
+  /// The current touch's orientation at its entry.
+  Eigen::Matrix3d R_entry_ = Eigen::Matrix3d::Identity();
   /// The press has ended (or will) and the stroke is still to be planned.
   bool stroke_pending_ = false;
-  /// The current touch is a plunge: its back-off is its rise.
+  /// The current touch is a plunge: its back-off is its rise. Its opening
+  /// has ended (or will) and its turn is still to be planned, from the yaw
+  /// it was drawn with.
   bool plunging_ = false;
+  bool turn_pending_ = false;
+  double plunge_yaw_rad_ = 0.0;
+  /// The plunge turned where its opening ended.
+  bool turned_ = false;
   /// Force-weighted mean normal of the last step's contacts; zero without.
   Eigen::Vector3d felt_normal_ = Eigen::Vector3d::Zero();
   /// next-best-touch's weights of each kind's expected gain; the current
