@@ -302,7 +302,6 @@ TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
   const double tilt = touch.plunge ? 0.0 : options_.max_tilt_rad * unit(generator_);
   const double azimuth = 2.0 * std::numbers::pi * unit(generator_);
   const double yaw = options_.max_yaw_rad * (2.0 * unit(generator_) - 1.0);
-  touch.yaw_rad = yaw;
   touch.direction = Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), -std::cos(tilt));
   const Eigen::Vector3d& a = touch.direction;
   const Eigen::Matrix3d R = palm_facing(a, yaw);
@@ -403,20 +402,26 @@ double TouchPlanner::expected_plunge_gain(const Touch& touch) const {
   return gain;
 }
 
-Eigen::Isometry3d TouchPlanner::turned_about_lead(const Eigen::Isometry3d& T_world_palm, double angle_rad) const {
+Eigen::Isometry3d TouchPlanner::oriented_about_lead(const Eigen::Isometry3d& T_world_palm,
+                                                     const Eigen::Matrix3d& R_world_palm) const {
   const Eigen::Vector3d& p_palm_lead = plunge_hand_.p_palm_lead;
   Eigen::Isometry3d turned = Eigen::Isometry3d::Identity();
-  turned.linear() = Eigen::AngleAxisd(angle_rad, direction_).toRotationMatrix() * T_world_palm.linear();
-  turned.translation() = T_world_palm * p_palm_lead - turned.linear() * p_palm_lead;
+  turned.linear() = R_world_palm;
+  turned.translation() = T_world_palm * p_palm_lead - R_world_palm * p_palm_lead;
   return turned;
 }
 
 std::optional<Eigen::Isometry3d> TouchPlanner::reachable_turn(const Eigen::Isometry3d& T_world_palm) const {
-  // The yaw is about the world's up, the turn about the approach (down).
-  const double toward_middle = plunge_yaw_rad_ > 0.0 ? 1.0 : -1.0;
+  // A plunge comes straight down, its palm yawed about the world's up from
+  // palm_facing's (x along the world's); the turn is about the approach (down).
+  const double yaw_rad = std::atan2(R_entry_(1, 0), R_entry_(0, 0));
+  const double toward_middle = yaw_rad > 0.0 ? 1.0 : -1.0;
   for (const double fraction : {1.0, 0.5})
     for (const double sign : {toward_middle, -toward_middle}) {
-      const Eigen::Isometry3d turned = turned_about_lead(T_world_palm, sign * fraction * options_.plunge_turn_rad);
+      const Eigen::Matrix3d R_turned =
+          Eigen::AngleAxisd(sign * fraction * options_.plunge_turn_rad, direction_).toRotationMatrix() *
+          T_world_palm.linear();
+      const Eigen::Isometry3d turned = oriented_about_lead(T_world_palm, R_turned);
       if (reachable(turned)) return turned;
     }
   return std::nullopt;
@@ -496,7 +501,6 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
     open.ends_on_retreat = true;
     stroke_pending_ = false;
     turn_pending_ = options_.plunge_turn_rad > 0.0;
-    plunge_yaw_rad_ = touch.yaw_rad;
     return;
   }
   control::ArmReference& press = references.emplace_back(touch.pressed);
@@ -598,10 +602,7 @@ std::vector<control::ArmReference> TouchPlanner::next_references(double t_s, con
     Eigen::Isometry3d risen = back;
     risen.translation() -= open_rise_m * direction_;
     if (turned_) {
-      const Eigen::Vector3d& p_palm_lead = plunge_hand_.p_palm_lead;
-      const Eigen::Vector3d lead_risen = risen * p_palm_lead;
-      risen.linear() = R_entry_;
-      risen.translation() = lead_risen - R_entry_ * p_palm_lead;
+      risen = oriented_about_lead(risen, R_entry_);
     } else if (felt_normal_.squaredNorm() > 0.0 && options_.plunge_turn_rad > 0.0) {
       risen = reachable_turn(risen).value_or(risen);
     }

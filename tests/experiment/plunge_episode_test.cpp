@@ -25,19 +25,25 @@ namespace {
 // the waist to 0.0775; the planner knows none of it.
 constexpr double kRimTop_m = 0.123;
 
-TEST(PlungeEpisode, APlungeEntersTheCupPastItsRimAndFeelsItsInside) {
-  const std::filesystem::path dir = testing::fresh_dir("plunge_episode");
+/// 12 s of random plunges only into cup4, over 4 cm about its axis: every
+/// plunge fits the opening (0.155 m; the waist 0.135 m).
+ExploreResult plunge_into_cup4(const std::filesystem::path& dir, double turn_rad) {
   Scene scene = load_scene(std::filesystem::path(PALPATE_DATA_DIR) / "scenes/exp2-cup4.yaml");
-  ASSERT_TRUE(scene.exploration);
-  ASSERT_FALSE(scene.exploration->plunge_posture.empty());
-  scene.exploration->touch.plunge_fraction = 1.0;
-  // 4 cm about the axis: every plunge fits the opening (0.155 m; the waist 0.135 m).
-  scene.exploration->region->size_m.head<2>().setConstant(0.04);
+  Scene::Exploration& exploring = scene.exploration.value();  // throws without one: the test fails
+  EXPECT_FALSE(exploring.plunge_posture.empty());
+  exploring.touch.plunge_fraction = 1.0;
+  exploring.touch.plunge_turn_rad = turn_rad;
+  exploring.region.value().size_m.head<2>().setConstant(0.04);
   ExploreSettings settings;
   settings.strategy = "random";
   settings.budget_s = 12.0;
   settings.occupancy = false;
-  const ExploreResult result = explore(scene, dir / "run", settings);
+  return explore(scene, dir / "run", settings);
+}
+
+TEST(PlungeEpisode, APlungeEntersTheCupPastItsRimAndFeelsItsInside) {
+  const std::filesystem::path dir = testing::fresh_dir("plunge_episode");
+  const ExploreResult result = plunge_into_cup4(dir, TouchOptions{}.plunge_turn_rad);
   ASSERT_EQ(result.info.status, "completed") << result.info.error;
   const std::vector<RunApproach>& approaches = read_run_record(result.run_dir / "run.json").approaches;
   ASSERT_FALSE(approaches.empty());
@@ -67,15 +73,7 @@ TEST(PlungeEpisode, APlungeEntersTheCupPastItsRimAndFeelsItsInside) {
 /// 3 cm and more below the rim touch.
 int wall_sectors_felt(double turn_rad, const std::string& name) {
   const std::filesystem::path dir = testing::fresh_dir(name);
-  Scene scene = load_scene(std::filesystem::path(PALPATE_DATA_DIR) / "scenes/exp2-cup4.yaml");
-  scene.exploration->touch.plunge_fraction = 1.0;
-  scene.exploration->touch.plunge_turn_rad = turn_rad;
-  scene.exploration->region->size_m.head<2>().setConstant(0.04);
-  ExploreSettings settings;
-  settings.strategy = "random";
-  settings.budget_s = 12.0;
-  settings.occupancy = false;
-  const ExploreResult result = explore(scene, dir / "run", settings);
+  const ExploreResult result = plunge_into_cup4(dir, turn_rad);
   EXPECT_EQ(result.info.status, "completed") << result.info.error;
   std::set<int> sectors;
   for (const core::TactileSample& sample : core::read_cloud(result.run_dir / "tactile.ply").samples) {

@@ -29,11 +29,33 @@ const std::filesystem::path kScene = std::filesystem::path(PALPATE_DATA_DIR) / "
 class TouchPlannerTest : public ::testing::Test {
  protected:
   TouchPlanner planner(TouchChoice choice, std::uint64_t seed, const Scene::Region& region,
-                       const TouchOptions& options = {}) const {
-    std::vector<int> tactile_links;
-    for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
-    return TouchPlanner(choice, region, TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, {}},
-                        tactile_links, seed, options);
+                       const TouchOptions& options = {}, const Eigen::VectorXd& plunge_posture = {}) const {
+    return TouchPlanner(choice, region,
+                        TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, plunge_posture},
+                        tactile_links(), seed, options);
+  }
+  std::vector<int> tactile_links() const {
+    std::vector<int> links;
+    for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) links.push_back(surface.link);
+    return links;
+  }
+  /// The seed posture with index and ring turned toward the middle finger.
+  Eigen::VectorXd closed_row() const {
+    Eigen::VectorXd closed = q;
+    for (int d = 0; d < robot.num_dofs(); ++d) {
+      if (robot.dof_joint(d).name == "index_joint_0") closed[d] = -0.45;
+      if (robot.dof_joint(d).name == "ring_joint_0") closed[d] = 0.45;
+    }
+    return closed;
+  }
+  /// A step in which one tactile link presses a wall (normal across the
+  /// world's z), every link far from the region.
+  void feel_wall(TouchPlanner& touches, double t_s) const {
+    std::vector<core::Contact> felt(1);
+    felt[0].link = tactile_links().front();
+    felt[0].force_N = 0.5;
+    felt[0].normal = Eigen::Vector3d::UnitX();
+    touches.record({t_s, felt, std::vector<Eigen::Isometry3d>(robot.links.size(), Eigen::Isometry3d(Eigen::Translation3d(10, 10, 10))), -1});
   }
   Scene scene = load_scene(kScene);
   sim::RobotModel robot = build_scene_robot(scene);
@@ -146,16 +168,8 @@ TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesA
 TEST_F(TouchPlannerTest, APlungeComesDownClosedUntilItsFrontMeetsAFloorOpensTurnsAndRisesAtStrokeSpeed) {
   TouchOptions plunging;
   plunging.plunge_fraction = 1.0;
-  Eigen::VectorXd closed = q;  // index and ring turned toward the middle finger
-  for (int d = 0; d < robot.num_dofs(); ++d) {
-    if (robot.dof_joint(d).name == "index_joint_0") closed[d] = -0.45;
-    if (robot.dof_joint(d).name == "ring_joint_0") closed[d] = 0.45;
-  }
-  std::vector<int> tactile_links;
-  for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
-  TouchPlanner touches(TouchChoice::random, region,
-                       TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, closed},
-                       tactile_links, 1, plunging);
+  const Eigen::VectorXd closed = closed_row();
+  TouchPlanner touches = planner(TouchChoice::random, 1, region, plunging, closed);
   const std::vector<control::ArmReference> first = touches.first_references();
   // Over, entry, the descent (nothing swept yet: all of it slow) and the opening.
   ASSERT_EQ(first.size(), 4u);
@@ -183,12 +197,7 @@ TEST_F(TouchPlannerTest, APlungeComesDownClosedUntilItsFrontMeetsAFloorOpensTurn
   // The open hand touches a wall: it turns about the approach through the
   // closed hand's front, which stays where it is, toward the middle of the
   // yaws drawn, from where the opening left the palm.
-  std::vector<core::Contact> felt(1);
-  felt[0].link = tactile_links.front();
-  felt[0].force_N = 0.5;
-  felt[0].normal = Eigen::Vector3d::UnitX();
-  const std::vector<Eigen::Isometry3d> far(robot.links.size(), Eigen::Isometry3d(Eigen::Translation3d(10, 10, 10)));
-  touches.record({4.0, felt, far, -1});
+  feel_wall(touches, 4.0);
   Eigen::Isometry3d opened = first[3].T_world_palm;
   opened.translation().z() = box.min().z() + 0.12;
   const std::vector<control::ArmReference> turn = touches.next_references(4.5, opened);
@@ -234,17 +243,9 @@ TEST_F(TouchPlannerTest, APlungeComesDownClosedUntilItsFrontMeetsAFloorOpensTurn
 TEST_F(TouchPlannerTest, APlungeDoesNotTurnWhereItsOpenHandTouchesNothingOrWhereNoTurnIsReachable) {
   TouchOptions plunging;
   plunging.plunge_fraction = 1.0;
-  Eigen::VectorXd closed = q;
-  for (int d = 0; d < robot.num_dofs(); ++d) {
-    if (robot.dof_joint(d).name == "index_joint_0") closed[d] = -0.45;
-    if (robot.dof_joint(d).name == "ring_joint_0") closed[d] = 0.45;
-  }
-  std::vector<int> tactile_links;
-  for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
-  const TouchKinematics kinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, closed};
   // Nothing felt where the opening ends: straight to the rise, unturned.
   {
-    TouchPlanner touches(TouchChoice::random, region, kinematics, tactile_links, 1, plunging);
+    TouchPlanner touches = planner(TouchChoice::random, 1, region, plunging, closed_row());
     const std::vector<control::ArmReference> first = touches.first_references();
     ASSERT_EQ(first.size(), 4u);
     const std::vector<control::ArmReference> next = touches.next_references(5.0, first[3].T_world_palm);
@@ -254,17 +255,24 @@ TEST_F(TouchPlannerTest, APlungeDoesNotTurnWhereItsOpenHandTouchesNothingOrWhere
   // Felt, but every turned pose out of the arm's reach (the opening ended
   // 1.5 m out): no turn where it opened, none in the rise.
   {
-    TouchPlanner touches(TouchChoice::random, region, kinematics, tactile_links, 1, plunging);
+    TouchPlanner touches = planner(TouchChoice::random, 1, region, plunging, closed_row());
     const std::vector<control::ArmReference> first = touches.first_references();
-    std::vector<core::Contact> felt(1);
-    felt[0].link = tactile_links.front();
-    felt[0].force_N = 0.5;
-    felt[0].normal = Eigen::Vector3d::UnitX();
-    touches.record({4.0, felt, std::vector<Eigen::Isometry3d>(robot.links.size(), Eigen::Isometry3d(Eigen::Translation3d(10, 10, 10))), -1});
+    feel_wall(touches, 4.0);
     Eigen::Isometry3d out_of_reach = first[3].T_world_palm;
     out_of_reach.translation().x() += 1.5;
     const std::vector<control::ArmReference> rise = touches.next_references(4.5, out_of_reach);
     ASSERT_GE(rise.size(), 8u) << "no turn: the rise comes next";
+    EXPECT_TRUE(rise[0].T_world_palm.linear().isApprox(first[3].T_world_palm.linear(), 1e-12));
+  }
+  // Felt, within reach, but no turn asked for (plunge_turn_rad 0).
+  {
+    TouchOptions unturned = plunging;
+    unturned.plunge_turn_rad = 0.0;
+    TouchPlanner touches = planner(TouchChoice::random, 1, region, unturned, closed_row());
+    const std::vector<control::ArmReference> first = touches.first_references();
+    feel_wall(touches, 4.0);
+    const std::vector<control::ArmReference> rise = touches.next_references(4.5, first[3].T_world_palm);
+    ASSERT_GE(rise.size(), 8u);
     EXPECT_TRUE(rise[0].T_world_palm.linear().isApprox(first[3].T_world_palm.linear(), 1e-12));
   }
 }
@@ -392,20 +400,12 @@ TEST_F(TouchPlannerTest, NextBestTouchChoosesFewerPlungesWherePlungesFeelNothing
   plunging.plunge_fraction = 0.5;
   plunging.candidates = 20;
   ASSERT_NEAR(region.size_m.x(), 0.24, 1e-9) << "a floor of 24 x 24 voxels to feel";
-  Eigen::VectorXd closed = q;
-  for (int d = 0; d < robot.num_dofs(); ++d) {
-    if (robot.dof_joint(d).name == "index_joint_0") closed[d] = -0.45;
-    if (robot.dof_joint(d).name == "ring_joint_0") closed[d] = 0.45;
-  }
-  std::vector<int> tactile_links;
-  for (const geometry::LinkPrimitive& surface : layout.tactile_surfaces) tactile_links.push_back(surface.link);
+  const std::vector<int> links = tactile_links();
   const std::vector<Eigen::Isometry3d> T_world_link(robot.links.size(), Eigen::Isometry3d::Identity());
   // Plunges chosen among the touches after the first few, when every touch
   // feels a new row of the region's floor, or only the touches (not plunges) do.
   const auto late_plunges = [&](bool plunges_feel) {
-    TouchPlanner touches(TouchChoice::next_best, region,
-                         TouchKinematics{robot, scene.T_world_base, layout.palm_link, layout.first_hand_dof, q, closed},
-                         tactile_links, 1, plunging);
+    TouchPlanner touches = planner(TouchChoice::next_best, 1, region, plunging, closed_row());
     std::vector<control::ArmReference> batch = touches.first_references();
     int index = 0, begun = 0, plunges = 0;
     std::size_t drawn = 0;
@@ -420,7 +420,7 @@ TEST_F(TouchPlannerTest, NextBestTouchChoosesFewerPlungesWherePlungesFeelNothing
         if (!plunge || plunges_feel) {
           std::vector<core::Contact> row(10);
           for (int c = 0; c < 10; ++c) {
-            row[c].link = tactile_links.front();
+            row[c].link = links.front();
             row[c].force_N = 0.5;
             row[c].normal = Eigen::Vector3d::UnitZ();
             // A voxel of the floor (1 cm, at its centre) no touch has felt before.

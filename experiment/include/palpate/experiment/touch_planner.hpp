@@ -135,8 +135,6 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
     Eigen::Isometry3d over, entry, bottom, pressed;
     Eigen::Vector3d direction;
     bool plunge = false;
-    /// The palm's yaw about the approach as drawn, rad.
-    double yaw_rad = 0.0;
   };
   /// Where the hand is, in the palm frame at the seed posture or, for
   /// plunges, at the plunge posture.
@@ -189,9 +187,10 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// or half as far, whichever the arm reaches first; empty when the last
   /// step felt nothing or none is reachable.
   [[nodiscard]] std::vector<control::ArmReference> turn(const Eigen::Isometry3d& T_world_palm);
-  /// T_world_palm turned by angle_rad about the approach through the closed
-  /// hand's lead point.
-  [[nodiscard]] Eigen::Isometry3d turned_about_lead(const Eigen::Isometry3d& T_world_palm, double angle_rad) const;
+  /// T_world_palm in the orientation R_world_palm, turned about the closed
+  /// hand's lead point (which stays where it is).
+  [[nodiscard]] Eigen::Isometry3d oriented_about_lead(const Eigen::Isometry3d& T_world_palm,
+                                                      const Eigen::Matrix3d& R_world_palm) const;
   /// T_world_palm turned by plunge_turn_rad, toward the middle of the yaws
   /// drawn or the other way, or half as far: the first the arm reaches.
   [[nodiscard]] std::optional<Eigen::Isometry3d> reachable_turn(const Eigen::Isometry3d& T_world_palm) const;
@@ -227,11 +226,9 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// The press has ended (or will) and the stroke is still to be planned.
   bool stroke_pending_ = false;
   /// The current touch is a plunge: its back-off is its rise. Its opening
-  /// has ended (or will) and its turn is still to be planned, from the yaw
-  /// it was drawn with.
+  /// has ended (or will) and its turn is still to be planned.
   bool plunging_ = false;
   bool turn_pending_ = false;
-  double plunge_yaw_rad_ = 0.0;
   /// The plunge turned where its opening ended.
   bool turned_ = false;
   /// Force-weighted mean normal of the last step's contacts; zero without.
