@@ -114,8 +114,8 @@ class RecordReader {
       // Records written before plunges have no kind: every approach was a touch.
       if (approaches[i].contains("kind")) {
         approach.kind = get<std::string>(approaches[i], "kind", path + ".kind");
-        if (approach.kind != "touch" && approach.kind != "plunge")
-          throw core::InputError(file_, path + ".kind: expected touch or plunge, got '" + approach.kind + "'");
+        if (approach.kind != "touch" && approach.kind != "plunge" && approach.kind != "side")
+          throw core::InputError(file_, path + ".kind: expected touch, plunge or side, got '" + approach.kind + "'");
       }
       record.approaches.push_back(std::move(approach));
     }

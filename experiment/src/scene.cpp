@@ -94,6 +94,7 @@ constexpr std::pair<const char*, double TouchOptions::*> kTouchNumbers[] = {
     {"press_speed_fraction", &TouchOptions::press_speed_fraction},
     {"stroke_speed_fraction", &TouchOptions::stroke_speed_fraction},
     {"plunge_fraction", &TouchOptions::plunge_fraction},
+    {"side_fraction", &TouchOptions::side_fraction},
     {"plunge_open_s", &TouchOptions::plunge_open_s},
     {"plunge_turn_rad", &TouchOptions::plunge_turn_rad},
     {"plunge_turn_speed_fraction", &TouchOptions::plunge_turn_speed_fraction},

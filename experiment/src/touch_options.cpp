@@ -24,6 +24,7 @@ void TouchOptions::validate() const {
   core::require(stroke_speed_fraction > 0.0 && stroke_speed_fraction <= 1.0, "TouchOptions::stroke_speed_fraction",
                 "must be in (0, 1], got " + core::format_number(stroke_speed_fraction));
   core::require_in_range(plunge_fraction, 0.0, 1.0, "TouchOptions::plunge_fraction");
+  core::require_in_range(side_fraction, 0.0, 1.0, "TouchOptions::side_fraction");
   core::require_non_negative(plunge_open_s, "TouchOptions::plunge_open_s");
   core::require_in_range(plunge_turn_rad, 0.0, std::numbers::pi, "TouchOptions::plunge_turn_rad");
   core::require(plunge_turn_speed_fraction > 0.0 && plunge_turn_speed_fraction <= 1.0,

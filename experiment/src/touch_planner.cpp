@@ -43,60 +43,81 @@ constexpr double kPlungeClose_s = 1.0;
 /// between two of them is not missed.
 constexpr int kLeastOutlinePoints = 8;
 
+const char* kind_name(int kind) {
+  static constexpr const char* kNames[] = {"touch", "plunge", "side"};
+  return kNames[kind];
+}
+
 std::mt19937_64 touch_generator(std::uint64_t seed) {
   std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), kTouchStream};
   return std::mt19937_64(sequence);
 }
 
-/// At the seed posture, in the palm frame: how far the hand's collision
-/// shapes (their bounding boxes' corners) reach along +z and from the
-/// palm's origin, and where the tactile shapes lie: those that reach within
-/// `press_m` of the lowest (the links a touch presses onto a flat surface)
-/// give the hand's centre, all of them the rays.
+/// The axes of a hand's lead frame in the palm frame: across (u, v), the
+/// way the hand leads (w = u × v), and the way a stroke pulls it back.
+struct LeadAxes {
+  Eigen::Vector3d u, v, w, back;
+};
+/// A touch and a plunge lead with the fingers (the palm's z) and stroke
+/// back toward the palm's −x; a side touch leads with the palm's face (its
+/// x: the fingers curl toward +x) and strokes up its hanging fingers (−z).
+const LeadAxes kFingersLead{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
+                            -Eigen::Vector3d::UnitX()};
+const LeadAxes kFaceLead{Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(),
+                         -Eigen::Vector3d::UnitZ()};
+
+/// At the seed posture, in the lead frame (`LeadAxes` about the palm's
+/// origin): how far the hand's collision shapes (their bounding boxes'
+/// corners) reach along the lead (+z here) and from the palm's origin, and
+/// where the tactile shapes lie: those that reach within `press_m` of the
+/// foremost (the links a touch presses onto a flat surface) give the hand's
+/// centre, all of them the rays.
 struct HandExtent {
   double reach_m = 0.0;
   double radius_m = 0.0;
   Eigen::Isometry3d T_world_palm = Eigen::Isometry3d::Identity();
-  std::vector<Eigen::Vector3d> p_palm_corners;
-  Eigen::Vector3d p_palm_pressed_center = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> p_corners;
+  Eigen::Vector3d p_pressed_center = Eigen::Vector3d::Zero();
   /// Under each tactile shape's centre, at its lowest reach.
-  std::vector<Eigen::Vector3d> p_palm_tactile_bottoms;
+  std::vector<Eigen::Vector3d> p_tactile_bottoms;
   /// The middle of the pressed tactile shapes' extent across the palm, and
   /// the farthest of their corners from it, m: the outline of the part of the
   /// hand that goes first into an opening.
-  Eigen::Vector2d p_palm_footprint_center = Eigen::Vector2d::Zero();
+  Eigen::Vector2d p_footprint_center = Eigen::Vector2d::Zero();
   double footprint_radius_m = 0.0;
 };
 
 HandExtent measure_hand(const TouchKinematics& kinematics, const Eigen::VectorXd& q,
-                        const std::vector<int>& tactile_links, double press_m) {
+                        const std::vector<int>& tactile_links, double press_m, const LeadAxes& axes) {
   sim::MultibodyDynamics dynamics(kinematics.robot, kinematics.T_world_base, Eigen::Vector3d::Zero());
   dynamics.set_state(q, Eigen::VectorXd::Zero(q.size()));
-  const Eigen::Isometry3d T_palm_world = dynamics.link_pose(kinematics.palm_link).inverse();
+  Eigen::Matrix3d R_lead_palm;
+  R_lead_palm << axes.u.transpose(), axes.v.transpose(), axes.w.transpose();
+  const Eigen::Isometry3d T_lead_world = Eigen::Isometry3d(R_lead_palm) * dynamics.link_pose(kinematics.palm_link).inverse();
   HandExtent extent;
   extent.T_world_palm = dynamics.link_pose(kinematics.palm_link);
   struct Shape {
-    Eigen::Vector3d p_palm_center;
+    Eigen::Vector3d p_center;
     double reach_m;
     bool tactile;
-    std::vector<Eigen::Vector2d> p_palm_corners;
+    std::vector<Eigen::Vector2d> p_corners_across;
   };
   std::vector<Shape> shapes;
   for (const geometry::LinkPrimitive& primitive : sim::hand_primitives(kinematics.robot)) {
-    const Eigen::Isometry3d T_palm_shape = T_palm_world * dynamics.link_pose(primitive.link) * primitive.T_link_shape;
+    const Eigen::Isometry3d T_lead_shape = T_lead_world * dynamics.link_pose(primitive.link) * primitive.T_link_shape;
     const Eigen::Vector3d half = geometry::half_extents(primitive.shape);
-    Shape& shape = shapes.emplace_back(Shape{T_palm_shape.translation(), 0.0,
+    Shape& shape = shapes.emplace_back(Shape{T_lead_shape.translation(), 0.0,
                                              std::find(tactile_links.begin(), tactile_links.end(), primitive.link) !=
                                                  tactile_links.end(),
                                              {}});
     for (int corner = 0; corner < 8; ++corner) {
       const Eigen::Vector3d p_shape((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
                                     (corner & 4 ? 1 : -1) * half.z());
-      const Eigen::Vector3d p_palm = T_palm_shape * p_shape;
-      extent.p_palm_corners.push_back(p_palm);
-      shape.p_palm_corners.push_back(p_palm.head<2>());
-      shape.reach_m = std::max(shape.reach_m, p_palm.z());
-      extent.radius_m = std::max(extent.radius_m, p_palm.norm());
+      const Eigen::Vector3d p_lead_frame = T_lead_shape * p_shape;
+      extent.p_corners.push_back(p_lead_frame);
+      shape.p_corners_across.push_back(p_lead_frame.head<2>());
+      shape.reach_m = std::max(shape.reach_m, p_lead_frame.z());
+      extent.radius_m = std::max(extent.radius_m, p_lead_frame.norm());
     }
     extent.reach_m = std::max(extent.reach_m, shape.reach_m);
   }
@@ -105,19 +126,19 @@ HandExtent measure_hand(const TouchKinematics& kinematics, const Eigen::VectorXd
   std::vector<Eigen::Vector2d> pressed_corners;
   for (const Shape& shape : shapes) {
     if (!shape.tactile) continue;
-    extent.p_palm_tactile_bottoms.emplace_back(shape.p_palm_center.x(), shape.p_palm_center.y(), shape.reach_m);
+    extent.p_tactile_bottoms.emplace_back(shape.p_center.x(), shape.p_center.y(), shape.reach_m);
     if (shape.reach_m >= extent.reach_m - press_m) {
-      extent.p_palm_pressed_center += shape.p_palm_center;
+      extent.p_pressed_center += shape.p_center;
       ++pressed;
-      for (const Eigen::Vector2d& corner : shape.p_palm_corners) footprint.extend(corner);
-      pressed_corners.insert(pressed_corners.end(), shape.p_palm_corners.begin(), shape.p_palm_corners.end());
+      for (const Eigen::Vector2d& corner : shape.p_corners_across) footprint.extend(corner);
+      pressed_corners.insert(pressed_corners.end(), shape.p_corners_across.begin(), shape.p_corners_across.end());
     }
   }
   if (pressed == 0) return extent;
-  extent.p_palm_pressed_center /= pressed;
-  extent.p_palm_footprint_center = footprint.center();
+  extent.p_pressed_center /= pressed;
+  extent.p_footprint_center = footprint.center();
   for (const Eigen::Vector2d& corner : pressed_corners)
-    extent.footprint_radius_m = std::max(extent.footprint_radius_m, (corner - extent.p_palm_footprint_center).norm());
+    extent.footprint_radius_m = std::max(extent.footprint_radius_m, (corner - extent.p_footprint_center).norm());
   return extent;
 }
 
@@ -131,15 +152,15 @@ Eigen::Matrix3d palm_facing(const Eigen::Vector3d& direction, double yaw) {
   return Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), direction).toRotationMatrix() * palm_down;
 }
 
-/// The stroke pulls the hand back against its fingers' direction (the palm's
-/// −x), so that the fingertips trail over the surface rather than dig in,
-/// along the surface felt: across `normal` (unit, out of the object; zero
-/// when nothing is felt, then across the palm's normal).
-Eigen::Vector3d stroke_direction(const Eigen::Matrix3d& R_world_palm, const Eigen::Vector3d& normal) {
-  const Eigen::Vector3d back = -R_world_palm.col(0);
-  const Eigen::Vector3d across = normal.squaredNorm() > 0.0 ? normal : Eigen::Vector3d(R_world_palm.col(2));
+/// The stroke pulls the hand back against its fingers (`back`, world), so
+/// that the fingertips trail over the surface rather than dig in, along the
+/// surface felt: across `normal` (unit, out of the object; zero when nothing
+/// is felt, then across `lead`, the way the hand leads).
+Eigen::Vector3d stroke_direction(const Eigen::Vector3d& back, const Eigen::Vector3d& lead,
+                                 const Eigen::Vector3d& normal) {
+  const Eigen::Vector3d across = normal.squaredNorm() > 0.0 ? normal : lead;
   const Eigen::Vector3d along = back - back.dot(across) * across;
-  // Palm and surface face each other: −x lies nearly in the surface.
+  // The hand leads straight into the surface: `back` lies nearly along its normal.
   return along.norm() > 0.3 ? along.normalized() : back;
 }
 
@@ -163,28 +184,35 @@ TouchPlanner::TouchPlanner(TouchChoice choice, const Scene::Region& region, Touc
       map_(sim::hand_primitives(kinematics_.robot), {}, map_options(options)) {
   // A touch brings the pressed links' centre along its line, a plunge the
   // middle of the closed hand's outline (to fit it into an opening).
-  const auto hand_shape = [&](const HandExtent& extent, bool plunge) {
+  const auto hand_shape = [&](const HandExtent& extent, const LeadAxes& axes, bool plunge) {
+    Eigen::Matrix3d R_palm_lead;
+    R_palm_lead << axes.u, axes.v, axes.w;
     HandShape hand;
-    hand.p_palm_pressed_center = extent.p_palm_pressed_center;
-    const Eigen::Vector2d lead = plunge ? extent.p_palm_footprint_center : extent.p_palm_pressed_center.head<2>();
-    hand.p_palm_lead = Eigen::Vector3d(lead.x(), lead.y(), extent.reach_m);
-    hand.p_palm_tactile_bottoms = extent.p_palm_tactile_bottoms;
+    hand.lead_axis = axes.w;
+    hand.back_axis = axes.back;
+    hand.p_palm_pressed_center = R_palm_lead * extent.p_pressed_center;
+    const Eigen::Vector2d lead = plunge ? extent.p_footprint_center : extent.p_pressed_center.head<2>();
+    hand.p_palm_lead = R_palm_lead * Eigen::Vector3d(lead.x(), lead.y(), extent.reach_m);
+    for (const Eigen::Vector3d& bottom : extent.p_tactile_bottoms)
+      hand.p_palm_tactile_bottoms.push_back(R_palm_lead * bottom);
     hand.footprint_radius_m = extent.footprint_radius_m;
     const int outline_points = std::max(
         kLeastOutlinePoints,
         static_cast<int>(std::floor(2.0 * std::numbers::pi * extent.footprint_radius_m / options_.map_resolution_m)));
     for (int k = 0; k < outline_points; ++k) {
       const double angle = 2.0 * std::numbers::pi * k / outline_points;
-      hand.p_palm_outline.push_back(hand.p_palm_lead +
-                                    extent.footprint_radius_m * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0));
+      hand.p_palm_outline.push_back(hand.p_palm_lead + extent.footprint_radius_m *
+                                                           (std::cos(angle) * axes.u + std::sin(angle) * axes.v));
     }
-    p_palm_corners_.insert(p_palm_corners_.end(), extent.p_palm_corners.begin(), extent.p_palm_corners.end());
+    for (const Eigen::Vector3d& corner : extent.p_corners) p_palm_corners_.push_back(R_palm_lead * corner);
     hand_radius_m_ = std::max(hand_radius_m_, extent.radius_m);
     return hand;
   };
-  const HandExtent rest = measure_hand(kinematics_, kinematics_.q_seed, tactile_links_, options_.press_m);
+  const HandExtent rest = measure_hand(kinematics_, kinematics_.q_seed, tactile_links_, options_.press_m, kFingersLead);
   T_world_palm_start_ = rest.T_world_palm;
-  rest_hand_ = hand_shape(rest, false);
+  rest_hand_ = hand_shape(rest, kFingersLead, false);
+  side_hand_ = hand_shape(measure_hand(kinematics_, kinematics_.q_seed, tactile_links_, options_.press_m, kFaceLead),
+                          kFaceLead, false);
   plunges_ = kinematics_.plunge_posture.size() > 0 && options_.plunge_fraction > 0.0;
   if (plunges_) {
     if (kinematics_.plunge_posture.size() != kinematics_.q_seed.size())
@@ -192,7 +220,7 @@ TouchPlanner::TouchPlanner(TouchChoice choice, const Scene::Region& region, Touc
     // The plunge posture's hand joints on the seed's arm.
     Eigen::VectorXd q = kinematics_.q_seed;
     q.tail(q.size() - kinematics_.num_arm_dofs) = kinematics_.plunge_posture.tail(q.size() - kinematics_.num_arm_dofs);
-    plunge_hand_ = hand_shape(measure_hand(kinematics_, q, tactile_links_, options_.press_m), true);
+    plunge_hand_ = hand_shape(measure_hand(kinematics_, q, tactile_links_, options_.press_m, kFingersLead), kFingersLead, true);
   }
 }
 
@@ -218,10 +246,12 @@ std::vector<control::ArmReference> TouchPlanner::stroke(const Eigen::Isometry3d&
   if (felt_normal_.squaredNorm() == 0.0) return {};  // the press ended off the surface: nothing to stroke
   Eigen::Isometry3d end = Eigen::Isometry3d::Identity();
   end.linear() = R_world_palm_;
-  const Eigen::Vector3d direction = stroke_direction(R_world_palm_, felt_normal_);
+  const HandShape& shape = hand(kind_);
+  const Eigen::Vector3d direction =
+      stroke_direction(R_world_palm_ * shape.back_axis, R_world_palm_ * shape.lead_axis, felt_normal_);
   // From where the press left the palm, until the pressed links leave the
   // region (nothing to feel beyond it); shorter when the arm cannot reach the whole length.
-  const double length_m = stroke_length_m(T_world_palm * rest_hand_.p_palm_lead, direction);
+  const double length_m = stroke_length_m(T_world_palm * shape.p_palm_lead, direction, kind_);
   if (length_m < kLeastStroke_m) return {};
   for (const double fraction : {1.0, 0.5, 0.25}) {
     end.translation() = T_world_palm.translation() + fraction * length_m * direction;
@@ -274,7 +304,7 @@ bool TouchPlanner::make_reachable(Touch& touch) const {
     s_reached = low;
     touch.bottom = palm_after(s_reached);
   }
-  if (touch.plunge) {
+  if (touch.kind == Kind::plunge) {
     touch.pressed = touch.bottom;
     return true;
   }
@@ -296,15 +326,29 @@ TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Touch touch;
   // Drawn only with plunges, so that a planner without them draws as before.
-  touch.plunge = plunges_ && unit(generator_) < options_.plunge_fraction;
+  if (plunges_ && unit(generator_) < options_.plunge_fraction) touch.kind = Kind::plunge;
+  else if (options_.side_fraction > 0.0 && unit(generator_) < options_.side_fraction) touch.kind = Kind::side;
   const Eigen::Vector3d size = box_.sizes();
-  const Eigen::Vector3d p_target = box_.min() + Eigen::Vector3d(unit(generator_), unit(generator_), unit(generator_)).cwiseProduct(size);
-  const double tilt = touch.plunge ? 0.0 : options_.max_tilt_rad * unit(generator_);
+  Eigen::Vector3d p_target = box_.min() + Eigen::Vector3d(unit(generator_), unit(generator_), unit(generator_)).cwiseProduct(size);
+  const double tilt = touch.kind == Kind::touch ? options_.max_tilt_rad * unit(generator_) : 0.0;
   const double azimuth = 2.0 * std::numbers::pi * unit(generator_);
   const double yaw = options_.max_yaw_rad * (2.0 * unit(generator_) - 1.0);
-  touch.direction = Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), -std::cos(tilt));
+  Eigen::Matrix3d R;
+  if (touch.kind == Kind::side) {
+    // Level, the palm's face toward it, the fingers hanging straight down;
+    // no lower than keeps the hand's lowest point a clearance over the box's floor.
+    touch.direction = Eigen::Vector3d(std::cos(azimuth), std::sin(azimuth), 0.0);
+    R.col(0) = touch.direction;
+    R.col(2) = -Eigen::Vector3d::UnitZ();
+    R.col(1) = R.col(2).cross(R.col(0));
+    const double lowest_below_lead_m = rest_hand_.p_palm_lead.z() - side_hand_.p_palm_lead.z();
+    p_target.z() = std::max(p_target.z(), std::min(box_.max().z(), box_.min().z() + options_.clearance_m + lowest_below_lead_m));
+  } else {
+    touch.direction =
+        Eigen::Vector3d(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth), -std::cos(tilt));
+    R = palm_facing(touch.direction, yaw);
+  }
   const Eigen::Vector3d& a = touch.direction;
-  const Eigen::Matrix3d R = palm_facing(a, yaw);
   const auto [s_in, s_out] = clip_line_to_box(p_target, a, box_);
   // The lead point (under the pressed links) runs along the line: from just
   // outside the box to its far side.
@@ -315,43 +359,66 @@ TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
     return T;
   };
   touch.entry = palm_at(p_target + (s_in - options_.clearance_m) * a);
+  if (touch.kind == Kind::side) touch.entry.translation() -= beside_box_m(touch.entry, a) * a;
   touch.bottom = palm_at(p_target + s_out * a);
   touch.over = touch.entry;
   touch.over.translation().z() = std::max(travel_z_m(R_from, R), touch.entry.translation().z());
   touch.pressed = touch.bottom;
-  if (!touch.plunge) touch.pressed.translation() += options_.press_m * a;
+  if (touch.kind != Kind::plunge) touch.pressed.translation() += options_.press_m * a;
   return touch;
 }
 
-double TouchPlanner::stroke_length_m(const Eigen::Vector3d& p_lead, const Eigen::Vector3d& direction) const {
+double TouchPlanner::beside_box_m(const Eigen::Isometry3d& T_world_palm, const Eigen::Vector3d& direction) const {
+  // A side touch comes down beside the box: a corner lower than a clearance
+  // over its top must be a clearance outside its footprint, or the hand's
+  // side would come down onto the object (the lead alone is outside where
+  // the line crosses a face at a slant).
+  constexpr double kUnbounded_m = 1e3;
+  Eigen::AlignedBox3d beside = box_;
+  beside.min().head<2>().array() -= options_.clearance_m;
+  beside.max().head<2>().array() += options_.clearance_m;
+  beside.min().z() = -kUnbounded_m;
+  beside.max().z() += options_.clearance_m;
+  double back_m = 0.0;
+  for (const Eigen::Vector3d& p_palm : p_palm_corners_) {
+    const Eigen::Vector3d corner = T_world_palm * p_palm;
+    if (beside.contains(corner)) back_m = std::max(back_m, clip_line_to_box(corner, -direction, beside).second);
+  }
+  return back_m;
+}
+
+double TouchPlanner::stroke_length_m(const Eigen::Vector3d& p_lead, const Eigen::Vector3d& direction,
+                                     Kind kind) const {
   // Over the region's footprint, whatever the height: a press may end a
   // little below the box (on the floor the object stands on) and a stroke
-  // follows the surface felt up or down.
+  // follows the surface felt up or down. A side touch's stroke rises along
+  // a side, which ends at the box's top.
   constexpr double kUnbounded_m = 1e3;
   Eigen::AlignedBox3d footprint = box_;
-  footprint.min().z() = -kUnbounded_m;
-  footprint.max().z() = kUnbounded_m;
+  if (kind != Kind::side) {
+    footprint.min().z() = -kUnbounded_m;
+    footprint.max().z() = kUnbounded_m;
+  }
   const auto [s_in, s_out] = clip_line_to_box(p_lead, direction, footprint);
   return s_in <= 0.0 ? std::clamp(s_out, 0.0, options_.stroke_m) : 0.0;
 }
 
 double TouchPlanner::expected_gain(const Touch& touch) const {
-  if (touch.plunge) return expected_plunge_gain(touch);
+  if (touch.kind == Kind::plunge) return expected_plunge_gain(touch);
   const Eigen::Matrix3d& R = touch.entry.linear();
-  const Eigen::Vector3d& p_palm_lead = rest_hand_.p_palm_lead;
-  const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead;
+  const HandShape& shape = hand(touch);
+  const Eigen::Vector3d lead_entry = touch.entry * shape.p_palm_lead;
   // The stroke as it would run from where the line enters the box (the
-  // surface felt is not known yet: across the palm's normal).
-  const Eigen::Vector3d stroke_along = stroke_direction(R, Eigen::Vector3d::Zero());
+  // surface felt is not known yet: across the way the hand leads).
+  const Eigen::Vector3d stroke_along = stroke_direction(R * shape.back_axis, R * shape.lead_axis, Eigen::Vector3d::Zero());
   const auto [line_in, line_out] = clip_line_to_box(lead_entry, touch.direction, box_);
-  const double stroke_m = stroke_length_m(lead_entry + std::max(0.0, line_in) * touch.direction, stroke_along);
+  const double stroke_m =
+      stroke_length_m(lead_entry + std::max(0.0, line_in) * touch.direction, stroke_along, touch.kind);
   std::vector<RaySegment> rays;
-  rays.reserve(rest_hand_.p_palm_tactile_bottoms.size() * std::size(kStrokeSamples));
+  rays.reserve(shape.p_palm_tactile_bottoms.size() * std::size(kStrokeSamples));
   for (const double along : kStrokeSamples)
-    for (const Eigen::Vector3d& bottom : rest_hand_.p_palm_tactile_bottoms) {
-      const Eigen::Vector2d offset = bottom.head<2>();
-      const Eigen::Vector3d across(offset.x() - p_palm_lead.x(), offset.y() - p_palm_lead.y(), 0.0);
-      const Eigen::Vector3d origin = lead_entry + R * across + along * stroke_m * stroke_along;
+    for (const Eigen::Vector3d& bottom : shape.p_palm_tactile_bottoms) {
+      const Eigen::Vector3d origin = lead_entry + R * shape.across(bottom) + along * stroke_m * stroke_along;
       // From the entry's plane, so that the rays' distances compare, to where they leave the box.
       const auto [s_in, s_out] = clip_line_to_box(origin, touch.direction, box_);
       if (s_in < s_out && s_out > 0.0) rays.push_back({origin, touch.direction, s_out});
@@ -446,18 +513,15 @@ std::vector<control::ArmReference> TouchPlanner::turn(const Eigen::Isometry3d& T
 
 double TouchPlanner::free_descent_m(const Touch& touch) const {
   const Eigen::Matrix3d& R = touch.entry.linear();
-  const Eigen::Vector3d& p_palm_lead = hand(touch).p_palm_lead;
-  const Eigen::Vector3d lead_entry = touch.entry * p_palm_lead;
-  const double length_m = (touch.bottom * p_palm_lead - lead_entry).norm();
+  const HandShape& shape = hand(touch);
+  const Eigen::Vector3d lead_entry = touch.entry * shape.p_palm_lead;
+  const double length_m = (touch.bottom * shape.p_palm_lead - lead_entry).norm();
   double free_m = length_m;
-  for (const Eigen::Vector3d& bottom : hand(touch).p_palm_tactile_bottoms) {
-    const Eigen::Vector2d offset = bottom.head<2>();
-    const Eigen::Vector3d across(offset.x() - p_palm_lead.x(), offset.y() - p_palm_lead.y(), 0.0);
-    free_m = std::min(free_m, free_run_m(map_, {lead_entry + R * across, touch.direction, length_m}, box_));
-  }
+  for (const Eigen::Vector3d& bottom : shape.p_palm_tactile_bottoms)
+    free_m = std::min(free_m, free_run_m(map_, {lead_entry + R * shape.across(bottom), touch.direction, length_m}, box_));
   // A plunge's outline must come down through swept space too: it may pass
   // close by a rim.
-  if (touch.plunge)
+  if (touch.kind == Kind::plunge)
     for (const Eigen::Vector3d& p_palm : plunge_hand_.p_palm_outline)
       free_m = std::min(free_m, free_run_m(map_, {touch.entry * p_palm, touch.direction, length_m}, box_));
   return free_m;
@@ -467,7 +531,7 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
   ++touches_;
   direction_ = touch.direction;
   R_world_palm_ = R_entry_ = touch.entry.linear();
-  plunging_ = touch.plunge;
+  kind_ = touch.kind;
   const std::size_t first = references.size();
   over_index_ = references_given_ + static_cast<int>(first);
   references.emplace_back(touch.over);
@@ -487,7 +551,7 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
   control::ArmReference& descent = references.emplace_back(touch.bottom, std::vector<std::vector<int>>{tactile_links_});
   descent.speed_fraction = options_.descent_speed_fraction;
   descent.ends_on_retreat = true;
-  if (touch.plunge) {
+  if (touch.kind == Kind::plunge) {
     // Down the walls and past the rims the hand meets, until its front meets
     // what lies under it.
     descent.until_facing = touch.direction;
@@ -511,7 +575,7 @@ void TouchPlanner::begin_touch(const Touch& touch, std::vector<control::ArmRefer
 
 bool TouchPlanner::try_touch(double t_s, Touch touch, std::optional<double> score,
                              std::vector<control::ArmReference>& references) {
-  approaches_.push_back(RunApproach{t_s, touch.entry, score, "unreachable", touch.plunge ? "plunge" : "touch"});
+  approaches_.push_back(RunApproach{t_s, touch.entry, score, "unreachable", kind_name(kind(touch))});
   if (!make_reachable(touch)) return false;
   approaches_.back().outcome = "unfinished";
   approach_index_ = static_cast<int>(approaches_.size()) - 1;
@@ -563,7 +627,7 @@ void TouchPlanner::reference_ended(int index, control::ReferenceEnd end, double)
   // A descent the force guard abandoned had met the object too, and so had
   // a plunge that ends at its line's end with a link on a wall.
   const bool touched = end == control::ReferenceEnd::touched || end == control::ReferenceEnd::abandoned ||
-                       (plunging_ && felt_normal_.squaredNorm() > 0.0);
+                       (kind_ == Kind::plunge && felt_normal_.squaredNorm() > 0.0);
   approaches_[static_cast<std::size_t>(approach_index_)].outcome = touched ? "touched" : "no_contact";
 }
 
@@ -587,11 +651,12 @@ std::vector<control::ArmReference> TouchPlanner::next_references(double t_s, con
   Eigen::Isometry3d back = Eigen::Isometry3d::Identity();
   back.linear() = R_world_palm_;
   back.translation() = T_world_palm.translation();
-  const Eigen::Vector3d lead = back * rest_hand_.p_palm_lead;
+  // An open plunge backs off as a touch does.
+  const Eigen::Vector3d lead = back * hand(kind_ == Kind::side ? Kind::side : Kind::touch).p_palm_lead;
   const auto [s_in, s_out] = clip_line_to_box(lead, direction_, box_);
   const double back_m = (s_in <= s_out && s_in < 0.0 ? -s_in : 0.0) + options_.clearance_m;
   std::vector<control::ArmReference> references;
-  if (plunging_) {
+  if (kind_ == Kind::plunge) {
     // A plunge's back-off is its rise: the open hand's links trail up the
     // walls to a little below the box's top, where the hand closes again
     // (open, a finger that springs out over a rim hooks it on the way up).
@@ -622,7 +687,7 @@ std::vector<control::ArmReference> TouchPlanner::next_references(double t_s, con
   up.translation().z() = std::max(travel_z_m(R_world_palm_, R_world_palm_), back.translation().z());
   references.emplace_back(back);
   references.emplace_back(up);
-  if (plunging_)
+  if (kind_ == Kind::plunge)
     for (std::size_t k = references.size() - 3; k < references.size(); ++k)
       references[k].rest_posture = kinematics_.plunge_posture;
   const std::size_t up_index = references.size() - 1;

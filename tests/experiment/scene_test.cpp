@@ -257,13 +257,15 @@ TEST(Scene, ReadsThePlungePostureAndRefusesOneNotAmongTheHandPostures) {
     return text.insert(at, "hand_postures:\n  closed_row: {index_joint_0: -0.45}\n");
   };
   const Scene scene = parse_scene(
-      plunging("closed_row", "{plunge_fraction: 0.5, plunge_open_s: 2, plunge_turn_rad: 1.2, plunge_turn_speed_fraction: 0.3}"),
+      plunging("closed_row",
+               "{plunge_fraction: 0.5, plunge_open_s: 2, plunge_turn_rad: 1.2, plunge_turn_speed_fraction: 0.3, side_fraction: 0.2}"),
       kSource);
   EXPECT_EQ(scene.exploration->plunge_posture, "closed_row");
   EXPECT_EQ(scene.exploration->touch.plunge_fraction, 0.5);
   EXPECT_EQ(scene.exploration->touch.plunge_open_s, 2.0);
   EXPECT_EQ(scene.exploration->touch.plunge_turn_rad, 1.2);
   EXPECT_EQ(scene.exploration->touch.plunge_turn_speed_fraction, 0.3);
+  EXPECT_EQ(scene.exploration->touch.side_fraction, 0.2);
   EXPECT_TRUE(parse_scene(exploring("  strategy: random", region, "  budget_s: 10"), kSource).exploration->plunge_posture.empty());
 
   expect_error(plunging("open_row", "{}"), "29:", "key 'exploration.plunge_posture': no posture 'open_row' in hand_postures");
@@ -272,6 +274,7 @@ TEST(Scene, ReadsThePlungePostureAndRefusesOneNotAmongTheHandPostures) {
   expect_error(plunging("closed_row", "{plunge_turn_rad: 4}"), "30:", "exploration.touch.plunge_turn_rad");
   expect_error(plunging("closed_row", "{plunge_turn_speed_fraction: 0}"), "30:",
                "exploration.touch.plunge_turn_speed_fraction");
+  expect_error(plunging("closed_row", "{side_fraction: -0.1}"), "30:", "exploration.touch.side_fraction");
 }
 
 TEST(Scene, ReadsHandPosturesAndChecksTheReferencesThatNameThem) {

@@ -68,6 +68,7 @@ class TouchPlannerTest : public ::testing::Test {
 TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesAlongTheSurfaceFelt) {
   TouchOptions straight;
   straight.max_tilt_rad = 0.0;
+  straight.side_fraction = 0.0;
   straight.stroke_m = 0.5;  // longer than the region: the region ends the stroke
   TouchPlanner touches = planner(TouchChoice::random, 1, region, straight);
   const std::vector<control::ArmReference> first = touches.first_references();
@@ -278,7 +279,9 @@ TEST_F(TouchPlannerTest, APlungeDoesNotTurnWhereItsOpenHandTouchesNothingOrWhere
 }
 
 TEST_F(TouchPlannerTest, TiltedApproachesRunIntoTheRegionAlongThePalmNormal) {
-  TouchPlanner touches = planner(TouchChoice::random, 3, region);
+  TouchOptions no_sides;
+  no_sides.side_fraction = 0.0;
+  TouchPlanner touches = planner(TouchChoice::random, 3, region, no_sides);
   std::vector<control::ArmReference> references = touches.first_references();
   int tilted = 0;
   for (int touch = 0; touch < 12; ++touch) {
@@ -299,6 +302,80 @@ TEST_F(TouchPlannerTest, TiltedApproachesRunIntoTheRegionAlongThePalmNormal) {
     references = touches.next_references(touch + 1.0, at_end);
   }
   EXPECT_GT(tilted, 3) << "most draws lean";
+}
+
+TEST_F(TouchPlannerTest, ASideTouchComesLevelWithThePalmsFaceLeadingPressesAndStrokesUpTheSideFelt) {
+  TouchOptions sides;
+  sides.side_fraction = 1.0;
+  // A region as tall as a box on the table, so that the hand fits beside it.
+  Scene::Region tall = region;
+  tall.size_m.z() = 0.14;
+  tall.center_m.z() = 0.07;
+  const Eigen::AlignedBox3d tall_box(tall.center_m - tall.size_m / 2, tall.center_m + tall.size_m / 2);
+  TouchPlanner touches = planner(TouchChoice::random, 1, tall, sides);
+  const std::vector<control::ArmReference> first = touches.first_references();
+  // Over, entry, the descent (at full speed outside the box, where nothing
+  // of the object lies, then slower) and the press.
+  ASSERT_GE(first.size(), 4u);
+  ASSERT_LE(first.size(), 5u);
+  EXPECT_EQ(touches.approaches().back().kind, "side");
+  const std::size_t descent = first.size() - 2, press = first.size() - 1;
+  const Eigen::Matrix3d& R = first[1].T_world_palm.linear();
+  for (const control::ArmReference& reference : first) {
+    EXPECT_TRUE(reference.T_world_palm.linear().isApprox(R, 1e-12));
+    EXPECT_NEAR(reference.T_world_palm.linear().col(2).z(), -1.0, 1e-12) << "the fingers hang down";
+  }
+  EXPECT_NEAR(R.col(0).z(), 0.0, 1e-12) << "the palm's face looks level";
+  // The fingers curl toward the palm's x: the face's centre is ahead of the palm.
+  EXPECT_GT(touches.p_palm_face_center().x(), 0.02);
+  const Eigen::Vector3d over = first[0].T_world_palm.translation(), entry = first[1].T_world_palm.translation(),
+                        down = first[descent].T_world_palm.translation(), pressed = first[press].T_world_palm.translation();
+  // Down beside the region from the travel height, then level along the
+  // face's normal into it, until touching, and a press further on.
+  EXPECT_NEAR((over - entry).head<2>().norm(), 0.0, 1e-12);
+  EXPECT_GE(over.z(), touches.travel_z_m(R, R) - 1e-12);
+  EXPECT_NEAR(down.z(), entry.z(), 1e-12);
+  EXPECT_NEAR((down - entry).normalized().dot(R.col(0)), 1.0, 1e-9);
+  EXPECT_NEAR((pressed - down).norm(), sides.press_m, 1e-12);
+  EXPECT_NEAR((pressed - down).normalized().dot(R.col(0)), 1.0, 1e-9);
+  ASSERT_EQ(first[descent].until_touching.size(), 1u);
+  EXPECT_EQ(first[descent].until_touching[0].size(), layout.tactile_surfaces.size());
+  EXPECT_EQ(first[descent].speed_fraction, sides.descent_speed_fraction);
+  // The face's centre enters the box from outside it (far enough that the
+  // hand's side comes down beside the box too), a clearance over its floor.
+  const Eigen::Vector3d face_entry = first[1].T_world_palm * touches.p_palm_face_center();
+  const auto [s_in, s_out] = clip_line_to_box(face_entry, R.col(0), tall_box);
+  EXPECT_LT(s_in, s_out);
+  EXPECT_GT(s_in, sides.clearance_m) << "outside the box";
+  EXPECT_GE(face_entry.z(), tall_box.min().z() + sides.clearance_m);
+
+  // The descent touched a side facing the hand: the stroke rises along it,
+  // the fingers trailing, until the face's centre reaches the box's top.
+  touches.reference_ended(static_cast<int>(descent), control::ReferenceEnd::touched, 1.0);
+  EXPECT_EQ(touches.approaches().back().outcome, "touched");
+  std::vector<core::Contact> felt(1);
+  felt[0].link = tactile_links().front();
+  felt[0].force_N = 0.5;
+  felt[0].normal = -R.col(0);
+  touches.record({1.5, felt, std::vector<Eigen::Isometry3d>(robot.links.size(), Eigen::Isometry3d(Eigen::Translation3d(10, 10, 10))), -1});
+  // Where the press left the palm: 5 cm into the box.
+  Eigen::Isometry3d T_world_palm = first[1].T_world_palm;
+  T_world_palm.translation() += (s_in + 0.05) * R.col(0);
+  const std::vector<control::ArmReference> stroke = touches.next_references(2.0, T_world_palm);
+  ASSERT_EQ(stroke.size(), 1u);
+  const Eigen::Vector3d along = stroke[0].T_world_palm.translation() - T_world_palm.translation();
+  EXPECT_NEAR(along.normalized().z(), 1.0, 1e-9);
+  const Eigen::Vector3d face_end = stroke[0].T_world_palm * touches.p_palm_face_center();
+  EXPECT_LE(face_end.z(), tall_box.max().z() + 1e-9);
+  EXPECT_GT(face_end.z(), tall_box.max().z() - 0.02);
+
+  // Then back out level, away from the side, and up to the travel height.
+  const std::vector<control::ArmReference> next = touches.next_references(4.0, stroke[0].T_world_palm);
+  ASSERT_GE(next.size(), 2u);
+  const Eigen::Vector3d back = next[0].T_world_palm.translation() - stroke[0].T_world_palm.translation();
+  EXPECT_NEAR(back.z(), 0.0, 1e-12);
+  EXPECT_NEAR(back.normalized().dot(-R.col(0)), 1.0, 1e-9);
+  EXPECT_GT(next[1].T_world_palm.translation().z(), next[0].T_world_palm.translation().z());
 }
 
 TEST_F(TouchPlannerTest, TheDrawsRepeatForASeedAndDifferAcrossSeeds) {
@@ -331,6 +408,7 @@ TEST_F(TouchPlannerTest, ALineRunningPastTheArmsReachEndsAPressShortOfItAndKeeps
   deep.center_m.z() = region.center_m.z() + region.size_m.z() / 2.0 - deep.size_m.z() / 2.0;
   TouchOptions straight;
   straight.max_tilt_rad = 0.0;
+  straight.side_fraction = 0.0;
   TouchPlanner touches = planner(TouchChoice::random, 1, deep, straight);
   const std::vector<control::ArmReference> first = touches.first_references();
   // Over, entry, (at full speed through swept space,) the descent until touching, the press.
@@ -443,6 +521,7 @@ TEST_F(TouchPlannerTest, NextBestTouchChoosesFewerPlungesWherePlungesFeelNothing
 TEST_F(TouchPlannerTest, ADescentThroughSweptSpaceRunsAtFullSpeedToAVoxelAboveTheFeltSurface) {
   TouchOptions straight;
   straight.max_tilt_rad = 0.0;
+  straight.side_fraction = 0.0;
   TouchPlanner touches = planner(TouchChoice::random, 1, region, straight);
   const double surface_z = region.center_m.z();
   feel_half(touches, robot, box, box.max().x() + 0.01, surface_z);

@@ -67,7 +67,7 @@ TEST(TouchYield, VoxelsSweptFreeAgainRevealNoLessThanNothing) {
 
 TEST(TouchYield, RejectsAnUnknownKind) {
   TouchYield yield;
-  EXPECT_THROW(yield.begin(2, 1.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(yield.begin(TouchYield::kKinds, 1.0, 0.0), std::invalid_argument);
   EXPECT_THROW((void)yield.factor(-1), std::invalid_argument);
 }
 

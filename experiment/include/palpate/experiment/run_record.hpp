@@ -39,8 +39,9 @@ struct RunApproach {
   std::optional<double> score;
   /// "touched", "no_contact", "unreachable" or "unfinished".
   std::string outcome;
-  /// "touch" (come down onto the surface, press, stroke) or "plunge" (come
-  /// down with the hand narrowed into an opening, open, rise): touch_planner.hpp.
+  /// "touch" (come down onto the surface, press, stroke), "plunge" (come
+  /// down with the hand narrowed into an opening, open, rise) or "side" (come
+  /// level with the palm's face onto a side, press, stroke up): touch_planner.hpp.
   std::string kind = "touch";
 };
 

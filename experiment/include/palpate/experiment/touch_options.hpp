@@ -37,6 +37,10 @@ struct TouchOptions {
   /// With a plunge posture (TouchKinematics::plunge_posture): the share of
   /// drawn approaches that are plunges, in [0, 1].
   double plunge_fraction = 0.3;
+  /// The share of the other draws that are side touches: the fingers
+  /// hanging down, the palm's face toward a horizontal approach, pressed on
+  /// and stroked up (an object's sides); in [0, 1].
+  double side_fraction = 0.3;
   /// How long a plunge waits where it touched while the hand opens, s; ≥ 0.
   double plunge_open_s = 1.5;
   /// After opening on something, a plunge turns the hand this far about its

@@ -31,7 +31,7 @@
 // meet the most unfelt surface per distance travelled: its links' rays
 // through the planner's own occupancy map (revealed_voxels.hpp), a map it
 // builds as a step recorder from the contacts sensed and the volumes the
-// hand's links sweep, at map_resolution_m; each kind's (touch, plunge)
+// hand's links sweep, at map_resolution_m; each kind's (touch, plunge, side)
 // expected gain weighed by what that kind's touches have revealed in the run
 // so far (touch_yield.hpp).
 //
@@ -52,6 +52,16 @@
 // the closed hand's rays down and, at three depths down to the first felt
 // surface below it, rays out from the closed hand to where the open hand's
 // links reach.
+//
+// A side touch (TouchOptions::side_fraction of the other draws) is how a
+// hand feels an object's sides: the fingers hanging down, the palm's face
+// (its x, toward which the fingers curl) level toward a drawn direction,
+// the centre of the face's pressed links along the line through the drawn
+// point (high enough that the hand's lowest point clears the box's floor),
+// entering from far enough out that the hand's side is beside the box too;
+// down beside the box from the travel height, level into it until touching,
+// the press, and a stroke up the surface felt, the hanging fingers trailing,
+// until the face's centre reaches the box's top.
 //
 // The planner's inputs are the region, the robot's kinematics, its tactile
 // links, the seed and (as a recorder) what the skin senses and where the
@@ -125,20 +135,34 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// shapes that reach within press_m of the hand's lowest point (those a
   /// touch presses onto a flat surface); a touch brings it along the approach line.
   [[nodiscard]] const Eigen::Vector3d& p_palm_hand_center() const { return rest_hand_.p_palm_pressed_center; }
+  /// The same for a side touch: the centre of the tactile shapes that reach
+  /// within press_m of the hand's foremost point along the palm's x (the
+  /// side its fingers curl to), which a side touch brings along its line.
+  [[nodiscard]] const Eigen::Vector3d& p_palm_face_center() const { return side_hand_.p_palm_pressed_center; }
   /// The palm's height (world z) at which the hand, turning from palm
   /// orientation R_from to R_to, stays clear of the region's top, m.
   [[nodiscard]] double travel_z_m(const Eigen::Matrix3d& R_from, const Eigen::Matrix3d& R_to) const;
 
  private:
+  /// What a touch leads with and how it ends: a touch with the fingers,
+  /// pressed and stroked; a plunge with the closed fingers, opened and
+  /// turned; a side touch with the palm's face, the fingers hanging down,
+  /// pressed and stroked up. The values index the yield's accounts.
+  enum class Kind { touch = 0, plunge = 1, side = 2 };
   /// One drawn approach and the palm poses of its touch.
   struct Touch {
     Eigen::Isometry3d over, entry, bottom, pressed;
     Eigen::Vector3d direction;
-    bool plunge = false;
+    Kind kind = Kind::touch;
   };
   /// Where the hand is, in the palm frame at the seed posture or, for
   /// plunges, at the plunge posture.
   struct HandShape {
+    /// The palm-frame direction the hand leads with (its z, or its x for a
+    /// side touch), and the one a stroke pulls it back in, against the
+    /// fingers (its −x, or its −z: up, for a side touch).
+    Eigen::Vector3d lead_axis = Eigen::Vector3d::UnitZ();
+    Eigen::Vector3d back_axis = -Eigen::Vector3d::UnitX();
     /// The palm-frame point at the hand's lowest reach under the pressed
     /// links' centre: the point a touch brings along its line.
     Eigen::Vector3d p_palm_lead = Eigen::Vector3d::Zero();
@@ -151,17 +175,28 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
     double footprint_radius_m = 0.0;
     /// Points on that outline at the lead's height.
     std::vector<Eigen::Vector3d> p_palm_outline;
+    /// `p_palm` from the lead point, across the lead axis.
+    [[nodiscard]] Eigen::Vector3d across(const Eigen::Vector3d& p_palm) const {
+      const Eigen::Vector3d from_lead = p_palm - p_palm_lead;
+      return from_lead - from_lead.dot(lead_axis) * lead_axis;
+    }
   };
-  [[nodiscard]] const HandShape& hand(const Touch& touch) const { return touch.plunge ? plunge_hand_ : rest_hand_; }
-  /// The touch's kind for the yield's accounts: 0 a touch, 1 a plunge.
-  [[nodiscard]] static int kind(const Touch& touch) { return touch.plunge ? 1 : 0; }
+  [[nodiscard]] const HandShape& hand(Kind kind) const {
+    return kind == Kind::plunge ? plunge_hand_ : kind == Kind::side ? side_hand_ : rest_hand_;
+  }
+  [[nodiscard]] const HandShape& hand(const Touch& touch) const { return hand(touch.kind); }
+  /// The touch's kind for the yield's accounts.
+  [[nodiscard]] static int kind(const Touch& touch) { return static_cast<int>(touch.kind); }
   /// A touch from the palm's current orientation R_from.
   [[nodiscard]] Touch draw_touch(const Eigen::Matrix3d& R_from);
   /// How far a stroke from the pressed links' lead point `p_lead` runs
   /// along `direction` (unit): until that point leaves the region's
-  /// footprint (its box without top or bottom), at most stroke_m; 0 when it
-  /// starts outside.
-  [[nodiscard]] double stroke_length_m(const Eigen::Vector3d& p_lead, const Eigen::Vector3d& direction) const;
+  /// footprint (its box without top or bottom; a side touch's stroke, which
+  /// rises, its box), at most stroke_m; 0 when it starts outside.
+  [[nodiscard]] double stroke_length_m(const Eigen::Vector3d& p_lead, const Eigen::Vector3d& direction, Kind kind) const;
+  /// How far a side touch's entry at T_world_palm must move back against
+  /// its level `direction` for the hand to come down beside the box, m.
+  [[nodiscard]] double beside_box_m(const Eigen::Isometry3d& T_world_palm, const Eigen::Vector3d& direction) const;
   [[nodiscard]] double expected_gain(const Touch& touch) const;
   [[nodiscard]] double expected_plunge_gain(const Touch& touch) const;
   /// How far the touch's links can come down its line from the entry through
@@ -199,7 +234,7 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   Eigen::AlignedBox3d box_;
   TouchKinematics kinematics_;
   std::vector<int> tactile_links_;
-  HandShape rest_hand_, plunge_hand_;
+  HandShape rest_hand_, plunge_hand_, side_hand_;
   bool plunges_ = false;
   /// The corners of the hand's collision shapes' boxes in the palm frame at
   /// the seed posture and the plunge posture, and their largest distance
@@ -225,9 +260,9 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   Eigen::Matrix3d R_entry_ = Eigen::Matrix3d::Identity();
   /// The press has ended (or will) and the stroke is still to be planned.
   bool stroke_pending_ = false;
-  /// The current touch is a plunge: its back-off is its rise. Its opening
-  /// has ended (or will) and its turn is still to be planned.
-  bool plunging_ = false;
+  /// The current touch's kind: a plunge's back-off is its rise. A plunge's
+  /// opening has ended (or will) and its turn is still to be planned.
+  Kind kind_ = Kind::touch;
   bool turn_pending_ = false;
   /// The plunge turned where its opening ended.
   bool turned_ = false;

@@ -16,7 +16,7 @@ namespace palpate::experiment {
 
 class TouchYield {
  public:
-  static constexpr int kKinds = 2;
+  static constexpr int kKinds = 3;
 
   /// A touch of `kind` (in [0, kKinds)) expected to reveal `expected` voxels
   /// begins with `felt_voxels` felt so far; the touch before it, if any, ends
