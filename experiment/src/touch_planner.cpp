@@ -325,7 +325,8 @@ bool TouchPlanner::make_reachable(Touch& touch) const {
 TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Touch touch;
-  // Drawn only with plunges, so that a planner without them draws as before.
+  // A kind is drawn only when it can be, so that a planner without plunges
+  // or side touches draws as before.
   if (plunges_ && unit(generator_) < options_.plunge_fraction) touch.kind = Kind::plunge;
   else if (options_.side_fraction > 0.0 && unit(generator_) < options_.side_fraction) touch.kind = Kind::side;
   const Eigen::Vector3d size = box_.sizes();
