@@ -8,7 +8,9 @@
 // where its map holds no felt surface, and chooses fewer plunges where they
 // feel nothing. A plunge comes down with the hand closed until its front
 // meets a floor, opens there, turns about its approach when it touches
-// something and the arm reaches the turn, and rises turning back.
+// something and the arm reaches the turn, and rises turning back. A side
+// touch comes level with the palm's face leading, from an entry that keeps
+// the whole hand beside the box on its way down, and strokes up the side felt.
 
 #include "palpate/experiment/touch_planner.hpp"
 
@@ -19,7 +21,9 @@
 #include "palpate/core/option_check.hpp"
 #include "palpate/experiment/revealed_voxels.hpp"
 #include "palpate/experiment/scene.hpp"
+#include "palpate/geometry/primitive_shape.hpp"
 #include "palpate/sim/hand_layout.hpp"
+#include "palpate/sim/multibody_dynamics.hpp"
 
 namespace palpate::experiment {
 namespace {
@@ -376,6 +380,49 @@ TEST_F(TouchPlannerTest, ASideTouchComesLevelWithThePalmsFaceLeadingPressesAndSt
   EXPECT_NEAR(back.z(), 0.0, 1e-12);
   EXPECT_NEAR(back.normalized().dot(-R.col(0)), 1.0, 1e-9);
   EXPECT_GT(next[1].T_world_palm.translation().z(), next[0].T_world_palm.translation().z());
+}
+
+TEST_F(TouchPlannerTest, ASideTouchComesDownBesideTheBoxWhateverTheSlantOfItsLine) {
+  TouchOptions sides;
+  sides.side_fraction = 1.0;
+  Scene::Region tall = region;
+  tall.size_m.z() = 0.14;
+  tall.center_m.z() = 0.07;
+  const Eigen::AlignedBox3d tall_box(tall.center_m - tall.size_m / 2, tall.center_m + tall.size_m / 2);
+  // The corners of the hand's collision shapes' boxes in the palm frame at
+  // the seed posture, as the planner measures them.
+  sim::MultibodyDynamics dynamics(robot, scene.T_world_base, Eigen::Vector3d::Zero());
+  dynamics.set_state(q, Eigen::VectorXd::Zero(q.size()));
+  const Eigen::Isometry3d T_palm_world = dynamics.link_pose(layout.palm_link).inverse();
+  std::vector<Eigen::Vector3d> p_palm_corners;
+  for (const geometry::LinkPrimitive& primitive : sim::hand_primitives(robot)) {
+    const Eigen::Isometry3d T_palm_shape = T_palm_world * dynamics.link_pose(primitive.link) * primitive.T_link_shape;
+    const Eigen::Vector3d half = geometry::half_extents(primitive.shape);
+    for (int corner = 0; corner < 8; ++corner)
+      p_palm_corners.push_back(T_palm_shape * Eigen::Vector3d((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
+                                                              (corner & 4 ? 1 : -1) * half.z()));
+  }
+  TouchPlanner touches = planner(TouchChoice::random, 5, tall, sides);
+  std::vector<control::ArmReference> references = touches.first_references();
+  int slanted = 0;
+  for (int touch = 0; touch < 10; ++touch) {
+    // Over and entry first; after the first touch, behind its back-off and rise.
+    const std::size_t entry = touch == 0 ? 1 : 3;
+    ASSERT_GT(references.size(), entry + 2);
+    const Eigen::Isometry3d& T_entry = references[entry].T_world_palm;
+    const Eigen::Vector3d direction = T_entry.linear().col(0);
+    if (std::min(std::abs(direction.x()), std::abs(direction.y())) > std::sin(0.3)) ++slanted;
+    // Every corner lower than a clearance over the box's top is a clearance
+    // outside its footprint at the entry, and so on the way down to it.
+    for (const Eigen::Vector3d& p_palm : p_palm_corners) {
+      const Eigen::Vector3d corner = T_entry * p_palm;
+      if (corner.z() > tall_box.max().z() + sides.clearance_m) continue;
+      const Eigen::Vector2d outside = (tall_box.min().head<2>() - corner.head<2>()).cwiseMax(corner.head<2>() - tall_box.max().head<2>());
+      EXPECT_GE(outside.maxCoeff(), sides.clearance_m - 1e-9) << "touch " << touch;
+    }
+    references = touches.next_references(touch + 1.0, references.back().T_world_palm);
+  }
+  EXPECT_GE(slanted, 3) << "lines that cross a face at a slant";
 }
 
 TEST_F(TouchPlannerTest, TheDrawsRepeatForASeedAndDifferAcrossSeeds) {
