@@ -523,6 +523,7 @@ TEST_F(TouchPlannerTest, NextBestTouchGoesWhereNoSurfaceHasBeenFelt) {
 TEST_F(TouchPlannerTest, NextBestTouchChoosesFewerPlungesWherePlungesFeelNothing) {
   TouchOptions plunging;
   plunging.plunge_fraction = 0.5;
+  plunging.side_fraction = 0.0;  // plunges against touches from above only
   plunging.candidates = 20;
   ASSERT_NEAR(region.size_m.x(), 0.24, 1e-9) << "a floor of 24 x 24 voxels to feel";
   const std::vector<int> links = tactile_links();
