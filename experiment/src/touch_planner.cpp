@@ -38,6 +38,8 @@ constexpr double kPlungeFrontDepth_m = 0.02;
 /// the box's top, m, and waits this long for it to close, s.
 constexpr double kPlungeCloseBelowTop_m = 0.03;
 constexpr double kPlungeClose_s = 1.0;
+/// Beyond anything a box bounds: a footprint's open top or bottom, m.
+constexpr double kUnbounded_m = 1e3;
 /// The fewest points on the circle about a plunge's lead that bounds the
 /// closed hand; a larger outline gets one a voxel apart, so that a felt rim
 /// between two of them is not missed.
@@ -374,7 +376,6 @@ double TouchPlanner::beside_box_m(const Eigen::Isometry3d& T_world_palm, const E
   // over its top must be a clearance outside its footprint, or the hand's
   // side would come down onto the object (the lead alone is outside where
   // the line crosses a face at a slant).
-  constexpr double kUnbounded_m = 1e3;
   Eigen::AlignedBox3d beside = box_;
   beside.min().head<2>().array() -= options_.clearance_m;
   beside.max().head<2>().array() += options_.clearance_m;
@@ -394,7 +395,6 @@ double TouchPlanner::stroke_length_m(const Eigen::Vector3d& p_lead, const Eigen:
   // little below the box (on the floor the object stands on) and a stroke
   // follows the surface felt up or down. A side touch's stroke rises along
   // a side, which ends at the box's top.
-  constexpr double kUnbounded_m = 1e3;
   Eigen::AlignedBox3d footprint = box_;
   if (kind != Kind::side) {
     footprint.min().z() = -kUnbounded_m;

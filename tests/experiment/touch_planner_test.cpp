@@ -52,13 +52,13 @@ class TouchPlannerTest : public ::testing::Test {
     }
     return closed;
   }
-  /// A step in which one tactile link presses a wall (normal across the
-  /// world's z), every link far from the region.
-  void feel_wall(TouchPlanner& touches, double t_s) const {
+  /// A step in which one tactile link presses a wall (its normal across the
+  /// world's z unless given), every link far from the region.
+  void feel_wall(TouchPlanner& touches, double t_s, const Eigen::Vector3d& normal = Eigen::Vector3d::UnitX()) const {
     std::vector<core::Contact> felt(1);
     felt[0].link = tactile_links().front();
     felt[0].force_N = 0.5;
-    felt[0].normal = Eigen::Vector3d::UnitX();
+    felt[0].normal = normal;
     touches.record({t_s, felt, std::vector<Eigen::Isometry3d>(robot.links.size(), Eigen::Isometry3d(Eigen::Translation3d(10, 10, 10))), -1});
   }
   Scene scene = load_scene(kScene);
@@ -67,6 +67,20 @@ class TouchPlannerTest : public ::testing::Test {
   control::HandArmLayout layout = sim::hand_arm_layout(robot, q, 1e-3);
   Scene::Region region = *scene.exploration->region;
   Eigen::AlignedBox3d box{region.center_m - region.size_m / 2, region.center_m + region.size_m / 2};
+  /// Side touches only, in a region as tall as a box on the table, so that
+  /// the hand fits beside it.
+  TouchOptions sides = [] {
+    TouchOptions options;
+    options.side_fraction = 1.0;
+    return options;
+  }();
+  Scene::Region tall = [this] {
+    Scene::Region taller = region;
+    taller.size_m.z() = 0.14;
+    taller.center_m.z() = 0.07;
+    return taller;
+  }();
+  Eigen::AlignedBox3d tall_box{tall.center_m - tall.size_m / 2, tall.center_m + tall.size_m / 2};
 };
 
 TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesAlongTheSurfaceFelt) {
@@ -309,13 +323,6 @@ TEST_F(TouchPlannerTest, TiltedApproachesRunIntoTheRegionAlongThePalmNormal) {
 }
 
 TEST_F(TouchPlannerTest, ASideTouchComesLevelWithThePalmsFaceLeadingPressesAndStrokesUpTheSideFelt) {
-  TouchOptions sides;
-  sides.side_fraction = 1.0;
-  // A region as tall as a box on the table, so that the hand fits beside it.
-  Scene::Region tall = region;
-  tall.size_m.z() = 0.14;
-  tall.center_m.z() = 0.07;
-  const Eigen::AlignedBox3d tall_box(tall.center_m - tall.size_m / 2, tall.center_m + tall.size_m / 2);
   TouchPlanner touches = planner(TouchChoice::random, 1, tall, sides);
   const std::vector<control::ArmReference> first = touches.first_references();
   // Over, entry, the descent (at full speed outside the box, where nothing
@@ -357,11 +364,7 @@ TEST_F(TouchPlannerTest, ASideTouchComesLevelWithThePalmsFaceLeadingPressesAndSt
   // the fingers trailing, until the face's centre reaches the box's top.
   touches.reference_ended(static_cast<int>(descent), control::ReferenceEnd::touched, 1.0);
   EXPECT_EQ(touches.approaches().back().outcome, "touched");
-  std::vector<core::Contact> felt(1);
-  felt[0].link = tactile_links().front();
-  felt[0].force_N = 0.5;
-  felt[0].normal = -R.col(0);
-  touches.record({1.5, felt, std::vector<Eigen::Isometry3d>(robot.links.size(), Eigen::Isometry3d(Eigen::Translation3d(10, 10, 10))), -1});
+  feel_wall(touches, 1.5, -R.col(0));
   // Where the press left the palm: 5 cm into the box.
   Eigen::Isometry3d T_world_palm = first[1].T_world_palm;
   T_world_palm.translation() += (s_in + 0.05) * R.col(0);
@@ -383,12 +386,6 @@ TEST_F(TouchPlannerTest, ASideTouchComesLevelWithThePalmsFaceLeadingPressesAndSt
 }
 
 TEST_F(TouchPlannerTest, ASideTouchComesDownBesideTheBoxWhateverTheSlantOfItsLine) {
-  TouchOptions sides;
-  sides.side_fraction = 1.0;
-  Scene::Region tall = region;
-  tall.size_m.z() = 0.14;
-  tall.center_m.z() = 0.07;
-  const Eigen::AlignedBox3d tall_box(tall.center_m - tall.size_m / 2, tall.center_m + tall.size_m / 2);
   // The corners of the hand's collision shapes' boxes in the palm frame at
   // the seed posture, as the planner measures them.
   sim::MultibodyDynamics dynamics(robot, scene.T_world_base, Eigen::Vector3d::Zero());

@@ -149,6 +149,7 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// turned; a side touch with the palm's face, the fingers hanging down,
   /// pressed and stroked up. The values index the yield's accounts.
   enum class Kind { touch = 0, plunge = 1, side = 2 };
+  static_assert(TouchYield::kKinds == 3, "one yield account per kind");
   /// One drawn approach and the palm poses of its touch.
   struct Touch {
     Eigen::Isometry3d over, entry, bottom, pressed;
