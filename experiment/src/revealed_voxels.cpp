@@ -75,8 +75,22 @@ int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<c
   return static_cast<int>(revealed.size());
 }
 
-double free_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray, const Eigen::AlignedBox3d& known_box) {
-  return run_until(map, ray, known_box, [](reconstruct::VoxelState state) { return state != reconstruct::VoxelState::free; });
+double clear_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray, const Eigen::AlignedBox3d& known_box) {
+  const double resolution_m = map.resolution_m();
+  const auto not_clear = [&](const Eigen::Vector3d& p) {
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j)
+        for (int k = -1; k <= 1; ++k) {
+          const Eigen::Vector3d q = p + resolution_m * Eigen::Vector3d(i, j, k);
+          if (known_box.contains(q) && map.state_at(q) != reconstruct::VoxelState::free) return true;
+        }
+    return false;
+  };
+  const double step_m = resolution_m / 2.0;
+  double s_m = 0.0;
+  for (; s_m < ray.length_m; s_m += step_m)
+    if (not_clear(ray.origin + s_m * ray.direction)) break;
+  return std::min(s_m, ray.length_m);
 }
 
 double felt_free_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray,

@@ -362,7 +362,7 @@ TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
     return T;
   };
   touch.entry = palm_at(p_target + (s_in - options_.clearance_m) * a);
-  if (touch.kind == Kind::side) touch.entry.translation() -= beside_box_m(touch.entry, a) * a;
+  touch.entry.translation() -= entry_back_m(touch.entry, a, touch.kind) * a;
   touch.bottom = palm_at(p_target + s_out * a);
   touch.over = touch.entry;
   touch.over.translation().z() = std::max(travel_z_m(R_from, R), touch.entry.translation().z());
@@ -371,20 +371,24 @@ TouchPlanner::Touch TouchPlanner::draw_touch(const Eigen::Matrix3d& R_from) {
   return touch;
 }
 
-double TouchPlanner::beside_box_m(const Eigen::Isometry3d& T_world_palm, const Eigen::Vector3d& direction) const {
-  // A side touch comes down beside the box: a corner lower than a clearance
-  // over its top must be a clearance outside its footprint, or the hand's
-  // side would come down onto the object (the lead alone is outside where
-  // the line crosses a face at a slant).
-  Eigen::AlignedBox3d beside = box_;
-  beside.min().head<2>().array() -= options_.clearance_m;
-  beside.max().head<2>().array() += options_.clearance_m;
-  beside.min().z() = -kUnbounded_m;
-  beside.max().z() += options_.clearance_m;
+double TouchPlanner::entry_back_m(const Eigen::Isometry3d& T_world_palm, const Eigen::Vector3d& direction,
+                                  Kind kind) const {
+  // The hand comes down to its entry from the travel height at full speed,
+  // so the whole hand, not only its lead, must stay a clearance off the box
+  // there. A side touch comes down beside the box: a corner lower than a
+  // clearance over its top must be a clearance outside its footprint, or
+  // the hand's side would come down onto the object (the lead alone is
+  // outside where the line crosses a face at a slant). A touch from above
+  // stays a clearance over it: the fingers of a hand leaning into its line
+  // reach below the lead.
+  Eigen::AlignedBox3d keep_out = box_;
+  keep_out.min().array() -= options_.clearance_m;
+  keep_out.max().array() += options_.clearance_m;
+  if (kind == Kind::side) keep_out.min().z() = -kUnbounded_m;
   double back_m = 0.0;
   for (const Eigen::Vector3d& p_palm : p_palm_corners_) {
     const Eigen::Vector3d corner = T_world_palm * p_palm;
-    if (beside.contains(corner)) back_m = std::max(back_m, clip_line_to_box(corner, -direction, beside).second);
+    if (keep_out.contains(corner)) back_m = std::max(back_m, clip_line_to_box(corner, -direction, keep_out).second);
   }
   return back_m;
 }
@@ -519,12 +523,12 @@ double TouchPlanner::free_descent_m(const Touch& touch) const {
   const double length_m = (touch.bottom * shape.p_palm_lead - lead_entry).norm();
   double free_m = length_m;
   for (const Eigen::Vector3d& bottom : shape.p_palm_tactile_bottoms)
-    free_m = std::min(free_m, free_run_m(map_, {lead_entry + R * shape.across(bottom), touch.direction, length_m}, box_));
+    free_m = std::min(free_m, clear_run_m(map_, {lead_entry + R * shape.across(bottom), touch.direction, length_m}, box_));
   // A plunge's outline must come down through swept space too: it may pass
   // close by a rim.
   if (touch.kind == Kind::plunge)
     for (const Eigen::Vector3d& p_palm : plunge_hand_.p_palm_outline)
-      free_m = std::min(free_m, free_run_m(map_, {touch.entry * p_palm, touch.direction, length_m}, box_));
+      free_m = std::min(free_m, clear_run_m(map_, {touch.entry * p_palm, touch.direction, length_m}, box_));
   return free_m;
 }
 

@@ -3,9 +3,9 @@
 // that meets an unknown voxel reveals it (unless a felt one is next to it),
 // rays meeting the same voxel count it once, an unknown voxel far beyond the
 // felt surface another ray meets is out of the touch's reach, and a ray that
-// leaves through swept voxels only reveals nothing; a ray's run through
-// swept space ends where it meets an unknown voxel, its run clear of felt
-// surface where it meets a felt one.
+// leaves through swept voxels only reveals nothing; a ray's clear run ends a
+// voxel before anything not swept, its run clear of felt surface where it
+// meets a felt one.
 
 #include "palpate/experiment/revealed_voxels.hpp"
 
@@ -98,18 +98,47 @@ TEST_F(RevealedVoxels, ARayThatLeavesThroughSweptSpaceRevealsNothing) {
   EXPECT_EQ(count_revealed_voxels(map_, std::span(&short_ray, 1), kEverywhere, kBeyond_m), 0);
 }
 
-TEST_F(RevealedVoxels, RunsEndAtTheFirstVoxelNotSweptOrAtTheFirstFelt) {
-  // Down the swept column: free to the felt voxel (z < 0.01), felt there.
+TEST_F(RevealedVoxels, RunsEndAVoxelBeforeWhatWasNotSweptOrAtTheFirstFelt) {
+  // Down the swept column, one voxel wide: not clear anywhere (unknown
+  // space beside it), clear of felt surface down to the felt voxel (z < 0.01).
   const RaySegment column = down_from(0.005, 0.005);
-  EXPECT_NEAR(free_run_m(map_, column, kEverywhere), 0.085, 0.006);
+  EXPECT_EQ(clear_run_m(map_, column, kEverywhere), 0.0);
   EXPECT_NEAR(felt_free_run_m(map_, column, kEverywhere), 0.085, 0.006);
   // Beside it: unknown from the start, and nothing felt all the way down.
   const RaySegment beside = down_from(0.035, 0.005);
-  EXPECT_EQ(free_run_m(map_, beside, kEverywhere), 0.0);
+  EXPECT_EQ(clear_run_m(map_, beside, kEverywhere), 0.0);
   EXPECT_EQ(felt_free_run_m(map_, beside, kEverywhere), beside.length_m);
   // Outside the known box every point counts as free, felt or not.
   const Eigen::AlignedBox3d above(Eigen::Vector3d(-1, -1, 0.05), Eigen::Vector3d(1, 1, 1));
   EXPECT_EQ(felt_free_run_m(map_, column, above), column.length_m);
+  // Clear down to a voxel above the known box.
+  const Eigen::AlignedBox3d below(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 0.05));
+  EXPECT_NEAR(clear_run_m(map_, column, below), 0.035, 0.006);
+}
+
+TEST(RevealedVoxelsOfOneTouch, AClearRunEndsAVoxelAboveTheFirstVoxelNotSwept) {
+  // Nine columns side by side, swept down to z 0.01, the surface felt under
+  // the middle one: down the middle, clear to a voxel above the felt one.
+  reconstruct::OccupancyRecorder map(column_volume(), {}, centimetre_voxels());
+  for (const double x : {-0.005, 0.005, 0.015})
+    for (const double y : {-0.005, 0.005, 0.015}) {
+      std::vector<Eigen::Isometry3d> T_world_link(1);
+      for (double z = 0.10; z >= 0.02; z -= 0.005) {
+        T_world_link[0] = Eigen::Translation3d(x, y, z);
+        map.record({z, {}, T_world_link, -1});
+      }
+    }
+  std::vector<core::Contact> contacts(1);
+  contacts[0].position = Eigen::Vector3d(0.005, 0.005, 0.005);
+  contacts[0].link = 0;
+  std::vector<Eigen::Isometry3d> T_world_link(1, Eigen::Isometry3d(Eigen::Translation3d(0.005, 0.005, 0.02)));
+  map.record({1.0, contacts, T_world_link, -1});
+  const RaySegment middle{Eigen::Vector3d(0.005, 0.005, 0.095), -Eigen::Vector3d::UnitZ(), 0.09};
+  EXPECT_NEAR(clear_run_m(map, middle, kEverywhere), 0.075, 0.006);
+  EXPECT_NEAR(felt_free_run_m(map, middle, kEverywhere), 0.085, 0.006);
+  // At the edge of the swept block the neighbours beyond it are unknown.
+  const RaySegment edge{Eigen::Vector3d(0.015, 0.005, 0.095), -Eigen::Vector3d::UnitZ(), 0.09};
+  EXPECT_EQ(clear_run_m(map, edge, kEverywhere), 0.0);
 }
 
 TEST(ClipLineToBox, GivesTheSegmentInsideAndMissesOutside) {

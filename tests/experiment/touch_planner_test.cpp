@@ -61,6 +61,23 @@ class TouchPlannerTest : public ::testing::Test {
     felt[0].normal = normal;
     touches.record({t_s, felt, std::vector<Eigen::Isometry3d>(robot.links.size(), Eigen::Isometry3d(Eigen::Translation3d(10, 10, 10))), -1});
   }
+  /// The corners of the hand's collision shapes' boxes in the palm frame at
+  /// the seed posture, as the planner measures them.
+  std::vector<Eigen::Vector3d> hand_corners() const {
+    sim::MultibodyDynamics dynamics(robot, scene.T_world_base, Eigen::Vector3d::Zero());
+    dynamics.set_state(q, Eigen::VectorXd::Zero(q.size()));
+    const Eigen::Isometry3d T_palm_world = dynamics.link_pose(layout.palm_link).inverse();
+    std::vector<Eigen::Vector3d> p_palm_corners;
+    for (const geometry::LinkPrimitive& primitive : sim::hand_primitives(robot)) {
+      const Eigen::Isometry3d T_palm_shape = T_palm_world * dynamics.link_pose(primitive.link) * primitive.T_link_shape;
+      const Eigen::Vector3d half = geometry::half_extents(primitive.shape);
+      for (int corner = 0; corner < 8; ++corner)
+        p_palm_corners.push_back(T_palm_shape * Eigen::Vector3d((corner & 1 ? 1 : -1) * half.x(),
+                                                                (corner & 2 ? 1 : -1) * half.y(),
+                                                                (corner & 4 ? 1 : -1) * half.z()));
+    }
+    return p_palm_corners;
+  }
   Scene scene = load_scene(kScene);
   sim::RobotModel robot = build_scene_robot(scene);
   Eigen::VectorXd q = initial_posture(scene, robot);
@@ -386,19 +403,7 @@ TEST_F(TouchPlannerTest, ASideTouchComesLevelWithThePalmsFaceLeadingPressesAndSt
 }
 
 TEST_F(TouchPlannerTest, ASideTouchComesDownBesideTheBoxWhateverTheSlantOfItsLine) {
-  // The corners of the hand's collision shapes' boxes in the palm frame at
-  // the seed posture, as the planner measures them.
-  sim::MultibodyDynamics dynamics(robot, scene.T_world_base, Eigen::Vector3d::Zero());
-  dynamics.set_state(q, Eigen::VectorXd::Zero(q.size()));
-  const Eigen::Isometry3d T_palm_world = dynamics.link_pose(layout.palm_link).inverse();
-  std::vector<Eigen::Vector3d> p_palm_corners;
-  for (const geometry::LinkPrimitive& primitive : sim::hand_primitives(robot)) {
-    const Eigen::Isometry3d T_palm_shape = T_palm_world * dynamics.link_pose(primitive.link) * primitive.T_link_shape;
-    const Eigen::Vector3d half = geometry::half_extents(primitive.shape);
-    for (int corner = 0; corner < 8; ++corner)
-      p_palm_corners.push_back(T_palm_shape * Eigen::Vector3d((corner & 1 ? 1 : -1) * half.x(), (corner & 2 ? 1 : -1) * half.y(),
-                                                              (corner & 4 ? 1 : -1) * half.z()));
-  }
+  const std::vector<Eigen::Vector3d> p_palm_corners = hand_corners();
   TouchPlanner touches = planner(TouchChoice::random, 5, tall, sides);
   std::vector<control::ArmReference> references = touches.first_references();
   int slanted = 0;
@@ -420,6 +425,37 @@ TEST_F(TouchPlannerTest, ASideTouchComesDownBesideTheBoxWhateverTheSlantOfItsLin
     references = touches.next_references(touch + 1.0, references.back().T_world_palm);
   }
   EXPECT_GE(slanted, 3) << "lines that cross a face at a slant";
+}
+
+TEST_F(TouchPlannerTest, ATiltedTouchComesDownToItsEntryWithTheWholeHandOverTheBox) {
+  // The hand comes down to the entry at full speed: leaning into its line,
+  // its fingers reach below the lead, which alone is a clearance off the box.
+  const std::vector<Eigen::Vector3d> p_palm_corners = hand_corners();
+  TouchOptions from_above;
+  from_above.side_fraction = 0.0;
+  TouchPlanner touches = planner(TouchChoice::random, 7, region, from_above);
+  std::vector<control::ArmReference> references = touches.first_references();
+  Eigen::AlignedBox3d keep_out = box;
+  keep_out.min().array() -= from_above.clearance_m - 1e-9;
+  keep_out.max().array() += from_above.clearance_m - 1e-9;
+  int tilted = 0, lead_deeper = 0;
+  for (int touch = 0; touch < 12; ++touch) {
+    const std::size_t entry = touch == 0 ? 1 : 3;
+    ASSERT_GT(references.size(), entry + 2);
+    const Eigen::Isometry3d& T_entry = references[entry].T_world_palm;
+    if (-T_entry.linear().col(2).z() < std::cos(0.3)) ++tilted;
+    const double lead_z = (T_entry * touches.p_palm_hand_center()).z();
+    double lowest_z = lead_z;
+    for (const Eigen::Vector3d& p_palm : p_palm_corners) {
+      const Eigen::Vector3d corner = T_entry * p_palm;
+      lowest_z = std::min(lowest_z, corner.z());
+      EXPECT_FALSE(keep_out.contains(corner)) << "touch " << touch << ", corner at " << corner.transpose();
+    }
+    if (lowest_z < lead_z - from_above.clearance_m) ++lead_deeper;
+    references = touches.next_references(touch + 1.0, references.back().T_world_palm);
+  }
+  EXPECT_GE(tilted, 3);
+  EXPECT_GE(lead_deeper, 2) << "touches whose fingers reach a clearance below the lead";
 }
 
 TEST_F(TouchPlannerTest, TheDrawsRepeatForASeedAndDifferAcrossSeeds) {

@@ -37,9 +37,12 @@ struct RaySegment {
                                         const Eigen::AlignedBox3d& known_box, double beyond_felt_m);
 
 /// How far along the ray (in steps of half the map's resolution, at most
-/// ray.length_m) every point is known free or outside `known_box` (nothing
-/// of the object lies outside the region), m.
-[[nodiscard]] double free_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray,
+/// ray.length_m) every point is clear: its voxel and the 26 around it known
+/// free or outside `known_box` (nothing of the object lies outside the
+/// region), m. A voxel the hand swept may still hold part of the object
+/// (a rim in its corner), and a link is as wide as a voxel: a link moving
+/// along the ray meets nothing there.
+[[nodiscard]] double clear_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray,
                                 const Eigen::AlignedBox3d& known_box);
 
 /// How far along the ray (in steps of half the map's resolution, at most

@@ -195,9 +195,11 @@ class TouchPlanner final : public control::ReferenceSource, public core::StepRec
   /// footprint (its box without top or bottom; a side touch's stroke, which
   /// rises, its box), at most stroke_m; 0 when it starts outside.
   [[nodiscard]] double stroke_length_m(const Eigen::Vector3d& p_lead, const Eigen::Vector3d& direction, Kind kind) const;
-  /// How far a side touch's entry at T_world_palm must move back against
-  /// its level `direction` for the hand to come down beside the box, m.
-  [[nodiscard]] double beside_box_m(const Eigen::Isometry3d& T_world_palm, const Eigen::Vector3d& direction) const;
+  /// How far the entry at T_world_palm of a touch of `kind` must move back
+  /// against its `direction` for every corner of the hand to be a clearance
+  /// off the box (a side touch: beside it), m.
+  [[nodiscard]] double entry_back_m(const Eigen::Isometry3d& T_world_palm, const Eigen::Vector3d& direction,
+                                    Kind kind) const;
   [[nodiscard]] double expected_gain(const Touch& touch) const;
   [[nodiscard]] double expected_plunge_gain(const Touch& touch) const;
   /// How far the touch's links can come down its line from the entry through
