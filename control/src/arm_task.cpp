@@ -171,8 +171,13 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
       // retreats' count abandons stay where the scene put them: shifted as a
       // touch shifts them, every later stroke of Exp 1 would miss the object.
       if (references_.empty()) return;
-      if (references_[index_].ends_on_retreat)
+      if (references_[index_].ends_on_retreat) {
+        // Where the soft limit had yielded to as well: returning, its offset
+        // would press again what the hand backed off from (a plunge's
+        // knuckles on a rim, 3.9 then 4.4 N; docs/NOTES.md).
+        T_world_commanded_.translation() += guard_.take_offset();
         move_on(not_made(), t_s, ReferenceEnd::abandoned);
+      }
       else if (++retreats_here_ == guard_.options().retreats_to_abandon)
         move_on(Eigen::Vector3d::Zero(), t_s, ReferenceEnd::abandoned);
       else

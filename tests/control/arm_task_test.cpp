@@ -535,6 +535,37 @@ TEST_F(ArmTask, AReferenceThatEndsOnRetreatEndsWhereTheHandBackedOffAndShiftsThe
   EXPECT_NEAR(task.commanded().translation().z(), ended_z - 0.03 + options.speed_m_s * 1e-3, 1e-9);
 }
 
+TEST_F(ArmTask, AReferenceThatEndsOnRetreatKeepsWhatTheSoftLimitYielded) {
+  const int finger = layout.tactile_surfaces[1].link;
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  // A descent that a retreat ends, then a wait where it ended.
+  control::ArmReference down = reference_at(start), hold = reference_at(start);
+  down.T_world_palm.translation().z() -= 0.1;
+  down.ends_on_retreat = true;
+  hold.T_world_palm = down.T_world_palm;
+  hold.wait_s = 100.0;
+  control::ArmTaskOptions options;
+  ASSERT_GT(options.guard.soft_limit_N, 0.0);
+  control::ArmTask task(options, {down, hold, reference_at(start)}, layout.palm_link, layout.first_hand_dof, q);
+  core::Contact pressing = contact_on(finger);
+  pressing.normal = Eigen::Vector3d::UnitZ();
+  pressing.force_N = 1.5;  // above the soft limit, under the hard one: the target yields
+  for (int i = 0; i < 100; ++i) step(task, {pressing});
+  ASSERT_GT(task.surface_offset().z(), 0.005);
+  pressing.force_N = 5.0;  // then a jam: the retreat
+  for (int i = 0; i < 100; ++i) step(task, {pressing});
+  ASSERT_FALSE(task.events().empty());
+  EXPECT_EQ(task.events().back().kind, control::ArmEvent::Kind::retreat);
+  int ticks = 0;
+  while (task.reference_index() == 0 && ticks++ < 100) step(task, {});
+  ASSERT_EQ(task.reference_index(), 1);
+  const Eigen::Vector3d target = task.commanded().translation() + task.surface_offset();
+  // Nothing presses any more; the palm's target does not come back down.
+  for (int i = 0; i < 2000; ++i) step(task, {});
+  EXPECT_EQ(task.reference_index(), 1);
+  EXPECT_NEAR((task.commanded().translation() + task.surface_offset() - target).norm(), 0.0, 1e-9);
+}
+
 }  // namespace
 
 TEST_F(ArmTask, AReferencePostureIsApproachedAtItsSpeedAndAWaitEndsOnTouch) {

@@ -115,9 +115,10 @@ struct ArmReference {
   /// arm moves through free space.
   double speed_fraction = 1.0;
   /// A retreat of the force guard ends this reference where the hand backed
-  /// off to, as touching ends it (the later references shifted by what was
-  /// not made), instead of resuming it: a planned descent, press or opening
-  /// that resumed would drive the hand back into what it backed off from.
+  /// off to (and its soft limit yielded to), as touching ends it (the later
+  /// references shifted by what was not made), instead of resuming it: a
+  /// planned descent, press or opening that resumed would drive the hand
+  /// back into what it backed off from.
   bool ends_on_retreat = false;
 };
 

@@ -104,6 +104,13 @@ class ForceGuard {
 
   /// The soft limit's offset of the palm's target from the commanded frame, world, m.
   [[nodiscard]] const Eigen::Vector3d& offset() const { return offset_m_; }
+  /// Returns the offset and zeroes it, for the caller to move its commanded
+  /// frame by: the target stays where it yielded to instead of returning.
+  [[nodiscard]] Eigen::Vector3d take_offset() {
+    const Eigen::Vector3d offset = offset_m_;
+    offset_m_.setZero();
+    return offset;
+  }
   [[nodiscard]] bool retreating() const { return retreating_; }
   /// How far the last retreat backed off, m.
   [[nodiscard]] double last_retreat_m() const { return retreated_m_; }
