@@ -42,6 +42,14 @@ control::ArmReference reference_at(const Eigen::Isometry3d& T_world_palm, std::v
   return reference;
 }
 
+/// A descent 10 cm down from `start` that the first retreat ends.
+control::ArmReference descent_ending_on_retreat(const Eigen::Isometry3d& start) {
+  control::ArmReference down = reference_at(start);
+  down.T_world_palm.translation().z() -= 0.1;
+  down.ends_on_retreat = true;
+  return down;
+}
+
 /// The arm bent at its shoulder and elbow, the hand straight.
 Eigen::VectorXd bent_arm(const sim::RobotModel& robot) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.num_dofs());
@@ -507,9 +515,8 @@ TEST_F(ArmTask, AReferenceThatEndsOnRetreatEndsWhereTheHandBackedOffAndShiftsThe
   const int finger = layout.tactile_surfaces[1].link;
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
   // A descent that a retreat ends, and a press 3 cm beyond it (held there).
-  control::ArmReference down = reference_at(start), press = reference_at(start);
-  down.T_world_palm.translation().z() -= 0.1;
-  down.ends_on_retreat = true;
+  const control::ArmReference down = descent_ending_on_retreat(start);
+  control::ArmReference press = reference_at(start);
   press.T_world_palm.translation().z() -= 0.13;
   press.wait_s = 100.0;
   control::ArmTaskOptions options;
@@ -539,9 +546,8 @@ TEST_F(ArmTask, AReferenceThatEndsOnRetreatKeepsWhatTheSoftLimitYielded) {
   const int finger = layout.tactile_surfaces[1].link;
   const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
   // A descent that a retreat ends, then a wait where it ended.
-  control::ArmReference down = reference_at(start), hold = reference_at(start);
-  down.T_world_palm.translation().z() -= 0.1;
-  down.ends_on_retreat = true;
+  const control::ArmReference down = descent_ending_on_retreat(start);
+  control::ArmReference hold = reference_at(start);
   hold.T_world_palm = down.T_world_palm;
   hold.wait_s = 100.0;
   control::ArmTaskOptions options;
