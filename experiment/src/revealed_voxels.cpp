@@ -12,29 +12,33 @@ namespace palpate::experiment {
 
 namespace {
 
-/// Whether one of the 26 voxels around p's is occupied.
-bool next_to_felt(const reconstruct::OccupancyRecorder& map, const Eigen::Vector3d& p) {
+/// Whether `test` holds at a point of one of the 26 voxels around p's (and
+/// of p's own, `with_own`).
+template <class Test>
+bool any_around(const reconstruct::OccupancyRecorder& map, const Eigen::Vector3d& p, bool with_own, Test test) {
   const double resolution_m = map.resolution_m();
   for (int i = -1; i <= 1; ++i)
     for (int j = -1; j <= 1; ++j)
       for (int k = -1; k <= 1; ++k)
-        if ((i != 0 || j != 0 || k != 0) &&
-            map.state_at(p + resolution_m * Eigen::Vector3d(i, j, k)) == reconstruct::VoxelState::occupied)
+        if ((with_own || i != 0 || j != 0 || k != 0) && test(Eigen::Vector3d(p + resolution_m * Eigen::Vector3d(i, j, k))))
           return true;
   return false;
 }
 
+/// Whether one of the 26 voxels around p's is occupied.
+bool next_to_felt(const reconstruct::OccupancyRecorder& map, const Eigen::Vector3d& p) {
+  return any_around(map, p, false,
+                    [&](const Eigen::Vector3d& q) { return map.state_at(q) == reconstruct::VoxelState::occupied; });
+}
+
 /// How far along the ray (in steps of half the map's resolution, at most its
-/// length) no point inside `known_box` is in a state that `stops`.
+/// length) no point `stops`.
 template <class Stops>
-double run_until(const reconstruct::OccupancyRecorder& map, const RaySegment& ray, const Eigen::AlignedBox3d& known_box,
-                 Stops stops) {
+double run_until(const reconstruct::OccupancyRecorder& map, const RaySegment& ray, Stops stops) {
   const double step_m = map.resolution_m() / 2.0;
   double s_m = 0.0;
-  for (; s_m < ray.length_m; s_m += step_m) {
-    const Eigen::Vector3d p = ray.origin + s_m * ray.direction;
-    if (known_box.contains(p) && stops(map.state_at(p))) break;
-  }
+  for (; s_m < ray.length_m; s_m += step_m)
+    if (stops(Eigen::Vector3d(ray.origin + s_m * ray.direction))) break;
   return std::min(s_m, ray.length_m);
 }
 
@@ -76,27 +80,17 @@ int count_revealed_voxels(const reconstruct::OccupancyRecorder& map, std::span<c
 }
 
 double clear_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray, const Eigen::AlignedBox3d& known_box) {
-  const double resolution_m = map.resolution_m();
-  const auto not_clear = [&](const Eigen::Vector3d& p) {
-    for (int i = -1; i <= 1; ++i)
-      for (int j = -1; j <= 1; ++j)
-        for (int k = -1; k <= 1; ++k) {
-          const Eigen::Vector3d q = p + resolution_m * Eigen::Vector3d(i, j, k);
-          if (known_box.contains(q) && map.state_at(q) != reconstruct::VoxelState::free) return true;
-        }
-    return false;
+  const auto not_free = [&](const Eigen::Vector3d& q) {
+    return known_box.contains(q) && map.state_at(q) != reconstruct::VoxelState::free;
   };
-  const double step_m = resolution_m / 2.0;
-  double s_m = 0.0;
-  for (; s_m < ray.length_m; s_m += step_m)
-    if (not_clear(ray.origin + s_m * ray.direction)) break;
-  return std::min(s_m, ray.length_m);
+  return run_until(map, ray, [&](const Eigen::Vector3d& p) { return any_around(map, p, true, not_free); });
 }
 
 double felt_free_run_m(const reconstruct::OccupancyRecorder& map, const RaySegment& ray,
                        const Eigen::AlignedBox3d& known_box) {
-  return run_until(map, ray, known_box,
-                   [](reconstruct::VoxelState state) { return state == reconstruct::VoxelState::occupied; });
+  return run_until(map, ray, [&](const Eigen::Vector3d& p) {
+    return known_box.contains(p) && map.state_at(p) == reconstruct::VoxelState::occupied;
+  });
 }
 
 std::pair<double, double> clip_line_to_box(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,

@@ -206,13 +206,17 @@ TouchPlanner::TouchPlanner(TouchChoice choice, const Scene::Region& region, Touc
       hand.p_palm_outline.push_back(hand.p_palm_lead + extent.footprint_radius_m *
                                                            (std::cos(angle) * axes.u + std::sin(angle) * axes.v));
     }
-    for (const Eigen::Vector3d& corner : extent.p_corners) p_palm_corners_.push_back(R_palm_lead * corner);
-    hand_radius_m_ = std::max(hand_radius_m_, extent.radius_m);
     return hand;
+  };
+  // Once per posture: the side touch's hand is the seed posture's, measured along another lead.
+  const auto add_corners = [&](const HandExtent& extent) {
+    p_palm_corners_.insert(p_palm_corners_.end(), extent.p_corners.begin(), extent.p_corners.end());
+    hand_radius_m_ = std::max(hand_radius_m_, extent.radius_m);
   };
   const HandExtent rest = measure_hand(kinematics_, kinematics_.q_seed, tactile_links_, options_.press_m, kFingersLead);
   T_world_palm_start_ = rest.T_world_palm;
   rest_hand_ = hand_shape(rest, kFingersLead, false);
+  add_corners(rest);
   side_hand_ = hand_shape(measure_hand(kinematics_, kinematics_.q_seed, tactile_links_, options_.press_m, kFaceLead),
                           kFaceLead, false);
   plunges_ = kinematics_.plunge_posture.size() > 0 && options_.plunge_fraction > 0.0;
@@ -222,7 +226,9 @@ TouchPlanner::TouchPlanner(TouchChoice choice, const Scene::Region& region, Touc
     // The plunge posture's hand joints on the seed's arm.
     Eigen::VectorXd q = kinematics_.q_seed;
     q.tail(q.size() - kinematics_.num_arm_dofs) = kinematics_.plunge_posture.tail(q.size() - kinematics_.num_arm_dofs);
-    plunge_hand_ = hand_shape(measure_hand(kinematics_, q, tactile_links_, options_.press_m, kFingersLead), kFingersLead, true);
+    const HandExtent closed = measure_hand(kinematics_, q, tactile_links_, options_.press_m, kFingersLead);
+    plunge_hand_ = hand_shape(closed, kFingersLead, true);
+    add_corners(closed);
   }
 }
 
