@@ -93,6 +93,8 @@ void ArmTask::check_reference(const ArmReference& reference) const {
     throw std::invalid_argument("ArmTask: a reference's until_facing must be zero or unit");
   if (!(reference.front_depth_m > 0.0)) throw std::invalid_argument("ArmTask: a reference's front_depth_m must be > 0");
   if (!(reference.wait_s >= 0.0)) throw std::invalid_argument("ArmTask: a reference's wait_s must be >= 0");
+  if (!(reference.ends_off_contact_m > 0.0))
+    throw std::invalid_argument("ArmTask: a reference's ends_off_contact_m must be > 0");
   if (!(reference.speed_fraction > 0.0 && reference.speed_fraction <= 1.0))
     throw std::invalid_argument("ArmTask: a reference's speed_fraction must be in (0, 1]");
 }
@@ -141,6 +143,7 @@ void ArmTask::move_on(const Eigen::Vector3d& not_made, double t_s, ReferenceEnd 
   commanded_arrived_s_ = -1.0;
   retreats_here_ = 0;
   slow_for_m_ = 0.0;
+  off_contact_m_ = 0.0;
 }
 
 void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const core::Contact> contacts, double t_s) {
@@ -206,6 +209,7 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
     w_commanded_ = fraction * turn / dt;
     T_world_commanded_.translation() += fraction * to_target;
     slow_for_m_ = std::max(0.0, slow_for_m_ - fraction * to_target.norm());
+    off_contact_m_ = contacts.empty() ? off_contact_m_ + fraction * to_target.norm() : 0.0;
     T_world_commanded_.linear() =
         Eigen::AngleAxisd(fraction * turn.norm(), turn.norm() > 0 ? turn.normalized() : Eigen::Vector3d::UnitZ())
             .toRotationMatrix() *
@@ -219,6 +223,10 @@ void ArmTask::advance(const Eigen::Isometry3d& T_world_palm, std::span<const cor
   const bool waited = arrived_s_ >= 0.0 && t_s - arrived_s_ >= references_[index_].wait_s;
   const bool unsettled =
       arrived_s_ < 0.0 && commanded_arrived_s_ >= 0.0 && t_s - commanded_arrived_s_ > options_.settle_timeout_s;
+  if (can_move_on() && off_contact_m_ > references_[index_].ends_off_contact_m) {
+    move_on(Eigen::Vector3d::Zero(), t_s, ReferenceEnd::left_contact);
+    return;
+  }
   if (can_move_on() && (waited || unsettled || t_s - segment_start_s_ > options_.timeout_s))
     move_on(Eigen::Vector3d::Zero(), t_s, waited ? ReferenceEnd::arrived : ReferenceEnd::timed_out);
 }

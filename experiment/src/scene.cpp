@@ -86,6 +86,7 @@ constexpr std::pair<const char*, double TouchOptions::*> kTouchNumbers[] = {
     {"clearance_m", &TouchOptions::clearance_m},
     {"press_m", &TouchOptions::press_m},
     {"stroke_m", &TouchOptions::stroke_m},
+    {"stroke_off_contact_m", &TouchOptions::stroke_off_contact_m},
     {"max_yaw_rad", &TouchOptions::max_yaw_rad},
     {"max_tilt_rad", &TouchOptions::max_tilt_rad},
     {"map_resolution_m", &TouchOptions::map_resolution_m},

@@ -10,6 +10,7 @@ void TouchOptions::validate() const {
   core::require_positive(clearance_m, "TouchOptions::clearance_m");
   core::require_non_negative(press_m, "TouchOptions::press_m");
   core::require_non_negative(stroke_m, "TouchOptions::stroke_m");
+  core::require_positive(stroke_off_contact_m, "TouchOptions::stroke_off_contact_m");
   core::require_non_negative(max_yaw_rad, "TouchOptions::max_yaw_rad");
   core::require_in_range(max_tilt_rad, 0.0, 1.2, "TouchOptions::max_tilt_rad");
   core::require_at_least(max_draws, 1, "TouchOptions::max_draws");

@@ -266,6 +266,7 @@ std::vector<control::ArmReference> TouchPlanner::stroke(const Eigen::Isometry3d&
     if (reachable(end)) {
       control::ArmReference reference(end);
       reference.speed_fraction = options_.stroke_speed_fraction;
+      reference.ends_off_contact_m = options_.stroke_off_contact_m;
       return {reference};
     }
   }

@@ -9,7 +9,8 @@
 // does not; a reference that ends on a retreat ends where the hand backed
 // off to, as a touch ends it. A
 // descent until facing stops only on what lies under the hand's front; a
-// reference the palm cannot settle into ends after the settle timeout. Its
+// reference the palm cannot settle into ends after the settle timeout; a
+// stroke that runs off the surface ends its off-contact length on. Its
 // torque driving an arm joint onto a near limit fades to zero at the limit.
 
 #include "palpate/control/arm_task.hpp"
@@ -213,6 +214,33 @@ TEST_F(ArmTask, ASourceExtendsTheReferencesWhenTheLastEndsAndHearsHowEachEnded) 
   EXPECT_EQ(source.asked, 2);
   ASSERT_EQ(source.ends.size(), 2u);
   EXPECT_EQ(source.ends[1], std::make_pair(1, control::ReferenceEnd::arrived));
+}
+
+TEST_F(ArmTask, AStrokeEndsWhereItHasGoneItsOffContactLengthTouchingNothing) {
+  const int finger = layout.tactile_surfaces[1].link;
+  const Eigen::Isometry3d start = dynamics.link_pose(layout.palm_link);
+  control::ArmReference stroke = reference_at(start);
+  stroke.T_world_palm.translation().x() += 0.1;
+  stroke.ends_off_contact_m = 0.02;
+  ScriptedSource source({{reference_at(start)}});
+  control::ArmTaskOptions options;
+  options.speed_m_s = 0.05;
+  control::ArmTask task(options, {stroke}, layout.palm_link, layout.first_hand_dof, q, &source);
+
+  const auto travelled_m = [&] { return task.commanded().translation().x() - start.translation().x(); };
+  // Touching for 4 cm (the first tick puts the commanded frame on the
+  // palm), a gap of 1.5 cm (a groove: the stroke goes on), touching again to 7 cm.
+  step(task, {contact_on(finger)});
+  while (travelled_m() < 0.04) step(task, {contact_on(finger)});
+  while (travelled_m() < 0.055) step(task, {});
+  while (travelled_m() < 0.07) step(task, {contact_on(finger)});
+  ASSERT_EQ(task.reference_index(), 0);
+  EXPECT_TRUE(source.ends.empty());
+  // Off the surface: it ends 2 cm further on, not at its end 3 cm away.
+  while (task.reference_index() == 0 && t_s < 5.0) step(task, {});
+  ASSERT_EQ(source.ends.size(), 1u);
+  EXPECT_EQ(source.ends[0], std::make_pair(0, control::ReferenceEnd::left_contact));
+  EXPECT_NEAR(travelled_m(), 0.09, 0.002);
 }
 
 TEST_F(ArmTask, TheTorqueDrivingAJointOntoItsLimitFadesToZeroThere) {

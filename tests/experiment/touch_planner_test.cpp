@@ -1,6 +1,6 @@
 // The touch planners without any world or object (they are given none):
 // each touch is over, entry, along the approach until touching, a press, a
-// stroke along the surface felt, and (from the second on) a back-off and a
+// stroke along the surface felt that ends where it runs off it, and (from the second on) a back-off and a
 // rise; approaches run
 // into the region within the tilt allowed, reachable; the draws repeat for a
 // seed; a region out of the arm's reach gives no touch, and a line past it
@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "palpate/core/option_check.hpp"
@@ -177,6 +178,8 @@ TEST_F(TouchPlannerTest, ATouchComesDownPalmFirstOverTheRegionPressesAndStrokesA
   EXPECT_NEAR(along.dot(normal), 0.0, 1e-12) << "along the surface";
   EXPECT_GT(along.normalized().dot(-R.col(0)), 0.9) << "the fingertips trail";
   EXPECT_TRUE(stroke[0].T_world_palm.linear().isApprox(R, 1e-12));
+  EXPECT_EQ(stroke[0].ends_off_contact_m, straight.stroke_off_contact_m) << "it ends where it runs off the surface";
+  for (const int k : {0, 1, 2, 3}) EXPECT_TRUE(std::isinf(first[k].ends_off_contact_m)) << "the touch's way down does not";
 
   // Then a back-off out of the box and a rise open the next touch.
   T_world_palm.translation() = stroke[0].T_world_palm.translation();
@@ -558,6 +561,9 @@ TEST_F(TouchPlannerTest, NextBestTouchChoosesFewerPlungesWherePlungesFeelNothing
   plunging.plunge_fraction = 0.5;
   plunging.side_fraction = 0.0;  // plunges against touches from above only
   plunging.candidates = 20;
+  // Strokes about as long as the region is wide: the touches' expected rays
+  // cross about the row of floor each is made to feel.
+  plunging.stroke_m = 0.12;
   ASSERT_NEAR(region.size_m.x(), 0.24, 1e-9) << "a floor of 24 x 24 voxels to feel";
   const std::vector<int> links = tactile_links();
   const std::vector<Eigen::Isometry3d> T_world_link(robot.links.size(), Eigen::Isometry3d::Identity());

@@ -120,12 +120,18 @@ struct ArmReference {
   /// planned descent, press or opening that resumed would drive the hand
   /// back into what it backed off from.
   bool ends_on_retreat = false;
+  /// When finite (> 0): the reference also ends (ReferenceEnd::left_contact)
+  /// once the commanded frame has travelled this far on it with nothing
+  /// sensed, m: a stroke that has run off the object's surface (past a
+  /// sphere's side, over a box's edge) ends there, rather than going on
+  /// through the air.
+  double ends_off_contact_m = std::numeric_limits<double>::infinity();
 };
 
 /// How a reference ended: its commanded frame arrived (and waited), the
-/// until_touching groups touched, its timeout passed, or the force guard's
-/// retreats abandoned it.
-enum class ReferenceEnd { arrived, touched, timed_out, abandoned };
+/// until_touching groups touched, its timeout passed, the force guard's
+/// retreats abandoned it, or the hand went ends_off_contact_m touching nothing.
+enum class ReferenceEnd { arrived, touched, timed_out, abandoned, left_contact };
 
 /// References supplied while the task runs (a touch planner). The task does
 /// not own it; it must outlive the task.
@@ -226,6 +232,8 @@ class ArmTask {
   /// approached slowly after the last one, m.
   int retreats_here_ = 0;
   double slow_for_m_ = 0.0;
+  /// How far the commanded frame has travelled on the current reference since anything was sensed, m.
+  double off_contact_m_ = 0.0;
   Eigen::Matrix3Xd J_v_, J_w_, J_scratch_, J_difference_;
   /// The palm's rows J over the arm's joints (6 × a), (J Jᵀ)⁻¹ J, I − J⁺J
   /// (a × a) and the arm's distance to its rest posture (a): sized once, as

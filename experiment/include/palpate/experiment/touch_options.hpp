@@ -12,7 +12,10 @@ struct TouchOptions {
   double press_m = 0.03;
   /// The stroke along the surface after the press runs until the pressed
   /// links leave the region's box, at most this far, m; ≥ 0.
-  double stroke_m = 0.12;
+  double stroke_m = 0.25;
+  /// The stroke also ends once the hand has gone this far along it touching
+  /// nothing (off the object's surface: the next touch starts sooner), m; > 0.
+  double stroke_off_contact_m = 0.02;
   /// The palm's yaw about the approach is drawn in [−max_yaw_rad, max_yaw_rad]; ≥ 0.
   double max_yaw_rad = 0.785;
   /// The approach's angle from straight down is drawn uniformly in

@@ -13,7 +13,8 @@
 // further on (slower still, shifted by the arm task to where the descent
 // touched) so that more links meet the surface, and, planned when the press
 // ends, a stroke that pulls the hand back against its fingers along the
-// surface felt (across the contacts' force-weighted mean normal). When the
+// surface felt (across the contacts' force-weighted mean normal) and ends
+// where the hand has gone stroke_off_contact_m touching nothing. When the
 // arm task asks for more, a back-off along the line out of the box and a
 // rise to the travel height open the next touch. The travel height keeps the whole hand clear of the region's top in
 // both touches' orientations and while it turns from one to the other
