@@ -46,7 +46,7 @@ exploration:
   region: {center: [0, 0, 0.035], size: [0.32, 0.32, 0.07]}
   budget_s: 120
   parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200,
-    arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.1, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 15,
+    arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.2, arm_angular_speed_rad_s: 1.0, reference_timeout_s: 15,
     reference_settle_timeout_s: 2}
 duration_s: 35
 seed: 1

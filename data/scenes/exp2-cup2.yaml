@@ -66,7 +66,7 @@ exploration:
   strategy: fixed
   region: {center: [0, 0, 0.065], size: [0.15, 0.15, 0.115]}
   budget_s: 120
-  parameters: {arm_speed_m_s: 0.1, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 15,
+  parameters: {arm_speed_m_s: 0.2, arm_angular_speed_rad_s: 1.0, reference_timeout_s: 15,
     reference_settle_timeout_s: 2}
   plunge_posture: closed_row
 duration_s: 30

@@ -34,7 +34,7 @@ exploration:
   region: {center: [0, 0, 0.045], size: [0.36, 0.36, 0.1]}
   budget_s: 120
   parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200,
-    arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.1, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 15,
+    arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.2, arm_angular_speed_rad_s: 1.0, reference_timeout_s: 15,
     reference_settle_timeout_s: 2}
 duration_s: 35
 seed: 1

@@ -25,7 +25,7 @@ sensor:
 controller:
   name: active
   parameters: {arm_held: 1, arm_stiffness_N_m: 3000, arm_damping_N_s_m: 300, arm_rotational_stiffness_N_m_rad: 200,
-    arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.1, arm_angular_speed_rad_s: 0.5, reference_timeout_s: 10}
+    arm_rotational_damping_N_m_s_rad: 15, arm_speed_m_s: 0.2, arm_angular_speed_rad_s: 1.0, reference_timeout_s: 10}
 exploration:
   strategy: random
   # The table's top (z 0.05, 0.3 m square about the origin), less a margin.

@@ -37,7 +37,7 @@ TEST(ExplorationSettings, APlannersControllerParameterErrorNamesItsKeyAndLine) {
   const std::filesystem::path dir = testing::fresh_dir("exploration_settings");
   std::ifstream in(kTable);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string key = "arm_speed_m_s: 0.1";
+  const std::string key = "arm_speed_m_s: 0.2";
   const auto at = text.find(key, text.find("exploration:"));
   ASSERT_NE(at, std::string::npos);
   text.replace(at, key.size(), "arm_speed_m_s: -1");

@@ -33,10 +33,11 @@ struct TouchOptions {
   double travel_scale_m = 0.3;
   /// Fractions of the arm's speed (its travel speed) for the descent where
   /// the object may be, the press and the stroke, in (0, 1]: a link that
-  /// meets the surface faster strikes it harder.
-  double descent_speed_fraction = 0.25;
-  double press_speed_fraction = 0.25;
-  double stroke_speed_fraction = 0.5;
+  /// meets the surface faster strikes it harder. At the shipped scenes'
+  /// 0.2 m/s: 2.5, 2.5 and 5 cm/s.
+  double descent_speed_fraction = 0.125;
+  double press_speed_fraction = 0.125;
+  double stroke_speed_fraction = 0.25;
   /// With a plunge posture (TouchKinematics::plunge_posture): the share of
   /// drawn approaches that are plunges, in [0, 1].
   double plunge_fraction = 0.3;
@@ -49,9 +50,10 @@ struct TouchOptions {
   /// After opening on something, a plunge turns the hand this far about its
   /// approach (about the lead), so that the links pressed on the walls sweep
   /// them as Exp 2's quarter turn does, rad; in [0, π]; 0: no turn. The turn
-  /// runs at plunge_turn_speed_fraction of the arm's angular speed.
+  /// runs at plunge_turn_speed_fraction of the arm's angular speed (at the
+  /// shipped scenes' 1 rad/s: 0.25 rad/s).
   double plunge_turn_rad = 0.8;
-  double plunge_turn_speed_fraction = 0.5;
+  double plunge_turn_speed_fraction = 0.25;
 
   /// Throws core::OptionError naming the bad field ("TouchOptions::stroke_m").
   void validate() const;
