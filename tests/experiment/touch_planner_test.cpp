@@ -638,6 +638,9 @@ TEST_F(TouchPlannerTest, BadOptionsNameTheirField) {
   options.stroke_m = -0.01;
   expect_field(options, "TouchOptions::stroke_m");
   options = {};
+  options.stroke_off_contact_m = 0.0;
+  expect_field(options, "TouchOptions::stroke_off_contact_m");
+  options = {};
   options.max_tilt_rad = 1.5;
   expect_field(options, "TouchOptions::max_tilt_rad");
   options = {};
